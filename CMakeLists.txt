@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(occsim VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the physics is run thousands of times in sweeps.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(OCCSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+add_library(occsim_warnings INTERFACE)
+target_compile_options(occsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${OCCSIM_WARNINGS_AS_ERRORS}>:-Werror>)
+
+# Dependencies: Debian 12 packages only (scripts/install_deps.sh). See docs/architecture.md.
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Debian's BulletConfig.cmake is broken and CMake's FindBullet is single precision: use the
+# double-precision pkg-config module, which also defines BT_USE_DOUBLE_PRECISION.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(body)
+add_subdirectory(scenes)
+add_subdirectory(app)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(doctest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+option(OCCSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+if(OCCSIM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,16 @@
+# app/: the occsim command. The library holds the subcommands so that tests can drive them.
+add_library(occsim_app
+  body_report.cpp
+  cli.cpp
+  guide_report.cpp
+  number_format.cpp
+  subject_loader.cpp
+)
+target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(occsim_app PUBLIC occsim_scenes occsim_body
+                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json occsim_warnings)
+
+add_executable(occsim main.cpp)
+target_link_libraries(occsim PRIVATE occsim_app occsim_warnings)
+# The binary lands at build/occsim so the README's commands stay short.
+set_target_properties(occsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,143 @@
+#include "app/cli.h"
+
+#include <CLI/CLI.hpp>
+#include <sstream>
+
+#include "app/body_report.h"
+#include "app/exit_codes.h"
+#include "app/guide_report.h"
+#include "app/subject_loader.h"
+#include "body/hanavan_design.h"
+#include "body/named_postures.h"
+#include "scenes/builtin_subjects.h"
+#include "scenes/input_error.h"
+
+namespace occsim::app {
+namespace {
+
+constexpr const char* kCommandLine = "command line";
+
+struct BodyOptions {
+  std::string subject = "p50";
+  std::string anthropometry_path;
+  std::string posture = "guide_1";
+  std::string format = "text";
+  bool hanavan_units = false;
+};
+
+struct GuideOptions {
+  std::string format = "text";
+};
+
+[[noreturn]] void bad_flag(const std::string& flag, const std::string& problem) {
+  throw scenes::InputError({{kCommandLine, 0, flag, problem}});
+}
+
+// Returns the index of `value` in `allowed`, or reports the flag's allowed values.
+template <std::size_t N>
+std::size_t choice(const std::string& flag, const std::string& value,
+                   const std::array<const char*, N>& allowed) {
+  std::string list;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (value == allowed[i]) return i;
+    list += (i ? ", " : "") + std::string(allowed[i]);
+  }
+  bad_flag(flag, "\"" + value + "\" is not allowed (allowed: " + list + ")");
+}
+
+void print_warnings(const scenes::AnthropometryFile& subject, std::ostream& err) {
+  for (const scenes::Diagnostic& w : subject.warnings) err << w.to_string() << '\n';
+}
+
+std::string run_body(const BodyOptions& o, std::ostream& err) {
+  const auto format = static_cast<BodyFormat>(
+      choice("--format", o.format, std::array<const char*, 3>{"text", "json", "csv"}));
+  const scenes::AnthropometryFile subject = load_subject(o.subject, o.anthropometry_path);
+  body::BodyModel model = body::design_body(subject.anthropometry);
+  std::optional<body::Posture> posture = body::named_posture(o.posture, model);
+  if (!posture)
+    bad_flag("--posture", "\"" + o.posture +
+                              "\" is not a named posture (allowed: guide_1 ... guide_31, naa_1 "
+                              "... naa_7; `occsim postures` lists them)");
+  print_warnings(subject, err);
+  std::ostringstream text;
+  write_body_report(make_body_report(subject.name, std::move(model), *posture, o.hanavan_units),
+                    format, text);
+  return text.str();
+}
+
+std::string run_guide(const GuideOptions& o, std::ostream& err) {
+  const auto format =
+      static_cast<GuideFormat>(choice("--format", o.format, std::array<const char*, 2>{"text", "csv"}));
+  std::vector<body::GuideSubject> subjects;
+  for (const std::string& name : scenes::builtin_subject_names()) {
+    const scenes::AnthropometryFile subject = *scenes::builtin_subject(name);
+    print_warnings(subject, err);
+    subjects.push_back({scenes::percentile_of(name), subject.anthropometry});
+  }
+  std::ostringstream text;
+  write_guide(body::design_guide(subjects), format, text);
+  return text.str();
+}
+
+std::string run_postures() {
+  const body::BodyModel p50 = body::design_body(scenes::builtin_subject("p50")->anthropometry);
+  std::ostringstream text;
+  for (const std::string& name : body::posture_names())
+    text << name << '\t' << body::named_posture(name, p50)->description << '\n';
+  return text.str();
+}
+
+}  // namespace
+
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"occsim: personalized articulated human-body physics (Hanavan's body model)",
+               "occsim"};
+  app.require_subcommand(1);
+
+  BodyOptions body_options;
+  CLI::App* body = app.add_subcommand(
+      "body", "Print a subject's segments, joints and whole-body mass properties (SI)");
+  auto* subject = body->add_option("--subject", body_options.subject,
+                                   "Built-in composite subject: p5, p25, p50, p75, p95");
+  auto* file = body->add_option("--anthropometry", body_options.anthropometry_path,
+                                "Anthropometry file (TOML with units = \"in_lb\" or \"m_kg\")");
+  subject->excludes(file);
+  body->add_option("--posture", body_options.posture,
+                   "Named posture: guide_1..guide_31, naa_1..naa_7 (default guide_1)");
+  body->add_option("--format", body_options.format, "text, json or csv (default text)");
+  body->add_flag("--hanavan-units", body_options.hanavan_units,
+                 "Also show segment data in Hanavan's inches, pounds and slugs");
+
+  GuideOptions guide_options;
+  CLI::App* guide = app.add_subcommand(
+      "guide", "Print Hanavan's design guide: 31 positions x 5 composite subjects (Table IV)");
+  guide->add_option("--format", guide_options.format, "text or csv (default text)");
+
+  CLI::App* postures = app.add_subcommand("postures", "List the named postures");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    err << "occsim: " << kCommandLine << ": " << e.what() << " (see occsim --help)\n";
+    return kExitBadInput;
+  }
+
+  try {
+    std::string result;
+    if (body->parsed()) result = run_body(body_options, err);
+    if (guide->parsed()) result = run_guide(guide_options, err);
+    if (postures->parsed()) result = run_postures();
+    out << result;
+    return kExitOk;
+  } catch (const scenes::InputError& e) {
+    err << e.what() << '\n';
+    return kExitBadInput;
+  }
+}
+
+}  // namespace occsim::app

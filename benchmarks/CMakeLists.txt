@@ -1,0 +1,4 @@
+# Benchmarks: programs that print figures (Google Benchmark), never run as tests.
+add_executable(body_benchmark body_benchmark.cpp)
+target_link_libraries(body_benchmark PRIVATE occsim_body occsim_scenes benchmark::benchmark
+                      occsim_warnings)

@@ -1,0 +1,14 @@
+# body/: Hanavan's personalized body model. Pure C++ and Eigen: no Bullet, no file formats.
+add_library(occsim_body
+  anthropometry.cpp
+  barter.cpp
+  hanavan_design.cpp
+  named_postures.cpp
+  posture.cpp
+  segment.cpp
+  solids.cpp
+  table_iv.cpp
+  whole_body.cpp
+)
+target_include_directories(occsim_body PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(occsim_body PUBLIC Eigen3::Eigen PRIVATE occsim_warnings)

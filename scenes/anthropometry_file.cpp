@@ -1,0 +1,149 @@
+#include "scenes/anthropometry_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace occsim::scenes {
+namespace {
+
+using body::UnitSystem;
+
+constexpr std::string_view kUnitsHelp =
+    R"(one of "in_lb" (inches, pounds) or "m_kg" (metres, kilograms))";
+
+int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+
+std::string upper(std::string_view s) {
+  std::string u(s);
+  std::transform(u.begin(), u.end(), u.begin(), [](unsigned char c) { return std::toupper(c); });
+  return u;
+}
+
+// Returns the TOML text of a value as the user wrote it, for messages.
+std::string shown(const toml::node& node) {
+  std::ostringstream out;
+  if (node.is_string()) {
+    out << '"' << *node.value<std::string>() << '"';
+  } else {
+    node.visit([&out](const auto& value) { out << value; });
+  }
+  return out.str();
+}
+
+class Parser {
+ public:
+  explicit Parser(std::string source) : source_(std::move(source)) {}
+
+  AnthropometryFile parse(const toml::table& table) {
+    AnthropometryFile file;
+    file.name = source_;
+    const bool units_ok = read_units(table, file.units);
+    for (const auto& [key, node] : table) {
+      const std::string k(key.str());
+      if (k == "units") continue;
+      if (k == "name" || k == "description") {
+        if (!node.is_string())
+          error(line_of(node), k, shown(node) + " is not a string (allowed: quoted text)");
+        else if (k == "name")
+          file.name = *node.value<std::string>();
+        continue;
+      }
+      const body::DimensionInfo* d = body::dimension_with_symbol(k);
+      if (d == nullptr) {
+        unknown_key(line_of(node), k);
+        continue;
+      }
+      const std::optional<double> value = node.value<double>();
+      if (!node.is_number() || !value) {
+        error(line_of(node), k,
+              shown(node) + " is not a number (allowed: a " +
+                  (d->kind == body::DimensionKind::length ? "length" : "weight") + " in " +
+                  (units_ok ? std::string(body::unit_symbol(d->kind, file.units))
+                            : std::string("the declared units")) +
+                  ")");
+        continue;
+      }
+      if (units_ok) file.anthropometry.*d->field = body::from_units(*value, d->kind, file.units);
+    }
+    for (const body::DimensionInfo& d : body::dimensions())
+      if (!table.contains(d.symbol))
+        error(1, std::string(d.symbol),
+              "missing (required: " + std::string(d.description) + ", one of Hanavan's 25 "
+              "dimensions)");
+    if (!diagnostics_.empty()) throw InputError(std::move(diagnostics_));
+
+    for (const body::DimensionProblem& p : body::find_problems(file.anthropometry, file.units)) {
+      Diagnostic d{source_, line_of(*table.get(p.symbol)), p.symbol, p.message};
+      if (p.is_warning) {
+        d.problem += " (warning)";
+        file.warnings.push_back(std::move(d));
+      } else {
+        diagnostics_.push_back(std::move(d));
+      }
+    }
+    if (!diagnostics_.empty()) throw InputError(std::move(diagnostics_));
+    return file;
+  }
+
+ private:
+  bool read_units(const toml::table& table, UnitSystem& units) {
+    const toml::node* node = table.get("units");
+    if (node == nullptr) {
+      error(1, "units", std::string("missing (required: ") + std::string(kUnitsHelp) + ")");
+      return false;
+    }
+    const std::optional<std::string> text = node->value<std::string>();
+    if (text && *text == "in_lb") {
+      units = UnitSystem::inch_pound;
+      return true;
+    }
+    if (text && *text == "m_kg") {
+      units = UnitSystem::metre_kilogram;
+      return true;
+    }
+    error(line_of(*node), "units",
+          shown(*node) + " is not a unit system (allowed: " + std::string(kUnitsHelp) + ")");
+    return false;
+  }
+
+  void unknown_key(int line, const std::string& key) {
+    std::string hint;
+    if (body::dimension_with_symbol(upper(key)) != nullptr) hint = "; did you mean " + upper(key) + "?";
+    error(line, key,
+          "unknown key (allowed: units, name, description and Hanavan's 25 symbols W, STAT, "
+          "... HEADC" + hint + ")");
+  }
+
+  void error(int line, const std::string& key, std::string problem) {
+    diagnostics_.push_back({source_, line, key, std::move(problem)});
+  }
+
+  std::string source_;
+  std::vector<Diagnostic> diagnostics_;
+};
+
+}  // namespace
+
+AnthropometryFile parse_anthropometry(std::string_view toml_text, const std::string& source) {
+  toml::table table;
+  try {
+    table = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError({{source, static_cast<int>(e.source().begin.line), "syntax",
+                       std::string(e.description()) + " (allowed: TOML 1.0)"}});
+  }
+  return Parser(source).parse(table);
+}
+
+AnthropometryFile read_anthropometry_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({{path, 0, "file", "cannot be read (allowed: a readable TOML file)"}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_anthropometry(text.str(), path);
+}
+
+}  // namespace occsim::scenes

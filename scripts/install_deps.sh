@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages occsim builds and tests with (run as root on a fresh machine).
+# Does nothing when every package is already installed, so repeated runs cost a second.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config   # compiler, build system, package lookup
+  libeigen3-dev                      # body/: linear algebra
+  libbullet-dev                      # engine/: btMultiBody (bullet-float64 pkg-config module)
+  libtomlplusplus-dev                # scenes/: scene and anthropometry files
+  nlohmann-json3-dev                 # app/: JSON output
+  libcli11-dev                       # app/: command line
+  doctest-dev                        # tests/
+  libbenchmark-dev                   # benchmarks/
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "install_deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,36 @@
+# Test suites, one executable per source folder, every doctest case registered with ctest.
+include(doctest)
+
+function(occsim_test_suite name)
+  add_executable(${name} test_main.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE doctest::doctest occsim_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  doctest_discover_tests(${name})
+endfunction()
+
+occsim_test_suite(body_tests
+  body/barter_test.cpp
+  body/body_model_test.cpp
+  body/posture_test.cpp
+  body/solids_test.cpp
+  body/table_iv_test.cpp
+  body/whole_body_test.cpp
+)
+target_link_libraries(body_tests PRIVATE occsim_body occsim_scenes)
+
+occsim_test_suite(scenes_tests
+  scenes/anthropometry_file_test.cpp
+  scenes/bad_input_test.cpp
+)
+target_link_libraries(scenes_tests PRIVATE occsim_scenes)
+
+occsim_test_suite(app_tests
+  app/cli_test.cpp
+)
+target_link_libraries(app_tests PRIVATE occsim_app nlohmann_json::nlohmann_json)
+
+occsim_test_suite(platform_tests
+  engine/bullet_platform_test.cpp
+)
+target_link_libraries(platform_tests PRIVATE PkgConfig::BULLET)
