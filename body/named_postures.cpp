@@ -115,7 +115,7 @@ void apply_naa_step(Posture& p, int k, const BodyModel& model) {
       break;
     }
     case 2:
-      for (S s : {S::r_hand, S::r_upper_arm, S::r_forearm}) both(p, s, 180, 0);
+      apply_upper_body(p, 2);  // arms over head, as GUIDE's configuration 2
       break;
     case 3:
       for (S s : {S::r_hand, S::r_upper_arm, S::r_forearm}) spread(p, s, 135);
