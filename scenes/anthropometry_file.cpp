@@ -58,12 +58,12 @@ class Parser {
       }
       const std::optional<double> value = node.value<double>();
       if (!node.is_number() || !value) {
-        error(line_of(node), k,
-              shown(node) + " is not a number (allowed: a " +
-                  (d->kind == body::DimensionKind::length ? "length" : "weight") + " in " +
-                  (units_ok ? std::string(body::unit_symbol(d->kind, file.units))
-                            : std::string("the declared units")) +
-                  ")");
+        const bool length = d->kind == body::DimensionKind::length;
+        const std::string allowed = !units_ok ? "a number, in the units the file declares"
+                                    : file.units == UnitSystem::inch_pound
+                                        ? (length ? "a number of inches" : "a number of pounds")
+                                        : (length ? "a number of metres" : "a number of kilograms");
+        error(line_of(node), k, shown(node) + " is not a number (allowed: " + allowed + ")");
         continue;
       }
       if (units_ok) file.anthropometry.*d->field = body::from_units(*value, d->kind, file.units);
