@@ -69,8 +69,8 @@ void write_text(const BodyReport& r, std::ostream& out) {
       << "Segment frames: origin at the centre of mass, axes on the principal axes, z along the "
          "long axis.\n\n";
   out << format("%-12s %-20s %9s %9s %9s %9s %10s %10s %10s %6s  %s\n", "segment", "solid",
-                "mass_kg", "com_x_m", "com_y_m", "com_z_m", "Ixx_kg_m2", "Iyy_kg_m2",
-                "Izz_kg_m2", "SG", "shape_m");
+                "mass_kg", "com_x_m", "com_y_m", "com_z_m", "Ixx_kg_m2", "Iyy_kg_m2", "Izz_kg_m2",
+                "SG", "shape_m");
   for (const body::SegmentModel& s : r.model.segments) {
     const Eigen::Vector3d& p = r.pose[body::index_of(s.segment)].p_BScm_m;
     const Eigen::Vector3d& i = s.principal_inertia_kg_m2;
@@ -85,8 +85,8 @@ void write_text(const BodyReport& r, std::ostream& out) {
   }
   if (r.hanavan_units) {
     out << "\nIn Hanavan's units (weight lb, lengths in, inertia slug*in^2; Y from the top end)\n"
-        << format("%-12s %9s %8s %8s %8s %8s %10s %10s %10s\n", "segment", "SW_lb", "SL_in",
-                  "R_in", "RR_in", "Y_in", "SIXX", "SIYY", "SIZZ");
+        << format("%-12s %9s %8s %8s %8s %8s %10s %10s %10s\n", "segment", "SW_lb", "SL_in", "R_in",
+                  "RR_in", "Y_in", "SIXX", "SIYY", "SIZZ");
     for (const body::SegmentModel& s : r.model.segments) {
       const HanavanRow h = hanavan_row(s);
       out << format("%-12s %9.3f %8.3f %8.3f %8.3f %8.3f %10.4f %10.4f %10.4f\n",
@@ -103,8 +103,8 @@ void write_text(const BodyReport& r, std::ostream& out) {
     out << format("%-12s %-12s %-12s %9.4f%9.4f%9.4f %9.4f%9.4f%9.4f\n",
                   std::string(body::name_of(j.joint)).c_str(),
                   std::string(body::name_of(body::parent_of(j.joint))).c_str(),
-                  std::string(body::name_of(body::child_of(j.joint))).c_str(), a.x(), a.y(),
-                  a.z(), b.x(), b.y(), b.z());
+                  std::string(body::name_of(body::child_of(j.joint))).c_str(), a.x(), a.y(), a.z(),
+                  b.x(), b.y(), b.z());
   }
   const body::MassProperties& w = r.whole_body;
   out << "\nWhole body\n"
@@ -132,11 +132,16 @@ void write_text(const BodyReport& r, std::ostream& out) {
 }
 
 Json table_iv_json(const body::TableIvEntry& t) {
-  return Json{{"x_in", t.x_in},           {"z_in", t.z_in},
-              {"ixx", t.ixx_slug_ft2},    {"iyy", t.iyy_slug_ft2},
-              {"izz", t.izz_slug_ft2},    {"ixz", t.ixz_slug_ft2},
-              {"theta_deg", t.theta_deg}, {"pixx", t.pixx_slug_ft2},
-              {"piyy", t.piyy_slug_ft2},  {"pizz", t.pizz_slug_ft2},
+  return Json{{"x_in", t.x_in},
+              {"z_in", t.z_in},
+              {"ixx", t.ixx_slug_ft2},
+              {"iyy", t.iyy_slug_ft2},
+              {"izz", t.izz_slug_ft2},
+              {"ixz", t.ixz_slug_ft2},
+              {"theta_deg", t.theta_deg},
+              {"pixx", t.pixx_slug_ft2},
+              {"piyy", t.piyy_slug_ft2},
+              {"pizz", t.pizz_slug_ft2},
               {"units", "in, slug*ft^2, deg"}};
 }
 
@@ -157,9 +162,10 @@ void write_json(const BodyReport& r, std::ostream& out) {
              {"R_BS", matrix_json(p.R_BS)}};
     if (r.hanavan_units) {
       const HanavanRow h = hanavan_row(s);
-      seg["hanavan"] = Json{{"SW_lb", h.weight_lb}, {"SL_in", h.sl_in},   {"R_in", h.r_in},
-                            {"RR_in", h.rr_in},     {"Y_in", h.y_in},     {"SIXX_slug_in2", h.sixx},
-                            {"SIYY_slug_in2", h.siyy}, {"SIZZ_slug_in2", h.sizz}};
+      seg["hanavan"] =
+          Json{{"SW_lb", h.weight_lb},    {"SL_in", h.sl_in},       {"R_in", h.r_in},
+               {"RR_in", h.rr_in},        {"Y_in", h.y_in},         {"SIXX_slug_in2", h.sixx},
+               {"SIYY_slug_in2", h.siyy}, {"SIZZ_slug_in2", h.sizz}};
     }
     segments.push_back(seg);
   }
@@ -189,7 +195,8 @@ void write_json(const BodyReport& r, std::ostream& out) {
 void write_csv(const BodyReport& r, std::ostream& out) {
   out << "segment,solid,mass_kg,p_B_com_x_m,p_B_com_y_m,p_B_com_z_m,ixx_kg_m2,iyy_kg_m2,"
          "izz_kg_m2,specific_gravity";
-  if (r.hanavan_units) out << ",sw_lb,sl_in,r_in,rr_in,y_in,sixx_slug_in2,siyy_slug_in2,sizz_slug_in2";
+  if (r.hanavan_units)
+    out << ",sw_lb,sl_in,r_in,rr_in,y_in,sixx_slug_in2,siyy_slug_in2,sizz_slug_in2";
   out << '\n';
   for (const body::SegmentModel& s : r.model.segments) {
     const Eigen::Vector3d& p = r.pose[body::index_of(s.segment)].p_BScm_m;
@@ -216,10 +223,10 @@ void write_csv(const BodyReport& r, std::ostream& out) {
 
 }  // namespace
 
-BodyReport make_body_report(std::string subject_name, body::BodyModel model,
-                            body::Posture posture, bool hanavan_units) {
-  BodyReport r{std::move(subject_name), std::move(model), std::move(posture), {}, {}, {},
-               hanavan_units};
+BodyReport make_body_report(std::string subject_name, body::BodyModel model, body::Posture posture,
+                            bool hanavan_units) {
+  BodyReport r{
+      std::move(subject_name), std::move(model), std::move(posture), {}, {}, {}, hanavan_units};
   r.pose = body::hanavan_pose(r.model, r.posture);
   r.whole_body = body::whole_body_mass_properties(r.model, r.pose);
   // Table IV's single principal angle applies to x-z symmetric postures only.

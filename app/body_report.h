@@ -26,8 +26,8 @@ struct BodyReport {
 };
 
 // Returns the report of a subject's model in a posture.
-BodyReport make_body_report(std::string subject_name, body::BodyModel model,
-                            body::Posture posture, bool hanavan_units);
+BodyReport make_body_report(std::string subject_name, body::BodyModel model, body::Posture posture,
+                            bool hanavan_units);
 
 // Writes the report in the format to `out`.
 void write_body_report(const BodyReport& report, BodyFormat format, std::ostream& out);

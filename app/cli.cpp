@@ -67,8 +67,8 @@ std::string run_body(const BodyOptions& o, std::ostream& err) {
 }
 
 std::string run_guide(const GuideOptions& o, std::ostream& err) {
-  const auto format =
-      static_cast<GuideFormat>(choice("--format", o.format, std::array<const char*, 2>{"text", "csv"}));
+  const auto format = static_cast<GuideFormat>(
+      choice("--format", o.format, std::array<const char*, 2>{"text", "csv"}));
   std::vector<body::GuideSubject> subjects;
   for (const std::string& name : scenes::builtin_subject_names()) {
     const scenes::AnthropometryFile subject = *scenes::builtin_subject(name);

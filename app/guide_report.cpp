@@ -36,9 +36,8 @@ void write_csv(const std::vector<body::GuideRow>& rows, std::ostream& out) {
   for (const body::GuideRow& r : rows) {
     const body::TableIvEntry& e = r.entry;
     out << r.position << ',' << r.percentile;
-    for (double v : {e.x_in, e.z_in, e.ixx_slug_ft2, e.iyy_slug_ft2, e.izz_slug_ft2,
-                     e.ixz_slug_ft2, e.theta_deg, e.pixx_slug_ft2, e.piyy_slug_ft2,
-                     e.pizz_slug_ft2})
+    for (double v : {e.x_in, e.z_in, e.ixx_slug_ft2, e.iyy_slug_ft2, e.izz_slug_ft2, e.ixz_slug_ft2,
+                     e.theta_deg, e.pixx_slug_ft2, e.piyy_slug_ft2, e.pizz_slug_ft2})
       out << ',' << fixed(v, 6);
     out << '\n';
   }

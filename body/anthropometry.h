@@ -13,31 +13,31 @@ namespace occsim::body {
 // One subject's measurements (Hanavan 1964, Table I and Appendix A). Heights are from the floor,
 // standing; circumferences are girths. All lengths in metres, the body mass in kilograms.
 struct Anthropometry {
-  double body_mass_kg = 0;                // W: nude weight, as a mass
-  double stature_m = 0;                   // STAT
-  double shoulder_height_m = 0;           // SHLDH: acromial height
-  double substernale_height_m = 0;        // SUBH
-  double trochanteric_height_m = 0;       // TROCH
-  double tibiale_height_m = 0;            // TIBH
-  double upper_arm_length_m = 0;          // UPARL: acromion to radiale
-  double forearm_length_m = 0;            // FOARL: radiale to stylion
-  double chest_depth_m = 0;               // CHESD
-  double waist_depth_m = 0;               // WAISD
-  double buttock_depth_m = 0;             // BUTTD
-  double chest_breadth_m = 0;             // CHESB
-  double waist_breadth_m = 0;             // WAISB (measured, not used by the model)
-  double hip_breadth_m = 0;               // HIPB
+  double body_mass_kg = 0;                  // W: nude weight, as a mass
+  double stature_m = 0;                     // STAT
+  double shoulder_height_m = 0;             // SHLDH: acromial height
+  double substernale_height_m = 0;          // SUBH
+  double trochanteric_height_m = 0;         // TROCH
+  double tibiale_height_m = 0;              // TIBH
+  double upper_arm_length_m = 0;            // UPARL: acromion to radiale
+  double forearm_length_m = 0;              // FOARL: radiale to stylion
+  double chest_depth_m = 0;                 // CHESD
+  double waist_depth_m = 0;                 // WAISD
+  double buttock_depth_m = 0;               // BUTTD
+  double chest_breadth_m = 0;               // CHESB
+  double waist_breadth_m = 0;               // WAISB (measured, not used by the model)
+  double hip_breadth_m = 0;                 // HIPB
   double axillary_arm_circumference_m = 0;  // AXILC
-  double elbow_circumference_m = 0;       // ELBC
-  double wrist_circumference_m = 0;       // WRISC
-  double fist_circumference_m = 0;        // FISTC
-  double thigh_circumference_m = 0;       // THIHC
-  double knee_circumference_m = 0;        // GKNEC
-  double ankle_circumference_m = 0;       // ANKC
-  double sphyrion_height_m = 0;           // SPHYH
-  double foot_length_m = 0;               // FOOTL
-  double sitting_height_m = 0;            // SITH
-  double head_circumference_m = 0;        // HEADC
+  double elbow_circumference_m = 0;         // ELBC
+  double wrist_circumference_m = 0;         // WRISC
+  double fist_circumference_m = 0;          // FISTC
+  double thigh_circumference_m = 0;         // THIHC
+  double knee_circumference_m = 0;          // GKNEC
+  double ankle_circumference_m = 0;         // ANKC
+  double sphyrion_height_m = 0;             // SPHYH
+  double foot_length_m = 0;                 // FOOTL
+  double sitting_height_m = 0;              // SITH
+  double head_circumference_m = 0;          // HEADC
 };
 
 enum class DimensionKind { length, weight };

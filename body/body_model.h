@@ -19,7 +19,7 @@ namespace occsim::body {
 
 struct SegmentModel {
   Segment segment{};
-  Solid solid;                              // shape, centred on the centre of mass, in S
+  Solid solid;  // shape, centred on the centre of mass, in S
   double mass_kg = 0;
   Eigen::Vector3d principal_inertia_kg_m2;  // about the centre of mass, along S's x, y, z
   double specific_gravity = 0;              // density / water density (Hanavan Table III)
@@ -36,8 +36,8 @@ struct BodyModel {
   Anthropometry anthropometry;  // the subject it was designed from (SI)
   std::array<SegmentModel, kSegmentCount> segments;
   std::array<JointModel, kJointCount> joints;
-  double mass_kg = 0;                 // sum of segment masses (= anthropometry.body_mass_kg)
-  Eigen::Vector3d p_B_root_com_m;     // lower torso centre of mass in B (Hanavan never moves it)
+  double mass_kg = 0;              // sum of segment masses (= anthropometry.body_mass_kg)
+  Eigen::Vector3d p_B_root_com_m;  // lower torso centre of mass in B (Hanavan never moves it)
   // Hanavan puts the foot's centre of mass on the lower leg's axis, SPHYH/2 beyond the ankle
   // (his hinge point of the foot, YY(14) = 0); his posture method places it there.
   double foot_com_beyond_ankle_m = 0;

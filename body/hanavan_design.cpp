@@ -21,9 +21,7 @@ constexpr double kFootCentroidFraction = 0.429;
 constexpr double kBackPlaneOffset_in = 2.144323;
 constexpr double kBackPlanePerWaistDepth = 0.1521804;
 
-double radius_from_circumference(double circumference_m) {
-  return circumference_m / (2.0 * kPi);
-}
+double radius_from_circumference(double circumference_m) { return circumference_m / (2.0 * kPi); }
 
 SegmentModel make_segment(Segment s, const Solid& solid, double mass_kg) {
   SegmentModel m;

@@ -29,9 +29,9 @@ constexpr std::array<std::string_view, 6> kUpperBody = {
     "arms extended in front of body",
     "arms bent 90 deg at elbow, forearms in front of body",
     "upper arms at shoulder level, forearms extended in front of body"};
-constexpr std::array<std::string_view, 5> kLowerBody = {
-    "standing", "kneeling", "sitting", "sitting, legs extended forward",
-    "standing, legs at 30 deg"};
+constexpr std::array<std::string_view, 5> kLowerBody = {"standing", "kneeling", "sitting",
+                                                        "sitting, legs extended forward",
+                                                        "standing, legs at 30 deg"};
 
 // SUBROUTINE EULER of program GUIDE (Appendix H), upper-body configurations K = 1..6.
 void apply_upper_body(Posture& p, int k) {

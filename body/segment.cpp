@@ -4,13 +4,13 @@ namespace occsim::body {
 namespace {
 
 constexpr std::array<std::string_view, kSegmentCount> kSegmentNames = {
-    "head",        "upper_torso", "lower_torso", "r_hand",  "l_hand",
+    "head",        "upper_torso", "lower_torso", "r_hand",    "l_hand",
     "r_upper_arm", "l_upper_arm", "r_forearm",   "l_forearm", "r_thigh",
-    "l_thigh",     "r_shank",     "l_shank",     "r_foot",  "l_foot"};
+    "l_thigh",     "r_shank",     "l_shank",     "r_foot",    "l_foot"};
 
 constexpr std::array<std::string_view, kJointCount> kJointNames = {
-    "lumbar",  "neck",    "r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist",
-    "l_wrist", "r_hip",   "l_hip",      "r_knee",     "l_knee",  "r_ankle", "l_ankle"};
+    "lumbar",  "neck",  "r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist",
+    "l_wrist", "r_hip", "l_hip",      "r_knee",     "l_knee",  "r_ankle", "l_ankle"};
 
 struct JointEnds {
   Segment parent;

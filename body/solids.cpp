@@ -34,11 +34,11 @@ FrustumFactors frustum_factors(double mu) {
 }  // namespace
 
 std::string_view kind_name(const Solid& solid) {
-  return std::visit(Overloaded{[](const Ellipsoid&) { return "ellipsoid"; },
-                               [](const EllipticalCylinder&) { return "elliptical_cylinder"; },
-                               [](const Sphere&) { return "sphere"; },
-                               [](const Frustum&) { return "frustum"; }},
-                    solid);
+  return std::visit(
+      Overloaded{[](const Ellipsoid&) { return "ellipsoid"; },
+                 [](const EllipticalCylinder&) { return "elliptical_cylinder"; },
+                 [](const Sphere&) { return "sphere"; }, [](const Frustum&) { return "frustum"; }},
+      solid);
 }
 
 double volume_m3(const Solid& solid) {
@@ -110,20 +110,19 @@ Eigen::Vector3d principal_inertia_kg_m2(const Solid& solid, double mass_kg) {
 }
 
 HanavanDimensions hanavan_dimensions(const Solid& solid) {
-  return std::visit(
-      Overloaded{[](const Ellipsoid& e) -> HanavanDimensions {
-                   return {e.semi_axis_z_m, e.semi_axis_x_m, 2.0 * e.semi_axis_z_m};
-                 },
-                 [](const EllipticalCylinder& c) -> HanavanDimensions {
-                   return {c.semi_axis_y_m, c.semi_axis_x_m, c.length_m};
-                 },
-                 [](const Sphere& s) -> HanavanDimensions {
-                   return {s.radius_m, s.radius_m, 2.0 * s.radius_m};
-                 },
-                 [](const Frustum& f) -> HanavanDimensions {
-                   return {f.proximal_radius_m, f.distal_radius_m, f.length_m};
-                 }},
-      solid);
+  return std::visit(Overloaded{[](const Ellipsoid& e) -> HanavanDimensions {
+                                 return {e.semi_axis_z_m, e.semi_axis_x_m, 2.0 * e.semi_axis_z_m};
+                               },
+                               [](const EllipticalCylinder& c) -> HanavanDimensions {
+                                 return {c.semi_axis_y_m, c.semi_axis_x_m, c.length_m};
+                               },
+                               [](const Sphere& s) -> HanavanDimensions {
+                                 return {s.radius_m, s.radius_m, 2.0 * s.radius_m};
+                               },
+                               [](const Frustum& f) -> HanavanDimensions {
+                                 return {f.proximal_radius_m, f.distal_radius_m, f.length_m};
+                               }},
+                    solid);
 }
 
 double frustum_centroid_fraction(double radius_ratio) {

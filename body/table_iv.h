@@ -12,13 +12,13 @@ namespace occsim::body {
 
 // One Table IV cell group: a posture of a subject, in Hanavan's units.
 struct TableIvEntry {
-  double x_in = 0;       // centre of gravity, forward of the back plane
-  double z_in = 0;       // centre of gravity, below the top of the head
+  double x_in = 0;          // centre of gravity, forward of the back plane
+  double z_in = 0;          // centre of gravity, below the top of the head
   double ixx_slug_ft2 = 0;  // inertia tensor about the centre of gravity, body axes
   double iyy_slug_ft2 = 0;
   double izz_slug_ft2 = 0;
-  double ixz_slug_ft2 = 0;  // tensor element (1,3) = -sum m x z, as printed by GUIDE
-  double theta_deg = 0;     // angle from x to the principal axis of pixx, positive nose-up
+  double ixz_slug_ft2 = 0;   // tensor element (1,3) = -sum m x z, as printed by GUIDE
+  double theta_deg = 0;      // angle from x to the principal axis of pixx, positive nose-up
   double pixx_slug_ft2 = 0;  // the larger principal moment in the x-z plane
   double piyy_slug_ft2 = 0;  // the principal moment about y
   double pizz_slug_ft2 = 0;  // the smaller principal moment in the x-z plane

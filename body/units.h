@@ -7,10 +7,10 @@
 
 namespace occsim::body::units {
 
-inline constexpr double kMetresPerInch = 0.0254;              // exact (1959 international inch)
-inline constexpr double kKilogramsPerPound = 0.45359237;      // exact (avoirdupois pound)
+inline constexpr double kMetresPerInch = 0.0254;          // exact (1959 international inch)
+inline constexpr double kKilogramsPerPound = 0.45359237;  // exact (avoirdupois pound)
 inline constexpr double kMetresPerFoot = 12.0 * kMetresPerInch;
-inline constexpr double kHanavanGravity_ft_per_s2 = 32.2;     // Hanavan's SM = SW / 32.2
+inline constexpr double kHanavanGravity_ft_per_s2 = 32.2;  // Hanavan's SM = SW / 32.2
 // Kilograms in one of Hanavan's slugs: a segment weighing 32.2 lb has a mass of one such slug.
 inline constexpr double kKilogramsPerHanavanSlug = kHanavanGravity_ft_per_s2 * kKilogramsPerPound;
 // Hanavan's water density C2 = 62.427 lb/ft^3 (program MODEL), for specific gravities.
@@ -34,7 +34,9 @@ constexpr double slug_in2_from_kg_m2(double inertia_kg_m2) {
   return inertia_kg_m2 / (kKilogramsPerHanavanSlug * kMetresPerInch * kMetresPerInch);
 }
 // Returns a mass in Hanavan's slugs (lb / 32.2) given kilograms.
-constexpr double hanavan_slugs_from_kg(double mass_kg) { return mass_kg / kKilogramsPerHanavanSlug; }
+constexpr double hanavan_slugs_from_kg(double mass_kg) {
+  return mass_kg / kKilogramsPerHanavanSlug;
+}
 
 inline constexpr double kPi = 3.14159265358979323846;
 // Returns radians given degrees.

@@ -16,9 +16,9 @@ BodyPose hanavan_pose(const BodyModel& model, const Posture& posture) {
     SegmentPose& child = pose[index_of(child_of(j.joint))];
     const Eigen::Vector3d p_B_pivot_m = parent.p_BScm_m + parent.R_BS * j.pivot_in_parent_m;
     const bool is_ankle = j.joint == Joint::r_ankle || j.joint == Joint::l_ankle;
-    child.p_BScm_m = is_ankle ? Eigen::Vector3d(p_B_pivot_m + parent.R_BS.col(2) *
-                                                                  model.foot_com_beyond_ankle_m)
-                              : Eigen::Vector3d(p_B_pivot_m - child.R_BS * j.pivot_in_child_m);
+    child.p_BScm_m =
+        is_ankle ? Eigen::Vector3d(p_B_pivot_m + parent.R_BS.col(2) * model.foot_com_beyond_ankle_m)
+                 : Eigen::Vector3d(p_B_pivot_m - child.R_BS * j.pivot_in_child_m);
   }
   return pose;
 }

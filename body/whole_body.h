@@ -22,10 +22,10 @@ BodyPose hanavan_pose(const BodyModel& model, const Posture& posture);
 
 struct MassProperties {
   double mass_kg = 0;
-  Eigen::Vector3d p_BCm_m;               // whole-body centre of mass in B
-  Eigen::Matrix3d I_BCm_B_kg_m2;         // inertia tensor about it, B axes (off-diagonals -sum m x y)
+  Eigen::Vector3d p_BCm_m;        // whole-body centre of mass in B
+  Eigen::Matrix3d I_BCm_B_kg_m2;  // inertia tensor about it, B axes (off-diagonals -sum m x y)
   Eigen::Vector3d principal_moments_kg_m2;  // ascending
-  Eigen::Matrix3d principal_axes_B;      // column i: unit axis of moment i in B; det = +1
+  Eigen::Matrix3d principal_axes_B;         // column i: unit axis of moment i in B; det = +1
 };
 
 // Returns the whole body's mass properties in a pose: segment inertias rotated into B plus the

@@ -1,10 +1,10 @@
 #include "scenes/anthropometry_file.h"
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
 
 namespace occsim::scenes {
 namespace {
@@ -71,8 +71,9 @@ class Parser {
     for (const body::DimensionInfo& d : body::dimensions())
       if (!table.contains(d.symbol))
         error(1, std::string(d.symbol),
-              "missing (required: " + std::string(d.description) + ", one of Hanavan's 25 "
-              "dimensions)");
+              "missing (required: " + std::string(d.description) +
+                  ", one of Hanavan's 25 "
+                  "dimensions)");
     if (!diagnostics_.empty()) throw InputError(std::move(diagnostics_));
 
     for (const body::DimensionProblem& p : body::find_problems(file.anthropometry, file.units)) {
@@ -111,10 +112,12 @@ class Parser {
 
   void unknown_key(int line, const std::string& key) {
     std::string hint;
-    if (body::dimension_with_symbol(upper(key)) != nullptr) hint = "; did you mean " + upper(key) + "?";
+    if (body::dimension_with_symbol(upper(key)) != nullptr)
+      hint = "; did you mean " + upper(key) + "?";
     error(line, key,
           "unknown key (allowed: units, name, description and Hanavan's 25 symbols W, STAT, "
-          "... HEADC" + hint + ")");
+          "... HEADC" +
+              hint + ")");
   }
 
   void error(int line, const std::string& key, std::string problem) {

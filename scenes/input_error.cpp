@@ -25,6 +25,7 @@ std::string Diagnostic::to_string() const {
 }
 
 InputError::InputError(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(joined(sorted(diagnostics))), diagnostics_(sorted(std::move(diagnostics))) {}
+    : std::runtime_error(joined(sorted(diagnostics))),
+      diagnostics_(sorted(std::move(diagnostics))) {}
 
 }  // namespace occsim::scenes

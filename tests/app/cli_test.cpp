@@ -61,8 +61,8 @@ TEST_CASE("Guide text lists all 31 positions") {
 }
 
 TEST_CASE("Body JSON carries every segment and joint and the whole-body mass") {
-  const Result r = occsim_cli({"body", "--subject", "p95", "--posture", "guide_31", "--format",
-                               "json", "--hanavan-units"});
+  const Result r = occsim_cli(
+      {"body", "--subject", "p95", "--posture", "guide_31", "--format", "json", "--hanavan-units"});
   REQUIRE(r.code == app::kExitOk);
   const nlohmann::json doc = nlohmann::json::parse(r.out);
   CHECK(doc["segments"].size() == 15);
@@ -71,7 +71,8 @@ TEST_CASE("Body JSON carries every segment and joint and the whole-body mass") {
   for (const auto& s : doc["segments"]) sum += s["mass_kg"].get<double>();
   // 200.8 lb in kg; the segment masses sum to it to rounding.
   CHECK(sum == doctest::Approx(200.8 * 0.45359237).epsilon(1e-12));
-  CHECK(doc["whole_body"]["table_iv"]["theta_deg"].get<double>() == doctest::Approx(31.23).epsilon(1e-3));
+  CHECK(doc["whole_body"]["table_iv"]["theta_deg"].get<double>() ==
+        doctest::Approx(31.23).epsilon(1e-3));
   CHECK(doc["segments"][0]["hanavan"]["SW_lb"].get<double>() ==
         doctest::Approx(0.079 * 200.8).epsilon(1e-12));
 }
@@ -86,8 +87,8 @@ TEST_CASE("Body CSV has a row per segment and one for the whole body") {
 }
 
 TEST_CASE("Body reads an anthropometry file") {
-  const Result r = occsim_cli({"body", "--anthropometry",
-                               std::string(OCCSIM_SOURCE_DIR) + "/assets/subjects/p5.toml"});
+  const Result r = occsim_cli(
+      {"body", "--anthropometry", std::string(OCCSIM_SOURCE_DIR) + "/assets/subjects/p5.toml"});
   REQUIRE(r.code == app::kExitOk);
   CHECK(r.out.find("Subject p5, posture guide_1") == 0);
 }
@@ -123,7 +124,9 @@ TEST_CASE("Bad input exits 2 with the message on stderr and nothing on stdout") 
 
 TEST_CASE("Command-line syntax errors exit 2 and help exits 0") {
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{}, {"frobnicate"}, {"body", "--unknown-flag"},
+       {std::vector<std::string>{},
+        {"frobnicate"},
+        {"body", "--unknown-flag"},
         {"body", "--subject", "p5", "--anthropometry", "x.toml"}}) {
     const Result r = occsim_cli(args);
     CHECK(r.code == app::kExitBadInput);

@@ -16,11 +16,11 @@ TEST_CASE("Segment axis follows Hanavan's elevation and azimuth convention") {
     return long_axis_in_body({units::radians_from_degrees(e), units::radians_from_degrees(a)});
   };
   // 1e-15: sines and cosines of multiples of 90 degrees.
-  CHECK((axis(0, 0) - Eigen::Vector3d(0, 0, 1)).norm() < 1e-15);     // hanging down
-  CHECK((axis(90, 0) - Eigen::Vector3d(0, 1, 0)).norm() < 1e-15);    // to the right
-  CHECK((axis(90, 90) - Eigen::Vector3d(1, 0, 0)).norm() < 1e-15);   // forward
-  CHECK((axis(180, 0) - Eigen::Vector3d(0, 0, -1)).norm() < 1e-15);  // overhead
-  CHECK((axis(90, -90) - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-15); // backward (kneeling)
+  CHECK((axis(0, 0) - Eigen::Vector3d(0, 0, 1)).norm() < 1e-15);      // hanging down
+  CHECK((axis(90, 0) - Eigen::Vector3d(0, 1, 0)).norm() < 1e-15);     // to the right
+  CHECK((axis(90, 90) - Eigen::Vector3d(1, 0, 0)).norm() < 1e-15);    // forward
+  CHECK((axis(180, 0) - Eigen::Vector3d(0, 0, -1)).norm() < 1e-15);   // overhead
+  CHECK((axis(90, -90) - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-15);  // backward (kneeling)
 }
 
 TEST_CASE("Segment rotation is proper and carries the long axis in its third column") {

@@ -18,7 +18,7 @@ namespace {
 // slice with the midpoint rule, using only the thin elliptical lamina's own inertia.
 struct Integrated {
   double volume = 0;
-  double centroid_z = 0;  // from the top end
+  double centroid_z = 0;                              // from the top end
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();  // about the centroid, unit density
 };
 Integrated integrate_slices(double length, const std::function<double(double)>& ax,
@@ -52,7 +52,8 @@ void check_against(const Solid& solid, const Integrated& expected) {
   CHECK(volume == doctest::Approx(expected.volume).epsilon(1e-6));
   CHECK(centroid_from_proximal_end_m(solid) == doctest::Approx(expected.centroid_z).epsilon(1e-6));
   const Eigen::Vector3d inertia = principal_inertia_kg_m2(solid, volume);  // unit density
-  for (int k = 0; k < 3; ++k) CHECK(inertia(k) == doctest::Approx(expected.inertia(k)).epsilon(1e-6));
+  for (int k = 0; k < 3; ++k)
+    CHECK(inertia(k) == doctest::Approx(expected.inertia(k)).epsilon(1e-6));
 }
 
 }  // namespace
@@ -60,7 +61,9 @@ void check_against(const Solid& solid, const Integrated& expected) {
 TEST_CASE("Frustum mass properties match slice integration") {
   for (double rr : {0.02, 0.035, 0.05, 0.08}) {  // tapering, straight, and widening frusta
     const Frustum f{0.05, rr, 0.35};
-    const auto r = [&](double z) { return f.proximal_radius_m + (rr - f.proximal_radius_m) * z / f.length_m; };
+    const auto r = [&](double z) {
+      return f.proximal_radius_m + (rr - f.proximal_radius_m) * z / f.length_m;
+    };
     CAPTURE(rr);
     check_against(f, integrate_slices(f.length_m, r, r));
   }
@@ -72,14 +75,16 @@ TEST_CASE("Ellipsoid mass properties match slice integration") {
     const double u = (z - e.semi_axis_z_m) / e.semi_axis_z_m;
     return std::sqrt(std::max(0.0, 1 - u * u));
   };
-  check_against(e, integrate_slices(2 * e.semi_axis_z_m, [&](double z) { return e.semi_axis_x_m * s(z); },
-                                    [&](double z) { return e.semi_axis_y_m * s(z); }));
+  check_against(e, integrate_slices(
+                       2 * e.semi_axis_z_m, [&](double z) { return e.semi_axis_x_m * s(z); },
+                       [&](double z) { return e.semi_axis_y_m * s(z); }));
 }
 
 TEST_CASE("Elliptical cylinder mass properties match slice integration") {
   const EllipticalCylinder c{0.11, 0.15, 0.4};
-  check_against(c, integrate_slices(c.length_m, [&](double) { return c.semi_axis_x_m; },
-                                    [&](double) { return c.semi_axis_y_m; }));
+  check_against(c, integrate_slices(
+                       c.length_m, [&](double) { return c.semi_axis_x_m; },
+                       [&](double) { return c.semi_axis_y_m; }));
 }
 
 TEST_CASE("Sphere mass properties match slice integration") {

@@ -36,8 +36,8 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 double field(const body::TableIvEntry& e, int column) {
-  const double values[] = {e.x_in,         e.z_in,         e.ixx_slug_ft2,  e.iyy_slug_ft2,
-                           e.izz_slug_ft2, e.ixz_slug_ft2, e.theta_deg,     e.pixx_slug_ft2,
+  const double values[] = {e.x_in,          e.z_in,         e.ixx_slug_ft2, e.iyy_slug_ft2,
+                           e.izz_slug_ft2,  e.ixz_slug_ft2, e.theta_deg,    e.pixx_slug_ft2,
                            e.piyy_slug_ft2, e.pizz_slug_ft2};
   return values[column];
 }
@@ -52,8 +52,8 @@ TEST_CASE("Design guide reproduces every printed value of Table IV positions 1-6
 
   // The two cells of the seed copy that disagree with their rows and neighbours: printed value
   // and the value the rest of the table implies (see assets/reference/README.md).
-  const std::map<std::tuple<int, int, std::string>, double> misprints = {
-      {{4, 25, "ixx"}, 2.86}, {{6, 5, "z_in"}, 27.6}};
+  const std::map<std::tuple<int, int, std::string>, double> misprints = {{{4, 25, "ixx"}, 2.86},
+                                                                         {{6, 5, "z_in"}, 27.6}};
 
   std::istringstream table(
       occsim::test::read_source_file("assets/reference/hanavan_table_iv_positions_1_6.csv"));

@@ -49,15 +49,16 @@ TEST_CASE("Whole-body inertia equals the point-mass sum plus the rotated segment
   }
   const Eigen::Vector3d& c = mp.p_BCm_m;
   const Eigen::Matrix3d moved =
-      about_origin - mp.mass_kg * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+      about_origin -
+      mp.mass_kg * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   CHECK((moved - mp.I_BCm_B_kg_m2).norm() < 1e-12 * mp.I_BCm_B_kg_m2.norm());
 }
 
 TEST_CASE("Raising the arms overhead moves the centre of gravity up, not sideways") {
   const body::BodyModel model = test::composite_model("p50");
   const auto com = [&](int position) {
-    return body::whole_body_mass_properties(model,
-                                            body::hanavan_pose(model, body::guide_posture(position)))
+    return body::whole_body_mass_properties(
+               model, body::hanavan_pose(model, body::guide_posture(position)))
         .p_BCm_m;
   };
   const Eigen::Vector3d attention = com(1), overhead = com(6);
@@ -67,11 +68,13 @@ TEST_CASE("Raising the arms overhead moves the centre of gravity up, not sideway
   const body::BodyPose standing = body::hanavan_pose(model, body::guide_posture(1));
   const double shoulder_z = standing[body::index_of(body::Segment::r_upper_arm)].p_BScm_m.z() +
                             model.joint(body::Joint::r_shoulder).pivot_in_child_m.z();
-  for (body::Segment s : {body::Segment::r_hand, body::Segment::r_upper_arm, body::Segment::r_forearm,
-                          body::Segment::l_hand, body::Segment::l_upper_arm, body::Segment::l_forearm})
-    arm_moment += model.segment(s).mass_kg *
-                  (standing[body::index_of(s)].p_BScm_m.z() - shoulder_z);
-  CHECK(attention.z() - overhead.z() == doctest::Approx(2 * arm_moment / model.mass_kg).epsilon(1e-12));
+  for (body::Segment s :
+       {body::Segment::r_hand, body::Segment::r_upper_arm, body::Segment::r_forearm,
+        body::Segment::l_hand, body::Segment::l_upper_arm, body::Segment::l_forearm})
+    arm_moment +=
+        model.segment(s).mass_kg * (standing[body::index_of(s)].p_BScm_m.z() - shoulder_z);
+  CHECK(attention.z() - overhead.z() ==
+        doctest::Approx(2 * arm_moment / model.mass_kg).epsilon(1e-12));
   CHECK(std::abs(overhead.y()) < 1e-12);
   CHECK(overhead.x() == doctest::Approx(attention.x()).epsilon(1e-12));
 }

@@ -18,7 +18,8 @@ TEST_CASE("Bullet is built and linked in double precision") {
   world.setGravity(btVector3(0, 0, -g));
   btSphereShape shape(0.1);
   btDefaultMotionState motion(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0)));
-  btRigidBody body(btRigidBody::btRigidBodyConstructionInfo(1.0, &motion, &shape, btVector3(0, 0, 0)));
+  btRigidBody body(
+      btRigidBody::btRigidBodyConstructionInfo(1.0, &motion, &shape, btVector3(0, 0, 0)));
   world.addRigidBody(&body);
 
   const double dt = 1e-3;

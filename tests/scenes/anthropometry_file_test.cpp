@@ -23,12 +23,14 @@ std::string p50_in_metres() {
 }  // namespace
 
 TEST_CASE("Built-in subjects are Table IV's five composites with the errata applied") {
-  CHECK(scenes::builtin_subject_names() == std::vector<std::string>{"p5", "p25", "p50", "p75", "p95"});
+  CHECK(scenes::builtin_subject_names() ==
+        std::vector<std::string>{"p5", "p25", "p50", "p75", "p95"});
   const auto p75 = scenes::builtin_subject("p75");
   REQUIRE(p75.has_value());
   CHECK(p75->units == body::UnitSystem::inch_pound);
   // Errata (January 1965): 75th-percentile WAISB is 11.2 in, not 10.2.
-  CHECK(p75->anthropometry.waist_breadth_m == doctest::Approx(body::units::metres_from_inches(11.2)));
+  CHECK(p75->anthropometry.waist_breadth_m ==
+        doctest::Approx(body::units::metres_from_inches(11.2)));
   // 95th-percentile weight 200.8 lb (the seed copy's 200.3 is a misread digit).
   CHECK(scenes::builtin_subject("p95")->anthropometry.body_mass_kg ==
         doctest::Approx(body::units::kilograms_from_pounds(200.8)));
@@ -37,7 +39,8 @@ TEST_CASE("Built-in subjects are Table IV's five composites with the errata appl
 }
 
 TEST_CASE("Inch-pound and metre-kilogram files describe the same subject") {
-  const scenes::AnthropometryFile metric = scenes::parse_anthropometry(p50_in_metres(), "p50_m.toml");
+  const scenes::AnthropometryFile metric =
+      scenes::parse_anthropometry(p50_in_metres(), "p50_m.toml");
   const body::Anthropometry& a = metric.anthropometry;
   const body::Anthropometry& b = scenes::builtin_subject("p50")->anthropometry;
   for (const body::DimensionInfo& d : body::dimensions())
