@@ -137,3 +137,20 @@ TEST_CASE("Command-line syntax errors exit 2 and help exits 0") {
   CHECK(help.code == app::kExitOk);
   CHECK(help.out.find("guide") != std::string::npos);
 }
+
+TEST_CASE("Postures lists every named posture with its description") {
+  const Result r = occsim_cli({"postures"});
+  REQUIRE(r.code == app::kExitOk);
+  const std::vector<std::string> rows = lines(r.out);
+  REQUIRE(rows.size() == 31 + 7);
+  CHECK(rows[0] == "guide_1\tarms at attention; standing");
+  CHECK(rows[30] == "guide_31\tMercury configuration");
+  CHECK(rows[37].rfind("naa_7\tMercury configuration", 0) == 0);
+}
+
+TEST_CASE("Hanavan units show each segment's weight in pounds") {
+  const Result r = occsim_cli({"body", "--subject", "p50", "--hanavan-units"});
+  REQUIRE(r.code == app::kExitOk);
+  // Head weight .079 W = .079 * 161.9 lb = 12.790 lb (Eq. 2e).
+  CHECK(r.out.find("head            12.790") != std::string::npos);
+}
