@@ -182,6 +182,11 @@ std::string_view unit_symbol(DimensionKind kind, UnitSystem units) {
   return kind == L ? "in" : "lb";
 }
 
+std::string_view unit_name(DimensionKind kind, UnitSystem units) {
+  if (units == UnitSystem::metre_kilogram) return kind == L ? "metres" : "kilograms";
+  return kind == L ? "inches" : "pounds";
+}
+
 std::vector<DimensionProblem> find_problems(const Anthropometry& a, UnitSystem units) {
   ProblemList p(units);
   check_ranges(a, p);

@@ -64,6 +64,8 @@ double to_units(double si_value, DimensionKind kind, UnitSystem units);
 double from_units(double value, DimensionKind kind, UnitSystem units);
 // Returns the unit's symbol for this kind ("in", "lb", "m", "kg").
 std::string_view unit_symbol(DimensionKind kind, UnitSystem units);
+// Returns the unit's name for this kind ("inches", "pounds", "metres", "kilograms").
+std::string_view unit_name(DimensionKind kind, UnitSystem units);
 
 // A problem found in a set of dimensions: which key it concerns and what is wrong, with the
 // allowed range in the given unit system. Warnings do not stop the model from being built.

@@ -58,11 +58,9 @@ class Parser {
       }
       const std::optional<double> value = node.value<double>();
       if (!node.is_number() || !value) {
-        const bool length = d->kind == body::DimensionKind::length;
-        const std::string allowed = !units_ok ? "a number, in the units the file declares"
-                                    : file.units == UnitSystem::inch_pound
-                                        ? (length ? "a number of inches" : "a number of pounds")
-                                        : (length ? "a number of metres" : "a number of kilograms");
+        const std::string allowed =
+            units_ok ? "a number of " + std::string(body::unit_name(d->kind, file.units))
+                     : std::string("a number, in the units the file declares");
         error(line_of(node), k, shown(node) + " is not a number (allowed: " + allowed + ")");
         continue;
       }
@@ -72,8 +70,7 @@ class Parser {
       if (!table.contains(d.symbol))
         error(1, std::string(d.symbol),
               "missing (required: " + std::string(d.description) +
-                  ", one of Hanavan's 25 "
-                  "dimensions)");
+                  ", one of Hanavan's 25 dimensions)");
     if (!diagnostics_.empty()) throw InputError(std::move(diagnostics_));
 
     for (const body::DimensionProblem& p : body::find_problems(file.anthropometry, file.units)) {
