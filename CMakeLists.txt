@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(body)
+add_subdirectory(engine)
 add_subdirectory(scenes)
 add_subdirectory(app)
 

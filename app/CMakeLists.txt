@@ -1,9 +1,12 @@
 # app/: the occsim command. The library holds the subcommands so that tests can drive them.
 add_library(occsim_app
   body_report.cpp
+  channels_csv.cpp
   cli.cpp
   guide_report.cpp
   number_format.cpp
+  run_command.cpp
+  run_directory.cpp
   subject_loader.cpp
 )
 target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include "app/body_report.h"
 #include "app/exit_codes.h"
 #include "app/guide_report.h"
+#include "app/run_command.h"
 #include "app/subject_loader.h"
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
@@ -116,6 +117,19 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   CLI::App* postures = app.add_subcommand("postures", "List the named postures");
 
+  RunOptions run_options;
+  CLI::App* run_cmd = app.add_subcommand(
+      "run",
+      "Simulate a scene file; write channels.csv, summary.json, scene.resolved.toml, run.log");
+  run_cmd->add_option("scene", run_options.scene_path, "Scene file (TOML, docs/scenes.md)")
+      ->required();
+  run_cmd->add_option("--out", run_options.out_dir, "Run directory (default runs/<scene name>)");
+  run_cmd
+      ->add_option("--set", run_options.sets,
+                   "Override a scene key, e.g. --set sim.duration_s=0.5 (repeatable)")
+      ->take_last()
+      ->allow_extra_args(false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -128,6 +142,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   }
 
   try {
+    if (run_cmd->parsed()) return run_scene(run_options, out, err);
     std::string result;
     if (body->parsed()) result = run_body(body_options, err);
     if (guide->parsed()) result = run_guide(guide_options, err);

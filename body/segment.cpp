@@ -61,6 +61,12 @@ std::optional<Segment> segment_named(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<Joint> joint_named(std::string_view name) {
+  for (Joint j : all_joints())
+    if (name_of(j) == name) return j;
+  return std::nullopt;
+}
+
 Segment mirror_of(Segment s) {
   if (!is_movable(s)) return s;
   const int i = index_of(s);

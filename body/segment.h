@@ -65,6 +65,9 @@ std::string_view name_of(Joint j);
 // Returns the segment with this name, or nothing.
 std::optional<Segment> segment_named(std::string_view name);
 
+// Returns the joint with this name, or nothing.
+std::optional<Joint> joint_named(std::string_view name);
+
 // Returns Hanavan's segment number 1..15.
 constexpr int hanavan_number(Segment s) { return index_of(s) + 1; }
 // Returns true for the segments Hanavan lets move (hands, arms, legs, feet), false for the head

@@ -1,21 +1,31 @@
-# scenes/: input files (anthropometry now; scene files with the engine) and their validation.
-set(OCCSIM_SUBJECTS p5 p25 p50 p75 p95)
-set(OCCSIM_SUBJECT_ENTRIES "")
-foreach(subject IN LISTS OCCSIM_SUBJECTS)
-  set(path ${PROJECT_SOURCE_DIR}/assets/subjects/${subject}.toml)
+# scenes/: input files (anthropometry, scenes, joint-resistance tables), their validation, and
+# the assembly of a world from a scene.
+set(OCCSIM_EMBEDDED_ASSETS
+  subjects/p5.toml subjects/p25.toml subjects/p50.toml subjects/p75.toml subjects/p95.toml
+  joints/resistance.toml
+)
+set(OCCSIM_ASSET_ENTRIES "")
+foreach(asset IN LISTS OCCSIM_EMBEDDED_ASSETS)
+  set(path ${PROJECT_SOURCE_DIR}/assets/${asset})
   file(READ ${path} text)
-  string(APPEND OCCSIM_SUBJECT_ENTRIES "    {\"${subject}\", R\"occsim(${text})occsim\"},\n")
+  string(APPEND OCCSIM_ASSET_ENTRIES "    {\"${asset}\", R\"occsim(${text})occsim\"},\n")
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
 endforeach()
-configure_file(builtin_subjects_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_subjects_data.cpp
+configure_file(embedded_assets_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets_data.cpp
                @ONLY)
 
 add_library(occsim_scenes
   anthropometry_file.cpp
+  assembly.cpp
   builtin_subjects.cpp
+  embedded_assets.cpp
   input_error.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/builtin_subjects_data.cpp
+  scene_file.cpp
+  scene_overrides.cpp
+  scene_writer.cpp
+  toml_reader.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets_data.cpp
 )
 target_include_directories(occsim_scenes PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(occsim_scenes PUBLIC occsim_body PRIVATE tomlplusplus::tomlplusplus
-                      occsim_warnings)
+target_link_libraries(occsim_scenes PUBLIC occsim_body occsim_engine tomlplusplus::tomlplusplus
+                      PRIVATE occsim_warnings)

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "scenes/toml_reader.h"
+
 namespace occsim::scenes {
 namespace {
 
@@ -14,23 +16,10 @@ using body::UnitSystem;
 constexpr std::string_view kUnitsHelp =
     R"(one of "in_lb" (inches, pounds) or "m_kg" (metres, kilograms))";
 
-int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
-
 std::string upper(std::string_view s) {
   std::string u(s);
   std::transform(u.begin(), u.end(), u.begin(), [](unsigned char c) { return std::toupper(c); });
   return u;
-}
-
-// Returns the TOML text of a value as the user wrote it, for messages.
-std::string shown(const toml::node& node) {
-  std::ostringstream out;
-  if (node.is_string()) {
-    out << '"' << *node.value<std::string>() << '"';
-  } else {
-    node.visit([&out](const auto& value) { out << value; });
-  }
-  return out.str();
 }
 
 class Parser {

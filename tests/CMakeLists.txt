@@ -34,3 +34,8 @@ occsim_test_suite(platform_tests
   engine/bullet_platform_test.cpp
 )
 target_link_libraries(platform_tests PRIVATE PkgConfig::BULLET)
+
+occsim_test_suite(engine_tests
+  engine/world_test.cpp
+)
+target_link_libraries(engine_tests PRIVATE occsim_engine occsim_scenes)

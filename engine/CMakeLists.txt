@@ -1,0 +1,24 @@
+# engine/: the articulated body in Bullet (btMultiBody), force elements, simulation, recording.
+add_library(occsim_engine
+  articulation.cpp
+  channels.cpp
+  collider_shape.cpp
+  fluid_drag.cpp
+  fluid_drag_field.cpp
+  joint_drive.cpp
+  joint_angles.cpp
+  joint_resistance.cpp
+  maneuver.cpp
+  passive_joints.cpp
+  recorder.cpp
+  run_summary.cpp
+  simulation.cpp
+  smith_kane.cpp
+  so3.cpp
+  uniform_field.cpp
+  whole_body_motion.cpp
+  world.cpp
+)
+target_include_directories(occsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(occsim_engine PUBLIC occsim_body Eigen3::Eigen PRIVATE PkgConfig::BULLET
+                      occsim_warnings)

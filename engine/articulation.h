@@ -1,0 +1,47 @@
+// A tree of Hanavan segments joined by spherical joints, described without Bullet: which segment
+// each link carries, its parent and where the joint centre is in both segment frames.
+//
+// Rest pose: every segment frame is parallel to the base frame (Hanavan's reference posture,
+// all angles zero). Link frames are the segments' centres of mass and principal axes.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "body/body_model.h"
+
+namespace occsim::engine {
+
+struct Link {
+  body::Segment segment{};
+  int parent = -1;                    // index into Articulation::links; -1 for the base
+  std::optional<body::Joint> joint;   // the joint to the parent; none for the base
+  Eigen::Vector3d pivot_in_parent_m;  // joint centre in the parent segment frame
+  Eigen::Vector3d pivot_in_child_m;   // joint centre in this segment's frame
+  double mass_kg = 0;
+  Eigen::Vector3d principal_inertia_kg_m2;  // about the centre of mass, segment axes
+};
+
+struct Articulation {
+  std::vector<Link> links;  // links[0] is the base; parents come before children
+  bool fixed_base = false;  // the base is welded to the world
+
+  // Returns the index of the link carrying segment s, or -1 if the articulation lacks it.
+  int link_of(body::Segment s) const;
+  // Returns the index of the link whose joint to its parent is j, or -1.
+  int link_of(body::Joint j) const;
+};
+
+// Returns the whole body: the lower torso as the floating base and one link per joint, in the
+// order of body::all_joints().
+Articulation full_body_articulation(const body::BodyModel& model);
+
+// Returns a two-segment articulation for one joint: the joint's parent segment as a base welded
+// to the world, the child segment hanging from it (for tests of a single joint).
+Articulation single_joint_articulation(const body::BodyModel& model, body::Joint joint);
+
+// Returns each link's centre of mass in the base frame (m), in the rest pose.
+std::vector<Eigen::Vector3d> rest_com_in_base_m(const Articulation& a);
+
+}  // namespace occsim::engine

@@ -1,0 +1,48 @@
+// The mutable state of an articulated body at one instant (like MuJoCo's mjData): pose and
+// velocity of every link and the relative motion at every joint, in the world frame W.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace occsim::engine {
+
+struct LinkState {
+  Eigen::Matrix3d R_WS;        // segment frame to world
+  Eigen::Vector3d p_WScm_m;    // centre of mass in W
+  Eigen::Vector3d v_WScm_mps;  // centre-of-mass velocity in W
+  Eigen::Vector3d w_WS_rad_s;  // angular velocity in W
+};
+
+struct JointState {
+  Eigen::Matrix3d R_PC;                 // child frame to parent frame
+  Eigen::Vector3d phi_rad;              // rotation vector from the joint's zero (zero frame)
+  Eigen::Vector3d w_PC_in_child_rad_s;  // child's angular velocity relative to the parent
+};
+
+struct BodyState {
+  double time_s = 0;
+  std::vector<LinkState> links;    // indexed like Articulation::links
+  std::vector<JointState> joints;  // indexed like links; entry 0 (the base) is unused
+};
+
+// External loads and joint torques to apply during the next step.
+struct Loads {
+  std::vector<Eigen::Vector3d> force_W_N;          // at each link's centre of mass
+  std::vector<Eigen::Vector3d> torque_W_Nm;        // on each link
+  std::vector<Eigen::Vector3d> joint_torque_C_Nm;  // on the child by its parent, child frame
+
+  // Returns zero loads for n links.
+  static Loads zero(std::size_t n) {
+    return {std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero()),
+            std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero()),
+            std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero())};
+  }
+  // Sets every load to zero, keeping the sizes.
+  void clear() {
+    for (auto* v : {&force_W_N, &torque_W_Nm, &joint_torque_C_Nm})
+      for (Eigen::Vector3d& x : *v) x.setZero();
+  }
+};
+
+}  // namespace occsim::engine

@@ -1,0 +1,96 @@
+#include "engine/joint_angles.h"
+
+#include <array>
+#include <cmath>
+
+#include "engine/so3.h"
+
+namespace occsim::engine {
+namespace {
+
+using body::Joint;
+
+constexpr std::array<const char*, 3> kAxisNames = {"flexion", "abduction", "twist"};
+
+// Which rotation-vector component (0 = x, 1 = y, 2 = z of the zero-pose child frame) carries
+// each anatomical angle, and with which sign.
+struct AxisMap {
+  int component;
+  double sign;
+};
+using JointAxes = std::array<AxisMap, 3>;  // flexion, abduction, twist
+
+// In the zero pose every segment frame but the foot's is parallel to B (x forward, y right,
+// z down), so flexion is about y, abduction about x and twist about z. Bending forward tips the
+// top (-z end) of the torso or head forward: negative about y. Right-side limbs abduct by
+// swinging the distal end to +y (negative about x) and rotate externally by turning the front
+// to +y (positive about z); the knee flexes by swinging the heel back (negative about y).
+// Left joints mirror the right: rotations about x and z change sign.
+constexpr JointAxes kMidline = {{{1, -1}, {0, +1}, {2, +1}}};
+constexpr JointAxes kRightLimb = {{{1, +1}, {0, -1}, {2, +1}}};
+constexpr JointAxes kLeftLimb = {{{1, +1}, {0, +1}, {2, -1}}};
+constexpr JointAxes kRightKnee = {{{1, -1}, {0, -1}, {2, +1}}};
+constexpr JointAxes kLeftKnee = {{{1, -1}, {0, +1}, {2, -1}}};
+// The standing foot frame (Hanavan's, both sides alike) has x to the left, y up (toward the
+// ankle) and z forward. Dorsiflexion lifts the toes: negative about x. Toes out is negative
+// about y on the right, positive on the left; inversion turns the sole medially: positive about
+// z on the right, negative on the left.
+constexpr JointAxes kRightAnkle = {{{0, -1}, {1, -1}, {2, +1}}};
+constexpr JointAxes kLeftAnkle = {{{0, -1}, {1, +1}, {2, -1}}};
+
+const JointAxes& axes_of(Joint j) {
+  switch (j) {
+    case Joint::lumbar:
+    case Joint::neck:
+      return kMidline;
+    case Joint::r_knee:
+      return kRightKnee;
+    case Joint::l_knee:
+      return kLeftKnee;
+    case Joint::r_ankle:
+      return kRightAnkle;
+    case Joint::l_ankle:
+      return kLeftAnkle;
+    case Joint::l_shoulder:
+    case Joint::l_elbow:
+    case Joint::l_wrist:
+    case Joint::l_hip:
+      return kLeftLimb;
+    default:
+      return kRightLimb;
+  }
+}
+
+bool is_ankle(Joint j) { return j == Joint::r_ankle || j == Joint::l_ankle; }
+
+}  // namespace
+
+const char* anatomical_axis_name(int axis) { return kAxisNames[axis]; }
+
+Eigen::Matrix3d zero_rotation(Joint j) {
+  // Hanavan's reference foot hangs along the shank with its frame parallel to the shank's; the
+  // standing foot points forward with y up: columns are its x (left), y (up), z (forward) in the
+  // shank frame.
+  if (!is_ankle(j)) return Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d R;
+  R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return R;
+}
+
+Eigen::Matrix3d anatomical_from_rotation_vector(Joint j) {
+  Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
+  const JointAxes& axes = axes_of(j);
+  for (int i = 0; i < 3; ++i) P(i, axes[i].component) = axes[i].sign;
+  return P;
+}
+
+Eigen::Vector3d anatomical_angles_rad(Joint j, const Eigen::Matrix3d& R_PC) {
+  return anatomical_from_rotation_vector(j) * rotation_vector(zero_rotation(j).transpose() * R_PC);
+}
+
+Eigen::Matrix3d relative_rotation(Joint j, const Eigen::Vector3d& angles_rad) {
+  return zero_rotation(j) *
+         rotation_from_vector(anatomical_from_rotation_vector(j).transpose() * angles_rad);
+}
+
+}  // namespace occsim::engine

@@ -1,0 +1,35 @@
+// The scalar results of a run for summary.json: whole-body reorientation, momentum drift,
+// centre-of-mass travel and swimming speed.
+//
+// Reorientation is the base (lower torso) rotation from start to end, R = R0^T R1 in the
+// starting base frame, as a rotation vector: yaw about the forward axis x, pitch about the
+// lateral axis y, roll about the long axis z (Huston's names in section 15.2: yaw is a
+// cartwheel, pitch a somersault, roll a twist), right-handed in SAE axes (x forward, y right,
+// z down). A maneuver that ends in its starting shape reorients the whole body by exactly this.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/maneuver.h"
+#include "engine/simulation.h"
+
+namespace occsim::engine {
+
+struct SummaryValue {
+  std::string name;             // with its unit, e.g. "yaw_deg"
+  std::optional<double> value;  // none when the run does not define it
+};
+
+// Returns the summary values of a run with prescribed motion `motion`.
+std::vector<SummaryValue> run_summary(const RunResult& run, const PrescribedMotion& motion);
+
+// Returns the mean speed (m/s) of the base along `direction_W` over the last full cycles of the
+// motion (the later half of the completed cycles, at least one), or nothing if no cycle
+// completed within the samples.
+std::optional<double> mean_speed_over_last_cycles(const RunStatistics& s,
+                                                  const PrescribedMotion& motion,
+                                                  const Eigen::Vector3d& direction_W);
+
+}  // namespace occsim::engine

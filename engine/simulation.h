@@ -1,0 +1,53 @@
+// One run: step a world with its force elements for a duration, sample channels, watch for
+// instability and gather the whole-body statistics of the summary.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/channels.h"
+#include "engine/force_element.h"
+#include "engine/recorder.h"
+#include "engine/world.h"
+
+namespace occsim::engine {
+
+// A run is stopped as unstable when a value is not finite or a segment moves faster than this.
+struct RunawayLimits {
+  double max_speed_mps = 100;            // centre-of-mass speed of any segment in W
+  double max_angular_speed_rad_s = 500;  // angular speed of any segment in W
+};
+
+struct SimulationSettings {
+  double duration_s = 1;
+  int steps_per_sample = 10;
+  ChannelGroups channels;
+  RunawayLimits limits;
+};
+
+// Extremes and end points gathered every step, for summary.json.
+struct RunStatistics {
+  long steps = 0;
+  double max_angular_momentum_Nms = 0;          // max over time of |L| about the centre of mass
+  double max_segment_angular_momentum_Nms = 0;  // max over time of sum |L_i|
+  double max_linear_momentum_Ns = 0;
+  double max_com_displacement_m = 0;
+  Eigen::Vector3d p_WCm_start_m, p_WCm_end_m;
+  Eigen::Matrix3d R_W_base_start, R_W_base_end;
+  std::vector<double> sample_time_s;               // at every sample
+  std::vector<Eigen::Vector3d> p_W_base_sample_m;  // base centre of mass at every sample
+};
+
+struct RunResult {
+  bool complete = true;
+  std::string failure;  // for an unstable run: segment, quantity, value, limit and time
+  Channels channels;
+  RunStatistics statistics;
+};
+
+// Runs the world with the elements for settings.duration_s.
+RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& elements,
+                   const SimulationSettings& settings);
+
+}  // namespace occsim::engine

@@ -1,0 +1,175 @@
+#include "engine/world.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Geometry>
+
+#include "engine/collider_shape.h"
+#include "engine/joint_angles.h"
+#include "engine/so3.h"
+
+namespace occsim::engine {
+namespace {
+
+// Collision groups: body colliders only meet environment objects (issue 4's interior), never
+// each other; Bullet's contact is not occsim's contact model.
+constexpr int kBodyGroup = 1 << 6;
+constexpr int kEnvironmentGroup = 1 << 7;
+
+// Bullet clamps generalized velocities (default 100); occsim detects runaways itself, so the
+// clamp is lifted far above any physical joint speed.
+constexpr double kNoVelocityClampRad_s = 1e6;
+
+btVector3 bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion bt_quaternion(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+Eigen::Matrix3d eig(const btQuaternion& q) {
+  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+}
+
+}  // namespace
+
+struct World::Bullet {
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  std::vector<btVector3> omega, velocity;
+};
+
+InitialPose initial_pose_from_angles(const Articulation& a,
+                                     const std::array<Eigen::Vector3d, body::kJointCount>& angles,
+                                     const Eigen::Matrix3d& R_W_base,
+                                     const Eigen::Vector3d& p_W_base_m) {
+  InitialPose initial;
+  initial.R_W_base = R_W_base;
+  initial.p_W_base_m = p_W_base_m;
+  initial.R_PC.assign(a.links.size(), Eigen::Matrix3d::Identity());
+  for (std::size_t k = 1; k < a.links.size(); ++k) {
+    const body::Joint j = *a.links[k].joint;
+    initial.R_PC[k] = relative_rotation(j, angles[body::index_of(j)]);
+  }
+  return initial;
+}
+
+World::World(const body::BodyModel& model, Articulation a, const InitialPose& pose,
+             double time_step_s, bool with_colliders)
+    : articulation_(std::move(a)), time_step_s_(time_step_s), bullet_(std::make_unique<Bullet>()) {
+  Bullet& b = *bullet_;
+  b.world.setGravity(btVector3(0, 0, 0));
+  const std::vector<Link>& links = articulation_.links;
+  const int n = static_cast<int>(links.size()) - 1;
+  b.body = std::make_unique<btMultiBody>(n, links[0].mass_kg, bt(links[0].principal_inertia_kg_m2),
+                                         articulation_.fixed_base, /*canSleep=*/false);
+  for (int i = 0; i < n; ++i) {
+    const Link& l = links[i + 1];
+    // Rest pose: child frame parallel to the parent's (rotParentToThis = identity).
+    b.body->setupSpherical(i, l.mass_kg, bt(l.principal_inertia_kg_m2), l.parent - 1,
+                           btQuaternion::getIdentity(), bt(l.pivot_in_parent_m),
+                           bt(-l.pivot_in_child_m), /*disableParentCollision=*/true);
+  }
+  b.body->finalizeMultiDof();
+  b.body->setLinearDamping(0);
+  b.body->setAngularDamping(0);
+  b.body->setMaxCoordinateVelocity(kNoVelocityClampRad_s);
+  b.body->setHasSelfCollision(false);
+  b.body->setBaseWorldTransform(btTransform(bt_quaternion(pose.R_W_base), bt(pose.p_W_base_m)));
+  for (int i = 0; i < n; ++i) {
+    const btQuaternion q = bt_quaternion(pose.R_PC[i + 1]);
+    const double xyzw[4] = {q.x(), q.y(), q.z(), q.w()};
+    b.body->setJointPosMultiDof(i, xyzw);
+  }
+  b.world.addMultiBody(b.body.get());
+
+  if (with_colliders) {
+    for (int k = 0; k <= n; ++k) {
+      b.shapes.push_back(collider_shape(model.segment(links[k].segment).solid));
+      auto collider = std::make_unique<btMultiBodyLinkCollider>(b.body.get(), k - 1);
+      collider->setCollisionShape(b.shapes.back().get());
+      b.world.addCollisionObject(collider.get(), kBodyGroup, kEnvironmentGroup);
+      if (k == 0)
+        b.body->setBaseCollider(collider.get());
+      else
+        b.body->getLink(k - 1).m_collider = collider.get();
+      b.colliders.push_back(std::move(collider));
+    }
+  }
+  b.omega.resize(n + 1);
+  b.velocity.resize(n + 1);
+  state_.links.resize(n + 1);
+  state_.joints.resize(n + 1);
+  refresh_state();
+}
+
+World::~World() {
+  for (auto& c : bullet_->colliders) bullet_->world.removeCollisionObject(c.get());
+  bullet_->world.removeMultiBody(bullet_->body.get());
+}
+
+void World::step(const Loads& loads) {
+  btMultiBody& mb = *bullet_->body;
+  const std::size_t n = articulation_.links.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    Eigen::Vector3d torque = loads.torque_W_Nm[k];
+    if (k > 0) {
+      // A joint torque acts on the child and, reversed, on the parent.
+      const Eigen::Vector3d t_W = state_.links[k].R_WS * loads.joint_torque_C_Nm[k];
+      torque += t_W;
+      const int parent = articulation_.links[k].parent;
+      if (parent == 0)
+        mb.addBaseTorque(bt(-t_W));
+      else
+        mb.addLinkTorque(parent - 1, bt(-t_W));
+    }
+    if (k == 0) {
+      mb.addBaseForce(bt(loads.force_W_N[0]));
+      mb.addBaseTorque(bt(torque));
+    } else {
+      mb.addLinkForce(static_cast<int>(k) - 1, bt(loads.force_W_N[k]));
+      mb.addLinkTorque(static_cast<int>(k) - 1, bt(torque));
+    }
+  }
+  bullet_->world.stepSimulation(time_step_s_, 0);
+  state_.time_s += time_step_s_;
+  refresh_state();
+}
+
+void World::refresh_state() {
+  Bullet& b = *bullet_;
+  b.body->forwardKinematics(b.world_to_local, b.local_origin);
+  b.body->compTreeLinkVelocities(b.omega.data(), b.velocity.data());
+  const std::size_t n = articulation_.links.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    LinkState& s = state_.links[k];
+    s.R_WS = eig(b.world_to_local[static_cast<int>(k)]).transpose();
+    s.p_WScm_m = eig(b.local_origin[static_cast<int>(k)]);
+    s.v_WScm_mps = s.R_WS * eig(b.velocity[k]);
+    s.w_WS_rad_s = s.R_WS * eig(b.omega[k]);
+  }
+  for (std::size_t k = 1; k < n; ++k) {
+    const Link& l = articulation_.links[k];
+    const LinkState& parent = state_.links[l.parent];
+    const LinkState& child = state_.links[k];
+    JointState& j = state_.joints[k];
+    j.R_PC = parent.R_WS.transpose() * child.R_WS;
+    j.phi_rad = rotation_vector(zero_rotation(*l.joint).transpose() * j.R_PC);
+    j.w_PC_in_child_rad_s = child.R_WS.transpose() * (child.w_WS_rad_s - parent.w_WS_rad_s);
+  }
+  if (b.colliders.empty()) return;
+  b.body->updateCollisionObjectWorldTransforms(b.world_to_local, b.local_origin);
+}
+
+}  // namespace occsim::engine

@@ -1,0 +1,46 @@
+// Assembly of a run from a scene: the occupant's body model, the articulated body in its
+// initial pose, the prescribed motion and the force elements.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "body/body_model.h"
+#include "engine/articulation.h"
+#include "engine/force_element.h"
+#include "engine/maneuver.h"
+#include "engine/simulation.h"
+#include "engine/world.h"
+#include "scenes/anthropometry_file.h"
+#include "scenes/scene.h"
+
+namespace occsim::scenes {
+
+// Returns the occupant's anthropometry: the file if the scene names one, else the built-in
+// subject. Throws InputError (naming `scene_file`) for an unknown subject or a bad file.
+AnthropometryFile occupant_anthropometry(const OccupantSpec& o, const std::string& scene_file);
+
+// Returns the initial anatomical angles of every joint (rad): the named posture's, replaced
+// where the scene sets occupant.joint_angles_deg. The posture must exist.
+std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
+    const body::BodyModel& model, const OccupantSpec& o);
+
+// Returns the orientation of B in W for (roll, pitch, yaw) in rad: Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Matrix3d orientation_from_roll_pitch_yaw(const Eigen::Vector3d& roll_pitch_yaw_rad);
+
+// Everything a run of a scene needs, built from a valid scene.
+struct Assembly {
+  body::BodyModel model;
+  engine::Articulation articulation;
+  engine::InitialPose pose;
+  engine::PrescribedMotion motion;
+  std::unique_ptr<engine::World> world;
+  std::vector<std::unique_ptr<engine::ForceElement>> elements;
+  engine::SimulationSettings settings;
+};
+
+// Returns the assembled run of a valid scene (see parse_scene).
+std::unique_ptr<Assembly> assemble(const Scene& scene);
+
+}  // namespace occsim::scenes

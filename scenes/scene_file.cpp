@@ -1,0 +1,391 @@
+#include "scenes/scene_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "body/hanavan_design.h"
+#include "body/named_postures.h"
+#include "engine/joint_angles.h"
+#include "scenes/assembly.h"
+#include "scenes/embedded_assets.h"
+#include "scenes/scene_overrides.h"
+#include "scenes/toml_reader.h"
+
+namespace occsim::scenes {
+namespace {
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+constexpr const char* kResistanceAsset = "joints/resistance.toml";
+
+// Ranges of the scene schema: physically meaningful bounds, wide enough for any study.
+const Range kAngleDeg{-360, 360, "deg"};
+const Range kLimitDeg{-180, 180, "deg"};
+const Range kPositionM{-1e3, 1e3, "m"};
+const Range kGravity{-1e3, 1e3, "m/s^2"};
+const Range kTimeStep{1e-6, 1e-2, "s"};
+const Range kDuration{1e-6, 3600, "s"};
+const Range kSampleRate{1, 1e6, "Hz"};
+const Range kSpeedLimit{1, 1e4, "m/s"};
+const Range kSpinLimit{1, 1e5, "rad/s"};
+const Range kStiffness{0, 1e6, "N m/rad"};
+const Range kStopStiffness{0, 1e7, "N m/rad"};
+const Range kStiffening{0.1, 90, "deg"};
+const Range kDamping{0, 1e4, "N m s/rad"};
+const Range kFriction{0, 1e4, "N m"};
+const Range kPhaseTime{0, 3600, "s"};
+const Range kRepeat{1, 10000, "cycles"};
+const Range kDensity{0.1, 5000, "kg/m^3"};
+const Range kDragCoefficient{0, 10, "(dimensionless)"};
+
+// Explicit viscous torque c w on a segment of smallest principal inertia I is stable while
+// c dt / I < 2; a segment between two joints sees both, so each joint may use half.
+constexpr double kDampingStabilityLimit = 1.0;
+
+std::string joint_list() {
+  std::string list;
+  for (body::Joint j : body::all_joints())
+    list += (list.empty() ? "" : ", ") + std::string(body::name_of(j));
+  return list;
+}
+
+std::string segment_list() {
+  std::string list;
+  for (body::Segment s : body::all_segments())
+    list += (list.empty() ? "" : ", ") + std::string(body::name_of(s));
+  return list;
+}
+
+class SceneReader {
+ public:
+  explicit SceneReader(std::string file) : file_(file), in_(std::move(file)) {}
+
+  // Reads the [joints] table over `joints` (every joint name optional, every key optional).
+  void joints(const toml::table& t, std::array<engine::JointResistance, body::kJointCount>& out) {
+    std::vector<std::string_view> names;
+    for (body::Joint j : body::all_joints()) names.push_back(body::name_of(j));
+    for (const auto& [key, node] : t) {
+      const std::optional<body::Joint> j = body::joint_named(key.str());
+      if (!j) {
+        in_.error(&node, dotted("joints", key.str()),
+                  "unknown joint (allowed: " + joint_list() + ")");
+        continue;
+      }
+      joint(in_.table(t, "joints", key.str()), dotted("joints", key.str()),
+            out[body::index_of(*j)]);
+    }
+  }
+
+  Scene scene(const toml::table& root) {
+    Scene s;
+    s.file = file_;
+    s.joints = default_joint_resistance();
+    in_.check_keys(root, "", {"scene", "occupant", "sim", "joints", "motion", "drag", "output"});
+    const toml::table& meta = in_.table(root, "", "scene");
+    in_.check_keys(meta, "scene", {"name", "description"});
+    s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
+    s.description = in_.text(meta, "scene", "description", "");
+    occupant(in_.table(root, "", "occupant"), s.occupant);
+    sim(in_.table(root, "", "sim"), s.sim);
+    joints(in_.table(root, "", "joints"), s.joints);
+    motion(in_.table(root, "", "motion"), s.motion);
+    drag(in_.table(root, "", "drag"), s.drag);
+    output(in_.table(root, "", "output"), s.output);
+    in_.throw_if_any();
+    check_with_body(root, s);
+    in_.throw_if_any();
+    return s;
+  }
+
+  TomlReader& reader() { return in_; }
+
+ private:
+  void joint(const toml::table& t, const std::string& k, engine::JointResistance& r) {
+    in_.check_keys(t, k,
+                   {"damping_Nms_per_rad", "friction_Nm", "stop_stiffness_Nm_per_rad",
+                    "stop_stiffening_deg", "flexion", "abduction", "twist"});
+    r.damping_Nms_per_rad =
+        in_.number(t, k, "damping_Nms_per_rad", r.damping_Nms_per_rad, kDamping);
+    r.friction_Nm = in_.number(t, k, "friction_Nm", r.friction_Nm, kFriction);
+    r.stop_stiffness_Nm_per_rad =
+        in_.number(t, k, "stop_stiffness_Nm_per_rad", r.stop_stiffness_Nm_per_rad, kStopStiffness);
+    r.stop_stiffening_rad =
+        kRadPerDeg *
+        in_.number(t, k, "stop_stiffening_deg", r.stop_stiffening_rad / kRadPerDeg, kStiffening);
+    for (int axis = 0; axis < 3; ++axis) {
+      const char* name = engine::anatomical_axis_name(axis);
+      const toml::table& a = in_.table(t, k, name);
+      const std::string ak = dotted(k, name);
+      engine::AxisResistance& ax = r.axes[axis];
+      in_.check_keys(a, ak, {"min_deg", "max_deg", "neutral_deg", "stiffness_Nm_per_rad"});
+      ax.min_rad = kRadPerDeg * in_.number(a, ak, "min_deg", ax.min_rad / kRadPerDeg, kLimitDeg);
+      ax.max_rad = kRadPerDeg * in_.number(a, ak, "max_deg", ax.max_rad / kRadPerDeg, kLimitDeg);
+      ax.neutral_rad =
+          kRadPerDeg * in_.number(a, ak, "neutral_deg", ax.neutral_rad / kRadPerDeg, kLimitDeg);
+      ax.stiffness_Nm_per_rad =
+          in_.number(a, ak, "stiffness_Nm_per_rad", ax.stiffness_Nm_per_rad, kStiffness);
+      if (ax.min_rad > ax.max_rad)
+        in_.error(a.get("max_deg") ? a.get("max_deg") : a.get("min_deg"), dotted(ak, "max_deg"),
+                  "the range of motion is empty: max_deg " +
+                      std::to_string(ax.max_rad / kRadPerDeg) + " < min_deg " +
+                      std::to_string(ax.min_rad / kRadPerDeg) + " (allowed: min_deg <= max_deg)");
+    }
+  }
+
+  void occupant(const toml::table& t, OccupantSpec& o) {
+    const std::string k = "occupant";
+    in_.check_keys(t, k,
+                   {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
+                    "orientation_deg"});
+    o.subject = in_.text(t, k, "subject", o.subject);
+    o.anthropometry = in_.text(t, k, "anthropometry", o.anthropometry);
+    if (!o.anthropometry.empty()) {
+      const std::filesystem::path p(o.anthropometry);
+      o.anthropometry_path =
+          p.is_absolute() ? p.string() : (std::filesystem::path(file_).parent_path() / p).string();
+    }
+    o.posture = in_.text(t, k, "posture", o.posture);
+    o.position_m = in_.vector3(t, k, "position_m", o.position_m, kPositionM);
+    o.orientation_rad = kRadPerDeg * in_.vector3(t, k, "orientation_deg",
+                                                 o.orientation_rad / kRadPerDeg, kAngleDeg);
+    const toml::table& angles = in_.table(t, k, "joint_angles_deg");
+    const std::string ak = dotted(k, "joint_angles_deg");
+    for (const auto& [key, node] : angles) {
+      const std::optional<body::Joint> j = body::joint_named(key.str());
+      if (!j) {
+        in_.error(&node, dotted(ak, key.str()), "unknown joint (allowed: " + joint_list() + ")");
+        continue;
+      }
+      o.joint_angles_rad[body::index_of(*j)] =
+          kRadPerDeg * in_.vector3(angles, ak, key.str(), Eigen::Vector3d::Zero(), kAngleDeg);
+    }
+  }
+
+  void sim(const toml::table& t, SimSpec& s) {
+    const std::string k = "sim";
+    in_.check_keys(t, k,
+                   {"gravity_mps2", "time_step_s", "duration_s", "sample_rate_hz", "colliders",
+                    "max_speed_mps", "max_angular_speed_rad_s"});
+    s.gravity_mps2 = in_.vector3(t, k, "gravity_mps2", s.gravity_mps2, kGravity);
+    s.time_step_s = in_.number(t, k, "time_step_s", s.time_step_s, kTimeStep);
+    s.duration_s = in_.number(t, k, "duration_s", s.duration_s, kDuration);
+    s.sample_rate_hz = in_.number(t, k, "sample_rate_hz", s.sample_rate_hz, kSampleRate);
+    s.colliders = in_.boolean(t, k, "colliders", s.colliders);
+    s.limits.max_speed_mps = in_.number(t, k, "max_speed_mps", s.limits.max_speed_mps, kSpeedLimit);
+    s.limits.max_angular_speed_rad_s =
+        in_.number(t, k, "max_angular_speed_rad_s", s.limits.max_angular_speed_rad_s, kSpinLimit);
+    const double steps = 1.0 / (s.sample_rate_hz * s.time_step_s);
+    // Sample instants must fall on steps: 1e-6 of a step absorbs decimal round-off only.
+    if (std::round(steps) < 1 || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+      std::ostringstream problem;
+      problem << s.sample_rate_hz << " Hz does not divide the step rate " << 1.0 / s.time_step_s
+              << " Hz (allowed: 1 / (n * sim.time_step_s) for a whole number n >= 1)";
+      in_.error(t.get("sample_rate_hz") ? t.get("sample_rate_hz") : t.get("time_step_s"),
+                "sim.sample_rate_hz", problem.str());
+    }
+  }
+
+  void motion(const toml::table& t, engine::Maneuver& m) {
+    const std::string k = "motion";
+    in_.check_keys(t, k, {"repeat", "reverse", "period_s", "hold_other_joints", "phase"});
+    m.repeat = in_.integer(t, k, "repeat", m.repeat, kRepeat);
+    m.reverse = in_.boolean(t, k, "reverse", m.reverse);
+    m.period_s = in_.number(t, k, "period_s", m.period_s, kPhaseTime);
+    m.hold_other_joints = in_.boolean(t, k, "hold_other_joints", m.hold_other_joints);
+    const toml::node* phases = t.get("phase");
+    if (phases == nullptr) return;
+    const toml::array* array = phases->as_array();
+    if (array == nullptr || !array->is_array_of_tables()) {
+      in_.error(phases, "motion.phase",
+                "is not an array of tables (allowed: [[motion.phase]] blocks)");
+      return;
+    }
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      const toml::table& p = *array->get(i)->as_table();
+      const std::string pk = "motion.phase." + std::to_string(i);
+      in_.check_keys(p, pk,
+                     {"joints", "start_s", "end_s", "flexion_deg", "abduction_deg", "twist_deg"});
+      engine::MotionPhase phase;
+      phase.start_s = in_.number(p, pk, "start_s", 0, kPhaseTime);
+      phase.end_s = in_.number(p, pk, "end_s", 0, kPhaseTime);
+      bool any_target = false;
+      for (int axis = 0; axis < 3; ++axis) {
+        const std::string key = std::string(engine::anatomical_axis_name(axis)) + "_deg";
+        if (p.contains(key)) {
+          phase.target_rad[axis] = kRadPerDeg * in_.number(p, pk, key, 0, kAngleDeg);
+          any_target = true;
+        }
+      }
+      if (!any_target)
+        in_.error(array->get(i), pk,
+                  "has no target (allowed: at least one of flexion_deg, abduction_deg, "
+                  "twist_deg)");
+      const std::vector<std::string> names = in_.strings(p, pk, "joints", {});
+      if (names.empty())
+        in_.error(p.get("joints") ? p.get("joints") : array->get(i), dotted(pk, "joints"),
+                  "names no joint (allowed: a list of " + joint_list() + ")");
+      for (const std::string& n : names) {
+        const std::optional<body::Joint> j = body::joint_named(n);
+        if (!j) {
+          in_.error(p.get("joints"), dotted(pk, "joints"),
+                    "\"" + n + "\" is not a joint (allowed: " + joint_list() + ")");
+          continue;
+        }
+        phase.joint = *j;
+        m.phases.push_back(phase);
+        phase_index_.push_back(static_cast<int>(i));
+      }
+    }
+    phases_ = array;
+  }
+
+  void drag(const toml::table& t, DragSpec& d) {
+    const std::string k = "drag";
+    in_.check_keys(t, k, {"enabled", "fluid_density_kg_m3", "drag_coefficient", "segments"});
+    d.enabled = in_.boolean(t, k, "enabled", d.enabled);
+    d.fluid.density_kg_m3 =
+        in_.number(t, k, "fluid_density_kg_m3", d.fluid.density_kg_m3, kDensity);
+    d.fluid.drag_coefficient =
+        in_.number(t, k, "drag_coefficient", d.fluid.drag_coefficient, kDragCoefficient);
+    if (!t.contains("segments")) return;
+    d.segments.fill(false);
+    for (const std::string& n : in_.strings(t, k, "segments", {})) {
+      const std::optional<body::Segment> s = body::segment_named(n);
+      if (s)
+        d.segments[body::index_of(*s)] = true;
+      else
+        in_.error(t.get("segments"), "drag.segments",
+                  "\"" + n + "\" is not a segment (allowed: " + segment_list() + ")");
+    }
+  }
+
+  void output(const toml::table& t, engine::ChannelGroups& g) {
+    in_.check_keys(t, "output", {"channels"});
+    if (!t.contains("channels")) return;
+    g = {false, false, false};
+    for (const std::string& n : in_.strings(t, "output", "channels", {})) {
+      if (n == "segments")
+        g.segments = true;
+      else if (n == "joints")
+        g.joints = true;
+      else if (n == "whole_body")
+        g.whole_body = true;
+      else
+        in_.error(t.get("channels"), "output.channels",
+                  "\"" + n + "\" is not a channel group (allowed: segments, joints, whole_body)");
+    }
+  }
+
+  // Checks what needs the occupant's body: subject, posture, maneuver closure, damping stability.
+  void check_with_body(const toml::table& root, const Scene& s) {
+    const toml::table* occupant_table = root["occupant"].as_table();
+    const toml::table& occ = occupant_table ? *occupant_table : root;
+    body::BodyModel model;
+    try {
+      model = body::design_body(occupant_anthropometry(s.occupant, file_).anthropometry);
+    } catch (const InputError& e) {
+      for (Diagnostic d : e.diagnostics()) {
+        // A bad subject name is this scene's problem; a bad anthropometry file reports itself.
+        if (d.key == "occupant.subject") {
+          const toml::node* n = occ.get("subject");
+          in_.error(n, d.key, d.problem);
+        } else {
+          if (d.key == "file") d.problem += " (from occupant.anthropometry)";
+          extra_.push_back(std::move(d));
+        }
+      }
+      if (!extra_.empty()) throw InputError(extra_);
+      return;
+    }
+    if (!body::named_posture(s.occupant.posture, model)) {
+      in_.error(occ.get("posture"), "occupant.posture",
+                "\"" + s.occupant.posture +
+                    "\" is not a named posture (allowed: guide_1 ... guide_31, naa_1 ... naa_7)");
+      return;
+    }
+    for (const engine::ManeuverProblem& p :
+         engine::find_maneuver_problems(s.motion, initial_joint_angles_rad(model, s.occupant))) {
+      if (p.phase < 0) {
+        in_.error(root["motion"].as_table() ? root["motion"].as_table()->get(p.key) : nullptr,
+                  dotted("motion", p.key), p.message);
+        continue;
+      }
+      const int i = phase_index_[p.phase];
+      const toml::table& pt = *phases_->get(i)->as_table();
+      const std::string pk = "motion.phase." + std::to_string(i);
+      const std::string key = p.key == "joint" ? "joints" : p.key;
+      in_.error(pt.get(key) ? pt.get(key) : phases_->get(i), dotted(pk, key), p.message);
+    }
+    for (body::Joint j : body::all_joints()) {
+      const double inertia =
+          std::min(model.segment(body::parent_of(j)).principal_inertia_kg_m2.minCoeff(),
+                   model.segment(body::child_of(j)).principal_inertia_kg_m2.minCoeff());
+      const engine::JointResistance& r = s.joints[body::index_of(j)];
+      const double c = engine::effective_damping_Nms_per_rad(r);
+      if (c * s.sim.time_step_s / inertia <= kDampingStabilityLimit) continue;
+      std::ostringstream problem;
+      problem << c << " N m s/rad (damping plus friction / friction speed) makes explicit "
+              << "integration unstable at sim.time_step_s = " << s.sim.time_step_s
+              << " s (allowed: 0 to " << kDampingStabilityLimit * inertia / s.sim.time_step_s
+              << " N m s/rad, set by the lighter segment's smallest inertia " << inertia
+              << " kg m^2; or a smaller time step)";
+      const toml::node* joints = root.get("joints");
+      const toml::node* here = nullptr;
+      if (joints && joints->as_table())
+        if (const toml::node* jt = joints->as_table()->get(body::name_of(j)))
+          here = jt->as_table() ? jt->as_table()->get("damping_Nms_per_rad") : jt;
+      in_.error(here, "joints." + std::string(body::name_of(j)) + ".damping_Nms_per_rad",
+                problem.str());
+    }
+  }
+
+  std::string file_;
+  TomlReader in_;
+  const toml::array* phases_ = nullptr;
+  std::vector<int> phase_index_;  // [[motion.phase]] block of each expanded phase
+  std::vector<Diagnostic> extra_;
+};
+
+toml::table parse_toml(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError({{source, static_cast<int>(e.source().begin.line), "syntax",
+                       std::string(e.description()) + " (allowed: TOML 1.0)"}});
+  }
+}
+
+}  // namespace
+
+const std::array<engine::JointResistance, body::kJointCount>& default_joint_resistance() {
+  static const std::array<engine::JointResistance, body::kJointCount> defaults = [] {
+    const std::string source = std::string("assets/") + kResistanceAsset;
+    const toml::table root = parse_toml(*embedded_asset(kResistanceAsset), source);
+    SceneReader reader(source);
+    std::array<engine::JointResistance, body::kJointCount> r{};
+    reader.reader().check_keys(root, "", {"joints"});
+    reader.joints(reader.reader().table(root, "", "joints"), r);
+    reader.reader().throw_if_any();
+    return r;
+  }();
+  return defaults;
+}
+
+Scene parse_scene(std::string_view toml_text, const std::string& source,
+                  const std::vector<std::string>& overrides) {
+  toml::table root = parse_toml(toml_text, source);
+  std::vector<Diagnostic> problems = apply_overrides(root, overrides);
+  if (!problems.empty()) throw InputError(std::move(problems));
+  return SceneReader(source).scene(root);
+}
+
+Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({{path, 0, "file", "cannot be read (allowed: a readable TOML file)"}});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path, overrides);
+}
+
+}  // namespace occsim::scenes

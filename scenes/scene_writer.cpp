@@ -1,0 +1,123 @@
+#include "scenes/scene_writer.h"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "engine/joint_angles.h"
+
+namespace occsim::scenes {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+toml::array array3(const Eigen::Vector3d& v) { return toml::array{v.x(), v.y(), v.z()}; }
+
+toml::table occupant_table(const OccupantSpec& o) {
+  toml::table t{{"subject", o.subject},
+                // Absolute, so that the resolved scene runs from the run directory too.
+                {"anthropometry", o.anthropometry.empty()
+                                      ? std::string()
+                                      : std::filesystem::absolute(o.anthropometry_path).string()},
+                {"posture", o.posture},
+                {"position_m", array3(o.position_m)},
+                {"orientation_deg", array3(kDegPerRad * o.orientation_rad)}};
+  toml::table angles;
+  for (body::Joint j : body::all_joints())
+    if (const auto& a = o.joint_angles_rad[body::index_of(j)])
+      angles.insert(body::name_of(j), array3(kDegPerRad * *a));
+  t.insert("joint_angles_deg", std::move(angles));
+  return t;
+}
+
+toml::table sim_table(const SimSpec& s) {
+  return toml::table{{"gravity_mps2", array3(s.gravity_mps2)},
+                     {"time_step_s", s.time_step_s},
+                     {"duration_s", s.duration_s},
+                     {"sample_rate_hz", s.sample_rate_hz},
+                     {"colliders", s.colliders},
+                     {"max_speed_mps", s.limits.max_speed_mps},
+                     {"max_angular_speed_rad_s", s.limits.max_angular_speed_rad_s}};
+}
+
+toml::table joints_table(const std::array<engine::JointResistance, body::kJointCount>& joints) {
+  toml::table t;
+  for (body::Joint j : body::all_joints()) {
+    const engine::JointResistance& r = joints[body::index_of(j)];
+    toml::table jt{{"damping_Nms_per_rad", r.damping_Nms_per_rad},
+                   {"friction_Nm", r.friction_Nm},
+                   {"stop_stiffness_Nm_per_rad", r.stop_stiffness_Nm_per_rad},
+                   {"stop_stiffening_deg", kDegPerRad * r.stop_stiffening_rad}};
+    for (int axis = 0; axis < 3; ++axis) {
+      const engine::AxisResistance& a = r.axes[axis];
+      toml::table at{{"min_deg", kDegPerRad * a.min_rad},
+                     {"max_deg", kDegPerRad * a.max_rad},
+                     {"neutral_deg", kDegPerRad * a.neutral_rad},
+                     {"stiffness_Nm_per_rad", a.stiffness_Nm_per_rad}};
+      at.is_inline(true);
+      jt.insert(engine::anatomical_axis_name(axis), std::move(at));
+    }
+    t.insert(body::name_of(j), std::move(jt));
+  }
+  return t;
+}
+
+toml::table motion_table(const engine::Maneuver& m) {
+  toml::table t{{"repeat", m.repeat},
+                {"reverse", m.reverse},
+                {"period_s", m.period_s},
+                {"hold_other_joints", m.hold_other_joints}};
+  toml::array phases;
+  for (const engine::MotionPhase& p : m.phases) {
+    toml::table pt{{"joints", toml::array{std::string(body::name_of(p.joint))}},
+                   {"start_s", p.start_s},
+                   {"end_s", p.end_s}};
+    for (int axis = 0; axis < 3; ++axis)
+      if (p.target_rad[axis])
+        pt.insert(std::string(engine::anatomical_axis_name(axis)) + "_deg",
+                  kDegPerRad * *p.target_rad[axis]);
+    phases.push_back(std::move(pt));
+  }
+  t.insert("phase", std::move(phases));
+  return t;
+}
+
+toml::table drag_table(const DragSpec& d) {
+  toml::array segments;
+  for (body::Segment s : body::all_segments())
+    if (d.segments[body::index_of(s)]) segments.push_back(std::string(body::name_of(s)));
+  return toml::table{{"enabled", d.enabled},
+                     {"fluid_density_kg_m3", d.fluid.density_kg_m3},
+                     {"drag_coefficient", d.fluid.drag_coefficient},
+                     {"segments", std::move(segments)}};
+}
+
+toml::table output_table(const engine::ChannelGroups& g) {
+  toml::array channels;
+  if (g.segments) channels.push_back("segments");
+  if (g.joints) channels.push_back("joints");
+  if (g.whole_body) channels.push_back("whole_body");
+  return toml::table{{"channels", std::move(channels)}};
+}
+
+}  // namespace
+
+std::string resolved_scene_toml(const Scene& scene) {
+  const toml::table root{
+      {"scene", toml::table{{"name", scene.name}, {"description", scene.description}}},
+      {"occupant", occupant_table(scene.occupant)},
+      {"sim", sim_table(scene.sim)},
+      {"joints", joints_table(scene.joints)},
+      {"motion", motion_table(scene.motion)},
+      {"drag", drag_table(scene.drag)},
+      {"output", output_table(scene.output)}};
+  std::ostringstream out;
+  out << "# Resolved scene: every key of " << scene.file
+      << " with the defaults filled in (docs/scenes.md).\n"
+      << toml::toml_formatter(root) << '\n';
+  return out.str();
+}
+
+}  // namespace occsim::scenes

@@ -1,0 +1,190 @@
+#include "scenes/toml_reader.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace occsim::scenes {
+namespace {
+
+// Returns the number of single-character edits between two keys (for "did you mean").
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+}  // namespace
+
+int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+
+std::string shown(const toml::node& node) {
+  std::ostringstream out;
+  if (node.is_string()) {
+    out << '"' << *node.value<std::string>() << '"';
+  } else {
+    node.visit([&out](const auto& value) { out << value; });
+  }
+  return out.str();
+}
+
+std::string dotted(const std::string& prefix, std::string_view key) {
+  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
+}
+
+std::string describe(const Range& r) {
+  return number_text(r.min) + " to " + number_text(r.max) + " " + std::string(r.unit);
+}
+
+void TomlReader::error(const toml::node* node, const std::string& key, std::string problem) {
+  if (node != nullptr && node->source().path && *node->source().path == kCommandLineSource) {
+    diagnostics_.push_back({"command line", 0, "--set " + key, std::move(problem)});
+    return;
+  }
+  diagnostics_.push_back({file_, node ? line_of(*node) : 0, key, std::move(problem)});
+}
+
+void TomlReader::check_keys(const toml::table& t, const std::string& prefix,
+                            std::initializer_list<std::string_view> allowed) {
+  for (const auto& [key, node] : t) {
+    const std::string_view k = key.str();
+    if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
+    std::string list, hint;
+    for (std::string_view a : allowed) {
+      list += (list.empty() ? "" : ", ") + std::string(a);
+      if (hint.empty() && edit_distance(k, a) <= 2) hint = "; did you mean " + std::string(a) + "?";
+    }
+    error(&node, dotted(prefix, k), "unknown key (allowed: " + list + hint + ")");
+  }
+}
+
+const toml::table& TomlReader::table(const toml::table& t, const std::string& prefix,
+                                     std::string_view key) {
+  static const toml::table kEmpty;
+  const toml::node* node = t.get(key);
+  if (node == nullptr) return kEmpty;
+  if (const toml::table* sub = node->as_table()) return *sub;
+  error(node, dotted(prefix, key),
+        shown(*node) + " is not a table (allowed: a [" + dotted(prefix, key) + "] table)");
+  return kEmpty;
+}
+
+double TomlReader::number(const toml::table& t, const std::string& prefix, std::string_view key,
+                          double fallback, const Range& r) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr) return fallback;
+  const std::optional<double> value = node->is_number() ? node->value<double>() : std::nullopt;
+  if (!value) {
+    error(node, dotted(prefix, key),
+          shown(*node) + " is not a number (allowed: " + describe(r) + ")");
+    return fallback;
+  }
+  if (!(*value >= r.min && *value <= r.max)) {
+    error(node, dotted(prefix, key),
+          shown(*node) + " is outside the allowed range (allowed: " + describe(r) + ")");
+    return fallback;
+  }
+  return *value;
+}
+
+int TomlReader::integer(const toml::table& t, const std::string& prefix, std::string_view key,
+                        int fallback, const Range& r) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr) return fallback;
+  const std::optional<std::int64_t> value = node->value_exact<std::int64_t>();
+  const double as_double = value ? static_cast<double>(*value) : 0.0;
+  if (!value || as_double < r.min || as_double > r.max) {
+    error(node, dotted(prefix, key),
+          shown(*node) + " is not an integer in the allowed range (allowed: " + describe(r) + ")");
+    return fallback;
+  }
+  return static_cast<int>(*value);
+}
+
+bool TomlReader::boolean(const toml::table& t, const std::string& prefix, std::string_view key,
+                         bool fallback) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr) return fallback;
+  if (!node->is_boolean()) {
+    error(node, dotted(prefix, key), shown(*node) + " is not a boolean (allowed: true, false)");
+    return fallback;
+  }
+  return *node->value<bool>();
+}
+
+std::string TomlReader::text(const toml::table& t, const std::string& prefix, std::string_view key,
+                             const std::string& fallback) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr) return fallback;
+  if (!node->is_string()) {
+    error(node, dotted(prefix, key), shown(*node) + " is not a string (allowed: quoted text)");
+    return fallback;
+  }
+  return *node->value<std::string>();
+}
+
+Eigen::Vector3d TomlReader::vector3(const toml::table& t, const std::string& prefix,
+                                    std::string_view key, const Eigen::Vector3d& fallback,
+                                    const Range& r) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr) return fallback;
+  const toml::array* array = node->as_array();
+  const std::string k = dotted(prefix, key);
+  if (array == nullptr || array->size() != 3) {
+    error(node, k,
+          shown(*node) + " is not an array of three numbers (allowed: [x, y, z], each " +
+              describe(r) + ")");
+    return fallback;
+  }
+  Eigen::Vector3d v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const toml::node& e = *array->get(i);
+    const std::optional<double> value = e.is_number() ? e.value<double>() : std::nullopt;
+    if (!value || !(*value >= r.min && *value <= r.max)) {
+      error(node, k,
+            "element " + std::to_string(i + 1) + " = " + shown(e) +
+                " is not a number in the allowed range (allowed: " + describe(r) + ")");
+      return fallback;
+    }
+    v[static_cast<int>(i)] = *value;
+  }
+  return v;
+}
+
+std::vector<std::string> TomlReader::strings(const toml::table& t, const std::string& prefix,
+                                             std::string_view key,
+                                             const std::vector<std::string>& fallback) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr) return fallback;
+  const toml::array* array = node->as_array();
+  std::vector<std::string> out;
+  if (array != nullptr)
+    for (const toml::node& e : *array)
+      if (e.is_string()) out.push_back(*e.value<std::string>());
+  if (array == nullptr || out.size() != array->size()) {
+    error(node, dotted(prefix, key),
+          shown(*node) + " is not an array of strings (allowed: [\"name\", ...])");
+    return fallback;
+  }
+  return out;
+}
+
+void TomlReader::throw_if_any() const {
+  if (!diagnostics_.empty()) throw InputError(diagnostics_);
+}
+
+}  // namespace occsim::scenes
