@@ -127,9 +127,9 @@ class SceneReader {
           in_.number(a, ak, "stiffness_Nm_per_rad", ax.stiffness_Nm_per_rad, kStiffness);
       if (ax.min_rad > ax.max_rad)
         in_.error(a.get("max_deg") ? a.get("max_deg") : a.get("min_deg"), dotted(ak, "max_deg"),
-                  "the range of motion is empty: max_deg " +
-                      std::to_string(ax.max_rad / kRadPerDeg) + " < min_deg " +
-                      std::to_string(ax.min_rad / kRadPerDeg) + " (allowed: min_deg <= max_deg)");
+                  "the range of motion is empty: max_deg " + number_text(ax.max_rad / kRadPerDeg) +
+                      " < min_deg " + number_text(ax.min_rad / kRadPerDeg) +
+                      " (allowed: min_deg <= max_deg)");
     }
   }
 
@@ -281,6 +281,14 @@ class SceneReader {
   void check_with_body(const toml::table& root, const Scene& s) {
     const toml::table* occupant_table = root["occupant"].as_table();
     const toml::table& occ = occupant_table ? *occupant_table : root;
+    if (!s.occupant.anthropometry.empty() &&
+        !std::ifstream(s.occupant.anthropometry_path, std::ios::binary)) {
+      in_.error(occ.get("anthropometry"), "occupant.anthropometry",
+                "\"" + s.occupant.anthropometry + "\" cannot be read (looked for " +
+                    s.occupant.anthropometry_path +
+                    "; allowed: an anthropometry TOML file, relative to the scene's folder)");
+      return;
+    }
     body::BodyModel model;
     try {
       model = body::design_body(occupant_anthropometry(s.occupant, file_).anthropometry);
@@ -291,7 +299,6 @@ class SceneReader {
           const toml::node* n = occ.get("subject");
           in_.error(n, d.key, d.problem);
         } else {
-          if (d.key == "file") d.problem += " (from occupant.anthropometry)";
           extra_.push_back(std::move(d));
         }
       }
@@ -375,9 +382,12 @@ const std::array<engine::JointResistance, body::kJointCount>& default_joint_resi
 Scene parse_scene(std::string_view toml_text, const std::string& source,
                   const std::vector<std::string>& overrides) {
   toml::table root = parse_toml(toml_text, source);
-  std::vector<Diagnostic> problems = apply_overrides(root, overrides);
+  std::vector<std::string> keys;
+  std::vector<Diagnostic> problems = apply_overrides(root, overrides, keys);
   if (!problems.empty()) throw InputError(std::move(problems));
-  return SceneReader(source).scene(root);
+  SceneReader reader(source);
+  reader.reader().set_override_keys(std::move(keys));
+  return reader.scene(root);
 }
 
 Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides) {

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scenes/input_error.h"
 #include "scenes/scene.h"
 
 namespace occsim::scenes {

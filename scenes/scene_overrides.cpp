@@ -23,21 +23,21 @@ bool is_index(const std::string& part) {
   return true;
 }
 
-// Returns a table whose key "v" holds the override's value, parsed as coming from the command
-// line.
+// Returns a table whose key "v" holds the override's value; text that is not a TOML value is
+// taken as a literal string.
 toml::table parse_value(const std::string& value) {
-  const std::string source(kCommandLineSource);
   try {
-    return toml::parse("v = " + value, source);
+    return toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
-    return toml::parse("v =  + value + ", source);
+    return toml::parse("v = '''" + value + "'''");
   }
 }
 
 }  // namespace
 
 std::vector<Diagnostic> apply_overrides(toml::table& root,
-                                        const std::vector<std::string>& overrides) {
+                                        const std::vector<std::string>& overrides,
+                                        std::vector<std::string>& keys) {
   std::vector<Diagnostic> problems;
   for (const std::string& o : overrides) {
     const std::size_t eq = o.find('=');
@@ -84,6 +84,8 @@ std::vector<Diagnostic> apply_overrides(toml::table& root,
       continue;
     }
     value.get("v")->visit([&](const auto& v) { parent->insert_or_assign(parts.back(), v); });
+    keys.push_back(key);
+    keys.push_back(key);
   }
   return problems;
 }

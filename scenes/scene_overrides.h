@@ -12,9 +12,10 @@ namespace occsim::scenes {
 
 // Sets each "dotted.key=value" in `root`, creating tables on the way; a numeric key part indexes
 // an array (motion.phase.2.end_s). The value is TOML (1e-3, true, [0, 0, 9.81], "text"); text
-// that is not TOML counts as a string, so --set occupant.subject=p95 works unquoted. Values
-// carry the source path kCommandLineSource. Returns the problems (malformed overrides).
+// that is not TOML counts as a string, so --set occupant.subject=p95 works unquoted. Returns the
+// problems (malformed overrides); `keys` receives the dotted key of every override applied.
 std::vector<Diagnostic> apply_overrides(toml::table& root,
-                                        const std::vector<std::string>& overrides);
+                                        const std::vector<std::string>& overrides,
+                                        std::vector<std::string>& keys);
 
 }  // namespace occsim::scenes

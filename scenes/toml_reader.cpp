@@ -1,6 +1,7 @@
 #include "scenes/toml_reader.h"
 
 #include <algorithm>
+#include <iomanip>
 #include <sstream>
 
 namespace occsim::scenes {
@@ -22,23 +23,26 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+}  // namespace
+
 std::string number_text(double x) {
   std::ostringstream out;
-  out << x;
+  out << std::setprecision(15) << x;
   return out.str();
 }
-
-}  // namespace
 
 int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
 
 std::string shown(const toml::node& node) {
-  std::ostringstream out;
-  if (node.is_string()) {
-    out << '"' << *node.value<std::string>() << '"';
-  } else {
-    node.visit([&out](const auto& value) { out << value; });
+  if (node.is_string()) return '"' + *node.value<std::string>() + '"';
+  if (node.is_floating_point()) return number_text(*node.value<double>());
+  if (const toml::array* array = node.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < array->size(); ++i) text += (i ? ", " : "") + shown(*array->get(i));
+    return text + "]";
   }
+  std::ostringstream out;
+  node.visit([&out](const auto& value) { out << value; });
   return out.str();
 }
 
@@ -51,10 +55,13 @@ std::string describe(const Range& r) {
 }
 
 void TomlReader::error(const toml::node* node, const std::string& key, std::string problem) {
-  if (node != nullptr && node->source().path && *node->source().path == kCommandLineSource) {
-    diagnostics_.push_back({"command line", 0, "--set " + key, std::move(problem)});
-    return;
-  }
+  // Nodes from the file carry their line; an override's value (copied in) carries none.
+  if (node == nullptr || line_of(*node) == 0)
+    for (const std::string& k : override_keys_)
+      if (key == k || key.rfind(k + ".", 0) == 0 || k.rfind(key + ".", 0) == 0) {
+        diagnostics_.push_back({"command line", 0, "--set " + k, std::move(problem)});
+        return;
+      }
   diagnostics_.push_back({file_, node ? line_of(*node) : 0, key, std::move(problem)});
 }
 

@@ -1,8 +1,8 @@
 // Checked reading of TOML tables: typed values with ranges and units, defaults for absent keys,
 // unknown keys, and every problem collected as a Diagnostic naming file, line and dotted key.
 //
-// Values that came from the command line (--set, parsed with source path kCommandLineSource)
-// are reported as "command line: --set KEY: problem".
+// Values that came from the command line (--set overrides, whose keys the reader is told) are
+// reported as "command line: --set KEY: problem".
 #pragma once
 
 #include <toml++/toml.h>
@@ -16,9 +16,6 @@
 #include "scenes/input_error.h"
 
 namespace occsim::scenes {
-
-// The source path given to TOML parsed from --set values.
-inline constexpr std::string_view kCommandLineSource = "--set";
 
 // Returns the 1-based line of a node (0 if it has none).
 int line_of(const toml::node& node);
@@ -37,6 +34,8 @@ class TomlReader {
  public:
   // `file` names the input in messages.
   explicit TomlReader(std::string file) : file_(std::move(file)) {}
+  // Declares the dotted keys that --set overrides put into the table.
+  void set_override_keys(std::vector<std::string> keys) { override_keys_ = std::move(keys); }
 
   // Records a problem with the value `node` (nullptr: the key is absent) of dotted key `key`.
   void error(const toml::node* node, const std::string& key, std::string problem);
@@ -71,11 +70,15 @@ class TomlReader {
 
  private:
   std::string file_;
+  std::vector<std::string> override_keys_;
   std::vector<Diagnostic> diagnostics_;
 };
 
 // Returns the dotted key of `key` below `prefix`.
 std::string dotted(const std::string& prefix, std::string_view key);
+
+// Returns a number as a message shows it: up to 15 significant digits, no trailing noise.
+std::string number_text(double x);
 
 // Returns "lo to hi unit" for messages.
 std::string describe(const Range& r);

@@ -22,6 +22,8 @@ target_link_libraries(body_tests PRIVATE occsim_body occsim_scenes)
 occsim_test_suite(scenes_tests
   scenes/anthropometry_file_test.cpp
   scenes/bad_input_test.cpp
+  scenes/free_floating_test.cpp
+  scenes/swimming_test.cpp
 )
 target_link_libraries(scenes_tests PRIVATE occsim_scenes)
 
@@ -36,6 +38,11 @@ occsim_test_suite(platform_tests
 target_link_libraries(platform_tests PRIVATE PkgConfig::BULLET)
 
 occsim_test_suite(engine_tests
+  engine/joint_angles_test.cpp
+  engine/maneuver_test.cpp
+  engine/single_joint_test.cpp
+  engine/smith_kane_test.cpp
+  engine/so3_test.cpp
   engine/world_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE occsim_engine occsim_scenes)

@@ -1,0 +1,193 @@
+// One segment hanging from a fixed one: the passive pendulum, the joint resistance law and the
+// range-of-motion stop, against closed forms.
+#include <doctest/doctest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <functional>
+
+#include "engine/joint_angles.h"
+#include "engine/passive_joints.h"
+#include "engine/uniform_field.h"
+#include "engine/world.h"
+#include "tests/test_support.h"
+
+namespace occsim::engine {
+namespace {
+
+using body::Joint;
+
+constexpr double kG = 9.80665;
+constexpr double kDt = 1e-4;
+
+struct Rig {
+  body::BodyModel model = test::composite_model("p50");
+  Articulation a = single_joint_articulation(model, Joint::r_elbow);
+  const Link& forearm() const { return a.links[1]; }
+  // Forearm inertia about the elbow for a swing about the lateral axis y.
+  double inertia_about_elbow() const {
+    return forearm().principal_inertia_kg_m2.y() +
+           forearm().mass_kg * forearm().pivot_in_child_m.squaredNorm();
+  }
+};
+
+// Runs the rig for duration_s; `observe` sees the state after every step.
+void run(Rig& rig, const Eigen::Matrix3d& R_W_upper_arm, const Eigen::Vector3d& elbow_angles,
+         const Eigen::Vector3d& gravity, const JointResistance& elbow, double duration_s,
+         const std::function<void(const BodyState&)>& observe, double dt = kDt) {
+  std::array<Eigen::Vector3d, body::kJointCount> angles;
+  for (auto& v : angles) v.setZero();
+  angles[body::index_of(Joint::r_elbow)] = elbow_angles;
+  World world(rig.model, rig.a, initial_pose_from_angles(rig.a, angles, R_W_upper_arm, {0, 0, 0}),
+              dt, true);
+  std::array<JointResistance, body::kJointCount> resistance{};
+  resistance[body::index_of(Joint::r_elbow)] = elbow;
+  const PrescribedMotion no_motion;
+  UniformField field(rig.a, gravity);
+  PassiveJoints joints(rig.a, resistance, no_motion);
+  Loads loads = Loads::zero(rig.a.links.size());
+  for (long n = 0; n < std::lround(duration_s / dt); ++n) {
+    loads.clear();
+    field.add_loads(world.state(), loads);
+    joints.add_loads(world.state(), loads);
+    world.step(loads);
+    observe(world.state());
+  }
+}
+
+double flexion_rad(const BodyState& s) {
+  return anatomical_angles_rad(Joint::r_elbow, s.joints[1].R_PC)[kFlexion];
+}
+
+// Returns the times at which `angle` crosses zero upward, interpolated between steps.
+struct UpwardCrossings {
+  std::vector<double> times;
+  double previous = 0;
+  bool started = false;
+  void operator()(double t, double angle) {
+    if (started && previous < 0 && angle >= 0)
+      times.push_back(t - kDt * angle / (angle - previous));
+    previous = angle;
+    started = true;
+  }
+};
+
+TEST_CASE("a passive forearm pendulum swings with the closed-form small-angle period") {
+  Rig rig;
+  const double m = rig.forearm().mass_kg;
+  const double d = rig.forearm().pivot_in_child_m.norm();
+  const double period = 2 * M_PI * std::sqrt(rig.inertia_about_elbow() / (m * kG * d));
+  UpwardCrossings crossings;
+  run(rig, Eigen::Matrix3d::Identity(), {2 * M_PI / 180, 0, 0}, {0, 0, kG}, JointResistance{},
+      4 * period, [&](const BodyState& s) { crossings(s.time_s, flexion_rad(s)); });
+  REQUIRE(crossings.times.size() >= 3);
+  const double measured = crossings.times.back() - crossings.times[crossings.times.size() - 2];
+  // 2 degrees of amplitude lengthen the period by theta^2/16 = 8e-5; semi-implicit Euler's
+  // period error is (w dt)^2 ~ 1e-6. 2e-4 covers both with margin.
+  CHECK(measured == doctest::Approx(period).epsilon(2e-4));
+}
+
+TEST_CASE("the joint's elastic and viscous torques follow the configured law") {
+  JointResistance r;
+  r.axes[kFlexion] = {-3, 3, 0.1, 4.0};  // min, max, neutral, stiffness
+  r.damping_Nms_per_rad = 0.5;
+  const Eigen::Matrix3d P = anatomical_from_rotation_vector(Joint::r_elbow);
+  // A pure flexion of 0.4 rad at 2 rad/s: torque about flexion = -4 (0.4 - 0.1) - 0.5 * 2.
+  const Eigen::Vector3d phi = P.transpose() * Eigen::Vector3d(0.4, 0, 0);
+  const Eigen::Vector3d omega = P.transpose() * Eigen::Vector3d(2.0, 0, 0);
+  const Eigen::Vector3d torque = P * resistance_torque_child_Nm(Joint::r_elbow, r, phi, omega);
+  CHECK(torque[kFlexion] == doctest::Approx(-4 * 0.3 - 1.0));
+  CHECK(std::abs(torque[kAbduction]) + std::abs(torque[kTwist]) < 1e-15);
+}
+
+TEST_CASE("a damped elastic joint oscillates with the closed-form frequency and decay") {
+  Rig rig;
+  JointResistance r;
+  const double k = 2.0, c = 0.01;
+  r.axes[kFlexion] = {-3, 3, 0, k};
+  r.damping_Nms_per_rad = c;
+  const double inertia = rig.inertia_about_elbow();
+  const double w0 = std::sqrt(k / inertia);
+  const double zeta = c / (2 * std::sqrt(k * inertia));
+  const double damped_period = 2 * M_PI / (w0 * std::sqrt(1 - zeta * zeta));
+  UpwardCrossings crossings;
+  std::vector<double> peaks;
+  double last = 0, before = 0;
+  run(rig, Eigen::Matrix3d::Identity(), {0.2, 0, 0}, {0, 0, 0}, r, 3.2 * damped_period,
+      [&](const BodyState& s) {
+        const double a = flexion_rad(s);
+        crossings(s.time_s, a);
+        if (last > before && last > a) peaks.push_back(last);
+        before = last;
+        last = a;
+      });
+  REQUIRE(crossings.times.size() >= 2);
+  REQUIRE(peaks.size() >= 2);
+  // Peak sampling at dt is accurate to (w0 dt)^2 / 2 ~ 1e-6 of the peak; the period to 1e-6.
+  CHECK(crossings.times[1] - crossings.times[0] == doctest::Approx(damped_period).epsilon(1e-4));
+  CHECK(peaks[1] / peaks[0] == doctest::Approx(std::exp(-zeta * w0 * damped_period)).epsilon(1e-4));
+}
+
+TEST_CASE("the elastic joint torque is conservative in three dimensions") {
+  // Different stiffness per axis and a large combined deflection: the torque -J_r^-T dV/dphi
+  // keeps kinetic plus elastic energy constant; a torque of -K phi alone would not.
+  Rig rig;
+  JointResistance r;
+  r.axes[kFlexion] = {-3, 3, 0, 3.0};
+  r.axes[kAbduction] = {-3, 3, 0, 1.0};
+  r.axes[kTwist] = {-3, 3, 0, 0.2};
+  const auto energy = [&](const BodyState& s) {
+    const Eigen::Vector3d a = anatomical_angles_rad(Joint::r_elbow, s.joints[1].R_PC);
+    double e = 0;
+    for (int i = 0; i < 3; ++i) e += 0.5 * r.axes[i].stiffness_Nm_per_rad * a[i] * a[i];
+    const LinkState& f = s.links[1];
+    const Eigen::Vector3d w = f.R_WS.transpose() * f.w_WS_rad_s;
+    return e + 0.5 * rig.forearm().mass_kg * f.v_WScm_mps.squaredNorm() +
+           0.5 * w.dot(rig.forearm().principal_inertia_kg_m2.cwiseProduct(w));
+  };
+  const auto drift_at = [&](double dt) {
+    double e0 = -1, drift = 0;
+    run(
+        rig, Eigen::Matrix3d::Identity(), {0.9, 0.6, 1.1}, {0, 0, 0}, r, 1.0,
+        [&](const BodyState& s) {
+          if (e0 < 0) e0 = energy(s);
+          drift = std::max(drift, std::abs(energy(s) / e0 - 1));
+        },
+        dt);
+    return drift;
+  };
+  // Bullet's integrator is first order in dt and not symplectic: the energy error shrinks in
+  // proportion to the step. A torque that is not conservative would leave an error that does not
+  // vanish with dt; here ten times smaller steps give (nearly) ten times less error.
+  const double coarse = drift_at(1e-4);
+  const double fine = drift_at(1e-5);
+  CHECK(fine < 0.15 * coarse);
+  CHECK(fine < 5e-3);
+}
+
+TEST_CASE("the elbow's range-of-motion stop holds the forearm against gravity at its limit") {
+  Rig rig;
+  JointResistance r;
+  r.axes[kFlexion] = {0, 150 * M_PI / 180, 0, 0};  // no hyperextension, no elastic torque
+  r.stop_stiffness_Nm_per_rad = 30;
+  r.stop_stiffening_rad = 5 * M_PI / 180;
+  r.damping_Nms_per_rad = 0.3;
+  // Upper arm straight forward: gravity pulls the straight forearm into hyperextension.
+  const Eigen::Matrix3d forward = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).matrix();
+  double final_flexion = 0;
+  run(rig, forward, {0, 0, 0}, {0, 0, kG}, r, 3.0,
+      [&](const BodyState& s) { final_flexion = flexion_rad(s); });
+  const double e = -final_flexion;
+  CHECK(e > 0);
+  CHECK(e < 5 * M_PI / 180);
+  // At rest the stop torque balances gravity's moment m g d cos(e) about the elbow.
+  const double stop = r.stop_stiffness_Nm_per_rad * e *
+                      (1 + (e / r.stop_stiffening_rad) * (e / r.stop_stiffening_rad));
+  const double gravity_moment =
+      rig.forearm().mass_kg * kG * rig.forearm().pivot_in_child_m.norm() * std::cos(e);
+  // After 3 s (40 damping time constants) the residual motion is far below 0.1 %.
+  CHECK(stop == doctest::Approx(gravity_moment).epsilon(1e-3));
+}
+
+}  // namespace
+}  // namespace occsim::engine
