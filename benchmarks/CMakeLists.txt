@@ -2,3 +2,7 @@
 add_executable(body_benchmark body_benchmark.cpp)
 target_link_libraries(body_benchmark PRIVATE occsim_body occsim_scenes benchmark::benchmark
                       occsim_warnings)
+
+add_executable(engine_benchmark engine_benchmark.cpp)
+target_link_libraries(engine_benchmark PRIVATE occsim_engine occsim_scenes benchmark::benchmark
+                      occsim_warnings)

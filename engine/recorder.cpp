@@ -27,11 +27,14 @@ void push(std::vector<double>& v, const Eigen::Vector3d& x) {
 
 Recorder::Recorder(const Articulation& a, ChannelGroups groups)
     : articulation_(a), groups_(groups) {
+  // Segment channels in Hanavan's order (head first), whatever the link order.
+  for (body::Segment seg : body::all_segments())
+    if (const int k = a.link_of(seg); k >= 0) segment_order_.push_back(k);
   std::vector<std::string>& n = channels_.names;
   n.push_back("time_s");
   if (groups.segments) {
-    for (const Link& l : a.links) {
-      const std::string s(body::name_of(l.segment));
+    for (const int k : segment_order_) {
+      const std::string s(body::name_of(a.links[k].segment));
       add_xyz(n, s + "_", "m");
       for (const char* c : {"qw", "qx", "qy", "qz"}) n.push_back(s + "_" + c);
       add_xyz(n, s + "_v", "mps");
@@ -62,7 +65,7 @@ void Recorder::sample(const BodyState& s, const std::vector<Eigen::Vector3d>& ac
   std::vector<double>& v = channels_.values;
   v.push_back(s.time_s);
   if (groups_.segments) {
-    for (std::size_t k = 0; k < s.links.size(); ++k) {
+    for (const int k : segment_order_) {
       const LinkState& ls = s.links[k];
       push(v, ls.p_WScm_m);
       const Eigen::Quaterniond q(ls.R_WS);
@@ -94,9 +97,10 @@ void Recorder::sample(const BodyState& s, const std::vector<Eigen::Vector3d>& ac
 void Recorder::set_last_accelerations(const std::vector<Eigen::Vector3d>& accel_W_mps2) {
   if (!groups_.segments || channels_.rows() == 0) return;
   const std::size_t row = (channels_.rows() - 1) * channels_.names.size();
-  for (std::size_t k = 0; k < accel_W_mps2.size(); ++k)
+  for (std::size_t n = 0; n < segment_order_.size(); ++n)
     for (int i = 0; i < 3; ++i)
-      channels_.values[row + 1 + k * kPerSegment + kAccelInSegment + i] = accel_W_mps2[k][i];
+      channels_.values[row + 1 + n * kPerSegment + kAccelInSegment + i] =
+          accel_W_mps2[segment_order_[n]][i];
 }
 
 }  // namespace occsim::engine

@@ -33,6 +33,7 @@ class Recorder {
   const Articulation& articulation_;
   ChannelGroups groups_;
   Channels channels_;
+  std::vector<int> segment_order_;  // link index of each segment, in body::all_segments() order
 };
 
 }  // namespace occsim::engine

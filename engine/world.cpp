@@ -143,7 +143,9 @@ void World::step(const Loads& loads) {
     }
   }
   bullet_->world.stepSimulation(time_step_s_, 0);
-  state_.time_s += time_step_s_;
+  ++steps_;
+  // Counting steps keeps sample times exact multiples of the step (no summed round-off).
+  state_.time_s = static_cast<double>(steps_) * time_step_s_;
   refresh_state();
 }
 

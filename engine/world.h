@@ -56,6 +56,7 @@ class World {
   double time_step_s_;
   std::unique_ptr<Bullet> bullet_;
   BodyState state_;
+  long steps_ = 0;
 };
 
 }  // namespace occsim::engine

@@ -11,7 +11,12 @@
 namespace occsim::scenes {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
+// Returns an angle in degrees rounded to 1e-9 deg, so that 30 deg read and written stays 30.
+double degrees(double rad) { return std::round(rad * (180.0 / M_PI) * 1e9) / 1e9; }
+
+Eigen::Vector3d degrees(const Eigen::Vector3d& rad) {
+  return {degrees(rad.x()), degrees(rad.y()), degrees(rad.z())};
+}
 
 toml::array array3(const Eigen::Vector3d& v) { return toml::array{v.x(), v.y(), v.z()}; }
 
@@ -23,11 +28,11 @@ toml::table occupant_table(const OccupantSpec& o) {
                                       : std::filesystem::absolute(o.anthropometry_path).string()},
                 {"posture", o.posture},
                 {"position_m", array3(o.position_m)},
-                {"orientation_deg", array3(kDegPerRad * o.orientation_rad)}};
+                {"orientation_deg", array3(degrees(o.orientation_rad))}};
   toml::table angles;
   for (body::Joint j : body::all_joints())
     if (const auto& a = o.joint_angles_rad[body::index_of(j)])
-      angles.insert(body::name_of(j), array3(kDegPerRad * *a));
+      angles.insert(body::name_of(j), array3(degrees(*a)));
   t.insert("joint_angles_deg", std::move(angles));
   return t;
 }
@@ -49,12 +54,12 @@ toml::table joints_table(const std::array<engine::JointResistance, body::kJointC
     toml::table jt{{"damping_Nms_per_rad", r.damping_Nms_per_rad},
                    {"friction_Nm", r.friction_Nm},
                    {"stop_stiffness_Nm_per_rad", r.stop_stiffness_Nm_per_rad},
-                   {"stop_stiffening_deg", kDegPerRad * r.stop_stiffening_rad}};
+                   {"stop_stiffening_deg", degrees(r.stop_stiffening_rad)}};
     for (int axis = 0; axis < 3; ++axis) {
       const engine::AxisResistance& a = r.axes[axis];
-      toml::table at{{"min_deg", kDegPerRad * a.min_rad},
-                     {"max_deg", kDegPerRad * a.max_rad},
-                     {"neutral_deg", kDegPerRad * a.neutral_rad},
+      toml::table at{{"min_deg", degrees(a.min_rad)},
+                     {"max_deg", degrees(a.max_rad)},
+                     {"neutral_deg", degrees(a.neutral_rad)},
                      {"stiffness_Nm_per_rad", a.stiffness_Nm_per_rad}};
       at.is_inline(true);
       jt.insert(engine::anatomical_axis_name(axis), std::move(at));
@@ -77,7 +82,7 @@ toml::table motion_table(const engine::Maneuver& m) {
     for (int axis = 0; axis < 3; ++axis)
       if (p.target_rad[axis])
         pt.insert(std::string(engine::anatomical_axis_name(axis)) + "_deg",
-                  kDegPerRad * *p.target_rad[axis]);
+                  degrees(*p.target_rad[axis]));
     phases.push_back(std::move(pt));
   }
   t.insert("phase", std::move(phases));

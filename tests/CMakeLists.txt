@@ -23,12 +23,14 @@ occsim_test_suite(scenes_tests
   scenes/anthropometry_file_test.cpp
   scenes/bad_input_test.cpp
   scenes/free_floating_test.cpp
+  scenes/scene_file_test.cpp
   scenes/swimming_test.cpp
 )
 target_link_libraries(scenes_tests PRIVATE occsim_scenes)
 
 occsim_test_suite(app_tests
   app/cli_test.cpp
+  app/run_command_test.cpp
 )
 target_link_libraries(app_tests PRIVATE occsim_app nlohmann_json::nlohmann_json)
 
@@ -38,6 +40,7 @@ occsim_test_suite(platform_tests
 target_link_libraries(platform_tests PRIVATE PkgConfig::BULLET)
 
 occsim_test_suite(engine_tests
+  engine/fluid_drag_test.cpp
   engine/joint_angles_test.cpp
   engine/maneuver_test.cpp
   engine/single_joint_test.cpp

@@ -10,32 +10,15 @@
 
 #include "app/exit_codes.h"
 #include "app/guide_report.h"
+#include "tests/app/cli_runner.h"
 
 using namespace occsim;
 
+using test::lines;
+using test::Result;
+using test::occsim_cli;
+
 namespace {
-
-struct Result {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Result occsim_cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "occsim");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = app::run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> result;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) result.push_back(line);
-  return result;
-}
 
 const std::string kFixtures = std::string(OCCSIM_SOURCE_DIR) + "/tests/bad_input/anthropometry/";
 

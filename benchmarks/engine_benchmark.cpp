@@ -1,0 +1,52 @@
+// Cost of one time step of the articulated body (dt = 1e-4 s). The reference is the bare
+// 15-link spherical chain measured on this platform: 8.9 us/step (shared platform facts); the
+// target for the free body is below 12 us/step.
+#include <benchmark/benchmark.h>
+
+#include "engine/simulation.h"
+#include "scenes/assembly.h"
+#include "scenes/scene_file.h"
+
+namespace {
+
+using namespace occsim;
+
+// Steps an assembled scene: one benchmark iteration is one time step, so Time is us per step.
+void step_scene(benchmark::State& state, const std::vector<std::string>& sets,
+                const std::string& toml = "") {
+  const scenes::Scene scene = scenes::parse_scene(toml, "benchmark.toml", sets);
+  std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
+  engine::Loads loads = engine::Loads::zero(a->articulation.links.size());
+  for (auto _ : state) {
+    loads.clear();
+    for (auto& e : a->elements) e->add_loads(a->world->state(), loads);
+    a->world->step(loads);
+  }
+}
+
+// The free body alone: Bullet's dynamics plus reading the state, no forces, no colliders.
+void FreeBodyBare(benchmark::State& state) {
+  step_scene(state, {"sim.colliders=false", "sim.gravity_mps2=[0, 0, 0]"});
+}
+BENCHMARK(FreeBodyBare)->Unit(benchmark::kMicrosecond);
+
+// The free body with one Hanavan-shaped collider per segment (broadphase updated each step).
+void FreeBodyWithColliders(benchmark::State& state) {
+  step_scene(state, {"sim.colliders=true", "sim.gravity_mps2=[0, 0, 0]"});
+}
+BENCHMARK(FreeBodyWithColliders)->Unit(benchmark::kMicrosecond);
+
+// Gravity, passive resistance at all 14 joints and colliders: a falling relaxed body.
+void PassiveBodyUnderGravity(benchmark::State& state) { step_scene(state, {}); }
+BENCHMARK(PassiveBodyUnderGravity)->Unit(benchmark::kMicrosecond);
+
+// Every joint driven (the spacewalk setting) plus drag on all 15 segments (swimming).
+void DrivenSwimmer(benchmark::State& state) {
+  step_scene(state, {"motion.hold_other_joints=true", "drag.enabled=true",
+                     "sim.gravity_mps2=[0, 0, 0]"});
+}
+BENCHMARK(DrivenSwimmer)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

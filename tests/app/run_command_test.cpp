@@ -1,0 +1,120 @@
+// occsim run: the run directory, --set, exit codes 2 and 3, and atomic replacement.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/exit_codes.h"
+#include "tests/app/cli_runner.h"
+
+namespace occsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kRoll = std::string(OCCSIM_SOURCE_DIR) + "/scenes/spacewalk_roll.toml";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A fresh folder for one test's runs.
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("occsim_run_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+bool has_partial_folder(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".partial-") != std::string::npos) return true;
+  return false;
+}
+
+TEST_CASE("occsim run writes channels, summary, the resolved scene and a log") {
+  const fs::path dir = scratch("outputs");
+  const fs::path out = dir / "roll";
+  const test::Result r = test::occsim_cli(
+      {"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.2"});
+  REQUIRE(r.code == app::kExitOk);
+  for (const char* f : {"channels.csv", "summary.json", "scene.resolved.toml", "run.log"})
+    CHECK(fs::exists(out / f));
+  CHECK_FALSE(has_partial_folder(dir));
+
+  const std::vector<std::string> rows = test::lines(read(out / "channels.csv"));
+  // 0.2 s at 500 Hz: samples at 0, 2 ms, ..., 200 ms.
+  REQUIRE(rows.size() == 1 + 101);
+  CHECK(rows[0].rfind("time_s,head_x_m,head_y_m,head_z_m,head_qw", 0) == 0);
+  CHECK(rows[0].find("r_knee_flexion_deg") != std::string::npos);
+  CHECK(rows[0].find("kinetic_energy_J") != std::string::npos);
+  CHECK(rows.back().rfind("0.2,", 0) == 0);
+
+  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+  CHECK(summary["complete"] == true);
+  CHECK(summary["failure"].is_null());
+  for (const char* key : {"yaw_deg", "pitch_deg", "roll_deg", "angular_momentum_drift_ratio",
+                          "torso_speed_mps"})
+    CHECK(summary.contains(key));
+  CHECK(read(out / "scene.resolved.toml").find("duration_s = 0.2") != std::string::npos);
+}
+
+TEST_CASE("--set overrides a key of an array of tables by index") {
+  const fs::path out = scratch("set_index") / "roll";
+  const test::Result r = test::occsim_cli({"run", kRoll, "--out", out.string(), "--set",
+                                           "sim.duration_s=0.1", "--set",
+                                           "motion.phase.2.abduction_deg=30"});
+  REQUIRE(r.code == app::kExitOk);
+  CHECK(read(out / "scene.resolved.toml").find("abduction_deg = 30.0") != std::string::npos);
+}
+
+TEST_CASE("a bad override exits with 2, names it, and writes no run directory") {
+  const fs::path dir = scratch("bad_input");
+  const test::Result r =
+      test::occsim_cli({"run", kRoll, "--out", (dir / "roll").string(), "--set", "sim.duration_s=-1"});
+  CHECK(r.code == app::kExitBadInput);
+  CHECK(r.err ==
+        "command line: --set sim.duration_s: -1 is outside the allowed range (allowed: 1e-06 to "
+        "3600 s)\n");
+  CHECK(fs::is_empty(dir));
+}
+
+TEST_CASE("an unstable run exits with 3, names segment, quantity and time, and marks the summary") {
+  const fs::path dir = scratch("unstable");
+  const fs::path out = dir / "roll";
+  // A runaway limit of 1 rad/s is crossed as soon as the arms swing.
+  const test::Result r = test::occsim_cli({"run", kRoll, "--out", out.string(), "--set",
+                                           "sim.max_angular_speed_rad_s=1"});
+  CHECK(r.code == app::kExitUnstable);
+  CHECK(r.err.find("simulation unstable: ") != std::string::npos);
+  CHECK(r.err.find("angular speed") != std::string::npos);
+  CHECK(r.err.find("exceeds the runaway limit 1 rad/s at t = ") != std::string::npos);
+  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+  CHECK(summary["complete"] == false);
+  CHECK(summary["failure"].get<std::string>().find("at t = ") != std::string::npos);
+  CHECK(test::lines(read(out / "channels.csv")).size() > 2);
+  CHECK_FALSE(has_partial_folder(dir));
+}
+
+TEST_CASE("a rerun replaces the previous run directory as a whole") {
+  const fs::path dir = scratch("rerun");
+  const fs::path out = dir / "roll";
+  REQUIRE(test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.1"})
+              .code == app::kExitOk);
+  std::ofstream(out / "stale.txt") << "from an earlier run";
+  REQUIRE(test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.1"})
+              .code == app::kExitOk);
+  CHECK_FALSE(fs::exists(out / "stale.txt"));
+  CHECK(fs::exists(out / "summary.json"));
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  CHECK(entries == 1);
+}
+
+}  // namespace
+}  // namespace occsim
