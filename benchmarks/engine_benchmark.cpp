@@ -42,8 +42,8 @@ BENCHMARK(PassiveBodyUnderGravity)->Unit(benchmark::kMicrosecond);
 
 // Every joint driven (the spacewalk setting) plus drag on all 15 segments (swimming).
 void DrivenSwimmer(benchmark::State& state) {
-  step_scene(state, {"motion.hold_other_joints=true", "drag.enabled=true",
-                     "sim.gravity_mps2=[0, 0, 0]"});
+  step_scene(state,
+             {"motion.hold_other_joints=true", "drag.enabled=true", "sim.gravity_mps2=[0, 0, 0]"});
 }
 BENCHMARK(DrivenSwimmer)->Unit(benchmark::kMicrosecond);
 

@@ -1,7 +1,6 @@
 # engine/: the articulated body in Bullet (btMultiBody), force elements, simulation, recording.
 add_library(occsim_engine
   articulation.cpp
-  channels.cpp
   collider_shape.cpp
   fluid_drag.cpp
   fluid_drag_field.cpp

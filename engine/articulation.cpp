@@ -52,13 +52,4 @@ Articulation single_joint_articulation(const body::BodyModel& model, body::Joint
   return a;
 }
 
-std::vector<Eigen::Vector3d> rest_com_in_base_m(const Articulation& a) {
-  std::vector<Eigen::Vector3d> p(a.links.size(), Eigen::Vector3d::Zero());
-  for (std::size_t k = 1; k < a.links.size(); ++k) {
-    const Link& l = a.links[k];
-    p[k] = p[l.parent] + l.pivot_in_parent_m - l.pivot_in_child_m;
-  }
-  return p;
-}
-
 }  // namespace occsim::engine

@@ -41,7 +41,4 @@ Articulation full_body_articulation(const body::BodyModel& model);
 // to the world, the child segment hanging from it (for tests of a single joint).
 Articulation single_joint_articulation(const body::BodyModel& model, body::Joint joint);
 
-// Returns each link's centre of mass in the base frame (m), in the rest pose.
-std::vector<Eigen::Vector3d> rest_com_in_base_m(const Articulation& a);
-
 }  // namespace occsim::engine

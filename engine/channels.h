@@ -17,8 +17,6 @@ struct Channels {
   double at(std::size_t row, std::size_t column) const {
     return values[row * names.size() + column];
   }
-  // Returns the index of the named column, or -1.
-  int column(const std::string& name) const;
 };
 
 }  // namespace occsim::engine

@@ -15,9 +15,4 @@ double smith_kane_fraction_rate(double tau) {
   return 1 - std::cos(2 * M_PI * tau);
 }
 
-double smith_kane_fraction_acceleration(double tau) {
-  if (tau <= 0 || tau >= 1) return 0;
-  return 2 * M_PI * std::sin(2 * M_PI * tau);
-}
-
 }  // namespace occsim::engine

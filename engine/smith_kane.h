@@ -12,7 +12,4 @@ double smith_kane_fraction(double tau);
 // Returns d(fraction)/d(tau) at normalized time tau (zero outside [0, 1]).
 double smith_kane_fraction_rate(double tau);
 
-// Returns d^2(fraction)/d(tau)^2 at normalized time tau (zero outside [0, 1]).
-double smith_kane_fraction_acceleration(double tau);
-
 }  // namespace occsim::engine

@@ -15,8 +15,8 @@
 using namespace occsim;
 
 using test::lines;
-using test::Result;
 using test::occsim_cli;
+using test::Result;
 
 namespace {
 

@@ -40,8 +40,8 @@ bool has_partial_folder(const fs::path& dir) {
 TEST_CASE("occsim run writes channels, summary, the resolved scene and a log") {
   const fs::path dir = scratch("outputs");
   const fs::path out = dir / "roll";
-  const test::Result r = test::occsim_cli(
-      {"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.2"});
+  const test::Result r =
+      test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.2"});
   REQUIRE(r.code == app::kExitOk);
   for (const char* f : {"channels.csv", "summary.json", "scene.resolved.toml", "run.log"})
     CHECK(fs::exists(out / f));
@@ -58,25 +58,25 @@ TEST_CASE("occsim run writes channels, summary, the resolved scene and a log") {
   const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
   CHECK(summary["complete"] == true);
   CHECK(summary["failure"].is_null());
-  for (const char* key : {"yaw_deg", "pitch_deg", "roll_deg", "angular_momentum_drift_ratio",
-                          "torso_speed_mps"})
+  for (const char* key :
+       {"yaw_deg", "pitch_deg", "roll_deg", "angular_momentum_drift_ratio", "torso_speed_mps"})
     CHECK(summary.contains(key));
   CHECK(read(out / "scene.resolved.toml").find("duration_s = 0.2") != std::string::npos);
 }
 
 TEST_CASE("--set overrides a key of an array of tables by index") {
   const fs::path out = scratch("set_index") / "roll";
-  const test::Result r = test::occsim_cli({"run", kRoll, "--out", out.string(), "--set",
-                                           "sim.duration_s=0.1", "--set",
-                                           "motion.phase.2.abduction_deg=30"});
+  const test::Result r =
+      test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.1", "--set",
+                        "motion.phase.2.abduction_deg=30"});
   REQUIRE(r.code == app::kExitOk);
   CHECK(read(out / "scene.resolved.toml").find("abduction_deg = 30.0") != std::string::npos);
 }
 
 TEST_CASE("a bad override exits with 2, names it, and writes no run directory") {
   const fs::path dir = scratch("bad_input");
-  const test::Result r =
-      test::occsim_cli({"run", kRoll, "--out", (dir / "roll").string(), "--set", "sim.duration_s=-1"});
+  const test::Result r = test::occsim_cli(
+      {"run", kRoll, "--out", (dir / "roll").string(), "--set", "sim.duration_s=-1"});
   CHECK(r.code == app::kExitBadInput);
   CHECK(r.err ==
         "command line: --set sim.duration_s: -1 is outside the allowed range (allowed: 1e-06 to "
@@ -88,8 +88,8 @@ TEST_CASE("an unstable run exits with 3, names segment, quantity and time, and m
   const fs::path dir = scratch("unstable");
   const fs::path out = dir / "roll";
   // A runaway limit of 1 rad/s is crossed as soon as the arms swing.
-  const test::Result r = test::occsim_cli({"run", kRoll, "--out", out.string(), "--set",
-                                           "sim.max_angular_speed_rad_s=1"});
+  const test::Result r = test::occsim_cli(
+      {"run", kRoll, "--out", out.string(), "--set", "sim.max_angular_speed_rad_s=1"});
   CHECK(r.code == app::kExitUnstable);
   CHECK(r.err.find("simulation unstable: ") != std::string::npos);
   CHECK(r.err.find("angular speed") != std::string::npos);
@@ -104,11 +104,13 @@ TEST_CASE("an unstable run exits with 3, names segment, quantity and time, and m
 TEST_CASE("a rerun replaces the previous run directory as a whole") {
   const fs::path dir = scratch("rerun");
   const fs::path out = dir / "roll";
-  REQUIRE(test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.1"})
-              .code == app::kExitOk);
+  REQUIRE(
+      test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.1"}).code ==
+      app::kExitOk);
   std::ofstream(out / "stale.txt") << "from an earlier run";
-  REQUIRE(test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.1"})
-              .code == app::kExitOk);
+  REQUIRE(
+      test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.1"}).code ==
+      app::kExitOk);
   CHECK_FALSE(fs::exists(out / "stale.txt"));
   CHECK(fs::exists(out / "summary.json"));
   int entries = 0;

@@ -44,7 +44,8 @@ TEST_CASE("a sphere has no axis: the whole relative velocity counts, on its disc
   CHECK(F.z() == doctest::Approx(-0.5 * 1000 * 1.2 * M_PI * 0.045 * 0.045));
 }
 
-TEST_CASE("an elliptical torso presents its breadth to flow from the front, its depth from the side") {
+TEST_CASE(
+    "an elliptical torso presents its breadth to flow from the front, its depth from the side") {
   const body::EllipticalCylinder torso{0.1, 0.16, 0.3};  // half depth, half breadth, length
   CHECK(projected_area_m2(torso, {1, 0, 0}) == doctest::Approx(2 * 0.16 * 0.3));
   CHECK(projected_area_m2(torso, {0, 1, 0}) == doctest::Approx(2 * 0.1 * 0.3));
