@@ -7,6 +7,7 @@
 #include "app/channels_csv.h"
 #include "app/exit_codes.h"
 #include "app/run_directory.h"
+#include "engine/crash_report.h"
 #include "engine/run_summary.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
@@ -16,12 +17,15 @@ namespace occsim::app {
 namespace {
 
 std::string summary_json(const scenes::Scene& scene, const engine::RunResult& run,
-                         const std::vector<engine::SummaryValue>& values) {
+                         const std::vector<engine::SummaryValue>& values, double wall_s) {
   nlohmann::ordered_json j;
   j["scene"] = scene.name;
   j["complete"] = run.complete;
   j["failure"] = run.complete ? nlohmann::ordered_json() : nlohmann::ordered_json(run.failure);
-  j["simulated_s"] = static_cast<double>(run.statistics.steps) * scene.sim.time_step_s;
+  j["sim_time_s"] = static_cast<double>(run.statistics.steps) * scene.sim.time_step_s;
+  j["steps"] = run.statistics.steps;
+  j["settle_steps"] = run.statistics.settle_steps;
+  j["wall_time_s"] = wall_s;
   for (const engine::SummaryValue& v : values)
     j[v.name] = v.value ? nlohmann::ordered_json(*v.value) : nlohmann::ordered_json();
   return j.dump(2) + "\n";
@@ -54,13 +58,18 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
 
   const auto start = std::chrono::steady_clock::now();
-  const engine::RunResult run = engine::simulate(*a->world, a->elements, a->settings);
+  engine::RunResult run = engine::simulate(*a->world, a->elements, a->settings);
+  std::vector<engine::SummaryValue> values = engine::run_summary(run, a->motion);
+  if (scene.output.crash) {
+    const std::vector<engine::SummaryValue> crash = engine::add_crash_channels(run.channels);
+    values.insert(values.end(), crash.begin(), crash.end());
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   RunDirectory dir(o.out_dir.empty() ? "runs/" + scene.name : o.out_dir);
   dir.write("channels.csv", channels_csv(run.channels));
-  dir.write("summary.json", summary_json(scene, run, engine::run_summary(run, a->motion)));
+  dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log", run_log(o, scene, subject, *a, run, wall_s));
   dir.commit();

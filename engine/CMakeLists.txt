@@ -1,19 +1,28 @@
 # engine/: the articulated body in Bullet (btMultiBody), force elements, simulation, recording.
 add_library(occsim_engine
   articulation.cpp
+  channels.cpp
+  belt.cpp
+  cfc_filter.cpp
   collider_shape.cpp
+  contact.cpp
+  crash_report.cpp
   fluid_drag.cpp
   fluid_drag_field.cpp
   joint_drive.cpp
+  injury_criteria.cpp
   joint_angles.cpp
   joint_resistance.cpp
   maneuver.cpp
   passive_joints.cpp
+  pulse.cpp
   recorder.cpp
   run_summary.cpp
   simulation.cpp
   smith_kane.cpp
+  section_load.cpp
   so3.cpp
+  solid_support.cpp
   uniform_field.cpp
   whole_body_motion.cpp
   world.cpp

@@ -17,6 +17,14 @@ struct Channels {
   double at(std::size_t row, std::size_t column) const {
     return values[row * names.size() + column];
   }
+  // Returns the index of the named column, or -1.
+  int column(const std::string& name) const;
+  // Returns the named column's values (empty if there is no such column).
+  std::vector<double> column_values(const std::string& name) const;
+  // Appends a column (one value per row).
+  void add_column(const std::string& name, const std::vector<double>& column_values);
+  // Replaces the values of an existing column.
+  void set_column(int column, const std::vector<double>& column_values);
 };
 
 }  // namespace occsim::engine

@@ -1,11 +1,16 @@
-// Samples a run into channels: per segment position, orientation, velocity, angular velocity
-// and acceleration (W frame); per joint anatomical angles and applied torques; whole-body
-// centre of mass, linear and angular momentum about it and kinetic energy.
+// Samples a run into channels: per segment displacement from the first sample (in the vehicle
+// frame: the excursion), orientation, velocity, angular velocity and acceleration (W frame); per
+// joint anatomical angles and applied torques; whole-body centre of mass, linear and angular
+// momentum about it and kinetic energy; the force elements' own channels; the crash group.
 #pragma once
+
+#include <functional>
+#include <memory>
 
 #include "engine/articulation.h"
 #include "engine/body_state.h"
 #include "engine/channels.h"
+#include "engine/force_element.h"
 
 namespace occsim::engine {
 
@@ -14,26 +19,47 @@ struct ChannelGroups {
   bool segments = true;
   bool joints = true;
   bool whole_body = true;
+  // Vehicle pulse, unfiltered accelerometers (head, upper torso, lower torso) and section loads
+  // (upper neck, lumbar) for the crash criteria.
+  bool crash = false;
+};
+
+// What one integration step did: the state it started from, the loads applied during it and
+// the accelerations they produced (per link, W).
+struct StepRecord {
+  const BodyState& before;
+  const Loads& loads;
+  const std::vector<Eigen::Vector3d>& accel_W_mps2;
+  const std::vector<Eigen::Vector3d>& alpha_W_rad_s2;
 };
 
 class Recorder {
  public:
-  // Prepares the channel names of an articulation for the chosen groups.
-  Recorder(const Articulation& a, ChannelGroups groups);
-  // Appends one sample. accel_W_mps2 holds each link's centre-of-mass acceleration over the last
-  // step; joint_torque_C_Nm the joint torques applied in it.
-  void sample(const BodyState& s, const std::vector<Eigen::Vector3d>& accel_W_mps2,
-              const Loads& loads);
-  // Replaces the accelerations of the last sample (for t = 0, known only after the first step).
-  void set_last_accelerations(const std::vector<Eigen::Vector3d>& accel_W_mps2);
+  // Prepares the channels of an articulation for the chosen groups, the elements' channels, and
+  // (for accelerometers) the acceleration of W in inertial space as a function of time.
+  Recorder(const Articulation& a, ChannelGroups groups,
+           const std::vector<std::unique_ptr<ForceElement>>& elements,
+           std::function<Eigen::Vector3d(double)> frame_accel_W_mps2);
+  // Appends one sample of state s, reached by the step `step`.
+  void sample(const BodyState& s, const StepRecord& step);
   // Returns the recorded channels.
   const Channels& channels() const { return channels_; }
 
  private:
   const Articulation& articulation_;
   ChannelGroups groups_;
+  const std::vector<std::unique_ptr<ForceElement>>& elements_;
+  std::function<Eigen::Vector3d(double)> frame_accel_W_mps2_;
   Channels channels_;
   std::vector<int> segment_order_;  // link index of each segment, in body::all_segments() order
+  std::vector<Eigen::Vector3d> p_start_W_m_;  // per link, at the first sample
+  std::vector<int> accelerometer_links_;      // head, upper torso, lower torso
+  std::vector<int> section_links_;            // children of the neck and lumbar joints
+  std::vector<int> knee_links_;               // the shanks, whose joint centre is the knee
+  std::vector<Eigen::Vector3d> knee_start_W_m_;
+
+  // Returns the centre of link k's joint to its parent, in W.
+  Eigen::Vector3d joint_centre_W(const BodyState& s, int k) const;
 };
 
 }  // namespace occsim::engine

@@ -66,32 +66,74 @@ class StatisticsGatherer {
 
 }  // namespace
 
+namespace {
+
+// Time constant of the drag that brings the body to rest while it settles (MADYMO-style
+// equilibrium pre-simulation): -m v / tau on every segment, far inside explicit stability
+// (dt / tau = 0.002 at dt = 1e-4 s), and absent once the run proper starts.
+constexpr double kSettleDragTimeConstantS = 0.05;
+
+// Returns the number of settling steps: steps from t = -settle_max_s until the kinetic energy
+// falls below the threshold (checked every 1 ms), then moves the clock to t = 0.
+long settle(World& world, std::vector<std::unique_ptr<ForceElement>>& elements,
+            const SimulationSettings& settings, double& energy_J) {
+  const Articulation& a = world.articulation();
+  const long max_steps = std::lround(settings.settle_max_s / world.time_step_s());
+  const long check_every = std::max(1L, std::lround(1e-3 / world.time_step_s()));
+  world.set_time(-settings.settle_max_s);
+  Loads loads = Loads::zero(a.links.size());
+  long n = 0;
+  energy_J = whole_body_motion(a, world.state()).kinetic_energy_J;
+  for (; n < max_steps; ++n) {
+    loads.clear();
+    for (auto& e : elements) e->add_loads(world.state(), loads);
+    for (std::size_t k = 0; k < a.links.size(); ++k)
+      loads.force_W_N[k] -=
+          a.links[k].mass_kg * world.state().links[k].v_WScm_mps / kSettleDragTimeConstantS;
+    world.step(loads);
+    if (n % check_every == check_every - 1) {
+      energy_J = whole_body_motion(a, world.state()).kinetic_energy_J;
+      if (n > check_every * 10 && energy_J < settings.settle_energy_J) break;
+    }
+  }
+  world.set_time(0);
+  return n;
+}
+
+}  // namespace
+
 RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& elements,
                    const SimulationSettings& settings) {
   const Articulation& a = world.articulation();
   const double dt = world.time_step_s();
-  const long steps = std::lround(settings.duration_s / dt);
-  Recorder recorder(a, settings.channels);
-  StatisticsGatherer gatherer(a, world.state());
   RunResult result;
+  double settle_energy = 0;
+  const long settle_steps =
+      settings.settle_max_s > 0 ? settle(world, elements, settings, settle_energy) : 0;
+  const long steps = std::lround(settings.duration_s / dt);
+  Recorder recorder(a, settings.channels, elements, settings.frame_accel_W_mps2);
+  StatisticsGatherer gatherer(a, world.state());
+  gatherer.statistics().settle_steps = settle_steps;
+  gatherer.statistics().settle_end_kinetic_energy_J = settle_energy;
 
   Loads loads = Loads::zero(a.links.size());
-  std::vector<Eigen::Vector3d> accel(a.links.size(), Eigen::Vector3d::Zero());
-  std::vector<Eigen::Vector3d> previous_velocity(a.links.size());
+  std::vector<Eigen::Vector3d> accel(a.links.size()), alpha(a.links.size());
+  BodyState before;
   for (long n = 0; n < steps; ++n) {
     loads.clear();
     for (auto& e : elements) e->add_loads(world.state(), loads);
-    if (n % settings.steps_per_sample == 0) {
-      recorder.sample(world.state(), accel, loads);
-      gatherer.sampled(world.state());
-    }
-    for (std::size_t k = 0; k < a.links.size(); ++k)
-      previous_velocity[k] = world.state().links[k].v_WScm_mps;
+    before = world.state();
     world.step(loads);
-    for (std::size_t k = 0; k < a.links.size(); ++k)
-      accel[k] = (world.state().links[k].v_WScm_mps - previous_velocity[k]) / dt;
-    // The acceleration at t = 0 is the first step's.
-    if (n == 0) recorder.set_last_accelerations(accel);
+    for (std::size_t k = 0; k < a.links.size(); ++k) {
+      accel[k] = (world.state().links[k].v_WScm_mps - before.links[k].v_WScm_mps) / dt;
+      alpha[k] = (world.state().links[k].w_WS_rad_s - before.links[k].w_WS_rad_s) / dt;
+    }
+    const StepRecord step{before, loads, accel, alpha};
+    // The first row (t = 0) shows the first step's accelerations and loads.
+    if (n == 0) {
+      recorder.sample(before, step);
+      gatherer.sampled(before);
+    }
     ++gatherer.statistics().steps;
     result.failure = find_runaway(a, world.state(), settings.limits);
     if (!result.failure.empty()) {
@@ -99,13 +141,10 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
       break;
     }
     gatherer.observe(world.state());
-  }
-  if (result.complete && steps % settings.steps_per_sample == 0) {
-    // The final instant is a sample too; its loads are those that would act next.
-    loads.clear();
-    for (auto& e : elements) e->add_loads(world.state(), loads);
-    recorder.sample(world.state(), accel, loads);
-    gatherer.sampled(world.state());
+    if ((n + 1) % settings.steps_per_sample == 0) {
+      recorder.sample(world.state(), step);
+      gatherer.sampled(world.state());
+    }
   }
   result.channels = recorder.channels();
   result.statistics = std::move(gatherer.statistics());

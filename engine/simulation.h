@@ -2,6 +2,7 @@
 // instability and gather the whole-body statistics of the summary.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,11 +25,21 @@ struct SimulationSettings {
   int steps_per_sample = 10;
   ChannelGroups channels;
   RunawayLimits limits;
+  // Before t = 0 the body may settle (under the elements, which see negative times: no pulse,
+  // no belts yet) for up to settle_max_s, until its kinetic energy falls below settle_energy_J.
+  double settle_max_s = 0;
+  double settle_energy_J = 0.05;
+  // Acceleration of W in inertial space at time t (the vehicle's), for accelerometer channels.
+  std::function<Eigen::Vector3d(double)> frame_accel_W_mps2 = [](double) {
+    return Eigen::Vector3d::Zero().eval();
+  };
 };
 
 // Extremes and end points gathered every step, for summary.json.
 struct RunStatistics {
-  long steps = 0;
+  long steps = 0;          // after settling
+  long settle_steps = 0;   // before t = 0
+  double settle_end_kinetic_energy_J = 0;
   double max_angular_momentum_Nms = 0;          // max over time of |L| about the centre of mass
   double max_segment_angular_momentum_Nms = 0;  // max over time of sum |L_i|
   double max_linear_momentum_Ns = 0;

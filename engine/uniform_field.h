@@ -1,5 +1,6 @@
-// A uniform acceleration field acting on every segment's mass: gravity (and, in the vehicle
-// frame, the pseudo-force of the vehicle's acceleration).
+// The uniform field acting on every segment's mass in the scene frame: gravity and, when the
+// scene frame is a decelerating vehicle, the pseudo-force -m a_vehicle(t) (exact for a
+// translational pulse).
 #pragma once
 
 #include <Eigen/Core>
@@ -7,19 +8,23 @@
 
 #include "engine/articulation.h"
 #include "engine/force_element.h"
+#include "engine/pulse.h"
 
 namespace occsim::engine {
 
 class UniformField : public ForceElement {
  public:
-  // A field of constant acceleration g_W (m/s^2, W frame) on the articulation's segments.
-  UniformField(const Articulation& a, const Eigen::Vector3d& g_W_mps2);
-  // Adds m_k g to every link.
+  // Gravity g_W (m/s^2, W frame) and the vehicle pulse (nullptr: W is inertial).
+  UniformField(const Articulation& a, const Eigen::Vector3d& g_W_mps2, const Pulse* pulse);
+  // Adds m_k (g - a_vehicle(t)) to every link.
   void add_loads(const BodyState& state, Loads& loads) override;
+  // Returns the acceleration of W (the vehicle) at time t, m/s^2 in W.
+  Eigen::Vector3d frame_acceleration_W_mps2(double t_s) const;
 
  private:
   std::vector<double> mass_kg_;
   Eigen::Vector3d g_W_mps2_;
+  const Pulse* pulse_;
 };
 
 }  // namespace occsim::engine

@@ -145,8 +145,14 @@ void World::step(const Loads& loads) {
   bullet_->world.stepSimulation(time_step_s_, 0);
   ++steps_;
   // Counting steps keeps sample times exact multiples of the step (no summed round-off).
-  state_.time_s = static_cast<double>(steps_) * time_step_s_;
+  state_.time_s = time_origin_s_ + static_cast<double>(steps_) * time_step_s_;
   refresh_state();
+}
+
+void World::set_time(double t_s) {
+  time_origin_s_ = t_s;
+  steps_ = 0;
+  state_.time_s = t_s;
 }
 
 void World::refresh_state() {

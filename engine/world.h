@@ -47,6 +47,8 @@ class World {
   double time_step_s() const { return time_step_s_; }
   // Applies the loads for one time step, advances the dynamics and refreshes the state.
   void step(const Loads& loads);
+  // Sets the clock (s): later steps count from it.
+  void set_time(double t_s);
 
  private:
   struct Bullet;
@@ -57,6 +59,7 @@ class World {
   std::unique_ptr<Bullet> bullet_;
   BodyState state_;
   long steps_ = 0;
+  double time_origin_s_ = 0;
 };
 
 }  // namespace occsim::engine

@@ -17,6 +17,7 @@ configure_file(embedded_assets_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_
 add_library(occsim_scenes
   anthropometry_file.cpp
   assembly.cpp
+  belt_landmarks.cpp
   builtin_subjects.cpp
   embedded_assets.cpp
   input_error.cpp
@@ -24,6 +25,7 @@ add_library(occsim_scenes
   scene_overrides.cpp
   scene_writer.cpp
   toml_reader.cpp
+  vehicle_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets_data.cpp
 )
 target_include_directories(occsim_scenes PUBLIC ${PROJECT_SOURCE_DIR})

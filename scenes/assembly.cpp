@@ -1,16 +1,22 @@
 #include "scenes/assembly.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
+#include <stdexcept>
 
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
 #include "body/whole_body.h"
+#include "engine/belt.h"
+#include "engine/contact.h"
 #include "engine/fluid_drag_field.h"
 #include "engine/joint_angles.h"
 #include "engine/joint_drive.h"
 #include "engine/passive_joints.h"
+#include "engine/solid_support.h"
 #include "engine/uniform_field.h"
+#include "scenes/belt_landmarks.h"
 #include "scenes/builtin_subjects.h"
 
 namespace occsim::scenes {
@@ -32,12 +38,24 @@ std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
     const body::BodyModel& model, const OccupantSpec& o) {
   const body::BodyPose pose = body::hanavan_pose(model, *body::named_posture(o.posture, model));
   std::array<Eigen::Vector3d, body::kJointCount> angles;
+  // Orientation of each segment in B as the chain builds it (the torso and head stay as Hanavan
+  // has them); parents come before children in all_joints().
+  std::array<Eigen::Matrix3d, body::kSegmentCount> R_BS;
+  for (body::Segment s : body::all_segments()) R_BS[body::index_of(s)] = pose[body::index_of(s)].R_BS;
   for (body::Joint j : body::all_joints()) {
     const int i = body::index_of(j);
-    const Eigen::Matrix3d R_PC = pose[body::index_of(body::parent_of(j))].R_BS.transpose() *
-                                 pose[body::index_of(body::child_of(j))].R_BS;
-    angles[i] =
-        o.joint_angles_rad[i] ? *o.joint_angles_rad[i] : engine::anatomical_angles_rad(j, R_PC);
+    const int parent = body::index_of(body::parent_of(j));
+    const int child = body::index_of(body::child_of(j));
+    // Hanavan's postures set only each limb's long axis (his limbs are solids of revolution, and
+    // his transformation's turn about the axis is arbitrary): the joint takes the swing from its
+    // zero pose to that axis, with no twist.
+    const Eigen::Vector3d axis_P = R_BS[parent].transpose() * pose[child].R_BS.col(2);
+    const Eigen::Matrix3d R_zero = engine::zero_rotation(j);
+    const Eigen::Matrix3d R_PC =
+        Eigen::Quaterniond::FromTwoVectors(R_zero.col(2), axis_P).toRotationMatrix() * R_zero;
+    angles[i] = o.joint_angles_rad[i] ? *o.joint_angles_rad[i]
+                                      : engine::anatomical_angles_rad(j, R_PC);
+    R_BS[child] = R_BS[parent] * engine::relative_rotation(j, angles[i]);
   }
   return angles;
 }
@@ -49,6 +67,68 @@ Eigen::Matrix3d orientation_from_roll_pitch_yaw(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
+namespace {
+
+// Returns the smallest signed distance (m) from the plane of `surface` to the given segments'
+// solids (negative: penetration).
+double clearance_m(const body::BodyModel& model, const engine::World& world,
+                   const engine::ContactSurface& surface,
+                   std::initializer_list<body::Segment> segments) {
+  double d = INFINITY;
+  const engine::Articulation& a = world.articulation();
+  for (body::Segment s : segments) {
+    const engine::LinkState& ls = world.state().links[a.link_of(s)];
+    const Eigen::Vector3d r = ls.R_WS * engine::support_point_m(
+                                            model.segment(s).solid,
+                                            -(ls.R_WS.transpose() * surface.normal_W));
+    d = std::min(d, surface.normal_W.dot(ls.p_WScm_m + r - surface.point_W_m));
+  }
+  return d;
+}
+
+const engine::ContactSurface& surface_named(const Scene& scene, const std::string& name) {
+  for (const engine::ContactSurface& s : scene.surfaces)
+    if (s.name == name) return s;
+  throw std::logic_error("surface " + name + " checked by the parser is missing");
+}
+
+std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const Assembly& a) {
+  std::vector<engine::BeltSpec> belts;
+  for (const BeltFileSpec& b : scene.belts) {
+    engine::BeltSpec spec = b.spec;
+    spec.points.push_back({-1, b.from_W_m});
+    for (const BeltBodyPoint& p : b.through) {
+      if (p.landmark.empty()) {
+        spec.points.push_back({a.articulation.link_of(p.segment), p.point_m});
+      } else {
+        const BeltLandmark l = *belt_landmark(a.model, p.landmark);
+        spec.points.push_back({a.articulation.link_of(l.segment), l.point_m});
+      }
+    }
+    spec.points.push_back({-1, b.to_W_m});
+    belts.push_back(std::move(spec));
+  }
+  return belts;
+}
+
+}  // namespace
+
+Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engine::World& world,
+                                       const engine::ContactSurface& cushion,
+                                       const engine::ContactSurface& back, double gap_m) {
+  using body::Segment;
+  const double to_cushion =
+      gap_m - clearance_m(model, world, cushion,
+                          {Segment::lower_torso, Segment::r_thigh, Segment::l_thigh});
+  const double to_back =
+      gap_m - clearance_m(model, world, back, {Segment::lower_torso, Segment::upper_torso});
+  // Solve n_c . t = to_cushion and n_b . t = to_back for t = (tx, 0, tz).
+  Eigen::Matrix2d n;
+  n << cushion.normal_W.x(), cushion.normal_W.z(), back.normal_W.x(), back.normal_W.z();
+  const Eigen::Vector2d t = n.fullPivLu().solve(Eigen::Vector2d(to_cushion, to_back));
+  return {t.x(), 0, t.y()};
+}
+
 std::unique_ptr<Assembly> assemble(const Scene& scene) {
   auto a = std::make_unique<Assembly>();
   a->model = body::design_body(occupant_anthropometry(scene.occupant, scene.file).anthropometry);
@@ -58,14 +138,36 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
   a->pose = engine::initial_pose_from_angles(
       a->articulation, angles, orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad),
       scene.occupant.position_m);
+  if (scene.occupant.placement == "seat") {
+    const engine::World trial(a->model, a->articulation, a->pose, scene.sim.time_step_s, false);
+    a->pose.p_W_base_m += seat_placement_shift_m(
+        a->model, trial, surface_named(scene, scene.occupant.seat_cushion),
+        surface_named(scene, scene.occupant.seat_back), scene.occupant.seat_gap_m);
+  }
   a->motion = engine::PrescribedMotion(scene.motion, angles);
   a->world = std::make_unique<engine::World>(a->model, a->articulation, a->pose,
                                              scene.sim.time_step_s, scene.sim.colliders);
-  if (scene.sim.gravity_mps2 != Eigen::Vector3d::Zero())
+  a->pulse = engine::Pulse(scene.pulse.spec);
+  const bool has_pulse = scene.pulse.spec.shape != engine::PulseShape::none;
+  if (scene.sim.gravity_mps2 != Eigen::Vector3d::Zero() || has_pulse) {
+    auto field = std::make_unique<engine::UniformField>(
+        a->articulation, scene.sim.gravity_mps2, has_pulse ? &a->pulse : nullptr);
+    const engine::UniformField* f = field.get();
+    a->settings.frame_accel_W_mps2 = [f](double t) { return f->frame_acceleration_W_mps2(t); };
+    a->elements.push_back(std::move(field));
+  }
+  std::array<engine::JointResistance, body::kJointCount> joints = scene.joints;
+  if (scene.occupant.neutral == "initial")
+    for (body::Joint j : body::all_joints())
+      for (int axis = 0; axis < 3; ++axis)
+        joints[body::index_of(j)].axes[axis].neutral_rad = angles[body::index_of(j)][axis];
+  a->elements.push_back(std::make_unique<engine::PassiveJoints>(a->articulation, joints, a->motion));
+  if (!scene.surfaces.empty())
     a->elements.push_back(
-        std::make_unique<engine::UniformField>(a->articulation, scene.sim.gravity_mps2));
-  a->elements.push_back(
-      std::make_unique<engine::PassiveJoints>(a->articulation, scene.joints, a->motion));
+        std::make_unique<engine::Contacts>(a->model, a->articulation, scene.surfaces,
+                                           scene.sim.time_step_s));
+  if (!scene.belts.empty())
+    a->elements.push_back(std::make_unique<engine::Belts>(belt_specs(scene, *a)));
   a->elements.push_back(
       std::make_unique<engine::JointDrives>(a->articulation, a->motion, scene.sim.time_step_s));
   if (scene.drag.enabled)
@@ -76,6 +178,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
       static_cast<int>(std::lround(1.0 / (scene.sim.sample_rate_hz * scene.sim.time_step_s)));
   a->settings.channels = scene.output;
   a->settings.limits = scene.sim.limits;
+  a->settings.settle_max_s = scene.settle.max_s;
+  a->settings.settle_energy_J = scene.settle.energy_J;
   return a;
 }
 

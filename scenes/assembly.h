@@ -21,8 +21,9 @@ namespace occsim::scenes {
 // subject. Throws InputError (naming `scene_file`) for an unknown subject or a bad file.
 AnthropometryFile occupant_anthropometry(const OccupantSpec& o, const std::string& scene_file);
 
-// Returns the initial anatomical angles of every joint (rad): the named posture's, replaced
-// where the scene sets occupant.joint_angles_deg. The posture must exist.
+// Returns the initial anatomical angles of every joint (rad): the named posture's (each limb's
+// long axis as Hanavan places it, reached from the joint's zero by a swing without twist),
+// replaced where the scene sets occupant.joint_angles_deg. The posture must exist.
 std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
     const body::BodyModel& model, const OccupantSpec& o);
 
@@ -32,6 +33,7 @@ Eigen::Matrix3d orientation_from_roll_pitch_yaw(const Eigen::Vector3d& roll_pitc
 // Everything a run of a scene needs, built from a valid scene.
 struct Assembly {
   body::BodyModel model;
+  engine::Pulse pulse;  // the vehicle's (no pulse: W is inertial)
   engine::Articulation articulation;
   engine::InitialPose pose;
   engine::PrescribedMotion motion;
@@ -39,6 +41,13 @@ struct Assembly {
   std::vector<std::unique_ptr<engine::ForceElement>> elements;
   engine::SimulationSettings settings;
 };
+
+// Returns the translation (W, m) that puts a body, posed as in `world`, on the seat: its lower
+// torso and thighs `gap_m` above the cushion plane and its torsos `gap_m` in front of the back
+// plane, moving only in x and z.
+Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engine::World& world,
+                                       const engine::ContactSurface& cushion,
+                                       const engine::ContactSurface& back, double gap_m);
 
 // Returns the assembled run of a valid scene (see parse_scene).
 std::unique_ptr<Assembly> assemble(const Scene& scene);

@@ -6,11 +6,15 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "body/segment.h"
+#include "engine/belt.h"
+#include "engine/contact.h"
 #include "engine/fluid_drag.h"
 #include "engine/joint_resistance.h"
 #include "engine/maneuver.h"
+#include "engine/pulse.h"
 #include "engine/recorder.h"
 #include "engine/simulation.h"
 
@@ -24,6 +28,15 @@ struct OccupantSpec {
   // Initial anatomical angles replacing the posture's, per joint (rad); unset joints keep it.
   std::array<std::optional<Eigen::Vector3d>, body::kJointCount> joint_angles_rad;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // lower torso centre of mass in W
+  // "seat": x and z of position_m are replaced so that the body rests on the seat_cushion and
+  // against the seat_back surfaces with a gap of seat_gap_m ("free": position_m as given).
+  std::string placement = "free";
+  std::string seat_cushion = "seat_cushion";
+  std::string seat_back = "seat_back";
+  double seat_gap_m = 0.005;
+  // "anatomical": joint resistance is neutral in the standing posture (the file's neutral_deg);
+  // "initial": every neutral angle is the initial posture's (a relaxed seated occupant).
+  std::string neutral = "anatomical";
   // Orientation of the body frame B in W: R = Rz(yaw) Ry(pitch) Rx(roll), (roll, pitch, yaw).
   Eigen::Vector3d orientation_rad = Eigen::Vector3d::Zero();
 };
@@ -44,6 +57,32 @@ struct DragSpec {
   DragSpec() { segments.fill(true); }
 };
 
+struct PulseFileSpec {
+  engine::PulseSpec spec;     // table samples filled from `table` when given
+  std::string table;          // CSV file as written in the scene ("" for an analytic shape)
+  std::string table_path;     // resolved against the scene's folder
+};
+
+struct SettleSpec {
+  double max_s = 0;           // settling time allowed before t = 0 (0: no settling)
+  double energy_J = 0.05;     // settled when the kinetic energy falls below this
+};
+
+// A body point of a belt: a named landmark on a segment's solid or a point in its frame.
+struct BeltBodyPoint {
+  body::Segment segment{};
+  std::string landmark;       // "right_shoulder", ..., or "" when point_m is used
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
+};
+
+struct BeltFileSpec {
+  std::string name;
+  Eigen::Vector3d from_W_m = Eigen::Vector3d::Zero();  // first anchor (retractor side)
+  Eigen::Vector3d to_W_m = Eigen::Vector3d::Zero();    // last anchor (buckle)
+  std::vector<BeltBodyPoint> through;                  // body points in order
+  engine::BeltSpec spec;     // webbing, slack, retractor, pretensioner, load limiter, span names
+};
+
 struct Scene {
   std::string file;  // where it was read from
   std::string name;  // scene.name, or the file's stem
@@ -53,6 +92,12 @@ struct Scene {
   std::array<engine::JointResistance, body::kJointCount> joints;
   engine::Maneuver motion;
   DragSpec drag;
+  PulseFileSpec pulse;
+  SettleSpec settle;
+  std::vector<engine::ContactSurface> surfaces;
+  std::vector<double> surface_tilt_deg;  // as written (the normals already include the tilt)
+  std::vector<Eigen::Vector3d> surface_normal_as_written;
+  std::vector<BeltFileSpec> belts;
   engine::ChannelGroups output;
 };
 

@@ -12,6 +12,7 @@
 #include "scenes/embedded_assets.h"
 #include "scenes/scene_overrides.h"
 #include "scenes/toml_reader.h"
+#include "scenes/vehicle_file.h"
 
 namespace occsim::scenes {
 namespace {
@@ -81,7 +82,8 @@ class SceneReader {
     Scene s;
     s.file = file_;
     s.joints = default_joint_resistance();
-    in_.check_keys(root, "", {"scene", "occupant", "sim", "joints", "motion", "drag", "output"});
+    in_.check_keys(root, "", {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse",
+                              "settle", "surface", "belt", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -91,6 +93,10 @@ class SceneReader {
     joints(in_.table(root, "", "joints"), s.joints);
     motion(in_.table(root, "", "motion"), s.motion);
     drag(in_.table(root, "", "drag"), s.drag);
+    read_pulse(in_, in_.table(root, "", "pulse"), file_, s.pulse);
+    read_settle(in_, in_.table(root, "", "settle"), s.settle);
+    read_surfaces(in_, root.get("surface"), s);
+    read_belts(in_, root.get("belt"), s.belts);
     output(in_.table(root, "", "output"), s.output);
     in_.throw_if_any();
     check_with_body(root, s);
@@ -137,7 +143,13 @@ class SceneReader {
     const std::string k = "occupant";
     in_.check_keys(t, k,
                    {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
-                    "orientation_deg"});
+                    "orientation_deg", "placement", "seat_cushion", "seat_back", "seat_gap_m",
+                    "neutral"});
+    o.placement = in_.choice(t, k, "placement", o.placement, {"free", "seat"});
+    o.seat_cushion = in_.text(t, k, "seat_cushion", o.seat_cushion);
+    o.seat_back = in_.text(t, k, "seat_back", o.seat_back);
+    o.seat_gap_m = in_.number(t, k, "seat_gap_m", o.seat_gap_m, {0, 0.5, "m"});
+    o.neutral = in_.choice(t, k, "neutral", o.neutral, {"anatomical", "initial"});
     o.subject = in_.text(t, k, "subject", o.subject);
     o.anthropometry = in_.text(t, k, "anthropometry", o.anthropometry);
     if (!o.anthropometry.empty()) {
@@ -263,7 +275,7 @@ class SceneReader {
   void output(const toml::table& t, engine::ChannelGroups& g) {
     in_.check_keys(t, "output", {"channels"});
     if (!t.contains("channels")) return;
-    g = {false, false, false};
+    g = {false, false, false, false};
     for (const std::string& n : in_.strings(t, "output", "channels", {})) {
       if (n == "segments")
         g.segments = true;
@@ -271,9 +283,12 @@ class SceneReader {
         g.joints = true;
       else if (n == "whole_body")
         g.whole_body = true;
+      else if (n == "crash")
+        g.crash = true;
       else
         in_.error(t.get("channels"), "output.channels",
-                  "\"" + n + "\" is not a channel group (allowed: segments, joints, whole_body)");
+                  "\"" + n +
+                      "\" is not a channel group (allowed: segments, joints, whole_body, crash)");
     }
   }
 
@@ -305,6 +320,16 @@ class SceneReader {
       if (!extra_.empty()) throw InputError(extra_);
       return;
     }
+    if (s.occupant.placement == "seat")
+      for (const std::string* name : {&s.occupant.seat_cushion, &s.occupant.seat_back}) {
+        bool found = false;
+        for (const engine::ContactSurface& surface : s.surfaces) found |= surface.name == *name;
+        if (!found)
+          in_.error(occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion"),
+                    name == &s.occupant.seat_back ? "occupant.seat_back" : "occupant.seat_cushion",
+                    "\"" + *name + "\" is not a [[surface]] name (allowed: the names of the "
+                    "scene's surfaces, for placement = \"seat\")");
+      }
     if (!body::named_posture(s.occupant.posture, model)) {
       in_.error(occ.get("posture"), "occupant.posture",
                 "\"" + s.occupant.posture +

@@ -144,6 +144,20 @@ std::string TomlReader::text(const toml::table& t, const std::string& prefix, st
   return *node->value<std::string>();
 }
 
+std::string TomlReader::choice(const toml::table& t, const std::string& prefix,
+                               std::string_view key, const std::string& fallback,
+                               std::initializer_list<std::string_view> allowed) {
+  const std::string value = text(t, prefix, key, fallback);
+  std::string list;
+  for (std::string_view a : allowed) {
+    if (value == a) return value;
+    list += (list.empty() ? "" : ", ") + std::string(a);
+  }
+  error(t.get(key), dotted(prefix, key),
+        "\"" + value + "\" is not allowed (allowed: " + list + ")");
+  return fallback;
+}
+
 Eigen::Vector3d TomlReader::vector3(const toml::table& t, const std::string& prefix,
                                     std::string_view key, const Eigen::Vector3d& fallback,
                                     const Range& r) {
@@ -170,6 +184,32 @@ Eigen::Vector3d TomlReader::vector3(const toml::table& t, const std::string& pre
     v[static_cast<int>(i)] = *value;
   }
   return v;
+}
+
+std::vector<double> TomlReader::numbers(const toml::table& t, const std::string& prefix,
+                                        std::string_view key, const std::vector<double>& fallback,
+                                        const Range& r) {
+  const toml::node* node = t.get(key);
+  if (node == nullptr) return fallback;
+  const toml::array* array = node->as_array();
+  const std::string k = dotted(prefix, key);
+  if (array == nullptr) {
+    error(node, k, shown(*node) + " is not an array of numbers (allowed: [a, b, ...], each " +
+                       describe(r) + ")");
+    return fallback;
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& e = *array->get(i);
+    const std::optional<double> value = e.is_number() ? e.value<double>() : std::nullopt;
+    if (!value || !(*value >= r.min && *value <= r.max)) {
+      error(node, k, "element " + std::to_string(i + 1) + " = " + shown(e) +
+                         " is not a number in the allowed range (allowed: " + describe(r) + ")");
+      return fallback;
+    }
+    out.push_back(*value);
+  }
+  return out;
 }
 
 std::vector<std::string> TomlReader::strings(const toml::table& t, const std::string& prefix,

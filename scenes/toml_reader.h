@@ -56,9 +56,15 @@ class TomlReader {
   // Returns the string at `key`, `fallback` if absent.
   std::string text(const toml::table& t, const std::string& prefix, std::string_view key,
                    const std::string& fallback);
+  // Returns the string at `key` if it is one of `allowed`, `fallback` if absent.
+  std::string choice(const toml::table& t, const std::string& prefix, std::string_view key,
+                     const std::string& fallback, std::initializer_list<std::string_view> allowed);
   // Returns the array of three numbers at `key`, `fallback` if absent, each within r.
   Eigen::Vector3d vector3(const toml::table& t, const std::string& prefix, std::string_view key,
                           const Eigen::Vector3d& fallback, const Range& r);
+  // Returns the array of numbers at `key` (each within r), `fallback` if absent.
+  std::vector<double> numbers(const toml::table& t, const std::string& prefix, std::string_view key,
+                              const std::vector<double>& fallback, const Range& r);
   // Returns the array of strings at `key`, `fallback` if absent.
   std::vector<std::string> strings(const toml::table& t, const std::string& prefix,
                                    std::string_view key, const std::vector<std::string>& fallback);

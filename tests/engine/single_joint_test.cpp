@@ -43,7 +43,7 @@ void run(Rig& rig, const Eigen::Matrix3d& R_W_upper_arm, const Eigen::Vector3d& 
   std::array<JointResistance, body::kJointCount> resistance{};
   resistance[body::index_of(Joint::r_elbow)] = elbow;
   const PrescribedMotion no_motion;
-  UniformField field(rig.a, gravity);
+  UniformField field(rig.a, gravity, nullptr);
   PassiveJoints joints(rig.a, resistance, no_motion);
   Loads loads = Loads::zero(rig.a.links.size());
   for (long n = 0; n < std::lround(duration_s / dt); ++n) {

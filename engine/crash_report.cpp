@@ -1,0 +1,127 @@
+#include "engine/crash_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "engine/cfc_filter.h"
+#include "engine/injury_criteria.h"
+
+namespace occsim::engine {
+namespace {
+
+std::optional<double> peak(const std::vector<double>& x, double scale = 1) {
+  if (x.empty()) return std::nullopt;
+  return scale * *std::max_element(x.begin(), x.end());
+}
+
+std::vector<double> resultant(const std::vector<double>& x, const std::vector<double>& y,
+                              const std::vector<double>& z) {
+  std::vector<double> r(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) r[i] = std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
+  return r;
+}
+
+class Post {
+ public:
+  explicit Post(Channels& c) : c_(c), t_(c.column_values("time_s")) {
+    period_ = t_.size() > 1 ? t_[1] - t_[0] : 1;
+  }
+  double period() const { return period_; }
+  const std::vector<double>& time() const { return t_; }
+
+  // Adds name = CFC-filtered `source`; returns the filtered values (empty if no source).
+  std::vector<double> filtered(const std::string& source, const std::string& name, double cfc) {
+    const std::vector<double> raw = c_.column_values(source);
+    if (raw.empty()) return raw;
+    std::vector<double> y = cfc_filter(raw, period_, cfc);
+    c_.add_column(name, y);
+    return y;
+  }
+  // Adds the three filtered components and the resultant of an accelerometer; returns it.
+  std::vector<double> accelerometer(const std::string& name, double cfc) {
+    std::vector<double> xyz[3];
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i)
+      xyz[i] = filtered(name + "_a" + axes[i] + "_unfiltered_g", name + "_a" + axes[i] + "_g", cfc);
+    if (xyz[0].empty()) return {};
+    std::vector<double> r = resultant(xyz[0], xyz[1], xyz[2]);
+    c_.add_column(name + "_ar_g", r);
+    return r;
+  }
+  // Filters every belt channel in place with CFC 60; returns the named one (empty if absent).
+  void filter_belts() {
+    for (std::size_t i = 0; i < c_.names.size(); ++i) {
+      const std::string& n = c_.names[i];
+      if (n.rfind("belt_", 0) != 0) continue;
+      c_.set_column(static_cast<int>(i), cfc_filter(c_.column_values(n), period_, 60));
+    }
+  }
+  std::vector<double> column(const std::string& n) const { return c_.column_values(n); }
+
+ private:
+  Channels& c_;
+  std::vector<double> t_;
+  double period_;
+};
+
+std::optional<double> max_of(const std::vector<double>& a, const std::vector<double>& b,
+                             double scale) {
+  if (a.empty() && b.empty()) return std::nullopt;
+  double m = -INFINITY;
+  for (const auto* v : {&a, &b})
+    for (double x : *v) m = std::max(m, x);
+  return scale * m;
+}
+
+std::optional<double> signed_extreme(const std::vector<double>& x, double scale) {
+  if (x.empty()) return std::nullopt;
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  return scale * (std::abs(*lo) > std::abs(*hi) ? *lo : *hi);
+}
+
+}  // namespace
+
+std::vector<SummaryValue> add_crash_channels(Channels& c) {
+  Post post(c);
+  const double T = post.period();
+  post.filtered("vehicle_ax_unfiltered_g", "vehicle_ax_g", 60);
+  const std::vector<double> head = post.accelerometer("head", 1000);
+  const std::vector<double> chest = post.accelerometer("chest", 180);
+  const std::vector<double> pelvis = post.accelerometer("pelvis", 1000);
+  post.filtered("upper_neck_fx_unfiltered_N", "neck_fx_N", 1000);
+  const std::vector<double> neck_fz = post.filtered("upper_neck_fz_unfiltered_N", "neck_fz_N", 1000);
+  const std::vector<double> neck_my = post.filtered("upper_neck_my_unfiltered_Nm", "neck_my_Nm", 600);
+  post.filtered("lumbar_fx_unfiltered_N", "lumbar_fx_N", 1000);
+  post.filtered("lumbar_fz_unfiltered_N", "lumbar_fz_N", 1000);
+  post.filtered("lumbar_my_unfiltered_Nm", "lumbar_my_Nm", 600);
+  post.filter_belts();
+
+  std::vector<SummaryValue> s;
+  if (!head.empty()) {
+    s.push_back({"hic15", hic(post.time(), head, 0.015).value});
+    s.push_back({"hic36", hic(post.time(), head, 0.036).value});
+    s.push_back({"head_peak_g", peak(head)});
+    s.push_back({"head_3ms_g", cumulative_exceedance_g(head, T, 0.003)});
+  }
+  if (!chest.empty()) {
+    // FMVSS 208's cumulative definition; the continuous one for comparison.
+    s.push_back({"chest_3ms_g", cumulative_exceedance_g(chest, T, 0.003)});
+    s.push_back({"chest_3ms_continuous_g", continuous_exceedance_g(chest, T, 0.003)});
+  }
+  if (!pelvis.empty()) s.push_back({"pelvis_peak_g", peak(pelvis)});
+  s.push_back({"head_excursion_x_mm", peak(post.column("head_x_m"), 1000)});
+  s.push_back({"head_excursion_z_mm", signed_extreme(post.column("head_z_m"), 1000)});
+  s.push_back({"knee_excursion_x_mm",
+               max_of(post.column("r_knee_x_m"), post.column("l_knee_x_m"), 1000)});
+  s.push_back({"shoulder_belt_upper_peak_kN", peak(post.column("belt_shoulder_upper_N"), 1e-3)});
+  s.push_back({"shoulder_belt_lower_peak_kN", peak(post.column("belt_shoulder_lower_N"), 1e-3)});
+  s.push_back({"lap_belt_peak_kN", peak(post.column("belt_lap_outboard_N"), 1e-3)});
+  s.push_back({"neck_tension_peak_N", peak(neck_fz)});
+  s.push_back({"neck_flexion_moment_peak_Nm", peak(neck_my)});
+  if (!neck_fz.empty()) s.push_back({"nij", nij(neck_fz, neck_my, kHybridIII50thMale)});
+  return s;
+}
+
+}  // namespace occsim::engine

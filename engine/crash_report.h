@@ -1,0 +1,23 @@
+// Crash post-processing: SAE J211 filtered channels and the injury criteria of summary.json,
+// from a run recorded with the crash channel group at 10 kHz or more.
+//
+// Filters (CFC): head and pelvis accelerations and neck/lumbar forces 1000, neck/lumbar moments
+// 600, chest (upper torso) accelerations 180, belt forces and the vehicle pulse 60. Accelerations
+// are what accelerometers fixed in the segments would read (inertial, segment axes, without the
+// 1 g of gravity); section loads are what the proximal side exerts on the head (upper neck) or on
+// the body above the lumbar joint, in that segment's axes: Fz > 0 is tension, My > 0 flexion.
+#pragma once
+
+#include <vector>
+
+#include "engine/channels.h"
+#include "engine/run_summary.h"
+
+namespace occsim::engine {
+
+// Adds the filtered crash channels to `c` (belt channels are filtered in place) and returns the
+// crash summary values: HIC15/36, head and chest 3 ms, peaks, excursions, belt peaks, neck
+// loads and Nij with Hybrid III 50th male intercepts.
+std::vector<SummaryValue> add_crash_channels(Channels& c);
+
+}  // namespace occsim::engine

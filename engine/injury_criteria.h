@@ -1,0 +1,41 @@
+// Injury criteria of crash testing (see the shared crash reference): HIC, the 3 ms criteria and
+// Nij. Times in s, accelerations in g, uniformly sampled.
+#pragma once
+
+#include <vector>
+
+namespace occsim::engine {
+
+struct HicResult {
+  double value = 0;
+  double t1_s = 0;
+  double t2_s = 0;
+};
+
+// Returns the head injury criterion: the maximum over every window t1 < t2 with
+// t2 - t1 <= max_window_s of (t2 - t1) [ integral of a dt / (t2 - t1) ]^2.5, a the resultant
+// acceleration in g (trapezoidal integral; negative window means are skipped).
+HicResult hic(const std::vector<double>& t_s, const std::vector<double>& a_g, double max_window_s);
+
+// Returns the regulatory (FMVSS 208) 3 ms value: the highest level that the acceleration
+// exceeds for a cumulative duration of at least `duration_s` (0.003 s).
+double cumulative_exceedance_g(const std::vector<double>& a_g, double sample_period_s,
+                               double duration_s);
+
+// Returns the highest level the acceleration stays above continuously for `duration_s`.
+double continuous_exceedance_g(const std::vector<double>& a_g, double sample_period_s,
+                               double duration_s);
+
+struct NijIntercepts {
+  double tension_N, compression_N, flexion_Nm, extension_Nm;
+};
+
+// Hybrid III 50th percentile male intercepts (FMVSS 208).
+inline constexpr NijIntercepts kHybridIII50thMale{6806, 6160, 310, 135};
+
+// Returns Nij: the maximum over time of Fz/Fzc + My/Myc for the quadrant each sample is in
+// (tension Fz > 0, flexion My > 0), upper-neck loads at the occipital condyle.
+double nij(const std::vector<double>& fz_N, const std::vector<double>& my_Nm,
+           const NijIntercepts& c);
+
+}  // namespace occsim::engine

@@ -1,0 +1,305 @@
+#include "scenes/vehicle_file.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenes/belt_landmarks.h"
+
+namespace occsim::scenes {
+namespace {
+
+const Range kSpeed{0, 200, "km/h"};
+const Range kPulseTime{0, 10, "s"};
+const Range kCrush{0, 5, "m"};
+const Range kBraking{0, 2, "g"};
+const Range kSettle{0, 10, "s"};
+const Range kEnergy{1e-6, 1e3, "J"};
+const Range kPosition{-100, 100, "m"};
+const Range kUnit{-1, 1, "(direction component)"};
+const Range kTilt{-180, 180, "deg"};
+const Range kSize{0, 100, "m"};
+const Range kDeflection{0, 1, "m"};
+const Range kForce{0, 1e7, "N"};
+const Range kStiffness{0, 1e9, "N/m"};
+const Range kDamping{0, 1e6, "N s/m"};
+const Range kFriction{0, 2, "(coefficient)"};
+const Range kStrainStiffness{1, 1e7, "N per unit strain"};
+const Range kSlack{0, 1, "m"};
+const Range kPullIn{0, 0.5, "m"};
+const Range kBeltForce{0, 1e5, "N"};
+const Range kFireTime{0, 10, "s"};
+const Range kRampTime{1e-4, 1, "s"};
+
+std::string resolve(const std::string& scene_file, const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.is_absolute() ? p.string() : (std::filesystem::path(scene_file).parent_path() / p).string();
+}
+
+void read_characteristic(TomlReader& in, const toml::table& t, const std::string& k,
+                         engine::ContactCharacteristic& c) {
+  c.deflection_m = in.numbers(t, k, "deflection_m", {0, 0.01}, kDeflection);
+  c.force_N = in.numbers(t, k, "force_N", {0, 1000}, kForce);
+  bool ok = c.deflection_m.size() == c.force_N.size() && c.deflection_m.size() >= 2 &&
+            c.deflection_m[0] == 0;
+  for (std::size_t i = 1; ok && i < c.deflection_m.size(); ++i)
+    ok = c.deflection_m[i] > c.deflection_m[i - 1] && c.force_N[i] >= c.force_N[i - 1];
+  if (!ok) {
+    in.error(t.get("force_N") ? t.get("force_N") : t.get("deflection_m"), k + ".force_N",
+             "the force-deflection curve is not a loading curve (allowed: deflection_m from 0, "
+             "increasing, and force_N of the same length, non-decreasing, at least 2 points)");
+    c.deflection_m = {0, 0.01};
+    c.force_N = {0, 1000};
+  }
+  double steepest = 0;
+  for (std::size_t i = 1; i < c.force_N.size(); ++i)
+    steepest = std::max(steepest, (c.force_N[i] - c.force_N[i - 1]) /
+                                      (c.deflection_m[i] - c.deflection_m[i - 1]));
+  // Unloading is at least as steep as loading (else the unloading line would cross above the
+  // loading curve); the default, 5x the steepest loading slope, returns 80 % of the work.
+  c.unloading_stiffness_N_per_m =
+      in.number(t, k, "unloading_stiffness_N_per_m", 5 * steepest, kStiffness);
+  if (c.unloading_stiffness_N_per_m < steepest)
+    in.error(t.get("unloading_stiffness_N_per_m"), k + ".unloading_stiffness_N_per_m",
+             number_text(c.unloading_stiffness_N_per_m) +
+                 " N/m is below the loading curve's steepest slope (allowed: " +
+                 number_text(steepest) + " to 1e9 N/m)");
+  c.damping_Ns_per_m = in.number(t, k, "damping_Ns_per_m", c.damping_Ns_per_m, kDamping);
+  c.friction_coefficient = in.number(t, k, "friction", c.friction_coefficient, kFriction);
+}
+
+// Returns a unit vector perpendicular to n (in-plane axis u of an unbounded or default surface).
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d u = std::abs(n.dot(y)) < 0.9 ? y.cross(n) : Eigen::Vector3d::UnitX().cross(n);
+  return u.normalized();
+}
+
+std::vector<std::string> default_span_names(const std::string& belt, std::size_t spans) {
+  if (belt == "shoulder" && spans == 3) return {"shoulder_upper", "shoulder_chest", "shoulder_lower"};
+  if (belt == "lap" && spans == 3) return {"lap_outboard", "lap_front", "lap_inboard"};
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < spans; ++i) names.push_back(belt + "_" + std::to_string(i + 1));
+  return names;
+}
+
+}  // namespace
+
+const std::vector<std::string>& belt_landmark_names() {
+  static const std::vector<std::string> names = {
+      "right_shoulder", "left_shoulder", "chest_right", "chest_left", "pelvis_right",
+      "pelvis_left"};
+  return names;
+}
+
+void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_file,
+                PulseFileSpec& out) {
+  const std::string k = "pulse";
+  in.check_keys(t, k, {"shape", "speed_kmh", "duration_s", "crush_m", "rise_s", "fall_s", "table",
+                       "scale_table_to_speed", "braking_g", "start_s"});
+  engine::PulseSpec& p = out.spec;
+  out.table = in.text(t, k, "table", "");
+  const std::string shape = in.choice(t, k, "shape", out.table.empty() ? "none" : "table",
+                                      {"none", "half_sine", "haversine", "trapezoid", "table"});
+  p.shape = shape == "half_sine"   ? engine::PulseShape::half_sine
+            : shape == "haversine" ? engine::PulseShape::haversine
+            : shape == "trapezoid" ? engine::PulseShape::trapezoid
+            : shape == "table"     ? engine::PulseShape::table
+                                   : engine::PulseShape::none;
+  p.speed_kmh = in.number(t, k, "speed_kmh", 0, kSpeed);
+  p.duration_s = in.number(t, k, "duration_s", 0, kPulseTime);
+  p.crush_m = in.number(t, k, "crush_m", 0, kCrush);
+  p.rise_s = in.number(t, k, "rise_s", 0, kPulseTime);
+  p.fall_s = in.number(t, k, "fall_s", 0, kPulseTime);
+  p.scale_table_to_speed = in.boolean(t, k, "scale_table_to_speed", true);
+  p.braking_g = in.number(t, k, "braking_g", 0, kBraking);
+  p.start_s = in.number(t, k, "start_s", 0, kPulseTime);
+  const toml::node* where = t.get("shape") ? t.get("shape") : t.get("table");
+  const bool analytic = p.shape == engine::PulseShape::half_sine ||
+                        p.shape == engine::PulseShape::haversine ||
+                        p.shape == engine::PulseShape::trapezoid;
+  if (analytic && p.speed_kmh <= 0)
+    in.error(t.get("speed_kmh") ? t.get("speed_kmh") : where, "pulse.speed_kmh",
+             "a " + shape + " pulse needs a velocity change (allowed: above 0 to 200 km/h)");
+  if (analytic && p.duration_s <= 0 && !(p.shape == engine::PulseShape::half_sine && p.crush_m > 0))
+    in.error(t.get("duration_s") ? t.get("duration_s") : where, "pulse.duration_s",
+             "a " + shape + " pulse needs a duration" +
+                 (p.shape == engine::PulseShape::half_sine ? std::string(" or crush_m") : "") +
+                 " (allowed: above 0 to 10 s)");
+  if (p.shape == engine::PulseShape::trapezoid && p.rise_s + p.fall_s >= p.duration_s)
+    in.error(t.get("rise_s") ? t.get("rise_s") : where, "pulse.rise_s",
+             "rise_s + fall_s leave no plateau within duration_s (allowed: rise_s + fall_s < "
+             "duration_s)");
+  if (p.shape == engine::PulseShape::table) {
+    if (out.table.empty()) {
+      in.error(where, "pulse.table", "a table pulse needs a file (allowed: a CSV time_s,accel_g)");
+      return;
+    }
+    out.table_path = resolve(scene_file, out.table);
+    std::ifstream file(out.table_path, std::ios::binary);
+    if (!file) {
+      in.error(t.get("table"), "pulse.table",
+               "\"" + out.table + "\" cannot be read (looked for " + out.table_path +
+                   "; allowed: a CSV file time_s,accel_g relative to the scene's folder)");
+      return;
+    }
+    std::ostringstream text;
+    text << file.rdbuf();
+    try {
+      const engine::PulseSpec table = engine::read_pulse_table(text.str(), out.table);
+      p.table_time_s = table.table_time_s;
+      p.table_accel_g = table.table_accel_g;
+    } catch (const std::runtime_error& e) {
+      in.error(t.get("table"), "pulse.table", e.what());
+    }
+    if (p.scale_table_to_speed && p.speed_kmh <= 0)
+      in.error(t.get("speed_kmh") ? t.get("speed_kmh") : t.get("table"), "pulse.speed_kmh",
+               "scaling the table to a speed needs one (allowed: above 0 to 200 km/h, or "
+               "scale_table_to_speed = false)");
+  }
+}
+
+void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out) {
+  in.check_keys(t, "settle", {"max_s", "energy_J"});
+  out.max_s = in.number(t, "settle", "max_s", out.max_s, kSettle);
+  out.energy_J = in.number(t, "settle", "energy_J", out.energy_J, kEnergy);
+}
+
+void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
+  if (node == nullptr) return;
+  const toml::array* array = node->as_array();
+  if (array == nullptr || !array->is_array_of_tables()) {
+    in.error(node, "surface", "is not an array of tables (allowed: [[surface]] blocks)");
+    return;
+  }
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::table& t = *array->get(i)->as_table();
+    const std::string k = "surface." + std::to_string(i);
+    in.check_keys(t, k, {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "deflection_m",
+                         "force_N", "unloading_stiffness_N_per_m", "damping_Ns_per_m", "friction"});
+    engine::ContactSurface s;
+    s.name = in.text(t, k, "name", "surface_" + std::to_string(i + 1));
+    for (const engine::ContactSurface& other : out.surfaces)
+      if (other.name == s.name)
+        in.error(t.get("name"), k + ".name",
+                 "\"" + s.name + "\" names another surface too (allowed: unique names)");
+    s.point_W_m = in.vector3(t, k, "point_m", Eigen::Vector3d::Zero(), kPosition);
+    const Eigen::Vector3d written = in.vector3(t, k, "normal", {0, 0, -1}, kUnit);
+    const double tilt = in.number(t, k, "tilt_deg", 0, kTilt);
+    if (written.norm() < 1e-6) {
+      in.error(t.get("normal"), k + ".normal", "is zero (allowed: a direction out of the surface)");
+      continue;
+    }
+    s.normal_W = Eigen::AngleAxisd(tilt * M_PI / 180, Eigen::Vector3d::UnitY()) * written.normalized();
+    s.u_W = perpendicular(s.normal_W);
+    if (t.contains("u")) {
+      const Eigen::Vector3d u = in.vector3(t, k, "u", s.u_W, kUnit);
+      const Eigen::Vector3d in_plane = u - u.dot(s.normal_W) * s.normal_W;
+      if (in_plane.norm() < 1e-6)
+        in.error(t.get("u"), k + ".u", "is along the normal (allowed: a direction in the plane)");
+      else
+        s.u_W = in_plane.normalized();
+    }
+    const std::vector<double> size = in.numbers(t, k, "size_m", {0, 0}, kSize);
+    if (size.size() != 2)
+      in.error(t.get("size_m"), k + ".size_m",
+               "is not [width, height] (allowed: two sizes in m; 0 0 = unbounded)");
+    else
+      s.half_size_m = Eigen::Vector2d(size[0], size[1]) / 2;
+    read_characteristic(in, t, k, s.characteristic);
+    out.surfaces.push_back(s);
+    out.surface_tilt_deg.push_back(tilt);
+    out.surface_normal_as_written.push_back(written.normalized());
+  }
+}
+
+void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec>& out) {
+  if (node == nullptr) return;
+  const toml::array* array = node->as_array();
+  if (array == nullptr || !array->is_array_of_tables()) {
+    in.error(node, "belt", "is not an array of tables (allowed: [[belt]] blocks)");
+    return;
+  }
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::table& t = *array->get(i)->as_table();
+    const std::string k = "belt." + std::to_string(i);
+    in.check_keys(t, k, {"name", "from_m", "to_m", "through", "spans", "stiffness_N_per_strain",
+                         "damping_Ns_per_m", "slack_m", "retractor_span", "pretensioner",
+                         "load_limiter"});
+    BeltFileSpec b;
+    b.name = in.text(t, k, "name", "belt_" + std::to_string(i + 1));
+    b.spec.name = b.name;
+    b.from_W_m = in.vector3(t, k, "from_m", Eigen::Vector3d::Zero(), kPosition);
+    b.to_W_m = in.vector3(t, k, "to_m", Eigen::Vector3d::Zero(), kPosition);
+    const toml::node* through = t.get("through");
+    const toml::array* points = through ? through->as_array() : nullptr;
+    if (points == nullptr || points->empty() || !points->is_array_of_tables()) {
+      in.error(through, k + ".through",
+               "names no body point (allowed: [{ segment = \"upper_torso\", at = "
+               "\"right_shoulder\" }, ...] or point_m = [x, y, z] in the segment frame)");
+      continue;
+    }
+    for (std::size_t j = 0; j < points->size(); ++j) {
+      const toml::table& p = *points->get(j)->as_table();
+      const std::string pk = k + ".through." + std::to_string(j);
+      in.check_keys(p, pk, {"segment", "at", "point_m"});
+      BeltBodyPoint bp;
+      bp.landmark = in.text(p, pk, "at", "");
+      const std::string segment = in.text(p, pk, "segment", "");
+      const std::optional<body::Segment> seg = body::segment_named(segment);
+      if (bp.landmark.empty() && !seg) {
+        in.error(p.get("segment") ? p.get("segment") : points->get(j), pk + ".segment",
+                 "\"" + segment + "\" is not a segment (allowed: a segment name such as "
+                 "upper_torso, with point_m in its frame; or at = a landmark)");
+        continue;
+      }
+      if (seg) bp.segment = *seg;
+      bp.point_m = in.vector3(p, pk, "point_m", Eigen::Vector3d::Zero(), kPosition);
+      const std::vector<std::string>& names = belt_landmark_names();
+      if (!bp.landmark.empty() && std::find(names.begin(), names.end(), bp.landmark) == names.end()) {
+        std::string list;
+        for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+        in.error(p.get("at"), pk + ".at",
+                 "\"" + bp.landmark + "\" is not a belt landmark (allowed: " + list + ")");
+      }
+      if (bp.landmark.empty() && !p.contains("point_m"))
+        in.error(points->get(j), pk, "has neither at nor point_m (allowed: one of them)");
+      b.through.push_back(bp);
+    }
+    const std::size_t spans = b.through.size() + 1;
+    b.spec.span_names = in.strings(t, k, "spans", default_span_names(b.name, spans));
+    if (b.spec.span_names.size() != spans)
+      in.error(t.get("spans"), k + ".spans",
+               "names " + std::to_string(b.spec.span_names.size()) + " spans of " +
+                   std::to_string(spans) + " (allowed: one name per span)");
+    b.spec.stiffness_N_per_strain =
+        in.number(t, k, "stiffness_N_per_strain", b.spec.stiffness_N_per_strain, kStrainStiffness);
+    b.spec.damping_Ns_per_m = in.number(t, k, "damping_Ns_per_m", b.spec.damping_Ns_per_m, kDamping);
+    b.spec.slack_m = in.number(t, k, "slack_m", b.spec.slack_m, kSlack);
+    b.spec.retractor_span =
+        in.integer(t, k, "retractor_span", 0, {-1, static_cast<double>(spans) - 1, "(span index)"});
+    const toml::table& pt = in.table(t, k, "pretensioner");
+    const std::string ptk = k + ".pretensioner";
+    in.check_keys(pt, ptk, {"enabled", "fire_s", "pull_in_m", "duration_s", "force_cap_N"});
+    engine::Pretensioner& pre = b.spec.pretensioner;
+    pre.enabled = in.boolean(pt, ptk, "enabled", pre.enabled);
+    pre.fire_s = in.number(pt, ptk, "fire_s", pre.fire_s, kFireTime);
+    pre.pull_in_m = in.number(pt, ptk, "pull_in_m", pre.pull_in_m, kPullIn);
+    pre.duration_s = in.number(pt, ptk, "duration_s", pre.duration_s, kRampTime);
+    pre.force_cap_N = in.number(pt, ptk, "force_cap_N", pre.force_cap_N, kBeltForce);
+    const toml::table& lt = in.table(t, k, "load_limiter");
+    const std::string ltk = k + ".load_limiter";
+    in.check_keys(lt, ltk, {"enabled", "force_N"});
+    b.spec.load_limiter.enabled = in.boolean(lt, ltk, "enabled", b.spec.load_limiter.enabled);
+    b.spec.load_limiter.force_N = in.number(lt, ltk, "force_N", b.spec.load_limiter.force_N, kBeltForce);
+    if ((pre.enabled || b.spec.load_limiter.enabled) && b.spec.retractor_span < 0)
+      in.error(t.get("retractor_span"), k + ".retractor_span",
+               "-1 (no retractor) but a pretensioner or load limiter is enabled (allowed: the "
+               "index of the retractor's span)");
+    out.push_back(b);
+  }
+}
+
+}  // namespace occsim::scenes

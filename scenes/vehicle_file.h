@@ -1,0 +1,30 @@
+// The vehicle sections of a scene file: [pulse], [settle], [[surface]] and [[belt]].
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <string>
+#include <vector>
+
+#include "scenes/scene.h"
+#include "scenes/toml_reader.h"
+
+namespace occsim::scenes {
+
+// Reads [pulse] (a table file is resolved against the scene file's folder and read).
+void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_file,
+                PulseFileSpec& out);
+
+// Reads [settle].
+void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out);
+
+// Reads the [[surface]] array of tables (absent: no surfaces).
+void read_surfaces(TomlReader& in, const toml::node* array, Scene& out);
+
+// Reads the [[belt]] array of tables (absent: no belts).
+void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpec>& out);
+
+// Returns the names of the belt landmarks a [[belt]] `through` entry may use.
+const std::vector<std::string>& belt_landmark_names();
+
+}  // namespace occsim::scenes
