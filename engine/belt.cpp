@@ -106,7 +106,7 @@ void Belts::add_loads(const BodyState& state, Loads& loads) {
 std::vector<std::string> Belts::channel_names() const {
   std::vector<std::string> names;
   for (const Live& b : belts_)
-    for (const std::string& s : b.spec.span_names) names.push_back("belt_" + s + "_N");
+    for (const std::string& s : b.spec.span_names) names.push_back("belt_" + s + "_unfiltered_N");
   return names;
 }
 

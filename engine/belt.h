@@ -56,7 +56,8 @@ class Belts : public ForceElement {
   explicit Belts(std::vector<BeltSpec> belts);
   // Adds the span forces at the body points (nothing before t = 0, when the belts are snugged).
   void add_loads(const BodyState& state, Loads& loads) override;
-  // Channels: belt_<span>_N, the tension of every span.
+  // Channels: belt_<span>_unfiltered_N, the tension of every span (crash_report adds the CFC 60
+  // filtered belt_<span>_N).
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
   // Returns the tension (N) of span s of belt b in the last add_loads.

@@ -29,9 +29,4 @@ void Channels::add_column(const std::string& name, const std::vector<double>& co
   names.push_back(name);
 }
 
-void Channels::set_column(int column, const std::vector<double>& column_values) {
-  for (std::size_t r = 0; r < rows(); ++r)
-    values[r * names.size() + static_cast<std::size_t>(column)] = column_values[r];
-}
-
 }  // namespace occsim::engine

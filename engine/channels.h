@@ -23,8 +23,7 @@ struct Channels {
   std::vector<double> column_values(const std::string& name) const;
   // Appends a column (one value per row).
   void add_column(const std::string& name, const std::vector<double>& column_values);
-  // Replaces the values of an existing column.
-  void set_column(int column, const std::vector<double>& column_values);
+
 };
 
 }  // namespace occsim::engine

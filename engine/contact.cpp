@@ -49,7 +49,7 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
       double& delta_max = max_penetration_[k * surfaces_.size() + s];
       const double depth_of_centre = -n.dot(ls.p_WScm_m - surface.point_W_m);
       const double delta = depth_of_centre - n_S.dot(r_S);
-      if (delta <= 0) {
+      if (delta <= 0 || delta > surface.thickness_m) {
         delta_max = 0;
         continue;
       }

@@ -34,12 +34,15 @@ struct ContactCharacteristic {
   double friction_coefficient = 0;
 };
 
+// Contact is only felt within a surface's thickness: a segment deeper than that is behind the
+// surface (it came round the edge of a bounded panel, or under the seat), not in it.
 struct ContactSurface {
   std::string name;
   Eigen::Vector3d point_W_m;         // a point of the plane (the rectangle's centre)
   Eigen::Vector3d normal_W;          // unit, pointing out of the surface toward the occupant
   Eigen::Vector3d u_W;               // unit, in the plane: the rectangle's first axis
   Eigen::Vector2d half_size_m{0, 0};  // half extents along u and n x u; 0 = unbounded
+  double thickness_m = 0.2;           // deepest penetration that still counts as contact
   ContactCharacteristic characteristic;
 };
 

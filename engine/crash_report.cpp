@@ -50,13 +50,14 @@ class Post {
     c_.add_column(name + "_ar_g", r);
     return r;
   }
-  // Filters every belt channel in place with CFC 60; returns the named one (empty if absent).
+  // Adds belt_<span>_N, CFC 60, for every belt_<span>_unfiltered_N.
   void filter_belts() {
-    for (std::size_t i = 0; i < c_.names.size(); ++i) {
-      const std::string& n = c_.names[i];
-      if (n.rfind("belt_", 0) != 0) continue;
-      c_.set_column(static_cast<int>(i), cfc_filter(c_.column_values(n), period_, 60));
-    }
+    const std::string suffix = "_unfiltered_N";
+    const std::vector<std::string> names = c_.names;
+    for (const std::string& n : names)
+      if (n.rfind("belt_", 0) == 0 && n.size() > suffix.size() &&
+          n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+        filtered(n, n.substr(0, n.size() - suffix.size()) + "_N", 60);
   }
   std::vector<double> column(const std::string& n) const { return c_.column_values(n); }
 

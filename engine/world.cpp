@@ -173,9 +173,19 @@ void World::refresh_state() {
     const LinkState& child = state_.links[k];
     JointState& j = state_.joints[k];
     j.R_PC = parent.R_WS.transpose() * child.R_WS;
-    j.phi_rad = rotation_vector(zero_rotation(*l.joint).transpose() * j.R_PC);
+    // The rotation vector jumps from +pi to -pi about the opposite axis as a joint turns past
+    // 180 degrees; the equivalent vector phi - 2 pi phi/|phi| continues the previous one, so
+    // joint angles (and the stops that act on them) stay continuous beyond 180 degrees.
+    Eigen::Vector3d phi = rotation_vector(zero_rotation(*l.joint).transpose() * j.R_PC);
+    const double angle = phi.norm();
+    if (has_state_ && angle > 0) {
+      const Eigen::Vector3d other = phi - (2 * M_PI / angle) * phi;
+      if ((other - j.phi_rad).norm() < (phi - j.phi_rad).norm()) phi = other;
+    }
+    j.phi_rad = phi;
     j.w_PC_in_child_rad_s = child.R_WS.transpose() * (child.w_WS_rad_s - parent.w_WS_rad_s);
   }
+  has_state_ = true;
   if (b.colliders.empty()) return;
   b.body->updateCollisionObjectWorldTransforms(b.world_to_local, b.local_origin);
 }

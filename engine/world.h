@@ -58,6 +58,7 @@ class World {
   double time_step_s_;
   std::unique_ptr<Bullet> bullet_;
   BodyState state_;
+  bool has_state_ = false;  // joint angles continue from the previous state
   long steps_ = 0;
   double time_origin_s_ = 0;
 };

@@ -18,6 +18,7 @@
 #include "engine/uniform_field.h"
 #include "scenes/belt_landmarks.h"
 #include "scenes/builtin_subjects.h"
+#include "scenes/vehicle_file.h"
 
 namespace occsim::scenes {
 
@@ -86,9 +87,9 @@ double clearance_m(const body::BodyModel& model, const engine::World& world,
   return d;
 }
 
-const engine::ContactSurface& surface_named(const Scene& scene, const std::string& name) {
-  for (const engine::ContactSurface& s : scene.surfaces)
-    if (s.name == name) return s;
+engine::ContactSurface surface_named(const Scene& scene, const std::string& name) {
+  for (const SurfaceSpec& s : scene.surfaces)
+    if (s.name == name) return contact_surface(s);
   throw std::logic_error("surface " + name + " checked by the parser is missing");
 }
 
@@ -162,10 +163,12 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
       for (int axis = 0; axis < 3; ++axis)
         joints[body::index_of(j)].axes[axis].neutral_rad = angles[body::index_of(j)][axis];
   a->elements.push_back(std::make_unique<engine::PassiveJoints>(a->articulation, joints, a->motion));
-  if (!scene.surfaces.empty())
-    a->elements.push_back(
-        std::make_unique<engine::Contacts>(a->model, a->articulation, scene.surfaces,
-                                           scene.sim.time_step_s));
+  if (!scene.surfaces.empty()) {
+    std::vector<engine::ContactSurface> surfaces;
+    for (const SurfaceSpec& s : scene.surfaces) surfaces.push_back(contact_surface(s));
+    a->elements.push_back(std::make_unique<engine::Contacts>(a->model, a->articulation, surfaces,
+                                                             scene.sim.time_step_s));
+  }
   if (!scene.belts.empty())
     a->elements.push_back(std::make_unique<engine::Belts>(belt_specs(scene, *a)));
   a->elements.push_back(

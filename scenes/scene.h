@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,18 @@ struct PulseFileSpec {
   std::string table_path;     // resolved against the scene's folder
 };
 
+// An interior surface as the scene file gives it (contact_surface() makes the engine's).
+struct SurfaceSpec {
+  std::string name;
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();  // a point of the plane, W
+  Eigen::Vector3d normal{0, 0, -1};                   // out of the surface, as written
+  double tilt_deg = 0;                                 // then turned about y by this angle
+  std::optional<Eigen::Vector3d> u;                   // in-plane axis of the rectangle
+  Eigen::Vector2d size_m{0, 0};                       // rectangle; 0 0 = unbounded plane
+  double thickness_m = 0.2;                           // contact depth beyond which a segment is behind
+  engine::ContactCharacteristic characteristic;
+};
+
 struct SettleSpec {
   double max_s = 0;           // settling time allowed before t = 0 (0: no settling)
   double energy_J = 0.05;     // settled when the kinetic energy falls below this
@@ -94,9 +107,7 @@ struct Scene {
   DragSpec drag;
   PulseFileSpec pulse;
   SettleSpec settle;
-  std::vector<engine::ContactSurface> surfaces;
-  std::vector<double> surface_tilt_deg;  // as written (the normals already include the tilt)
-  std::vector<Eigen::Vector3d> surface_normal_as_written;
+  std::vector<SurfaceSpec> surfaces;
   std::vector<BeltFileSpec> belts;
   engine::ChannelGroups output;
 };

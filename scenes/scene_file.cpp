@@ -85,7 +85,7 @@ class SceneReader {
     in_.check_keys(root, "", {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse",
                               "settle", "surface", "belt", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
-    in_.check_keys(meta, "scene", {"name", "description"});
+    in_.check_keys(meta, "scene", {"name", "description", "base"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
     s.description = in_.text(meta, "scene", "description", "");
     occupant(in_.table(root, "", "occupant"), s.occupant);
@@ -208,7 +208,7 @@ class SceneReader {
     const toml::node* phases = t.get("phase");
     if (phases == nullptr) return;
     const toml::array* array = phases->as_array();
-    if (array == nullptr || !array->is_array_of_tables()) {
+    if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
       in_.error(phases, "motion.phase",
                 "is not an array of tables (allowed: [[motion.phase]] blocks)");
       return;
@@ -323,7 +323,7 @@ class SceneReader {
     if (s.occupant.placement == "seat")
       for (const std::string* name : {&s.occupant.seat_cushion, &s.occupant.seat_back}) {
         bool found = false;
-        for (const engine::ContactSurface& surface : s.surfaces) found |= surface.name == *name;
+        for (const SurfaceSpec& surface : s.surfaces) found |= surface.name == *name;
         if (!found)
           in_.error(occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion"),
                     name == &s.occupant.seat_back ? "occupant.seat_back" : "occupant.seat_cushion",
@@ -379,6 +379,48 @@ class SceneReader {
   std::vector<Diagnostic> extra_;
 };
 
+// Copies into `into` every key of `base` it lacks, merging tables key by key (arrays and values
+// of `into` win: `belt = []` removes a base's belts).
+void merge_missing(toml::table& into, const toml::table& base) {
+  for (const auto& [key, node] : base) {
+    toml::node* mine = into.get(key);
+    if (mine == nullptr)
+      node.visit([&](const auto& v) { into.insert(key, v); });
+    else if (mine->is_table() && node.is_table())
+      merge_missing(*mine->as_table(), *node.as_table());
+  }
+}
+
+toml::table parse_toml(std::string_view text, const std::string& source);
+
+// Returns the scene table of `source` with its base scenes (scene.base, a file relative to it)
+// merged in, at most `depth` levels deep; `base_files` receives the bases' paths.
+toml::table with_bases(toml::table root, const std::string& source, int depth,
+                       std::vector<std::string>& base_files) {
+  const toml::node* base = root.at_path("scene.base").node();
+  if (base == nullptr) return root;
+  const std::optional<std::string> name = base->value<std::string>();
+  const auto fail = [&](const std::string& problem) {
+    throw InputError({{source, line_of(*base), "scene.base", problem}});
+  };
+  if (!name) fail(shown(*base) + " is not a file name (allowed: a scene file)");
+  if (depth == 0) fail("bases nest too deep (allowed: at most 4 levels)");
+  const std::filesystem::path p(*name);
+  const std::string path =
+      p.is_absolute() ? p.string() : (std::filesystem::path(source).parent_path() / p).string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("\"" + *name + "\" cannot be read (looked for " + path + "; allowed: a scene file)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  base_files.push_back(path);
+  toml::table base_root = with_bases(parse_toml(text.str(), path), path, depth - 1, base_files);
+  // The scene keeps its own identity: its name defaults to its own file stem.
+  if (toml::table* meta = base_root["scene"].as_table())
+    for (const char* own : {"base", "name", "description"}) meta->erase(own);
+  merge_missing(root, base_root);
+  return root;
+}
+
 toml::table parse_toml(std::string_view text, const std::string& source) {
   try {
     return toml::parse(text, source);
@@ -406,12 +448,14 @@ const std::array<engine::JointResistance, body::kJointCount>& default_joint_resi
 
 Scene parse_scene(std::string_view toml_text, const std::string& source,
                   const std::vector<std::string>& overrides) {
-  toml::table root = parse_toml(toml_text, source);
+  std::vector<std::string> base_files;
+  toml::table root = with_bases(parse_toml(toml_text, source), source, 4, base_files);
   std::vector<std::string> keys;
   std::vector<Diagnostic> problems = apply_overrides(root, overrides, keys);
   if (!problems.empty()) throw InputError(std::move(problems));
   SceneReader reader(source);
   reader.reader().set_override_keys(std::move(keys));
+  if (!base_files.empty()) reader.reader().set_base_file(base_files.front());
   return reader.scene(root);
 }
 

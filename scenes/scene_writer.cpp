@@ -28,7 +28,12 @@ toml::table occupant_table(const OccupantSpec& o) {
                                       : std::filesystem::absolute(o.anthropometry_path).string()},
                 {"posture", o.posture},
                 {"position_m", array3(o.position_m)},
-                {"orientation_deg", array3(degrees(o.orientation_rad))}};
+                {"orientation_deg", array3(degrees(o.orientation_rad))},
+                {"placement", o.placement},
+                {"seat_cushion", o.seat_cushion},
+                {"seat_back", o.seat_back},
+                {"seat_gap_m", o.seat_gap_m},
+                {"neutral", o.neutral}};
   toml::table angles;
   for (body::Joint j : body::all_joints())
     if (const auto& a = o.joint_angles_rad[body::index_of(j)])
@@ -99,11 +104,115 @@ toml::table drag_table(const DragSpec& d) {
                      {"segments", std::move(segments)}};
 }
 
+toml::array numbers(const std::vector<double>& v) {
+  toml::array a;
+  for (double x : v) a.push_back(x);
+  return a;
+}
+
+std::string absolute(const std::string& path) {
+  return path.empty() ? path : std::filesystem::absolute(path).string();
+}
+
+const char* shape_name(engine::PulseShape s) {
+  switch (s) {
+    case engine::PulseShape::half_sine:
+      return "half_sine";
+    case engine::PulseShape::haversine:
+      return "haversine";
+    case engine::PulseShape::trapezoid:
+      return "trapezoid";
+    case engine::PulseShape::table:
+      return "table";
+    case engine::PulseShape::none:
+      break;
+  }
+  return "none";
+}
+
+toml::table pulse_table(const PulseFileSpec& p) {
+  const engine::PulseSpec& s = p.spec;
+  return toml::table{{"shape", shape_name(s.shape)},
+                     {"speed_kmh", s.speed_kmh},
+                     {"duration_s", s.duration_s},
+                     {"crush_m", s.crush_m},
+                     {"rise_s", s.rise_s},
+                     {"fall_s", s.fall_s},
+                     {"table", absolute(p.table_path)},
+                     {"scale_table_to_speed", s.scale_table_to_speed},
+                     {"braking_g", s.braking_g},
+                     {"start_s", s.start_s}};
+}
+
+toml::array surfaces_array(const std::vector<SurfaceSpec>& surfaces) {
+  toml::array a;
+  for (const SurfaceSpec& s : surfaces) {
+    const engine::ContactCharacteristic& c = s.characteristic;
+    toml::table t{{"name", s.name},
+                  {"point_m", array3(s.point_m)},
+                  {"normal", array3(s.normal)},
+                  {"tilt_deg", s.tilt_deg},
+                  {"size_m", toml::array{s.size_m.x(), s.size_m.y()}},
+                  {"thickness_m", s.thickness_m},
+                  {"deflection_m", numbers(c.deflection_m)},
+                  {"force_N", numbers(c.force_N)},
+                  {"unloading_stiffness_N_per_m", c.unloading_stiffness_N_per_m},
+                  {"damping_Ns_per_m", c.damping_Ns_per_m},
+                  {"friction", c.friction_coefficient}};
+    if (s.u) t.insert("u", array3(*s.u));
+    a.push_back(std::move(t));
+  }
+  return a;
+}
+
+toml::array belts_array(const std::vector<BeltFileSpec>& belts) {
+  toml::array a;
+  for (const BeltFileSpec& b : belts) {
+    toml::array through;
+    for (const BeltBodyPoint& p : b.through) {
+      toml::table pt;
+      if (p.landmark.empty()) {
+        pt.insert("segment", std::string(body::name_of(p.segment)));
+        pt.insert("point_m", array3(p.point_m));
+      } else {
+        pt.insert("at", p.landmark);
+      }
+      pt.is_inline(true);
+      through.push_back(std::move(pt));
+    }
+    toml::array spans;
+    for (const std::string& n : b.spec.span_names) spans.push_back(n);
+    const engine::Pretensioner& pre = b.spec.pretensioner;
+    toml::table pt{{"enabled", pre.enabled},
+                   {"fire_s", pre.fire_s},
+                   {"pull_in_m", pre.pull_in_m},
+                   {"duration_s", pre.duration_s},
+                   {"force_cap_N", pre.force_cap_N}};
+    pt.is_inline(true);
+    toml::table lt{{"enabled", b.spec.load_limiter.enabled},
+                   {"force_N", b.spec.load_limiter.force_N}};
+    lt.is_inline(true);
+    a.push_back(toml::table{{"name", b.name},
+                            {"from_m", array3(b.from_W_m)},
+                            {"to_m", array3(b.to_W_m)},
+                            {"through", std::move(through)},
+                            {"spans", std::move(spans)},
+                            {"stiffness_N_per_strain", b.spec.stiffness_N_per_strain},
+                            {"damping_Ns_per_m", b.spec.damping_Ns_per_m},
+                            {"slack_m", b.spec.slack_m},
+                            {"retractor_span", b.spec.retractor_span},
+                            {"pretensioner", std::move(pt)},
+                            {"load_limiter", std::move(lt)}});
+  }
+  return a;
+}
+
 toml::table output_table(const engine::ChannelGroups& g) {
   toml::array channels;
   if (g.segments) channels.push_back("segments");
   if (g.joints) channels.push_back("joints");
   if (g.whole_body) channels.push_back("whole_body");
+  if (g.crash) channels.push_back("crash");
   return toml::table{{"channels", std::move(channels)}};
 }
 
@@ -117,6 +226,10 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"joints", joints_table(scene.joints)},
       {"motion", motion_table(scene.motion)},
       {"drag", drag_table(scene.drag)},
+      {"pulse", pulse_table(scene.pulse)},
+      {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},
+      {"surface", surfaces_array(scene.surfaces)},
+      {"belt", belts_array(scene.belts)},
       {"output", output_table(scene.output)}};
   std::ostringstream out;
   out << "# Resolved scene: every key of " << scene.file

@@ -54,14 +54,25 @@ std::string describe(const Range& r) {
   return number_text(r.min) + " to " + number_text(r.max) + " " + std::string(r.unit);
 }
 
+std::optional<std::string> TomlReader::override_of(const std::string& key) const {
+  for (const std::string& k : override_keys_)
+    if (key == k || key.rfind(k + ".", 0) == 0 || k.rfind(key + ".", 0) == 0) return k;
+  return std::nullopt;
+}
+
 void TomlReader::error(const toml::node* node, const std::string& key, std::string problem) {
-  // Nodes from the file carry their line; an override's value (copied in) carries none.
-  if (node == nullptr || line_of(*node) == 0)
-    for (const std::string& k : override_keys_)
-      if (key == k || key.rfind(k + ".", 0) == 0 || k.rfind(key + ".", 0) == 0) {
-        diagnostics_.push_back({"command line", 0, "--set " + k, std::move(problem)});
-        return;
-      }
+  // Nodes from the file carry their line; values copied in (--set overrides, keys of a base
+  // scene) carry none.
+  if (node == nullptr || line_of(*node) == 0) {
+    if (const std::optional<std::string> k = override_of(key)) {
+      diagnostics_.push_back({"command line", 0, "--set " + *k, std::move(problem)});
+      return;
+    }
+    if (node != nullptr && !base_file_.empty()) {
+      diagnostics_.push_back({base_file_ + " (base scene)", 0, key, std::move(problem)});
+      return;
+    }
+  }
   diagnostics_.push_back({file_, node ? line_of(*node) : 0, key, std::move(problem)});
 }
 

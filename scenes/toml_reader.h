@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,10 @@ class TomlReader {
   explicit TomlReader(std::string file) : file_(std::move(file)) {}
   // Declares the dotted keys that --set overrides put into the table.
   void set_override_keys(std::vector<std::string> keys) { override_keys_ = std::move(keys); }
+  // Declares the base scene whose keys were merged in (reported by file, without a line).
+  void set_base_file(std::string file) { base_file_ = std::move(file); }
+  // Returns the --set override that set `key` (or a table above it), or nothing.
+  std::optional<std::string> override_of(const std::string& key) const;
 
   // Records a problem with the value `node` (nullptr: the key is absent) of dotted key `key`.
   void error(const toml::node* node, const std::string& key, std::string problem);
@@ -77,6 +82,7 @@ class TomlReader {
  private:
   std::string file_;
   std::vector<std::string> override_keys_;
+  std::string base_file_;
   std::vector<Diagnostic> diagnostics_;
 };
 

@@ -137,7 +137,9 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
       in.error(where, "pulse.table", "a table pulse needs a file (allowed: a CSV time_s,accel_g)");
       return;
     }
-    out.table_path = resolve(scene_file, out.table);
+    // A table named on the command line is relative to the working folder, one in a file to
+    // the file's folder.
+    out.table_path = in.override_of("pulse.table") ? out.table : resolve(scene_file, out.table);
     std::ifstream file(out.table_path, std::ios::binary);
     if (!file) {
       in.error(t.get("table"), "pulse.table",
@@ -167,58 +169,72 @@ void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out) {
   out.energy_J = in.number(t, "settle", "energy_J", out.energy_J, kEnergy);
 }
 
+engine::ContactSurface contact_surface(const SurfaceSpec& spec) {
+  engine::ContactSurface s;
+  s.name = spec.name;
+  s.point_W_m = spec.point_m;
+  s.normal_W =
+      Eigen::AngleAxisd(spec.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitY()) * spec.normal.normalized();
+  s.u_W = perpendicular(s.normal_W);
+  if (spec.u) s.u_W = (*spec.u - spec.u->dot(s.normal_W) * s.normal_W).normalized();
+  s.half_size_m = spec.size_m / 2;
+  s.thickness_m = spec.thickness_m;
+  s.characteristic = spec.characteristic;
+  return s;
+}
+
 void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
   if (node == nullptr) return;
   const toml::array* array = node->as_array();
-  if (array == nullptr || !array->is_array_of_tables()) {
+  if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
     in.error(node, "surface", "is not an array of tables (allowed: [[surface]] blocks)");
     return;
   }
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table& t = *array->get(i)->as_table();
     const std::string k = "surface." + std::to_string(i);
-    in.check_keys(t, k, {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "deflection_m",
-                         "force_N", "unloading_stiffness_N_per_m", "damping_Ns_per_m", "friction"});
-    engine::ContactSurface s;
+    in.check_keys(t, k, {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "thickness_m",
+                         "deflection_m", "force_N", "unloading_stiffness_N_per_m",
+                         "damping_Ns_per_m", "friction"});
+    SurfaceSpec s;
     s.name = in.text(t, k, "name", "surface_" + std::to_string(i + 1));
-    for (const engine::ContactSurface& other : out.surfaces)
+    for (const SurfaceSpec& other : out.surfaces)
       if (other.name == s.name)
         in.error(t.get("name"), k + ".name",
                  "\"" + s.name + "\" names another surface too (allowed: unique names)");
-    s.point_W_m = in.vector3(t, k, "point_m", Eigen::Vector3d::Zero(), kPosition);
-    const Eigen::Vector3d written = in.vector3(t, k, "normal", {0, 0, -1}, kUnit);
-    const double tilt = in.number(t, k, "tilt_deg", 0, kTilt);
-    if (written.norm() < 1e-6) {
+    s.point_m = in.vector3(t, k, "point_m", s.point_m, kPosition);
+    s.normal = in.vector3(t, k, "normal", s.normal, kUnit);
+    s.tilt_deg = in.number(t, k, "tilt_deg", 0, kTilt);
+    if (s.normal.norm() < 1e-6) {
       in.error(t.get("normal"), k + ".normal", "is zero (allowed: a direction out of the surface)");
       continue;
     }
-    s.normal_W = Eigen::AngleAxisd(tilt * M_PI / 180, Eigen::Vector3d::UnitY()) * written.normalized();
-    s.u_W = perpendicular(s.normal_W);
     if (t.contains("u")) {
-      const Eigen::Vector3d u = in.vector3(t, k, "u", s.u_W, kUnit);
-      const Eigen::Vector3d in_plane = u - u.dot(s.normal_W) * s.normal_W;
-      if (in_plane.norm() < 1e-6)
+      s.u = in.vector3(t, k, "u", Eigen::Vector3d::UnitX(), kUnit);
+      SurfaceSpec without_u = s;
+      without_u.u.reset();
+      const Eigen::Vector3d n = contact_surface(without_u).normal_W;
+      if ((*s.u - s.u->dot(n) * n).norm() < 1e-6) {
         in.error(t.get("u"), k + ".u", "is along the normal (allowed: a direction in the plane)");
-      else
-        s.u_W = in_plane.normalized();
+        s.u.reset();
+      }
     }
     const std::vector<double> size = in.numbers(t, k, "size_m", {0, 0}, kSize);
     if (size.size() != 2)
       in.error(t.get("size_m"), k + ".size_m",
                "is not [width, height] (allowed: two sizes in m; 0 0 = unbounded)");
     else
-      s.half_size_m = Eigen::Vector2d(size[0], size[1]) / 2;
+      s.size_m = Eigen::Vector2d(size[0], size[1]);
+    s.thickness_m = in.number(t, k, "thickness_m", s.thickness_m, {0.001, 10, "m"});
     read_characteristic(in, t, k, s.characteristic);
     out.surfaces.push_back(s);
-    out.surface_tilt_deg.push_back(tilt);
-    out.surface_normal_as_written.push_back(written.normalized());
   }
 }
 
 void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec>& out) {
   if (node == nullptr) return;
   const toml::array* array = node->as_array();
-  if (array == nullptr || !array->is_array_of_tables()) {
+  if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
     in.error(node, "belt", "is not an array of tables (allowed: [[belt]] blocks)");
     return;
   }

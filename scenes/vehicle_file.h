@@ -24,6 +24,10 @@ void read_surfaces(TomlReader& in, const toml::node* array, Scene& out);
 // Reads the [[belt]] array of tables (absent: no belts).
 void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpec>& out);
 
+// Returns the engine's contact surface for a surface of the scene file (unit normal with the
+// tilt applied, in-plane axis, half sizes).
+engine::ContactSurface contact_surface(const SurfaceSpec& s);
+
 // Returns the names of the belt landmarks a [[belt]] `through` entry may use.
 const std::vector<std::string>& belt_landmark_names();
 
