@@ -130,6 +130,14 @@ Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engin
   return {t.x(), 0, t.y()};
 }
 
+Eigen::Vector3d cushion_placement_shift_m(const body::BodyModel& model, const engine::World& world,
+                                          const engine::ContactSurface& cushion, double gap_m) {
+  using body::Segment;
+  return (gap_m - clearance_m(model, world, cushion,
+                              {Segment::lower_torso, Segment::r_thigh, Segment::l_thigh})) *
+         cushion.normal_W;
+}
+
 std::unique_ptr<Assembly> assemble(const Scene& scene) {
   auto a = std::make_unique<Assembly>();
   a->model = body::design_body(occupant_anthropometry(scene.occupant, scene.file).anthropometry);
@@ -139,11 +147,15 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
   a->pose = engine::initial_pose_from_angles(
       a->articulation, angles, orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad),
       scene.occupant.position_m);
-  if (scene.occupant.placement == "seat") {
+  if (scene.occupant.placement != "free") {
     const engine::World trial(a->model, a->articulation, a->pose, scene.sim.time_step_s, false);
-    a->pose.p_W_base_m += seat_placement_shift_m(
-        a->model, trial, surface_named(scene, scene.occupant.seat_cushion),
-        surface_named(scene, scene.occupant.seat_back), scene.occupant.seat_gap_m);
+    const engine::ContactSurface cushion = surface_named(scene, scene.occupant.seat_cushion);
+    a->pose.p_W_base_m +=
+        scene.occupant.placement == "seat"
+            ? seat_placement_shift_m(a->model, trial, cushion,
+                                     surface_named(scene, scene.occupant.seat_back),
+                                     scene.occupant.seat_gap_m)
+            : cushion_placement_shift_m(a->model, trial, cushion, scene.occupant.seat_gap_m);
   }
   a->motion = engine::PrescribedMotion(scene.motion, angles);
   a->world = std::make_unique<engine::World>(a->model, a->articulation, a->pose,

@@ -49,6 +49,11 @@ Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engin
                                        const engine::ContactSurface& cushion,
                                        const engine::ContactSurface& back, double gap_m);
 
+// Returns the translation (W, m) along the cushion's normal that puts the lower torso and thighs
+// `gap_m` above the cushion.
+Eigen::Vector3d cushion_placement_shift_m(const body::BodyModel& model, const engine::World& world,
+                                          const engine::ContactSurface& cushion, double gap_m);
+
 // Returns the assembled run of a valid scene (see parse_scene).
 std::unique_ptr<Assembly> assemble(const Scene& scene);
 

@@ -30,7 +30,8 @@ struct OccupantSpec {
   std::array<std::optional<Eigen::Vector3d>, body::kJointCount> joint_angles_rad;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // lower torso centre of mass in W
   // "seat": x and z of position_m are replaced so that the body rests on the seat_cushion and
-  // against the seat_back surfaces with a gap of seat_gap_m ("free": position_m as given).
+  // against the seat_back surfaces with a gap of seat_gap_m; "cushion": moved along the
+  // cushion's normal onto it only; "free": position_m as given.
   std::string placement = "free";
   std::string seat_cushion = "seat_cushion";
   std::string seat_back = "seat_back";

@@ -145,7 +145,7 @@ class SceneReader {
                    {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
                     "orientation_deg", "placement", "seat_cushion", "seat_back", "seat_gap_m",
                     "neutral"});
-    o.placement = in_.choice(t, k, "placement", o.placement, {"free", "seat"});
+    o.placement = in_.choice(t, k, "placement", o.placement, {"free", "cushion", "seat"});
     o.seat_cushion = in_.text(t, k, "seat_cushion", o.seat_cushion);
     o.seat_back = in_.text(t, k, "seat_back", o.seat_back);
     o.seat_gap_m = in_.number(t, k, "seat_gap_m", o.seat_gap_m, {0, 0.5, "m"});
@@ -320,15 +320,16 @@ class SceneReader {
       if (!extra_.empty()) throw InputError(extra_);
       return;
     }
-    if (s.occupant.placement == "seat")
+    if (s.occupant.placement != "free")
       for (const std::string* name : {&s.occupant.seat_cushion, &s.occupant.seat_back}) {
+        if (s.occupant.placement == "cushion" && name == &s.occupant.seat_back) continue;
         bool found = false;
         for (const SurfaceSpec& surface : s.surfaces) found |= surface.name == *name;
         if (!found)
           in_.error(occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion"),
                     name == &s.occupant.seat_back ? "occupant.seat_back" : "occupant.seat_cushion",
                     "\"" + *name + "\" is not a [[surface]] name (allowed: the names of the "
-                    "scene's surfaces, for placement = \"seat\")");
+                    "scene's surfaces, for placement = \"" + s.occupant.placement + "\")");
       }
     if (!body::named_posture(s.occupant.posture, model)) {
       in_.error(occ.get("posture"), "occupant.posture",

@@ -22,11 +22,12 @@ target_link_libraries(body_tests PRIVATE occsim_body occsim_scenes)
 occsim_test_suite(scenes_tests
   scenes/anthropometry_file_test.cpp
   scenes/bad_input_test.cpp
+  scenes/crash_test.cpp
   scenes/free_floating_test.cpp
   scenes/scene_file_test.cpp
   scenes/swimming_test.cpp
 )
-target_link_libraries(scenes_tests PRIVATE occsim_scenes)
+target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 
 occsim_test_suite(app_tests
   app/cli_test.cpp
@@ -40,9 +41,11 @@ occsim_test_suite(platform_tests
 target_link_libraries(platform_tests PRIVATE PkgConfig::BULLET)
 
 occsim_test_suite(engine_tests
+  engine/crash_math_test.cpp
   engine/fluid_drag_test.cpp
   engine/joint_angles_test.cpp
   engine/maneuver_test.cpp
+  engine/restraint_test.cpp
   engine/single_joint_test.cpp
   engine/smith_kane_test.cpp
   engine/so3_test.cpp

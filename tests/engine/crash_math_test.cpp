@@ -1,0 +1,166 @@
+// Pulses, SAE J211 filters and injury criteria against closed forms.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine/cfc_filter.h"
+#include "engine/injury_criteria.h"
+#include "engine/pulse.h"
+
+namespace occsim::engine {
+namespace {
+
+constexpr double kT = 1e-4;  // 10 kHz, the crash sample rate
+
+// Returns the velocity change (m/s) of a pulse by midpoint integration over [0, end].
+double integrated_delta_v(const Pulse& p, double end_s) {
+  double dv = 0;
+  for (double t = 0.5e-6; t < end_s; t += 1e-6) dv -= p.accel_g(t) * kStandardGravity * 1e-6;
+  return dv;
+}
+
+TEST_CASE("a half-sine set by speed and crush stops the vehicle over that crush") {
+  PulseSpec s;
+  s.shape = PulseShape::half_sine;
+  s.speed_kmh = 56;
+  s.crush_m = 0.665;
+  const Pulse p(s);
+  const double v = 56 / 3.6;
+  // T = 2 d / v and A = pi v / (2 T) (the crash reference: about 85 ms and 29 g).
+  CHECK(p.duration_s() == doctest::Approx(2 * 0.665 / v));
+  CHECK(p.peak_g() == doctest::Approx(M_PI * v / (2 * p.duration_s()) / kStandardGravity));
+  CHECK(p.duration_s() == doctest::Approx(0.0855).epsilon(0.01));
+  CHECK(p.peak_g() == doctest::Approx(29.1).epsilon(0.01));
+  // Midpoint integration with 1 us steps: relative error ~1e-9.
+  CHECK(integrated_delta_v(p, 0.2) == doctest::Approx(v).epsilon(1e-6));
+  CHECK(p.accel_g(p.duration_s() + 1e-3) == 0);
+}
+
+TEST_CASE("haversine, trapezoid and scaled table pulses all deliver their velocity change") {
+  PulseSpec hav;
+  hav.shape = PulseShape::haversine;
+  hav.speed_kmh = 40;
+  hav.duration_s = 0.09;
+  PulseSpec trap;
+  trap.shape = PulseShape::trapezoid;
+  trap.speed_kmh = 40;
+  trap.duration_s = 0.08;
+  trap.rise_s = 0.01;
+  trap.fall_s = 0.02;
+  PulseSpec table;
+  table.shape = PulseShape::table;
+  table.speed_kmh = 40;
+  table.table_time_s = {0, 0.02, 0.06, 0.08};
+  table.table_accel_g = {0, -10, -12, 0};
+  for (const PulseSpec& s : {hav, trap, table}) {
+    CAPTURE(static_cast<int>(s.shape));
+    CHECK(integrated_delta_v(Pulse(s), 0.2) == doctest::Approx(40 / 3.6).epsilon(1e-6));
+    CHECK(Pulse(s).delta_v_mps() == doctest::Approx(40 / 3.6).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("pre-crash braking decelerates the vehicle before the crash pulse starts") {
+  PulseSpec s;
+  s.shape = PulseShape::half_sine;
+  s.speed_kmh = 40;
+  s.duration_s = 0.08;
+  s.braking_g = 0.8;
+  s.start_s = 0.3;
+  const Pulse p(s);
+  CHECK(p.accel_g(0.1) == -0.8);
+  CHECK(p.accel_g(0.3 + 0.04) == doctest::Approx(-p.peak_g()));
+  CHECK(p.accel_g(-0.1) == 0);
+}
+
+TEST_CASE("a pulse table must have the header time_s,accel_g and increasing times") {
+  CHECK_THROWS_WITH(read_pulse_table("t,a\n0,0\n", "p.csv"),
+                    "p.csv:1: \"t,a\" is not a row time_s,accel_g (allowed: two numbers, "
+                    "|accel_g| <= 1000)");
+  CHECK_THROWS_WITH(read_pulse_table("time_s,accel_g\n0,0\n0.01,-5\n0.01,-6\n", "p.csv"),
+                    "p.csv:4: time 0.010000 s does not increase (allowed: increasing times)");
+  const PulseSpec ok = read_pulse_table("# comment\ntime_s,accel_g\n0,0\n0.01,-5\n", "p.csv");
+  CHECK(ok.table_accel_g.back() == -5);
+}
+
+TEST_CASE("each CFC filter meets the SAE J211 response at its class and its -3 dB point") {
+  for (double cfc : {60.0, 180.0, 600.0, 1000.0}) {
+    CAPTURE(cfc);
+    const auto db = [&](double f) { return 20 * std::log10(cfc_gain(f, kT, cfc)); };
+    // J211 corridor: flat within +0.5/-1 dB up to the class frequency, -3 dB near 1.65 CFC (the
+    // bilinear transform shifts it by up to 0.7 dB for CFC 1000 at 10 kHz), falling beyond.
+    CHECK(std::abs(db(0.1 * cfc)) < 0.01);
+    CHECK(db(cfc) < 0.5);
+    CHECK(db(cfc) > -1.0);
+    CHECK(db(1.65 * cfc) == doctest::Approx(-3.0).epsilon(0.25));
+    CHECK(db(4 * cfc) < -20);
+  }
+}
+
+TEST_CASE("a CFC filter passes a slow signal unchanged and has no phase lag") {
+  std::vector<double> x;
+  for (int i = 0; i < 4000; ++i) x.push_back(std::sin(2 * M_PI * 5.0 * i * kT));
+  const std::vector<double> y = cfc_filter(x, kT, 60);
+  // 5 Hz is 0.05 CFC 60: gain 1 - 1e-6; forward-backward filtering has zero phase. Away from
+  // the ends (start-up transients) the output equals the input to 1e-4.
+  for (int i = 1000; i < 3000; ++i) CHECK(y[i] == doctest::Approx(x[i]).epsilon(1e-3).scale(1));
+}
+
+TEST_CASE("HIC of a 5 ms 100 g square pulse is 500 for HIC15 and HIC36") {
+  std::vector<double> t, a;
+  for (int i = 0; i <= 400; ++i) {
+    t.push_back(i * kT);
+    a.push_back(i >= 100 && i <= 150 ? 100.0 : 0.0);
+  }
+  // tau A^2.5 = 0.005 * 100^2.5; windows that take in the sampled edges average less.
+  CHECK(hic(t, a, 0.015).value == doctest::Approx(500).epsilon(1e-9));
+  CHECK(hic(t, a, 0.036).value == doctest::Approx(500).epsilon(1e-9));
+  CHECK(hic(t, a, 0.015).t1_s == doctest::Approx(0.010));
+  CHECK(hic(t, a, 0.015).t2_s == doctest::Approx(0.015));
+}
+
+TEST_CASE("HIC of a long half-sine head pulse matches its closed form") {
+  // A half-sine of peak A and length T longer than the window: the best window is centred,
+  // HIC = w (A (2 / (pi w / T)) sin(pi w / (2 T)))^2.5 maximised over w <= 15 ms.
+  const double A = 80, T = 0.04;
+  std::vector<double> t, a;
+  for (int i = 0; i <= 600; ++i) {
+    t.push_back(i * kT);
+    a.push_back(i * kT <= T ? A * std::sin(M_PI * i * kT / T) : 0);
+  }
+  double expected = 0;
+  for (double w = 1e-4; w <= 0.015 + 1e-12; w += 1e-4) {
+    const double mean = A * std::sin(M_PI * w / (2 * T)) / (M_PI * w / (2 * T));
+    expected = std::max(expected, w * std::pow(mean, 2.5));
+  }
+  // Trapezoidal integration of a sampled sine: relative error (pi dt / T)^2 / 12 ~ 5e-6.
+  CHECK(hic(t, a, 0.015).value == doctest::Approx(expected).epsilon(1e-4));
+}
+
+TEST_CASE("the 3 ms criteria of a half-sine are the level 1.5 ms either side of its peak") {
+  const double A = 60, T = 0.05;
+  std::vector<double> a;
+  for (int i = 0; i <= 600; ++i) a.push_back(i * kT <= T ? A * std::sin(M_PI * i * kT / T) : 0);
+  // Exceeded for exactly 3 ms (30 samples) at A cos(pi 1.5 ms / T); one sample of 0.1 ms shifts
+  // the level by A sin(...) pi dt / T ~ 0.04 g.
+  const double level = A * std::cos(M_PI * 0.0015 / T);
+  CHECK(cumulative_exceedance_g(a, kT, 0.003) == doctest::Approx(level).epsilon(1e-3));
+  CHECK(continuous_exceedance_g(a, kT, 0.003) == doctest::Approx(level).epsilon(1e-3));
+}
+
+TEST_CASE("the cumulative 3 ms value counts separate spikes together") {
+  // Two 2 ms plateaus at 70 g: continuously only 2 ms, cumulatively 4 ms above 60 g.
+  std::vector<double> a(1000, 40.0);
+  for (int i = 100; i < 120; ++i) a[i] = 70;
+  for (int i = 500; i < 520; ++i) a[i] = 70;
+  CHECK(cumulative_exceedance_g(a, kT, 0.003) == 70);
+  CHECK(continuous_exceedance_g(a, kT, 0.003) == 40);
+}
+
+TEST_CASE("Nij adds the neck force and moment over their Hybrid III intercepts per quadrant") {
+  const NijIntercepts c = kHybridIII50thMale;
+  CHECK(nij({c.tension_N / 2}, {c.flexion_Nm / 2}, c) == doctest::Approx(1.0));
+  CHECK(nij({-c.compression_N / 4}, {-c.extension_Nm / 2}, c) == doctest::Approx(0.75));
+}
+
+}  // namespace
+}  // namespace occsim::engine

@@ -1,0 +1,165 @@
+// Crash scenes against closed forms and physical sense: the unrestrained slide, the seated
+// occupant's weight, the shipped frontal scenes and their trend with speed, determinism.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "app/channels_csv.h"
+#include "engine/contact.h"
+#include "engine/crash_report.h"
+#include "tests/scene_runner.h"
+#include "tests/test_support.h"
+
+namespace occsim {
+namespace {
+
+// A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
+const char* const kFrictionlessSeat = R"(
+[occupant]
+posture = "guide_3"
+placement = "cushion"
+neutral = "initial"
+[sim]
+duration_s = 0.085
+sample_rate_hz = 10000
+[settle]
+max_s = 1.0
+energy_J = 0.001
+[pulse]
+shape = "half_sine"
+speed_kmh = 56.0
+crush_m = 0.665
+[output]
+channels = ["whole_body"]
+[[surface]]
+name = "seat_cushion"
+point_m = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, -1.0]
+deflection_m = [0.0, 0.03, 0.06]
+force_N = [0.0, 600.0, 3000.0]
+damping_Ns_per_m = 800.0
+friction = 0.0
+)";
+
+engine::RunResult run_text(const std::string& toml, const std::vector<std::string>& sets,
+                           std::unique_ptr<scenes::Assembly>* keep = nullptr) {
+  const scenes::Scene scene = scenes::parse_scene(toml, "test_scene.toml", sets);
+  std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
+  engine::RunResult r = engine::simulate(*a->world, a->elements, a->settings);
+  if (keep) *keep = std::move(a);
+  return r;
+}
+
+TEST_CASE("an unrestrained occupant on a frictionless seat slides as the double integral of the pulse") {
+  const engine::RunResult r = run_text(kFrictionlessSeat, {});
+  REQUIRE(r.complete);
+  const std::vector<double> t = r.channels.column_values("time_s");
+  const std::vector<double> x = r.channels.column_values("com_x_m");
+  const std::vector<double> px = r.channels.column_values("momentum_x_Ns");
+  // The body mass from the momentum and velocity would be circular: take it from the model.
+  const double mass = scenes::assemble(scenes::parse_scene(kFrictionlessSeat, "s.toml", {}))->model.mass_kg;
+  const double v0 = px[0] / mass;  // what settling left over (millimetres per second)
+  // Relative to the vehicle, a_rel = -a_vehicle = A g sin(pi t / T), so
+  // x(t) = x0 + v0 t + A g (T / pi) (t - (T / pi) sin(pi t / T)).
+  const double T = 2 * 0.665 / (56 / 3.6);
+  const double Ag = M_PI * (56 / 3.6) / (2 * T);
+  for (std::size_t i = 200; i < t.size(); i += 100) {
+    const double expected = Ag * (T / M_PI) * (t[i] - (T / M_PI) * std::sin(M_PI * t[i] / T));
+    CAPTURE(t[i]);
+    // The issue's 0.5 %: the frictionless cushion and the uniform field leave no other
+    // horizontal force; the integrator's O(dt) error is far smaller.
+    CHECK(x[i] - x[0] - v0 * t[i] == doctest::Approx(expected).epsilon(0.005));
+  }
+}
+
+TEST_CASE("seated at rest before the pulse, the seat and floor carry the body's weight") {
+  std::unique_ptr<scenes::Assembly> a;
+  run_text(test::read_source_file("scenes/frontal_belted.toml"),
+           {"pulse.shape=none", "sim.duration_s=0.001", "settle.max_s=2.0", "settle.energy_J=1e-4"},
+           &a);
+  double vertical_N = 0;
+  for (const auto& e : a->elements)
+    if (const auto* c = dynamic_cast<const engine::Contacts*>(e.get()))
+      for (const Eigen::Vector3d& f : c->surface_forces_W_N()) vertical_N -= f.z();
+  const double weight_N = a->model.mass_kg * 9.80665;
+  MESSAGE("seat and floor reactions " << vertical_N << " N, body weight " << weight_N << " N");
+  // The issue's 1 %: the belts are snug but unloaded at t = 0, and a settled body accelerates
+  // by far less than 1 % of g.
+  CHECK(vertical_N == doctest::Approx(weight_N).epsilon(0.01));
+}
+
+std::map<std::string, double> frontal(const std::string& scene, const std::vector<std::string>& sets) {
+  test::SceneRun run = test::run_scene_file(scene, sets);
+  REQUIRE(run.result.complete);
+  for (const engine::SummaryValue& v : engine::add_crash_channels(run.result.channels))
+    if (v.value) run.summary[v.name] = *v.value;
+  return run.summary;
+}
+
+TEST_CASE("the belted 56 km/h passenger's criteria lie where frontal crash tests put them") {
+  const std::map<std::string, double> s = frontal("scenes/frontal_belted.toml", {});
+  for (const char* k : {"hic15", "head_peak_g", "chest_3ms_g", "head_excursion_x_mm",
+                        "shoulder_belt_upper_peak_kN", "shoulder_belt_lower_peak_kN",
+                        "lap_belt_peak_kN", "neck_tension_peak_N", "nij"})
+    MESSAGE(std::string(k) << " = " << s.at(k));
+  // A belted occupant with pretensioner and load limiter meets the FMVSS 208 limits (HIC15 700,
+  // chest 3 ms 60 g, neck tension 4170 N) that vehicles with such restraints are designed to.
+  CHECK(s.at("hic15") < 700);
+  CHECK(s.at("chest_3ms_g") < 60);
+  CHECK(s.at("neck_tension_peak_N") < 4170);
+  // The head decelerates at least as hard as the NBDL volunteers' heads in a 15 g sled pulse
+  // (26-38 g), the compartment here peaking at 29 g.
+  CHECK(s.at("head_peak_g") > 26);
+  // Forward head excursion: more than the slack and belt stretch give the pelvis, less than the
+  // 0.6 m to the dashboard.
+  CHECK(s.at("head_excursion_x_mm") > 250);
+  CHECK(s.at("head_excursion_x_mm") < 600);
+  // The load limiter caps the D-ring side at 4.5 kN (CFC 60 filtering rounds the plateau).
+  CHECK(s.at("shoulder_belt_upper_peak_kN") < 4.6);
+  CHECK(s.at("shoulder_belt_upper_peak_kN") > 3.0);
+  CHECK(s.at("lap_belt_peak_kN") > 2.0);
+}
+
+TEST_CASE("without belts the head travels much further and stops against the interior") {
+  const std::map<std::string, double> belted = frontal("scenes/frontal_belted.toml", {});
+  const std::map<std::string, double> unbelted = frontal("scenes/frontal_unbelted.toml", {});
+  MESSAGE("head excursion belted " << belted.at("head_excursion_x_mm") << " mm, unbelted "
+                                   << unbelted.at("head_excursion_x_mm") << " mm");
+  CHECK(unbelted.at("head_excursion_x_mm") > 1.5 * belted.at("head_excursion_x_mm"));
+  CHECK(unbelted.at("knee_excursion_x_mm") > 5 * belted.at("knee_excursion_x_mm"));
+  test::SceneRun run = test::run_scene_file("scenes/frontal_unbelted.toml");
+  const std::vector<double> windshield = run.result.channels.column_values("contact_windshield_N");
+  const std::vector<double> dashboard = run.result.channels.column_values("contact_dashboard_N");
+  const std::vector<double> knees = run.result.channels.column_values("contact_knee_bolster_N");
+  // The strikes: knees on the bolster, then the upper body on the dashboard and windshield.
+  CHECK(*std::max_element(knees.begin(), knees.end()) > 1000);
+  CHECK(*std::max_element(dashboard.begin(), dashboard.end()) +
+            *std::max_element(windshield.begin(), windshield.end()) >
+        1000);
+}
+
+TEST_CASE("every criterion of the belted passenger grows with impact speed from 20 to 64 km/h") {
+  std::vector<std::map<std::string, double>> runs;
+  for (const char* speed : {"20", "40", "64"})
+    runs.push_back(frontal("scenes/frontal_belted.toml", {std::string("pulse.speed_kmh=") + speed}));
+  for (const char* k : {"hic15", "head_peak_g", "chest_3ms_g", "pelvis_peak_g",
+                        "head_excursion_x_mm", "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN",
+                        "neck_tension_peak_N", "nij"}) {
+    const std::string key(k);
+    CAPTURE(key);
+    MESSAGE(key << ": " << runs[0].at(k) << ", " << runs[1].at(k) << ", " << runs[2].at(k));
+    CHECK(runs[1].at(k) > runs[0].at(k));
+    CHECK(runs[2].at(k) > runs[1].at(k));
+  }
+  // The load-limited D-ring side saturates at its cap instead: it may not fall.
+  CHECK(runs[2].at("shoulder_belt_upper_peak_kN") >= 0.99 * runs[1].at("shoulder_belt_upper_peak_kN"));
+}
+
+TEST_CASE("two runs of the same scene give byte-identical channels") {
+  const test::SceneRun a = test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
+  const test::SceneRun b = test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
+  CHECK(app::channels_csv(a.result.channels) == app::channels_csv(b.result.channels));
+}
+
+}  // namespace
+}  // namespace occsim
