@@ -3,6 +3,7 @@
 // target for the free body is below 12 us/step.
 #include <benchmark/benchmark.h>
 
+#include "engine/crash_report.h"
 #include "engine/simulation.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
@@ -46,6 +47,47 @@ void DrivenSwimmer(benchmark::State& state) {
              {"motion.hold_other_joints=true", "drag.enabled=true", "sim.gravity_mps2=[0, 0, 0]"});
 }
 BENCHMARK(DrivenSwimmer)->Unit(benchmark::kMicrosecond);
+
+// Returns frontal_belted assembled, and the settings that settle it (no event after t = 0).
+std::unique_ptr<scenes::Assembly> frontal_belted(engine::SimulationSettings& settle) {
+  const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+  std::unique_ptr<scenes::Assembly> a = scenes::assemble(scenes::read_scene_file(path, {}));
+  settle = a->settings;
+  settle.duration_s = a->world->time_step_s();
+  return a;
+}
+
+// The main job: the 200 ms frontal_belted event at 0.1 ms steps, recording all channels at
+// 10 kHz and computing the filtered channels and criteria, headless, from an occupant already
+// settled in the seat (settling is timed apart). Target: below 25 ms (about 12 us per step).
+void FrontalBeltedEvent(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    engine::SimulationSettings settle;
+    std::unique_ptr<scenes::Assembly> a = frontal_belted(settle);
+    engine::simulate(*a->world, a->elements, settle);
+    a->world->set_time(0);
+    engine::SimulationSettings event = a->settings;
+    event.settle_max_s = 0;
+    state.ResumeTiming();
+    engine::RunResult r = engine::simulate(*a->world, a->elements, event);
+    engine::add_crash_channels(r.channels);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(FrontalBeltedEvent)->Unit(benchmark::kMillisecond);
+
+// Settling frontal_belted's occupant into the seat before the pulse (up to 0.6 s of dynamics).
+void FrontalBeltedSettling(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    engine::SimulationSettings settle;
+    std::unique_ptr<scenes::Assembly> a = frontal_belted(settle);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(engine::simulate(*a->world, a->elements, settle));
+  }
+}
+BENCHMARK(FrontalBeltedSettling)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -8,9 +8,9 @@ namespace occsim::engine {
 namespace {
 
 struct SpanGeometry {
-  Eigen::Vector3d a_W, b_W;      // end points
-  Eigen::Vector3d va_W, vb_W;    // their velocities
-  Eigen::Vector3d ra_W, rb_W;    // from the carrying segments' centres of mass
+  Eigen::Vector3d a_W, b_W;    // end points
+  Eigen::Vector3d va_W, vb_W;  // their velocities
+  Eigen::Vector3d ra_W, rb_W;  // from the carrying segments' centres of mass
 };
 
 Eigen::Vector3d point_W(const BeltPoint& p, const BodyState& s, Eigen::Vector3d& r_W,
@@ -79,7 +79,8 @@ void Belts::add_loads(const BodyState& state, Loads& loads) {
           const double target =
               pt.pull_in_m * std::min(1.0, (state.time_s - pt.fire_s) / pt.duration_s);
           // The pull-in that would make the span tension exactly the cap: l0 = l / (1 + cap/EA).
-          const double at_cap = belt.free_length_m[i] + belt.paid_out_m - l / (1 + pt.force_cap_N / EA);
+          const double at_cap =
+              belt.free_length_m[i] + belt.paid_out_m - l / (1 + pt.force_cap_N / EA);
           belt.pulled_in_m = std::max(belt.pulled_in_m, std::min(target, at_cap));
         }
         l0 = belt.free_length_m[i] - belt.pulled_in_m + belt.paid_out_m;

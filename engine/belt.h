@@ -22,8 +22,8 @@
 namespace occsim::engine {
 
 struct BeltPoint {
-  int link = -1;         // link carrying the point; -1 for a vehicle anchor
-  Eigen::Vector3d p_m;   // anchor: in W; body point: in the segment frame
+  int link = -1;        // link carrying the point; -1 for a vehicle anchor
+  Eigen::Vector3d p_m;  // anchor: in W; body point: in the segment frame
 };
 
 struct Pretensioner {
@@ -40,9 +40,9 @@ struct LoadLimiter {
 };
 
 struct BeltSpec {
-  std::string name;                     // "shoulder", "lap", ...
-  std::vector<BeltPoint> points;        // anchor, body points..., anchor
-  std::vector<std::string> span_names;  // one per span: channel belt_<span>_N
+  std::string name;                       // "shoulder", "lap", ...
+  std::vector<BeltPoint> points;          // anchor, body points..., anchor
+  std::vector<std::string> span_names;    // one per span: channel belt_<span>_N
   double stiffness_N_per_strain = 150e3;  // EA of the webbing
   double damping_Ns_per_m = 200;          // on each span's rate of elongation, in tension only
   double slack_m = 0;                     // extra webbing on the retractor span at t = 0

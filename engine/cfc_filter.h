@@ -2,8 +2,8 @@
 // and then backward (4 poles, zero phase), with the coefficients of J211 Appendix C:
 //   wd = 2 pi CFC 2.0775, wa = tan(wd T / 2),
 //   a0 = wa^2 / (1 + sqrt2 wa + wa^2), a1 = 2 a0, a2 = a0,
-//   b1 = -2 (wa^2 - 1) / (1 + sqrt2 wa + wa^2), b2 = (-1 + sqrt2 wa - wa^2) / (1 + sqrt2 wa + wa^2),
-//   y[n] = a0 x[n] + a1 x[n-1] + a2 x[n-2] + b1 y[n-1] + b2 y[n-2].
+//   b1 = -2 (wa^2 - 1) / (1 + sqrt2 wa + wa^2), b2 = (-1 + sqrt2 wa - wa^2) / (1 + sqrt2 wa +
+//   wa^2), y[n] = a0 x[n] + a1 x[n-1] + a2 x[n-2] + b1 y[n-1] + b2 y[n-2].
 // Each pass starts from rest at the end value it begins with (the signal is taken as constant
 // before its first and after its last sample).
 #pragma once

@@ -16,17 +16,18 @@ std::vector<double> Channels::column_values(const std::string& name) const {
   return out;
 }
 
-void Channels::add_column(const std::string& name, const std::vector<double>& column_values) {
+void Channels::add_columns(
+    const std::vector<std::pair<std::string, std::vector<double>>>& columns) {
   const std::size_t n = rows(), width = names.size();
   std::vector<double> widened;
-  widened.reserve(n * (width + 1));
+  widened.reserve(n * (width + columns.size()));
   for (std::size_t r = 0; r < n; ++r) {
     widened.insert(widened.end(), values.begin() + static_cast<long>(r * width),
                    values.begin() + static_cast<long>((r + 1) * width));
-    widened.push_back(column_values[r]);
+    for (const auto& column : columns) widened.push_back(column.second[r]);
   }
   values = std::move(widened);
-  names.push_back(name);
+  for (const auto& column : columns) names.push_back(column.first);
 }
 
 }  // namespace occsim::engine

@@ -21,9 +21,8 @@ struct Channels {
   int column(const std::string& name) const;
   // Returns the named column's values (empty if there is no such column).
   std::vector<double> column_values(const std::string& name) const;
-  // Appends a column (one value per row).
-  void add_column(const std::string& name, const std::vector<double>& column_values);
-
+  // Appends columns (one value per row each), rebuilding the table once.
+  void add_columns(const std::vector<std::pair<std::string, std::vector<double>>>& columns);
 };
 
 }  // namespace occsim::engine

@@ -33,6 +33,15 @@ Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
   for (const Link& l : a.links) {
     solids_.push_back(model.segment(l.segment).solid);
     rims_.push_back(rim_points_m(model.segment(l.segment).solid));
+    // The farthest point from the centre of mass bounds the solid: a support point along the
+    // longest axis, or a rim point.
+    const body::Solid& solid = model.segment(l.segment).solid;
+    double r = 0;
+    const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                    Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
+    for (const Eigen::Vector3d& d : axes) r = std::max(r, support_point_m(solid, d).norm());
+    for (const Eigen::Vector3d& q : rims_.back()) r = std::max(r, q.norm());
+    bounding_radius_m_.push_back(r);
     mass_kg_.push_back(l.mass_kg);
   }
 }
@@ -44,10 +53,16 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
     for (std::size_t s = 0; s < surfaces_.size(); ++s) {
       const ContactSurface& surface = surfaces_[s];
       const Eigen::Vector3d& n = surface.normal_W;
-      const Eigen::Vector3d n_S = ls.R_WS.transpose() * n;
-      Eigen::Vector3d r_S = support_point_m(solids_[k], -n_S);
       double& delta_max = max_penetration_[k * surfaces_.size() + s];
       const double depth_of_centre = -n.dot(ls.p_WScm_m - surface.point_W_m);
+      // Far from the plane (or far behind it): no contact, without computing the solid's shape.
+      if (depth_of_centre < -bounding_radius_m_[k] ||
+          depth_of_centre > bounding_radius_m_[k] + surface.thickness_m) {
+        delta_max = 0;
+        continue;
+      }
+      const Eigen::Vector3d n_S = ls.R_WS.transpose() * n;
+      Eigen::Vector3d r_S = support_point_m(solids_[k], -n_S);
       const double delta = depth_of_centre - n_S.dot(r_S);
       if (delta <= 0 || delta > surface.thickness_m) {
         delta_max = 0;
@@ -78,9 +93,9 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
       if (delta >= delta_max)
         delta_max = delta;
       else
-        elastic = std::min(elastic, std::max(0.0, loading_force_N(c, delta_max) -
-                                                      c.unloading_stiffness_N_per_m *
-                                                          (delta_max - delta)));
+        elastic = std::min(elastic,
+                           std::max(0.0, loading_force_N(c, delta_max) -
+                                             c.unloading_stiffness_N_per_m * (delta_max - delta)));
       const Eigen::Vector3d v = ls.v_WScm_mps + ls.w_WS_rad_s.cross(r_W);
       const double normal = std::max(0.0, elastic - c.damping_Ns_per_m * n.dot(v));
       const Eigen::Vector3d v_slide = v - n.dot(v) * n;

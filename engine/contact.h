@@ -38,9 +38,9 @@ struct ContactCharacteristic {
 // surface (it came round the edge of a bounded panel, or under the seat), not in it.
 struct ContactSurface {
   std::string name;
-  Eigen::Vector3d point_W_m;         // a point of the plane (the rectangle's centre)
-  Eigen::Vector3d normal_W;          // unit, pointing out of the surface toward the occupant
-  Eigen::Vector3d u_W;               // unit, in the plane: the rectangle's first axis
+  Eigen::Vector3d point_W_m;          // a point of the plane (the rectangle's centre)
+  Eigen::Vector3d normal_W;           // unit, pointing out of the surface toward the occupant
+  Eigen::Vector3d u_W;                // unit, in the plane: the rectangle's first axis
   Eigen::Vector2d half_size_m{0, 0};  // half extents along u and n x u; 0 = unbounded
   double thickness_m = 0.2;           // deepest penetration that still counts as contact
   ContactCharacteristic characteristic;
@@ -64,11 +64,12 @@ class Contacts : public ForceElement {
 
  private:
   std::vector<ContactSurface> surfaces_;
-  std::vector<body::Solid> solids_;       // per link
+  std::vector<body::Solid> solids_;                 // per link
   std::vector<std::vector<Eigen::Vector3d>> rims_;  // per link, solid frame
-  std::vector<double> mass_kg_;           // per link
+  std::vector<double> bounding_radius_m_;           // per link: no point of the solid is farther
+  std::vector<double> mass_kg_;                     // per link
   double time_step_s_;
-  std::vector<double> max_penetration_;   // per (link, surface): hysteresis memory
+  std::vector<double> max_penetration_;  // per (link, surface): hysteresis memory
   std::vector<Eigen::Vector3d> surface_force_;
 };
 

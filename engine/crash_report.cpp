@@ -19,7 +19,8 @@ std::optional<double> peak(const std::vector<double>& x, double scale = 1) {
 std::vector<double> resultant(const std::vector<double>& x, const std::vector<double>& y,
                               const std::vector<double>& z) {
   std::vector<double> r(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) r[i] = std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    r[i] = std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
   return r;
 }
 
@@ -36,7 +37,7 @@ class Post {
     const std::vector<double> raw = c_.column_values(source);
     if (raw.empty()) return raw;
     std::vector<double> y = cfc_filter(raw, period_, cfc);
-    c_.add_column(name, y);
+    added_.emplace_back(name, y);
     return y;
   }
   // Adds the three filtered components and the resultant of an accelerometer; returns it.
@@ -47,7 +48,7 @@ class Post {
       xyz[i] = filtered(name + "_a" + axes[i] + "_unfiltered_g", name + "_a" + axes[i] + "_g", cfc);
     if (xyz[0].empty()) return {};
     std::vector<double> r = resultant(xyz[0], xyz[1], xyz[2]);
-    c_.add_column(name + "_ar_g", r);
+    added_.emplace_back(name + "_ar_g", r);
     return r;
   }
   // Adds belt_<span>_N, CFC 60, for every belt_<span>_unfiltered_N.
@@ -59,10 +60,18 @@ class Post {
           n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
         filtered(n, n.substr(0, n.size() - suffix.size()) + "_N", 60);
   }
-  std::vector<double> column(const std::string& n) const { return c_.column_values(n); }
+  // Returns a recorded or an added column.
+  std::vector<double> column(const std::string& n) const {
+    for (const auto& a : added_)
+      if (a.first == n) return a.second;
+    return c_.column_values(n);
+  }
+  // Appends the added columns to the channels.
+  void commit() { c_.add_columns(added_); }
 
  private:
   Channels& c_;
+  std::vector<std::pair<std::string, std::vector<double>>> added_;
   std::vector<double> t_;
   double period_;
 };
@@ -92,12 +101,15 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   const std::vector<double> chest = post.accelerometer("chest", 180);
   const std::vector<double> pelvis = post.accelerometer("pelvis", 1000);
   post.filtered("upper_neck_fx_unfiltered_N", "neck_fx_N", 1000);
-  const std::vector<double> neck_fz = post.filtered("upper_neck_fz_unfiltered_N", "neck_fz_N", 1000);
-  const std::vector<double> neck_my = post.filtered("upper_neck_my_unfiltered_Nm", "neck_my_Nm", 600);
+  const std::vector<double> neck_fz =
+      post.filtered("upper_neck_fz_unfiltered_N", "neck_fz_N", 1000);
+  const std::vector<double> neck_my =
+      post.filtered("upper_neck_my_unfiltered_Nm", "neck_my_Nm", 600);
   post.filtered("lumbar_fx_unfiltered_N", "lumbar_fx_N", 1000);
   post.filtered("lumbar_fz_unfiltered_N", "lumbar_fz_N", 1000);
   post.filtered("lumbar_my_unfiltered_Nm", "lumbar_my_Nm", 600);
   post.filter_belts();
+  post.commit();
 
   std::vector<SummaryValue> s;
   if (!head.empty()) {
@@ -114,8 +126,8 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   if (!pelvis.empty()) s.push_back({"pelvis_peak_g", peak(pelvis)});
   s.push_back({"head_excursion_x_mm", peak(post.column("head_x_m"), 1000)});
   s.push_back({"head_excursion_z_mm", signed_extreme(post.column("head_z_m"), 1000)});
-  s.push_back({"knee_excursion_x_mm",
-               max_of(post.column("r_knee_x_m"), post.column("l_knee_x_m"), 1000)});
+  s.push_back(
+      {"knee_excursion_x_mm", max_of(post.column("r_knee_x_m"), post.column("l_knee_x_m"), 1000)});
   s.push_back({"shoulder_belt_upper_peak_kN", peak(post.column("belt_shoulder_upper_N"), 1e-3)});
   s.push_back({"shoulder_belt_lower_peak_kN", peak(post.column("belt_shoulder_lower_N"), 1e-3)});
   s.push_back({"lap_belt_peak_kN", peak(post.column("belt_lap_outboard_N"), 1e-3)});

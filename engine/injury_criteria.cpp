@@ -17,7 +17,7 @@ HicResult hic(const std::vector<double>& t, const std::vector<double>& a, double
       const double dt = t[j] - t[i];
       const double mean = (integral[j] - integral[i]) / dt;
       if (mean <= 0) continue;
-      const double value = dt * std::pow(mean, 2.5);
+      const double value = dt * mean * mean * std::sqrt(mean);  // dt mean^2.5
       if (value > best.value) best = {value, t[i], t[j]};
     }
   }

@@ -97,8 +97,7 @@ PulseSpec read_pulse_table(const std::string& csv_text, const std::string& sourc
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     if (s.table_time_s.empty() && line.find("time_s") != std::string::npos) {
-      if (line != "time_s,accel_g")
-        fail("header \"" + line + "\" (allowed: time_s,accel_g)");
+      if (line != "time_s,accel_g") fail("header \"" + line + "\" (allowed: time_s,accel_g)");
       continue;
     }
     std::istringstream row(line);
@@ -106,14 +105,16 @@ PulseSpec read_pulse_table(const std::string& csv_text, const std::string& sourc
     char comma = 0;
     if (!(row >> t >> comma >> a) || comma != ',' || !std::isfinite(t) || !std::isfinite(a) ||
         std::abs(a) > 1000)
-      fail("\"" + line + "\" is not a row time_s,accel_g (allowed: two numbers, |accel_g| <= 1000)");
+      fail("\"" + line +
+           "\" is not a row time_s,accel_g (allowed: two numbers, |accel_g| <= 1000)");
     if (!s.table_time_s.empty() && t <= s.table_time_s.back())
       fail("time " + std::to_string(t) + " s does not increase (allowed: increasing times)");
     if (s.table_time_s.empty() && t < 0) fail("time is negative (allowed: >= 0 s)");
     s.table_time_s.push_back(t);
     s.table_accel_g.push_back(a);
   }
-  if (s.table_time_s.size() < 2) fail("fewer than two samples (allowed: a table of at least two rows)");
+  if (s.table_time_s.size() < 2)
+    fail("fewer than two samples (allowed: a table of at least two rows)");
   return s;
 }
 

@@ -14,16 +14,16 @@ enum class PulseShape { none, half_sine, haversine, trapezoid, table };
 
 struct PulseSpec {
   PulseShape shape = PulseShape::none;
-  double speed_kmh = 0;    // velocity change of the crash pulse
-  double duration_s = 0;   // crash pulse length (half-sine: or from crush_m)
-  double crush_m = 0;      // half-sine only: vehicle crush; duration = 2 crush / speed
-  double rise_s = 0;       // trapezoid: onset time
-  double fall_s = 0;       // trapezoid: decay time
+  double speed_kmh = 0;               // velocity change of the crash pulse
+  double duration_s = 0;              // crash pulse length (half-sine: or from crush_m)
+  double crush_m = 0;                 // half-sine only: vehicle crush; duration = 2 crush / speed
+  double rise_s = 0;                  // trapezoid: onset time
+  double fall_s = 0;                  // trapezoid: decay time
   std::vector<double> table_time_s;   // table: samples (from the crash start)
   std::vector<double> table_accel_g;  // table: vehicle x acceleration
   bool scale_table_to_speed = true;   // table: scale so that its velocity change is speed_kmh
-  double braking_g = 0;    // pre-crash braking deceleration (positive number)
-  double start_s = 0;      // crash start; braking acts over [0, start_s)
+  double braking_g = 0;               // pre-crash braking deceleration (positive number)
+  double start_s = 0;                 // crash start; braking acts over [0, start_s)
 };
 
 class Pulse {

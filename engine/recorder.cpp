@@ -145,15 +145,13 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
     const Eigen::Vector3d frame_accel = frame_accel_W_mps2_(step.before.time_s);
     v.push_back(frame_accel.x() / kStandardGravity);
     for (const int k : accelerometer_links_)
-      push(v, s.links[k].R_WS.transpose() * (step.accel_W_mps2[k] + frame_accel) /
-                  kStandardGravity);
+      push(v,
+           s.links[k].R_WS.transpose() * (step.accel_W_mps2[k] + frame_accel) / kStandardGravity);
     for (const int k : section_links_) {
       const bool head = articulation_.links[k].segment == body::Segment::head;
-      const SectionLoad load =
-          section_load(articulation_, k, step.before, step.loads, step.accel_W_mps2,
-                       step.alpha_W_rad_s2,
-                       head ? std::optional<Eigen::Vector3d>(kOccipitalCondyleInHead_m)
-                            : std::nullopt);
+      const SectionLoad load = section_load(
+          articulation_, k, step.before, step.loads, step.accel_W_mps2, step.alpha_W_rad_s2,
+          head ? std::optional<Eigen::Vector3d>(kOccipitalCondyleInHead_m) : std::nullopt);
       push(v, load.force_N);
       push(v, load.moment_Nm);
     }

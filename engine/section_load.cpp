@@ -26,7 +26,8 @@ SectionLoad section_load(const Articulation& a, int k, const BodyState& before, 
     if (!in_subtree(a, static_cast<int>(i), k)) continue;
     const LinkState& s = before.links[i];
     const Link& l = a.links[i];
-    const Eigen::Matrix3d I_W = s.R_WS * l.principal_inertia_kg_m2.asDiagonal() * s.R_WS.transpose();
+    const Eigen::Matrix3d I_W =
+        s.R_WS * l.principal_inertia_kg_m2.asDiagonal() * s.R_WS.transpose();
     const Eigen::Vector3d r = s.p_WScm_m - pivot_W;
     const Eigen::Vector3d inertial = l.mass_kg * accel_W[i];
     force += inertial - loads.force_W_N[i];

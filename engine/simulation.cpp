@@ -112,6 +112,7 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
       settings.settle_max_s > 0 ? settle(world, elements, settings, settle_energy) : 0;
   const long steps = std::lround(settings.duration_s / dt);
   Recorder recorder(a, settings.channels, elements, settings.frame_accel_W_mps2);
+  recorder.reserve(static_cast<std::size_t>(steps / settings.steps_per_sample + 2));
   StatisticsGatherer gatherer(a, world.state());
   gatherer.statistics().settle_steps = settle_steps;
   gatherer.statistics().settle_end_kinetic_energy_J = settle_energy;

@@ -37,8 +37,8 @@ struct SimulationSettings {
 
 // Extremes and end points gathered every step, for summary.json.
 struct RunStatistics {
-  long steps = 0;          // after settling
-  long settle_steps = 0;   // before t = 0
+  long steps = 0;         // after settling
+  long settle_steps = 0;  // before t = 0
   double settle_end_kinetic_energy_J = 0;
   double max_angular_momentum_Nms = 0;          // max over time of |L| about the centre of mass
   double max_segment_angular_momentum_Nms = 0;  // max over time of sum |L_i|

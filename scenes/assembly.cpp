@@ -42,7 +42,8 @@ std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
   // Orientation of each segment in B as the chain builds it (the torso and head stay as Hanavan
   // has them); parents come before children in all_joints().
   std::array<Eigen::Matrix3d, body::kSegmentCount> R_BS;
-  for (body::Segment s : body::all_segments()) R_BS[body::index_of(s)] = pose[body::index_of(s)].R_BS;
+  for (body::Segment s : body::all_segments())
+    R_BS[body::index_of(s)] = pose[body::index_of(s)].R_BS;
   for (body::Joint j : body::all_joints()) {
     const int i = body::index_of(j);
     const int parent = body::index_of(body::parent_of(j));
@@ -54,8 +55,8 @@ std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
     const Eigen::Matrix3d R_zero = engine::zero_rotation(j);
     const Eigen::Matrix3d R_PC =
         Eigen::Quaterniond::FromTwoVectors(R_zero.col(2), axis_P).toRotationMatrix() * R_zero;
-    angles[i] = o.joint_angles_rad[i] ? *o.joint_angles_rad[i]
-                                      : engine::anatomical_angles_rad(j, R_PC);
+    angles[i] =
+        o.joint_angles_rad[i] ? *o.joint_angles_rad[i] : engine::anatomical_angles_rad(j, R_PC);
     R_BS[child] = R_BS[parent] * engine::relative_rotation(j, angles[i]);
   }
   return angles;
@@ -79,9 +80,9 @@ double clearance_m(const body::BodyModel& model, const engine::World& world,
   const engine::Articulation& a = world.articulation();
   for (body::Segment s : segments) {
     const engine::LinkState& ls = world.state().links[a.link_of(s)];
-    const Eigen::Vector3d r = ls.R_WS * engine::support_point_m(
-                                            model.segment(s).solid,
-                                            -(ls.R_WS.transpose() * surface.normal_W));
+    const Eigen::Vector3d r =
+        ls.R_WS *
+        engine::support_point_m(model.segment(s).solid, -(ls.R_WS.transpose() * surface.normal_W));
     d = std::min(d, surface.normal_W.dot(ls.p_WScm_m + r - surface.point_W_m));
   }
   return d;
@@ -163,8 +164,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
   a->pulse = engine::Pulse(scene.pulse.spec);
   const bool has_pulse = scene.pulse.spec.shape != engine::PulseShape::none;
   if (scene.sim.gravity_mps2 != Eigen::Vector3d::Zero() || has_pulse) {
-    auto field = std::make_unique<engine::UniformField>(
-        a->articulation, scene.sim.gravity_mps2, has_pulse ? &a->pulse : nullptr);
+    auto field = std::make_unique<engine::UniformField>(a->articulation, scene.sim.gravity_mps2,
+                                                        has_pulse ? &a->pulse : nullptr);
     const engine::UniformField* f = field.get();
     a->settings.frame_accel_W_mps2 = [f](double t) { return f->frame_acceleration_W_mps2(t); };
     a->elements.push_back(std::move(field));
@@ -174,7 +175,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
     for (body::Joint j : body::all_joints())
       for (int axis = 0; axis < 3; ++axis)
         joints[body::index_of(j)].axes[axis].neutral_rad = angles[body::index_of(j)][axis];
-  a->elements.push_back(std::make_unique<engine::PassiveJoints>(a->articulation, joints, a->motion));
+  a->elements.push_back(
+      std::make_unique<engine::PassiveJoints>(a->articulation, joints, a->motion));
   if (!scene.surfaces.empty()) {
     std::vector<engine::ContactSurface> surfaces;
     for (const SurfaceSpec& s : scene.surfaces) surfaces.push_back(contact_surface(s));

@@ -14,13 +14,15 @@ Eigen::Vector3d on_front(const body::EllipticalCylinder& c, double f, double h) 
 }  // namespace
 
 std::optional<BeltLandmark> belt_landmark(const body::BodyModel& model, const std::string& name) {
-  const auto& upper = std::get<body::EllipticalCylinder>(model.segment(body::Segment::upper_torso).solid);
-  const auto& lower = std::get<body::EllipticalCylinder>(model.segment(body::Segment::lower_torso).solid);
+  const auto& upper =
+      std::get<body::EllipticalCylinder>(model.segment(body::Segment::upper_torso).solid);
+  const auto& lower =
+      std::get<body::EllipticalCylinder>(model.segment(body::Segment::lower_torso).solid);
   const double side = name.find("right") != std::string::npos ? 1.0 : -1.0;
   if (name == "right_shoulder" || name == "left_shoulder")
-    return BeltLandmark{body::Segment::upper_torso,
-                        {0.3 * upper.semi_axis_x_m, side * 0.5 * upper.semi_axis_y_m,
-                         -0.5 * upper.length_m}};
+    return BeltLandmark{
+        body::Segment::upper_torso,
+        {0.3 * upper.semi_axis_x_m, side * 0.5 * upper.semi_axis_y_m, -0.5 * upper.length_m}};
   if (name == "chest_right" || name == "chest_left")
     return BeltLandmark{body::Segment::upper_torso, on_front(upper, side * 0.45, 0.7)};
   if (name == "pelvis_right" || name == "pelvis_left")

@@ -60,9 +60,9 @@ struct DragSpec {
 };
 
 struct PulseFileSpec {
-  engine::PulseSpec spec;     // table samples filled from `table` when given
-  std::string table;          // CSV file as written in the scene ("" for an analytic shape)
-  std::string table_path;     // resolved against the scene's folder
+  engine::PulseSpec spec;  // table samples filled from `table` when given
+  std::string table;       // CSV file as written in the scene ("" for an analytic shape)
+  std::string table_path;  // resolved against the scene's folder
 };
 
 // An interior surface as the scene file gives it (contact_surface() makes the engine's).
@@ -70,22 +70,22 @@ struct SurfaceSpec {
   std::string name;
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();  // a point of the plane, W
   Eigen::Vector3d normal{0, 0, -1};                   // out of the surface, as written
-  double tilt_deg = 0;                                 // then turned about y by this angle
+  double tilt_deg = 0;                                // then turned about y by this angle
   std::optional<Eigen::Vector3d> u;                   // in-plane axis of the rectangle
   Eigen::Vector2d size_m{0, 0};                       // rectangle; 0 0 = unbounded plane
-  double thickness_m = 0.2;                           // contact depth beyond which a segment is behind
+  double thickness_m = 0.2;  // contact depth beyond which a segment is behind
   engine::ContactCharacteristic characteristic;
 };
 
 struct SettleSpec {
-  double max_s = 0;           // settling time allowed before t = 0 (0: no settling)
-  double energy_J = 0.05;     // settled when the kinetic energy falls below this
+  double max_s = 0;        // settling time allowed before t = 0 (0: no settling)
+  double energy_J = 0.05;  // settled when the kinetic energy falls below this
 };
 
 // A body point of a belt: a named landmark on a segment's solid or a point in its frame.
 struct BeltBodyPoint {
   body::Segment segment{};
-  std::string landmark;       // "right_shoulder", ..., or "" when point_m is used
+  std::string landmark;  // "right_shoulder", ..., or "" when point_m is used
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
 };
 
@@ -94,7 +94,7 @@ struct BeltFileSpec {
   Eigen::Vector3d from_W_m = Eigen::Vector3d::Zero();  // first anchor (retractor side)
   Eigen::Vector3d to_W_m = Eigen::Vector3d::Zero();    // last anchor (buckle)
   std::vector<BeltBodyPoint> through;                  // body points in order
-  engine::BeltSpec spec;     // webbing, slack, retractor, pretensioner, load limiter, span names
+  engine::BeltSpec spec;  // webbing, slack, retractor, pretensioner, load limiter, span names
 };
 
 struct Scene {

@@ -82,8 +82,9 @@ class SceneReader {
     Scene s;
     s.file = file_;
     s.joints = default_joint_resistance();
-    in_.check_keys(root, "", {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse",
-                              "settle", "surface", "belt", "output"});
+    in_.check_keys(root, "",
+                   {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle",
+                    "surface", "belt", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -141,10 +142,10 @@ class SceneReader {
 
   void occupant(const toml::table& t, OccupantSpec& o) {
     const std::string k = "occupant";
-    in_.check_keys(t, k,
-                   {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
-                    "orientation_deg", "placement", "seat_cushion", "seat_back", "seat_gap_m",
-                    "neutral"});
+    in_.check_keys(
+        t, k,
+        {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m", "orientation_deg",
+         "placement", "seat_cushion", "seat_back", "seat_gap_m", "neutral"});
     o.placement = in_.choice(t, k, "placement", o.placement, {"free", "cushion", "seat"});
     o.seat_cushion = in_.text(t, k, "seat_cushion", o.seat_cushion);
     o.seat_back = in_.text(t, k, "seat_back", o.seat_back);
@@ -286,9 +287,9 @@ class SceneReader {
       else if (n == "crash")
         g.crash = true;
       else
-        in_.error(t.get("channels"), "output.channels",
-                  "\"" + n +
-                      "\" is not a channel group (allowed: segments, joints, whole_body, crash)");
+        in_.error(
+            t.get("channels"), "output.channels",
+            "\"" + n + "\" is not a channel group (allowed: segments, joints, whole_body, crash)");
     }
   }
 
@@ -328,8 +329,10 @@ class SceneReader {
         if (!found)
           in_.error(occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion"),
                     name == &s.occupant.seat_back ? "occupant.seat_back" : "occupant.seat_cushion",
-                    "\"" + *name + "\" is not a [[surface]] name (allowed: the names of the "
-                    "scene's surfaces, for placement = \"" + s.occupant.placement + "\")");
+                    "\"" + *name +
+                        "\" is not a [[surface]] name (allowed: the names of the "
+                        "scene's surfaces, for placement = \"" +
+                        s.occupant.placement + "\")");
       }
     if (!body::named_posture(s.occupant.posture, model)) {
       in_.error(occ.get("posture"), "occupant.posture",
@@ -410,7 +413,8 @@ toml::table with_bases(toml::table root, const std::string& source, int depth,
   const std::string path =
       p.is_absolute() ? p.string() : (std::filesystem::path(source).parent_path() / p).string();
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail("\"" + *name + "\" cannot be read (looked for " + path + "; allowed: a scene file)");
+  if (!in)
+    fail("\"" + *name + "\" cannot be read (looked for " + path + "; allowed: a scene file)");
   std::ostringstream text;
   text << in.rdbuf();
   base_files.push_back(path);

@@ -205,8 +205,9 @@ std::vector<double> TomlReader::numbers(const toml::table& t, const std::string&
   const toml::array* array = node->as_array();
   const std::string k = dotted(prefix, key);
   if (array == nullptr) {
-    error(node, k, shown(*node) + " is not an array of numbers (allowed: [a, b, ...], each " +
-                       describe(r) + ")");
+    error(node, k,
+          shown(*node) + " is not an array of numbers (allowed: [a, b, ...], each " + describe(r) +
+              ")");
     return fallback;
   }
   std::vector<double> out;
@@ -214,8 +215,9 @@ std::vector<double> TomlReader::numbers(const toml::table& t, const std::string&
     const toml::node& e = *array->get(i);
     const std::optional<double> value = e.is_number() ? e.value<double>() : std::nullopt;
     if (!value || !(*value >= r.min && *value <= r.max)) {
-      error(node, k, "element " + std::to_string(i + 1) + " = " + shown(e) +
-                         " is not a number in the allowed range (allowed: " + describe(r) + ")");
+      error(node, k,
+            "element " + std::to_string(i + 1) + " = " + shown(e) +
+                " is not a number in the allowed range (allowed: " + describe(r) + ")");
       return fallback;
     }
     out.push_back(*value);

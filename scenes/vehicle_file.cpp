@@ -35,7 +35,8 @@ const Range kRampTime{1e-4, 1, "s"};
 
 std::string resolve(const std::string& scene_file, const std::string& path) {
   const std::filesystem::path p(path);
-  return p.is_absolute() ? p.string() : (std::filesystem::path(scene_file).parent_path() / p).string();
+  return p.is_absolute() ? p.string()
+                         : (std::filesystem::path(scene_file).parent_path() / p).string();
 }
 
 void read_characteristic(TomlReader& in, const toml::table& t, const std::string& k,
@@ -55,8 +56,8 @@ void read_characteristic(TomlReader& in, const toml::table& t, const std::string
   }
   double steepest = 0;
   for (std::size_t i = 1; i < c.force_N.size(); ++i)
-    steepest = std::max(steepest, (c.force_N[i] - c.force_N[i - 1]) /
-                                      (c.deflection_m[i] - c.deflection_m[i - 1]));
+    steepest = std::max(
+        steepest, (c.force_N[i] - c.force_N[i - 1]) / (c.deflection_m[i] - c.deflection_m[i - 1]));
   // Unloading is at least as steep as loading (else the unloading line would cross above the
   // loading curve); the default, 5x the steepest loading slope, returns 80 % of the work.
   c.unloading_stiffness_N_per_m =
@@ -73,12 +74,14 @@ void read_characteristic(TomlReader& in, const toml::table& t, const std::string
 // Returns a unit vector perpendicular to n (in-plane axis u of an unbounded or default surface).
 Eigen::Vector3d perpendicular(const Eigen::Vector3d& n) {
   const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d u = std::abs(n.dot(y)) < 0.9 ? y.cross(n) : Eigen::Vector3d::UnitX().cross(n);
+  const Eigen::Vector3d u =
+      std::abs(n.dot(y)) < 0.9 ? y.cross(n) : Eigen::Vector3d::UnitX().cross(n);
   return u.normalized();
 }
 
 std::vector<std::string> default_span_names(const std::string& belt, std::size_t spans) {
-  if (belt == "shoulder" && spans == 3) return {"shoulder_upper", "shoulder_chest", "shoulder_lower"};
+  if (belt == "shoulder" && spans == 3)
+    return {"shoulder_upper", "shoulder_chest", "shoulder_lower"};
   if (belt == "lap" && spans == 3) return {"lap_outboard", "lap_front", "lap_inboard"};
   std::vector<std::string> names;
   for (std::size_t i = 0; i < spans; ++i) names.push_back(belt + "_" + std::to_string(i + 1));
@@ -88,17 +91,17 @@ std::vector<std::string> default_span_names(const std::string& belt, std::size_t
 }  // namespace
 
 const std::vector<std::string>& belt_landmark_names() {
-  static const std::vector<std::string> names = {
-      "right_shoulder", "left_shoulder", "chest_right", "chest_left", "pelvis_right",
-      "pelvis_left"};
+  static const std::vector<std::string> names = {"right_shoulder", "left_shoulder", "chest_right",
+                                                 "chest_left",     "pelvis_right",  "pelvis_left"};
   return names;
 }
 
 void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_file,
                 PulseFileSpec& out) {
   const std::string k = "pulse";
-  in.check_keys(t, k, {"shape", "speed_kmh", "duration_s", "crush_m", "rise_s", "fall_s", "table",
-                       "scale_table_to_speed", "braking_g", "start_s"});
+  in.check_keys(t, k,
+                {"shape", "speed_kmh", "duration_s", "crush_m", "rise_s", "fall_s", "table",
+                 "scale_table_to_speed", "braking_g", "start_s"});
   engine::PulseSpec& p = out.spec;
   out.table = in.text(t, k, "table", "");
   const std::string shape = in.choice(t, k, "shape", out.table.empty() ? "none" : "table",
@@ -173,8 +176,8 @@ engine::ContactSurface contact_surface(const SurfaceSpec& spec) {
   engine::ContactSurface s;
   s.name = spec.name;
   s.point_W_m = spec.point_m;
-  s.normal_W =
-      Eigen::AngleAxisd(spec.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitY()) * spec.normal.normalized();
+  s.normal_W = Eigen::AngleAxisd(spec.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitY()) *
+               spec.normal.normalized();
   s.u_W = perpendicular(s.normal_W);
   if (spec.u) s.u_W = (*spec.u - spec.u->dot(s.normal_W) * s.normal_W).normalized();
   s.half_size_m = spec.size_m / 2;
@@ -193,9 +196,10 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table& t = *array->get(i)->as_table();
     const std::string k = "surface." + std::to_string(i);
-    in.check_keys(t, k, {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "thickness_m",
-                         "deflection_m", "force_N", "unloading_stiffness_N_per_m",
-                         "damping_Ns_per_m", "friction"});
+    in.check_keys(
+        t, k,
+        {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "thickness_m", "deflection_m",
+         "force_N", "unloading_stiffness_N_per_m", "damping_Ns_per_m", "friction"});
     SurfaceSpec s;
     s.name = in.text(t, k, "name", "surface_" + std::to_string(i + 1));
     for (const SurfaceSpec& other : out.surfaces)
@@ -241,9 +245,10 @@ void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table& t = *array->get(i)->as_table();
     const std::string k = "belt." + std::to_string(i);
-    in.check_keys(t, k, {"name", "from_m", "to_m", "through", "spans", "stiffness_N_per_strain",
-                         "damping_Ns_per_m", "slack_m", "retractor_span", "pretensioner",
-                         "load_limiter"});
+    in.check_keys(
+        t, k,
+        {"name", "from_m", "to_m", "through", "spans", "stiffness_N_per_strain", "damping_Ns_per_m",
+         "slack_m", "retractor_span", "pretensioner", "load_limiter"});
     BeltFileSpec b;
     b.name = in.text(t, k, "name", "belt_" + std::to_string(i + 1));
     b.spec.name = b.name;
@@ -267,14 +272,16 @@ void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec
       const std::optional<body::Segment> seg = body::segment_named(segment);
       if (bp.landmark.empty() && !seg) {
         in.error(p.get("segment") ? p.get("segment") : points->get(j), pk + ".segment",
-                 "\"" + segment + "\" is not a segment (allowed: a segment name such as "
-                 "upper_torso, with point_m in its frame; or at = a landmark)");
+                 "\"" + segment +
+                     "\" is not a segment (allowed: a segment name such as "
+                     "upper_torso, with point_m in its frame; or at = a landmark)");
         continue;
       }
       if (seg) bp.segment = *seg;
       bp.point_m = in.vector3(p, pk, "point_m", Eigen::Vector3d::Zero(), kPosition);
       const std::vector<std::string>& names = belt_landmark_names();
-      if (!bp.landmark.empty() && std::find(names.begin(), names.end(), bp.landmark) == names.end()) {
+      if (!bp.landmark.empty() &&
+          std::find(names.begin(), names.end(), bp.landmark) == names.end()) {
         std::string list;
         for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
         in.error(p.get("at"), pk + ".at",
@@ -292,7 +299,8 @@ void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec
                    std::to_string(spans) + " (allowed: one name per span)");
     b.spec.stiffness_N_per_strain =
         in.number(t, k, "stiffness_N_per_strain", b.spec.stiffness_N_per_strain, kStrainStiffness);
-    b.spec.damping_Ns_per_m = in.number(t, k, "damping_Ns_per_m", b.spec.damping_Ns_per_m, kDamping);
+    b.spec.damping_Ns_per_m =
+        in.number(t, k, "damping_Ns_per_m", b.spec.damping_Ns_per_m, kDamping);
     b.spec.slack_m = in.number(t, k, "slack_m", b.spec.slack_m, kSlack);
     b.spec.retractor_span =
         in.integer(t, k, "retractor_span", 0, {-1, static_cast<double>(spans) - 1, "(span index)"});
@@ -309,7 +317,8 @@ void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec
     const std::string ltk = k + ".load_limiter";
     in.check_keys(lt, ltk, {"enabled", "force_N"});
     b.spec.load_limiter.enabled = in.boolean(lt, ltk, "enabled", b.spec.load_limiter.enabled);
-    b.spec.load_limiter.force_N = in.number(lt, ltk, "force_N", b.spec.load_limiter.force_N, kBeltForce);
+    b.spec.load_limiter.force_N =
+        in.number(lt, ltk, "force_N", b.spec.load_limiter.force_N, kBeltForce);
     if ((pre.enabled || b.spec.load_limiter.enabled) && b.spec.retractor_span < 0)
       in.error(t.get("retractor_span"), k + ".retractor_span",
                "-1 (no retractor) but a pretensioner or load limiter is enabled (allowed: the "

@@ -41,7 +41,7 @@ double tension(Belts& belts, double x, double t, std::size_t span) {
 
 TEST_CASE("a belt is slack until its slack is taken up, then pulls as EA times strain") {
   Belts belts({straight_belt()});
-  CHECK(tension(belts, 1.0, 0.0, 0) == 0);    // snug at t = 0, plus 50 mm of slack
+  CHECK(tension(belts, 1.0, 0.0, 0) == 0);     // snug at t = 0, plus 50 mm of slack
   CHECK(tension(belts, 1.04, 0.001, 0) == 0);  // 40 mm: still slack
   // 100 mm out: span 0 is 1.1 m long over a free length of 1.05 m.
   CHECK(tension(belts, 1.1, 0.002, 0) == doctest::Approx(1e5 * 0.05 / 1.05));
@@ -118,7 +118,8 @@ struct SphereOnPlane {
     return std::get<body::Sphere>(model.segment(body::Segment::r_hand).solid).radius_m;
   }
   // Returns the force the plane exerts on the sphere at this depth and velocity.
-  Eigen::Vector3d force(Contacts& c, double depth, const Eigen::Vector3d& v = Eigen::Vector3d::Zero()) {
+  Eigen::Vector3d force(Contacts& c, double depth,
+                        const Eigen::Vector3d& v = Eigen::Vector3d::Zero()) {
     BodyState s = body_at(0, 0);
     s.links[0].p_WScm_m = Eigen::Vector3d(0, 0, -radius() + depth);
     s.links[0].v_WScm_mps = v;

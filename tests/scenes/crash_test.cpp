@@ -50,14 +50,16 @@ engine::RunResult run_text(const std::string& toml, const std::vector<std::strin
   return r;
 }
 
-TEST_CASE("an unrestrained occupant on a frictionless seat slides as the double integral of the pulse") {
+TEST_CASE(
+    "an unrestrained occupant on a frictionless seat slides as the double integral of the pulse") {
   const engine::RunResult r = run_text(kFrictionlessSeat, {});
   REQUIRE(r.complete);
   const std::vector<double> t = r.channels.column_values("time_s");
   const std::vector<double> x = r.channels.column_values("com_x_m");
   const std::vector<double> px = r.channels.column_values("momentum_x_Ns");
   // The body mass from the momentum and velocity would be circular: take it from the model.
-  const double mass = scenes::assemble(scenes::parse_scene(kFrictionlessSeat, "s.toml", {}))->model.mass_kg;
+  const double mass =
+      scenes::assemble(scenes::parse_scene(kFrictionlessSeat, "s.toml", {}))->model.mass_kg;
   const double v0 = px[0] / mass;  // what settling left over (millimetres per second)
   // Relative to the vehicle, a_rel = -a_vehicle = A g sin(pi t / T), so
   // x(t) = x0 + v0 t + A g (T / pi) (t - (T / pi) sin(pi t / T)).
@@ -88,7 +90,8 @@ TEST_CASE("seated at rest before the pulse, the seat and floor carry the body's 
   CHECK(vertical_N == doctest::Approx(weight_N).epsilon(0.01));
 }
 
-std::map<std::string, double> frontal(const std::string& scene, const std::vector<std::string>& sets) {
+std::map<std::string, double> frontal(const std::string& scene,
+                                      const std::vector<std::string>& sets) {
   test::SceneRun run = test::run_scene_file(scene, sets);
   REQUIRE(run.result.complete);
   for (const engine::SummaryValue& v : engine::add_crash_channels(run.result.channels))
@@ -98,9 +101,9 @@ std::map<std::string, double> frontal(const std::string& scene, const std::vecto
 
 TEST_CASE("the belted 56 km/h passenger's criteria lie where frontal crash tests put them") {
   const std::map<std::string, double> s = frontal("scenes/frontal_belted.toml", {});
-  for (const char* k : {"hic15", "head_peak_g", "chest_3ms_g", "head_excursion_x_mm",
-                        "shoulder_belt_upper_peak_kN", "shoulder_belt_lower_peak_kN",
-                        "lap_belt_peak_kN", "neck_tension_peak_N", "nij"})
+  for (const char* k :
+       {"hic15", "head_peak_g", "chest_3ms_g", "head_excursion_x_mm", "shoulder_belt_upper_peak_kN",
+        "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN", "neck_tension_peak_N", "nij"})
     MESSAGE(std::string(k) << " = " << s.at(k));
   // A belted occupant with pretensioner and load limiter meets the FMVSS 208 limits (HIC15 700,
   // chest 3 ms 60 g, neck tension 4170 N) that vehicles with such restraints are designed to.
@@ -141,10 +144,11 @@ TEST_CASE("without belts the head travels much further and stops against the int
 TEST_CASE("every criterion of the belted passenger grows with impact speed from 20 to 64 km/h") {
   std::vector<std::map<std::string, double>> runs;
   for (const char* speed : {"20", "40", "64"})
-    runs.push_back(frontal("scenes/frontal_belted.toml", {std::string("pulse.speed_kmh=") + speed}));
-  for (const char* k : {"hic15", "head_peak_g", "chest_3ms_g", "pelvis_peak_g",
-                        "head_excursion_x_mm", "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN",
-                        "neck_tension_peak_N", "nij"}) {
+    runs.push_back(
+        frontal("scenes/frontal_belted.toml", {std::string("pulse.speed_kmh=") + speed}));
+  for (const char* k :
+       {"hic15", "head_peak_g", "chest_3ms_g", "pelvis_peak_g", "head_excursion_x_mm",
+        "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN", "neck_tension_peak_N", "nij"}) {
     const std::string key(k);
     CAPTURE(key);
     MESSAGE(key << ": " << runs[0].at(k) << ", " << runs[1].at(k) << ", " << runs[2].at(k));
@@ -152,12 +156,15 @@ TEST_CASE("every criterion of the belted passenger grows with impact speed from 
     CHECK(runs[2].at(k) > runs[1].at(k));
   }
   // The load-limited D-ring side saturates at its cap instead: it may not fall.
-  CHECK(runs[2].at("shoulder_belt_upper_peak_kN") >= 0.99 * runs[1].at("shoulder_belt_upper_peak_kN"));
+  CHECK(runs[2].at("shoulder_belt_upper_peak_kN") >=
+        0.99 * runs[1].at("shoulder_belt_upper_peak_kN"));
 }
 
 TEST_CASE("two runs of the same scene give byte-identical channels") {
-  const test::SceneRun a = test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
-  const test::SceneRun b = test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
+  const test::SceneRun a =
+      test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
+  const test::SceneRun b =
+      test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
   CHECK(app::channels_csv(a.result.channels) == app::channels_csv(b.result.channels));
 }
 
