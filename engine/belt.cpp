@@ -73,6 +73,10 @@ void Belts::add_loads(const BodyState& state, Loads& loads) {
       const Eigen::Vector3d u = d / l;  // from a to b
       const double rate = u.dot(g.vb_W - g.va_W);
       double l0 = belt.free_length_m[i];
+      if (static_cast<int>(i) == b.retractor_span && state.time_s < b.lock_s) {
+        belt.free_length_m[i] = l + belt.pulled_in_m - belt.paid_out_m;
+        continue;
+      }
       if (static_cast<int>(i) == b.retractor_span) {
         const Pretensioner& pt = b.pretensioner;
         if (pt.enabled && state.time_s >= pt.fire_s) {

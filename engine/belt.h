@@ -8,7 +8,9 @@
 //   - a pretensioner: from fire_s it pulls in up to pull_in_m over duration_s, never pulling past
 //     force_cap_N of span tension;
 //   - a load limiter: when the span tension would exceed force_N the retractor pays out webbing
-//     so that it stays at force_N.
+//     so that it stays at force_N;
+//   - a lock: until lock_s the retractor reels webbing in and out freely (the span carries no
+//     tension and its free length follows its length); from lock_s it holds.
 // Forces act at the body points along the spans, with their moments about the segments' centres.
 #pragma once
 
@@ -47,6 +49,7 @@ struct BeltSpec {
   double damping_Ns_per_m = 200;          // on each span's rate of elongation, in tension only
   double slack_m = 0;                     // extra webbing on the retractor span at t = 0
   int retractor_span = 0;                 // -1: no retractor
+  double lock_s = 0;                      // the retractor locks at this time (vehicle-sensitive)
   Pretensioner pretensioner;
   LoadLimiter load_limiter;
 };

@@ -201,6 +201,7 @@ toml::array belts_array(const std::vector<BeltFileSpec>& belts) {
                             {"damping_Ns_per_m", b.spec.damping_Ns_per_m},
                             {"slack_m", b.spec.slack_m},
                             {"retractor_span", b.spec.retractor_span},
+                            {"lock_s", b.spec.lock_s},
                             {"pretensioner", std::move(pt)},
                             {"load_limiter", std::move(lt)}});
   }

@@ -304,6 +304,7 @@ void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec
     b.spec.slack_m = in.number(t, k, "slack_m", b.spec.slack_m, kSlack);
     b.spec.retractor_span =
         in.integer(t, k, "retractor_span", 0, {-1, static_cast<double>(spans) - 1, "(span index)"});
+    b.spec.lock_s = in.number(t, k, "lock_s", b.spec.lock_s, kFireTime);
     const toml::table& pt = in.table(t, k, "pretensioner");
     const std::string ptk = k + ".pretensioner";
     in.check_keys(pt, ptk, {"enabled", "fire_s", "pull_in_m", "duration_s", "force_cap_N"});

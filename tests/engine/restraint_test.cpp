@@ -81,6 +81,17 @@ TEST_CASE("a load limiter caps the retractor span and keeps the webbing it paid 
   CHECK(tension(belts, 1.2, 0.002, 0) == 0);
 }
 
+TEST_CASE("an unlocked retractor pays webbing out freely, then holds once it locks") {
+  BeltSpec spec = straight_belt();
+  spec.slack_m = 0;
+  spec.lock_s = 0.01;
+  Belts belts({spec});
+  CHECK(tension(belts, 1.0, 0.0, 0) == 0);
+  CHECK(tension(belts, 1.1, 0.005, 0) == 0);  // reeled out 100 mm before locking
+  // Locked at 1.1 m of webbing: 20 mm more stretches it by 0.02 / 1.1.
+  CHECK(tension(belts, 1.12, 0.011, 0) == doctest::Approx(1e5 * 0.02 / 1.1));
+}
+
 TEST_CASE("a pretensioner pulls webbing in after it fires, up to its force cap") {
   BeltSpec spec = straight_belt();
   spec.slack_m = 0;

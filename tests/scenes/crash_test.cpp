@@ -117,7 +117,17 @@ TEST_CASE("the belted 56 km/h passenger's criteria lie where frontal crash tests
   // 0.6 m to the dashboard.
   CHECK(s.at("head_excursion_x_mm") > 250);
   CHECK(s.at("head_excursion_x_mm") < 600);
-  // The load limiter caps the D-ring side at 4.5 kN (CFC 60 filtering rounds the plateau).
+  // The load limiter caps the D-ring side at 4.5 kN (CFC 60 filtering rounds the plateau), and
+  // no belt span ever pushes.
+  test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml");
+  const std::vector<double> upper =
+      run.result.channels.column_values("belt_shoulder_upper_unfiltered_N");
+  CHECK(*std::max_element(upper.begin(), upper.end()) <= 4500 + 1e-9);
+  for (const std::string& name : run.result.channels.names)
+    if (name.rfind("belt_", 0) == 0) {
+      const std::vector<double> f = run.result.channels.column_values(name);
+      CHECK(*std::min_element(f.begin(), f.end()) >= 0);
+    }
   CHECK(s.at("shoulder_belt_upper_peak_kN") < 4.6);
   CHECK(s.at("shoulder_belt_upper_peak_kN") > 3.0);
   CHECK(s.at("lap_belt_peak_kN") > 2.0);
