@@ -25,10 +25,16 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
+# render/: OSMesa only, never libGL as well (with libGL first every gl call goes to glvnd).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(body)
 add_subdirectory(engine)
 add_subdirectory(scenes)
+add_subdirectory(render)
 add_subdirectory(app)
 
 include(CTest)

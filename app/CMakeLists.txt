@@ -7,10 +7,12 @@ add_library(occsim_app
   number_format.cpp
   run_command.cpp
   run_directory.cpp
+  run_painter.cpp
+  states_file.cpp
   subject_loader.cpp
 )
 target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(occsim_app PUBLIC occsim_scenes occsim_body
+target_link_libraries(occsim_app PUBLIC occsim_scenes occsim_body occsim_render
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json occsim_warnings)
 
 add_executable(occsim main.cpp)

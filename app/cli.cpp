@@ -129,6 +129,22 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                    "Override a scene key, e.g. --set sim.duration_s=0.5 (repeatable)")
       ->take_last()
       ->allow_extra_args(false);
+  bool no_render = false;
+  run_cmd->add_flag("--no-render", no_render, "Do not draw frames/ (states.csv is still written)");
+
+  RenderOptions render_options;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "Re-render a finished run's frames from its states without simulating again");
+  render_cmd->add_option("run_dir", render_options.run_dir, "Run directory of occsim run")
+      ->required();
+  render_cmd->add_option("--camera", render_options.camera,
+                         "side, front, top, iso, follow or custom (default: the scene's)");
+  render_cmd->add_option("--width", render_options.width, "Frame width in pixels")
+      ->check(CLI::Range(16, 7680));
+  render_cmd->add_option("--height", render_options.height, "Frame height in pixels")
+      ->check(CLI::Range(16, 4320));
+  render_cmd->add_option("--fps", render_options.fps,
+                         "Frames per simulated second (a divisor of the recorded rate)");
 
   try {
     app.parse(argc, argv);
@@ -142,7 +158,16 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   }
 
   try {
-    if (run_cmd->parsed()) return run_scene(run_options, out, err);
+    if (run_cmd->parsed()) {
+      run_options.render = !no_render;
+      return run_scene(run_options, out, err);
+    }
+    if (render_cmd->parsed()) {
+      if (!render_options.camera.empty())
+        choice("--camera", render_options.camera,
+               std::array<const char*, 6>{"side", "front", "top", "iso", "follow", "custom"});
+      return render_run(render_options, out);
+    }
     std::string result;
     if (body->parsed()) result = run_body(body_options, err);
     if (guide->parsed()) result = run_guide(guide_options, err);

@@ -1,17 +1,26 @@
 #include "app/run_command.h"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/channels_csv.h"
 #include "app/exit_codes.h"
 #include "app/run_directory.h"
+#include "app/run_painter.h"
+#include "app/states_file.h"
+#include "body/hanavan_design.h"
 #include "engine/crash_report.h"
 #include "engine/run_summary.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
 #include "scenes/scene_writer.h"
+#include "scenes/toml_reader.h"
 
 namespace occsim::app {
 namespace {
@@ -68,6 +77,12 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   RunDirectory dir(o.out_dir.empty() ? "runs/" + scene.name : o.out_dir);
+  dir.write("states.csv", states_csv(a->articulation, run.poses));
+  int frames = 0;
+  if (o.render && scene.render.enabled)
+    frames = render_frames(scene, a->model, a->articulation, run.poses,
+                           (dir.temporary_path() / "frames").string(), scene.render.width,
+                           scene.render.height, scene.render.camera);
   dir.write("channels.csv", channels_csv(run.channels));
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
@@ -79,7 +94,50 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
     return kExitUnstable;
   }
   out << dir.final_path().string() << ": " << run.statistics.steps << " steps in " << wall_s
-      << " s\n";
+      << " s, " << frames << " frames\n";
+  return kExitOk;
+}
+
+int render_run(const RenderOptions& o, std::ostream& out) {
+  const std::filesystem::path dir(o.run_dir);
+  const std::string scene_path = (dir / "scene.resolved.toml").string();
+  const std::string states_path = (dir / "states.csv").string();
+  for (const std::string& p : {scene_path, states_path})
+    if (!std::filesystem::exists(p))
+      throw scenes::InputError({{p, 0, "file",
+                                 "is missing (allowed: a run directory written by "
+                                 "occsim run)"}});
+  const scenes::Scene scene = scenes::read_scene_file(scene_path, {});
+  const body::BodyModel model =
+      body::design_body(scenes::occupant_anthropometry(scene.occupant, scene.file).anthropometry);
+  const engine::Articulation a = engine::full_body_articulation(model);
+  std::ifstream in(states_path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::vector<engine::PoseFrame> poses = read_states_csv(text.str(), states_path, a);
+  if (o.fps > 0) {
+    const double recorded = scene.render.fps;
+    const double every = recorded / o.fps;
+    if (o.fps > recorded || std::abs(every - std::round(every)) > 1e-9)
+      throw scenes::InputError(
+          {{"command line", 0, "--fps",
+            scenes::number_text(o.fps) + " frames/s does not divide the recorded " +
+                scenes::number_text(recorded) + " (allowed: " + scenes::number_text(recorded) +
+                " / n for a whole number n)"}});
+    std::vector<engine::PoseFrame> kept;
+    for (std::size_t i = 0; i < poses.size(); i += static_cast<std::size_t>(std::lround(every)))
+      kept.push_back(poses[i]);
+    poses = std::move(kept);
+  }
+  const std::filesystem::path staging = dir / ("frames.partial-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(staging);
+  const int frames = render_frames(scene, model, a, poses, staging.string(),
+                                   o.width > 0 ? o.width : scene.render.width,
+                                   o.height > 0 ? o.height : scene.render.height,
+                                   o.camera.empty() ? scene.render.camera : o.camera);
+  std::filesystem::remove_all(dir / "frames");
+  std::filesystem::rename(staging, dir / "frames");
+  out << (dir / "frames").string() << ": " << frames << " frames\n";
   return kExitOk;
 }
 

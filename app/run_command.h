@@ -12,10 +12,23 @@ struct RunOptions {
   std::string scene_path;
   std::string out_dir;            // empty: runs/<scene name>
   std::vector<std::string> sets;  // --set dotted.key=value overrides
+  bool render = true;             // draw frames/ (unless render.enabled = false)
+};
+
+struct RenderOptions {
+  std::string run_dir;
+  std::string camera;  // empty: the scene's render.camera
+  int width = 0;       // 0: the scene's
+  int height = 0;
+  double fps = 0;  // 0: every recorded state
 };
 
 // Runs the scene; returns kExitOk, or kExitUnstable when the simulation blew up (outputs up to
 // that instant are still written). Throws scenes::InputError for bad input, before any output.
 int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+// Re-renders a finished run's frames from its scene.resolved.toml and states.csv, replacing
+// RUN_DIR/frames as a whole. Throws scenes::InputError for a missing or bad run directory.
+int render_run(const RenderOptions& options, std::ostream& out);
 
 }  // namespace occsim::app

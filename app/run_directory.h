@@ -21,6 +21,8 @@ class RunDirectory {
   void write(const std::string& name, const std::string& contents);
   // Replaces final_path (an earlier run's folder, if any) with the temporary folder.
   void commit();
+  // Returns the temporary folder being written.
+  const std::filesystem::path& temporary_path() const { return temporary_; }
   // Returns the folder the run ends up in.
   const std::filesystem::path& final_path() const { return final_; }
 

@@ -2,6 +2,7 @@
 // instability and gather the whole-body statistics of the summary.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,6 +30,8 @@ struct SimulationSettings {
   // no belts yet) for up to settle_max_s, until its kinetic energy falls below settle_energy_J.
   double settle_max_s = 0;
   double settle_energy_J = 0.05;
+  // Poses for drawing the run are kept every steps_per_pose steps from t = 0 (0: none).
+  int steps_per_pose = 0;
   // Acceleration of W in inertial space at time t (the vehicle's), for accelerometer channels.
   std::function<Eigen::Vector3d(double)> frame_accel_W_mps2 = [](double) {
     return Eigen::Vector3d::Zero().eval();
@@ -50,12 +53,23 @@ struct RunStatistics {
   std::vector<Eigen::Vector3d> p_W_base_sample_m;  // base centre of mass at every sample
 };
 
+// The pose of every link at one instant (link order), enough to draw the body.
+struct PoseFrame {
+  double time_s = 0;
+  std::vector<Eigen::Vector3d> p_WScm_m;
+  std::vector<Eigen::Quaterniond> q_WS;
+};
+
 struct RunResult {
   bool complete = true;
   std::string failure;  // for an unstable run: segment, quantity, value, limit and time
   Channels channels;
   RunStatistics statistics;
+  std::vector<PoseFrame> poses;  // every steps_per_pose steps
 };
+
+// Returns the pose frame of a state.
+PoseFrame pose_of(const BodyState& s);
 
 // Runs the world with the elements for settings.duration_s.
 RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& elements,

@@ -94,17 +94,20 @@ engine::ContactSurface surface_named(const Scene& scene, const std::string& name
   throw std::logic_error("surface " + name + " checked by the parser is missing");
 }
 
-std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const Assembly& a) {
+}  // namespace
+
+std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,
+                                         const engine::Articulation& articulation) {
   std::vector<engine::BeltSpec> belts;
   for (const BeltFileSpec& b : scene.belts) {
     engine::BeltSpec spec = b.spec;
     spec.points.push_back({-1, b.from_W_m});
     for (const BeltBodyPoint& p : b.through) {
       if (p.landmark.empty()) {
-        spec.points.push_back({a.articulation.link_of(p.segment), p.point_m});
+        spec.points.push_back({articulation.link_of(p.segment), p.point_m});
       } else {
-        const BeltLandmark l = *belt_landmark(a.model, p.landmark);
-        spec.points.push_back({a.articulation.link_of(l.segment), l.point_m});
+        const BeltLandmark l = *belt_landmark(model, p.landmark);
+        spec.points.push_back({articulation.link_of(l.segment), l.point_m});
       }
     }
     spec.points.push_back({-1, b.to_W_m});
@@ -112,8 +115,6 @@ std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const Assembly& a) 
   }
   return belts;
 }
-
-}  // namespace
 
 Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engine::World& world,
                                        const engine::ContactSurface& cushion,
@@ -184,7 +185,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
                                                              scene.sim.time_step_s));
   }
   if (!scene.belts.empty())
-    a->elements.push_back(std::make_unique<engine::Belts>(belt_specs(scene, *a)));
+    a->elements.push_back(
+        std::make_unique<engine::Belts>(belt_specs(scene, a->model, a->articulation)));
   a->elements.push_back(
       std::make_unique<engine::JointDrives>(a->articulation, a->motion, scene.sim.time_step_s));
   if (scene.drag.enabled)
@@ -195,6 +197,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
       static_cast<int>(std::lround(1.0 / (scene.sim.sample_rate_hz * scene.sim.time_step_s)));
   a->settings.channels = scene.output;
   a->settings.limits = scene.sim.limits;
+  a->settings.steps_per_pose =
+      static_cast<int>(std::lround(1.0 / (scene.render.fps * scene.sim.time_step_s)));
   a->settings.settle_max_s = scene.settle.max_s;
   a->settings.settle_energy_J = scene.settle.energy_J;
   return a;

@@ -8,6 +8,7 @@
 
 #include "body/body_model.h"
 #include "engine/articulation.h"
+#include "engine/belt.h"
 #include "engine/force_element.h"
 #include "engine/maneuver.h"
 #include "engine/simulation.h"
@@ -53,6 +54,11 @@ Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engin
 // `gap_m` above the cushion.
 Eigen::Vector3d cushion_placement_shift_m(const body::BodyModel& model, const engine::World& world,
                                           const engine::ContactSurface& cushion, double gap_m);
+
+// Returns the engine's belts of a scene for a body model and articulation: anchors in W and
+// body points (landmarks resolved) in segment frames.
+std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,
+                                         const engine::Articulation& articulation);
 
 // Returns the assembled run of a valid scene (see parse_scene).
 std::unique_ptr<Assembly> assemble(const Scene& scene);

@@ -97,6 +97,18 @@ struct BeltFileSpec {
   engine::BeltSpec spec;  // webbing, slack, retractor, pretensioner, load limiter, span names
 };
 
+// How a run is drawn (render/, app/run_painter).
+struct RenderSpec {
+  bool enabled = true;
+  double fps = 1000;   // frames per simulated second (1000: slow motion, one per millisecond)
+  int width = 1280;
+  int height = 720;
+  std::string camera = "side";  // side, front, top, iso, follow, custom
+  Eigen::Vector3d camera_position_m{0.3, 3.0, -0.6};  // custom camera, W
+  Eigen::Vector3d camera_target_m{0.3, 0.0, -0.3};
+  double fov_deg = 35;
+};
+
 struct Scene {
   std::string file;  // where it was read from
   std::string name;  // scene.name, or the file's stem
@@ -110,6 +122,7 @@ struct Scene {
   SettleSpec settle;
   std::vector<SurfaceSpec> surfaces;
   std::vector<BeltFileSpec> belts;
+  RenderSpec render;
   engine::ChannelGroups output;
 };
 

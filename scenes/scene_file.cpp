@@ -84,7 +84,7 @@ class SceneReader {
     s.joints = default_joint_resistance();
     in_.check_keys(root, "",
                    {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle",
-                    "surface", "belt", "output"});
+                    "surface", "belt", "render", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -98,6 +98,7 @@ class SceneReader {
     read_settle(in_, in_.table(root, "", "settle"), s.settle);
     read_surfaces(in_, root.get("surface"), s);
     read_belts(in_, root.get("belt"), s.belts);
+    render(in_.table(root, "", "render"), s.sim, s.render);
     output(in_.table(root, "", "output"), s.output);
     in_.throw_if_any();
     check_with_body(root, s);
@@ -270,6 +271,30 @@ class SceneReader {
       else
         in_.error(t.get("segments"), "drag.segments",
                   "\"" + n + "\" is not a segment (allowed: " + segment_list() + ")");
+    }
+  }
+
+  void render(const toml::table& t, const SimSpec& sim, RenderSpec& r) {
+    const std::string k = "render";
+    in_.check_keys(t, k,
+                   {"enabled", "fps", "width", "height", "camera", "camera_position_m",
+                    "camera_target_m", "fov_deg"});
+    r.enabled = in_.boolean(t, k, "enabled", r.enabled);
+    r.fps = in_.number(t, k, "fps", r.fps, {1, 1e5, "frames per simulated second"});
+    r.width = in_.integer(t, k, "width", r.width, {16, 7680, "pixels"});
+    r.height = in_.integer(t, k, "height", r.height, {16, 4320, "pixels"});
+    r.camera =
+        in_.choice(t, k, "camera", r.camera, {"side", "front", "top", "iso", "follow", "custom"});
+    r.camera_position_m =
+        in_.vector3(t, k, "camera_position_m", r.camera_position_m, {-100, 100, "m"});
+    r.camera_target_m = in_.vector3(t, k, "camera_target_m", r.camera_target_m, {-100, 100, "m"});
+    r.fov_deg = in_.number(t, k, "fov_deg", r.fov_deg, {5, 120, "deg"});
+    const double steps = 1.0 / (r.fps * sim.time_step_s);
+    if (std::round(steps) < 1 || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+      std::ostringstream problem;
+      problem << r.fps << " frames/s does not divide the step rate " << 1.0 / sim.time_step_s
+              << " Hz (allowed: 1 / (n * sim.time_step_s) for a whole number n >= 1)";
+      in_.error(t.get("fps") ? t.get("fps") : t.get("enabled"), "render.fps", problem.str());
     }
   }
 

@@ -231,6 +231,14 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},
       {"surface", surfaces_array(scene.surfaces)},
       {"belt", belts_array(scene.belts)},
+      {"render", toml::table{{"enabled", scene.render.enabled},
+                             {"fps", scene.render.fps},
+                             {"width", scene.render.width},
+                             {"height", scene.render.height},
+                             {"camera", scene.render.camera},
+                             {"camera_position_m", array3(scene.render.camera_position_m)},
+                             {"camera_target_m", array3(scene.render.camera_target_m)},
+                             {"fov_deg", scene.render.fov_deg}}},
       {"output", output_table(scene.output)}};
   std::ostringstream out;
   out << "# Resolved scene: every key of " << scene.file

@@ -248,7 +248,7 @@ void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec
     in.check_keys(
         t, k,
         {"name", "from_m", "to_m", "through", "spans", "stiffness_N_per_strain", "damping_Ns_per_m",
-         "slack_m", "retractor_span", "pretensioner", "load_limiter"});
+         "slack_m", "retractor_span", "lock_s", "pretensioner", "load_limiter"});
     BeltFileSpec b;
     b.name = in.text(t, k, "name", "belt_" + std::to_string(i + 1));
     b.spec.name = b.name;

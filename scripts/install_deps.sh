@@ -12,6 +12,9 @@ packages=(
   libcli11-dev                       # app/: command line
   doctest-dev                        # tests/
   libbenchmark-dev                   # benchmarks/
+  libosmesa6-dev                     # render/: off-screen OpenGL (llvmpipe)
+  libpng-dev                         # render/: PNG frames
+  libstb-dev fonts-dejavu-core       # render/: stb_truetype captions with the DejaVu font
 )
 
 missing=()

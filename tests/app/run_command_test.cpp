@@ -1,6 +1,7 @@
 // occsim run: the run directory, --set, exit codes 2 and 3, and atomic replacement.
 #include <doctest/doctest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -45,6 +46,8 @@ TEST_CASE("occsim run writes channels, summary, the resolved scene and a log") {
   REQUIRE(r.code == app::kExitOk);
   for (const char* f : {"channels.csv", "summary.json", "scene.resolved.toml", "run.log"})
     CHECK(fs::exists(out / f));
+  CHECK(fs::exists(out / "states.csv"));
+  CHECK(fs::exists(out / "frames" / "frame_00000.png"));
   CHECK_FALSE(has_partial_folder(dir));
 
   const std::vector<std::string> rows = test::lines(read(out / "channels.csv"));
@@ -99,6 +102,33 @@ TEST_CASE("an unstable run exits with 3, names segment, quantity and time, and m
   CHECK(summary["failure"].get<std::string>().find("at t = ") != std::string::npos);
   CHECK(test::lines(read(out / "channels.csv")).size() > 2);
   CHECK_FALSE(has_partial_folder(dir));
+}
+
+TEST_CASE("occsim render redraws a run's frames identical to those drawn during the run") {
+  const fs::path out = scratch("render") / "roll";
+  REQUIRE(test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.2",
+                            "--set", "render.width=160", "--set", "render.height=90"})
+              .code == app::kExitOk);
+  // 0.2 s at 25 frames per simulated second, both ends included.
+  std::vector<std::string> during;
+  for (int i = 0; i < 6; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", i);
+    REQUIRE(fs::exists(out / "frames" / name));
+    during.push_back(read(out / "frames" / name));
+  }
+  CHECK_FALSE(fs::exists(out / "frames" / "frame_00006.png"));
+  const test::Result r = test::occsim_cli({"render", out.string()});
+  REQUIRE(r.code == app::kExitOk);
+  for (int i = 0; i < 6; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", i);
+    CHECK(read(out / "frames" / name) == during[i]);
+  }
+  // A rate that does not divide the recorded 25 frames/s is refused, frames untouched.
+  const test::Result bad = test::occsim_cli({"render", out.string(), "--fps", "7"});
+  CHECK(bad.code == app::kExitBadInput);
+  CHECK(bad.err.find("command line: --fps: 7 frames/s does not divide the recorded 25") == 0);
 }
 
 TEST_CASE("a rerun replaces the previous run directory as a whole") {

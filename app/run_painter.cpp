@@ -1,0 +1,157 @@
+#include "app/run_painter.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "render/png_writer.h"
+#include "scenes/assembly.h"
+#include "scenes/vehicle_file.h"
+
+namespace occsim::app {
+namespace {
+
+// Colours (linear RGB): skin for the body, blue-grey for the seat, light grey for the rest of
+// the interior, orange for the webbing.
+const Eigen::Vector3f kBody(0.78f, 0.55f, 0.42f);
+const Eigen::Vector3f kSeat(0.22f, 0.30f, 0.48f);
+const Eigen::Vector3f kInterior(0.62f, 0.63f, 0.66f);
+const Eigen::Vector3f kBelt(0.95f, 0.45f, 0.05f);
+// An unbounded plane is drawn as a square of this half size around its point.
+constexpr float kUnboundedHalfSizeM = 1.2f;
+constexpr float kWebbingWidthM = 0.048f;
+
+Eigen::Matrix4f pose_matrix(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<3, 3>(0, 0) = q.toRotationMatrix().cast<float>();
+  m.block<3, 1>(0, 3) = p.cast<float>();
+  return m;
+}
+
+Eigen::Vector3d point_W(const engine::BeltPoint& p, const engine::PoseFrame& pose) {
+  if (p.link < 0) return p.p_m;
+  return pose.p_WScm_m[p.link] + pose.q_WS[p.link] * p.p_m;
+}
+
+}  // namespace
+
+RunPainter::RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
+                       const engine::Articulation& a, const engine::PoseFrame& first, int width,
+                       int height, const std::string& camera)
+    : scene_(scene),
+      articulation_(a),
+      camera_(camera),
+      renderer_(width, height),
+      captioner_(static_cast<float>(height) / 28.0f),
+      pulse_(scene.pulse.spec) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : first.p_WScm_m) centre += p;
+  centre_W_ = (centre / static_cast<double>(first.p_WScm_m.size())).cast<float>();
+  for (const engine::Link& l : a.links)
+    segment_meshes_.push_back(renderer_.upload(render::solid_mesh(model.segment(l.segment).solid)));
+  for (const scenes::SurfaceSpec& spec : scene.surfaces) {
+    const engine::ContactSurface s = scenes::contact_surface(spec);
+    const Eigen::Vector3f n = s.normal_W.cast<float>();
+    const Eigen::Vector3f u = s.u_W.cast<float>();
+    const Eigen::Vector3f v = n.cross(u);
+    const bool bounded = s.half_size_m.x() > 0;
+    const float hu = bounded ? static_cast<float>(s.half_size_m.x()) : kUnboundedHalfSizeM;
+    const float hv = bounded ? static_cast<float>(s.half_size_m.y()) : kUnboundedHalfSizeM;
+    const bool seat = s.name.rfind("seat", 0) == 0;
+    interior_.push_back(
+        {renderer_.upload(render::rectangle_mesh(s.point_W_m.cast<float>(), hu * u, hv * v, n)),
+         Eigen::Matrix4f::Identity(), seat ? kSeat : kInterior});
+  }
+  belts_ = scenes::belt_specs(scene, model, a);
+  for (std::size_t i = 0; i < belts_.size(); ++i)
+    belt_meshes_.push_back(renderer_.upload(render::Mesh{}));
+}
+
+render::Camera RunPainter::camera_for(const engine::PoseFrame& pose) const {
+  render::Camera c;
+  const Eigen::Vector3f target = centre_W_ + Eigen::Vector3f(0.15f, 0, 0);
+  c.target_W = target;
+  if (camera_ == "side") {
+    c.eye_W = target + Eigen::Vector3f(0, 3.4f, -0.35f);
+  } else if (camera_ == "front") {
+    c.eye_W = target + Eigen::Vector3f(3.6f, 0, -0.45f);
+  } else if (camera_ == "top") {
+    c.eye_W = target + Eigen::Vector3f(0, 0, -4.2f);
+    c.up_W = Eigen::Vector3f(1, 0, 0);
+  } else if (camera_ == "iso") {
+    c.eye_W = target + Eigen::Vector3f(2.3f, 2.6f, -1.7f);
+  } else if (camera_ == "follow") {
+    const int head = articulation_.link_of(body::Segment::head);
+    c.target_W = pose.p_WScm_m[head].cast<float>();
+    c.eye_W = c.target_W + Eigen::Vector3f(0, 2.2f, -0.2f);
+  } else {
+    c.eye_W = scene_.render.camera_position_m.cast<float>();
+    c.target_W = scene_.render.camera_target_m.cast<float>();
+    c.fov_y_deg = static_cast<float>(scene_.render.fov_deg);
+  }
+  return c;
+}
+
+std::string RunPainter::caption(double t_s) const {
+  char text[160];
+  if (scene_.pulse.spec.shape == engine::PulseShape::none) {
+    std::snprintf(text, sizeof text, "%s   t = %.3f s", scene_.name.c_str(), t_s);
+  } else {
+    // Velocity change so far: the pulse integrated by the midpoint rule at 0.1 ms.
+    double dv = 0;
+    for (double t = 0.5e-4; t < t_s; t += 1e-4)
+      dv -= pulse_.accel_g(t) * engine::kStandardGravity * 1e-4;
+    std::snprintf(
+        text, sizeof text, "%s   t = %.1f ms   vehicle %.1f g   delta-v %.1f of %.0f km/h",
+        scene_.name.c_str(), 1e3 * t_s, pulse_.accel_g(t_s), 3.6 * dv, scene_.pulse.spec.speed_kmh);
+  }
+  return text;
+}
+
+std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
+  const render::Camera camera = camera_for(pose);
+  std::vector<render::Instance> items;
+  for (std::size_t k = 0; k < segment_meshes_.size(); ++k)
+    items.push_back({segment_meshes_[k], pose_matrix(pose.p_WScm_m[k], pose.q_WS[k]), kBody});
+  // Interior panels are seen from the occupant's side only, so cameras can look in from outside.
+  for (std::size_t i = 0; i < interior_.size(); ++i) {
+    const engine::ContactSurface s = scenes::contact_surface(scene_.surfaces[i]);
+    if (s.normal_W.cast<float>().dot(camera.eye_W - s.point_W_m.cast<float>()) > 0)
+      items.push_back(interior_[i]);
+  }
+  for (std::size_t b = 0; b < belts_.size(); ++b) {
+    std::vector<Eigen::Vector3f> path;
+    for (const engine::BeltPoint& p : belts_[b].points)
+      path.push_back(point_W(p, pose).cast<float>());
+    // The webbing lies flat on the body: its face turns toward the body's centre.
+    const Eigen::Vector3f side = (centre_W_ - path.front()).normalized();
+    renderer_.replace(belt_meshes_[b], render::ribbon_mesh(path, kWebbingWidthM, side));
+    items.push_back({belt_meshes_[b], Eigen::Matrix4f::Identity(), kBelt});
+  }
+  std::vector<std::uint8_t> rgba = renderer_.draw(items, camera);
+  const int margin = renderer_.height() / 40;
+  captioner_.draw(rgba, renderer_.width(), renderer_.height(), margin, margin,
+                  caption(pose.time_s));
+  return rgba;
+}
+
+int render_frames(const scenes::Scene& scene, const body::BodyModel& model,
+                  const engine::Articulation& a, const std::vector<engine::PoseFrame>& poses,
+                  const std::string& dir, int width, int height, const std::string& camera) {
+  if (poses.empty()) return 0;
+  std::filesystem::create_directories(dir);
+  RunPainter painter(scene, model, a, poses.front(), width, height, camera);
+  render::PngWriter writer;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05zu.png", i);
+    writer.write((std::filesystem::path(dir) / name).string(), painter.paint(poses[i]), width,
+                 height);
+  }
+  writer.finish();
+  return static_cast<int>(poses.size());
+}
+
+}  // namespace occsim::app

@@ -1,0 +1,57 @@
+// Draws the frames of a run: the occupant's Hanavan solids, the scene's interior surfaces and
+// its belts as webbing ribbons, from a camera preset, with a time and pulse caption.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "body/body_model.h"
+#include "engine/articulation.h"
+#include "engine/pulse.h"
+#include "engine/simulation.h"
+#include "render/caption.h"
+#include "render/renderer.h"
+#include "scenes/scene.h"
+
+namespace occsim::app {
+
+class RunPainter {
+ public:
+  // Prepares the meshes of a scene's occupant and interior for width x height frames seen by
+  // `camera` (side, front, top, iso, follow, custom); `first` is the pose at t = 0, which
+  // frames the presets.
+  RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
+             const engine::Articulation& a, const engine::PoseFrame& first, int width, int height,
+             const std::string& camera);
+  // Returns the frame of a pose, RGBA8, top row first.
+  std::vector<std::uint8_t> paint(const engine::PoseFrame& pose);
+  // Returns the camera for a pose (it moves only for "follow").
+  render::Camera camera_for(const engine::PoseFrame& pose) const;
+  // Returns the renderer (for projections in tests).
+  const render::Renderer& renderer() const { return renderer_; }
+
+ private:
+  std::string caption(double t_s) const;
+
+  const scenes::Scene& scene_;
+  const engine::Articulation& articulation_;
+  std::string camera_;
+  Eigen::Vector3f centre_W_;
+  render::Renderer renderer_;
+  render::Captioner captioner_;
+  engine::Pulse pulse_;
+  std::vector<int> segment_meshes_;  // per link
+  std::vector<render::Instance> interior_;
+  std::vector<engine::BeltSpec> belts_;
+  std::vector<int> belt_meshes_;
+};
+
+// Renders one PNG per pose into `dir` (frame_00000.png, ...), encoding on a second thread;
+// returns the number of frames.
+int render_frames(const scenes::Scene& scene, const body::BodyModel& model,
+                  const engine::Articulation& a, const std::vector<engine::PoseFrame>& poses,
+                  const std::string& dir, int width, int height, const std::string& camera);
+
+}  // namespace occsim::app

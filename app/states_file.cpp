@@ -1,0 +1,94 @@
+#include "app/states_file.h"
+
+#include <charconv>
+#include <sstream>
+
+#include "scenes/input_error.h"
+
+namespace occsim::app {
+namespace {
+
+constexpr const char* kPoseColumns[] = {"px_m", "py_m", "pz_m", "qw", "qx", "qy", "qz"};
+
+void number(std::string& out, double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v == 0 ? 0.0 : v);
+  out.append(buffer, r.ptr);
+}
+
+std::vector<int> segment_order(const engine::Articulation& a) {
+  std::vector<int> order;
+  for (body::Segment s : body::all_segments())
+    if (const int k = a.link_of(s); k >= 0) order.push_back(k);
+  return order;
+}
+
+std::string header(const engine::Articulation& a) {
+  std::string h = "time_s";
+  for (const int k : segment_order(a))
+    for (const char* c : kPoseColumns)
+      h += "," + std::string(body::name_of(a.links[k].segment)) + "_" + c;
+  return h;
+}
+
+}  // namespace
+
+std::string states_csv(const engine::Articulation& a, const std::vector<engine::PoseFrame>& poses) {
+  std::string out = header(a) + "\n";
+  for (const engine::PoseFrame& f : poses) {
+    number(out, f.time_s);
+    for (const int k : segment_order(a)) {
+      const Eigen::Vector3d& p = f.p_WScm_m[k];
+      const Eigen::Quaterniond& q = f.q_WS[k];
+      for (double v : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) {
+        out += ',';
+        number(out, v);
+      }
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<engine::PoseFrame> read_states_csv(const std::string& text, const std::string& source,
+                                               const engine::Articulation& a) {
+  std::istringstream in(text);
+  std::string line;
+  int n = 1;
+  const auto fail = [&](const std::string& problem) {
+    throw scenes::InputError({{source, n, "states", problem}});
+  };
+  if (!std::getline(in, line) || line != header(a))
+    fail("the header is not occsim's (allowed: a states.csv written by occsim run)");
+  const std::vector<int> order = segment_order(a);
+  std::vector<engine::PoseFrame> poses;
+  while (std::getline(in, line)) {
+    ++n;
+    std::vector<double> v;
+    const char* p = line.data();
+    const char* end = p + line.size();
+    while (p < end) {
+      double x = 0;
+      const auto r = std::from_chars(p, end, x);
+      if (r.ec != std::errc()) fail("\"" + line.substr(0, 40) + "...\" is not a row of numbers");
+      v.push_back(x);
+      p = r.ptr + (r.ptr < end && *r.ptr == ',' ? 1 : 0);
+    }
+    if (v.size() != 1 + 7 * order.size())
+      fail(std::to_string(v.size()) + " values (allowed: " + std::to_string(1 + 7 * order.size()) +
+           ")");
+    engine::PoseFrame f;
+    f.time_s = v[0];
+    f.p_WScm_m.resize(a.links.size());
+    f.q_WS.resize(a.links.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const double* s = &v[1 + 7 * i];
+      f.p_WScm_m[order[i]] = Eigen::Vector3d(s[0], s[1], s[2]);
+      f.q_WS[order[i]] = Eigen::Quaterniond(s[3], s[4], s[5], s[6]).normalized();
+    }
+    poses.push_back(std::move(f));
+  }
+  return poses;
+}
+
+}  // namespace occsim::app

@@ -1,0 +1,101 @@
+#include "render/png_writer.h"
+
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace occsim::render {
+namespace {
+
+// Frames held in memory before the renderer waits for the writer.
+constexpr std::size_t kMaxQueued = 4;
+
+}  // namespace
+
+void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width,
+               int height) {
+  const std::string temporary = path + ".partial";
+  FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (file == nullptr) throw std::runtime_error(temporary + ": cannot be written");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(file);
+    std::filesystem::remove(temporary);
+    throw std::runtime_error(path + ": PNG encoding failed");
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_write_info(png, info);
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(width) * 3);
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* src = &rgba[static_cast<std::size_t>(y) * width * 4];
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c) row[static_cast<std::size_t>(x) * 3 + c] = src[x * 4 + c];
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(file) != 0) throw std::runtime_error(temporary + ": cannot be written");
+  std::filesystem::rename(temporary, path);
+}
+
+PngWriter::PngWriter() : thread_([this] { run(); }) {}
+
+PngWriter::~PngWriter() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void PngWriter::write(std::string path, std::vector<std::uint8_t> rgba, int width, int height) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [this] { return jobs_.size() < kMaxQueued; });
+  jobs_.push_back({std::move(path), std::move(rgba), width, height});
+  changed_.notify_all();
+}
+
+void PngWriter::finish() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [this] { return jobs_.empty() && !busy_; });
+  if (!error_.empty()) throw std::runtime_error(error_);
+}
+
+void PngWriter::run() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      changed_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
+      if (jobs_.empty()) return;
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+      busy_ = true;
+    }
+    changed_.notify_all();
+    std::string error;
+    try {
+      write_png(job.path, job.rgba, job.width, job.height);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      busy_ = false;
+      if (error_.empty()) error_ = error;
+    }
+    changed_.notify_all();
+  }
+}
+
+}  // namespace occsim::render
