@@ -352,7 +352,9 @@ class SceneReader {
         bool found = false;
         for (const SurfaceSpec& surface : s.surfaces) found |= surface.name == *name;
         if (!found)
-          in_.error(occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion"),
+          in_.error(occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion")
+                        ? occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion")
+                        : occ.get("placement"),
                     name == &s.occupant.seat_back ? "occupant.seat_back" : "occupant.seat_cushion",
                     "\"" + *name +
                         "\" is not a [[surface]] name (allowed: the names of the "
