@@ -7,3 +7,8 @@ add_executable(engine_benchmark engine_benchmark.cpp)
 target_link_libraries(engine_benchmark PRIVATE occsim_engine occsim_scenes benchmark::benchmark
                       occsim_warnings)
 target_compile_definitions(engine_benchmark PRIVATE OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(render_benchmark render_benchmark.cpp)
+target_link_libraries(render_benchmark PRIVATE occsim_app occsim_render benchmark::benchmark
+                      occsim_warnings)
+target_compile_definitions(render_benchmark PRIVATE OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
