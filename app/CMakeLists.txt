@@ -9,6 +9,7 @@ add_library(occsim_app
   run_directory.cpp
   run_painter.cpp
   states_file.cpp
+  video.cpp
   subject_loader.cpp
 )
 target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -131,6 +131,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->allow_extra_args(false);
   bool no_render = false;
   run_cmd->add_flag("--no-render", no_render, "Do not draw frames/ (states.csv is still written)");
+  run_cmd->add_flag("--video", run_options.video, "Also write animation.mp4 with ffmpeg");
 
   RenderOptions render_options;
   CLI::App* render_cmd = app.add_subcommand(
@@ -145,6 +146,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->check(CLI::Range(16, 4320));
   render_cmd->add_option("--fps", render_options.fps,
                          "Frames per simulated second (a divisor of the recorded rate)");
+  render_cmd->add_flag("--video", render_options.video, "Also write animation.mp4 with ffmpeg");
 
   try {
     app.parse(argc, argv);
@@ -166,7 +168,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       if (!render_options.camera.empty())
         choice("--camera", render_options.camera,
                std::array<const char*, 6>{"side", "front", "top", "iso", "follow", "custom"});
-      return render_run(render_options, out);
+      return render_run(render_options, out, err);
     }
     std::string result;
     if (body->parsed()) result = run_body(body_options, err);

@@ -14,6 +14,7 @@
 #include "app/run_directory.h"
 #include "app/run_painter.h"
 #include "app/states_file.h"
+#include "app/video.h"
 #include "body/hanavan_design.h"
 #include "engine/crash_report.h"
 #include "engine/run_summary.h"
@@ -88,6 +89,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log", run_log(o, scene, subject, *a, run, wall_s));
   dir.commit();
+  if (o.video && frames > 0) write_video(dir.final_path().string(), err);
   if (!run.complete) {
     err << "occsim: " << scene.file << ": simulation unstable: " << run.failure
         << "; outputs up to that instant are in " << dir.final_path().string() << '\n';
@@ -98,7 +100,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
-int render_run(const RenderOptions& o, std::ostream& out) {
+int render_run(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   const std::filesystem::path dir(o.run_dir);
   const std::string scene_path = (dir / "scene.resolved.toml").string();
   const std::string states_path = (dir / "states.csv").string();
@@ -138,6 +140,7 @@ int render_run(const RenderOptions& o, std::ostream& out) {
   std::filesystem::remove_all(dir / "frames");
   std::filesystem::rename(staging, dir / "frames");
   out << (dir / "frames").string() << ": " << frames << " frames\n";
+  if (o.video) write_video(dir.string(), err);
   return kExitOk;
 }
 

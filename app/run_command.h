@@ -13,6 +13,7 @@ struct RunOptions {
   std::string out_dir;            // empty: runs/<scene name>
   std::vector<std::string> sets;  // --set dotted.key=value overrides
   bool render = true;             // draw frames/ (unless render.enabled = false)
+  bool video = false;             // also encode animation.mp4 with ffmpeg
 };
 
 struct RenderOptions {
@@ -21,6 +22,7 @@ struct RenderOptions {
   int width = 0;       // 0: the scene's
   int height = 0;
   double fps = 0;  // 0: every recorded state
+  bool video = false;  // also encode animation.mp4 with ffmpeg
 };
 
 // Runs the scene; returns kExitOk, or kExitUnstable when the simulation blew up (outputs up to
@@ -29,6 +31,6 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 // Re-renders a finished run's frames from its scene.resolved.toml and states.csv, replacing
 // RUN_DIR/frames as a whole. Throws scenes::InputError for a missing or bad run directory.
-int render_run(const RenderOptions& options, std::ostream& out);
+int render_run(const RenderOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace occsim::app

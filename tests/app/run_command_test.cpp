@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -129,6 +130,20 @@ TEST_CASE("occsim render redraws a run's frames identical to those drawn during 
   const test::Result bad = test::occsim_cli({"render", out.string(), "--fps", "7"});
   CHECK(bad.code == app::kExitBadInput);
   CHECK(bad.err.find("command line: --fps: 7 frames/s does not divide the recorded 25") == 0);
+}
+
+TEST_CASE("--video writes animation.mp4 with ffmpeg, or says plainly that ffmpeg is missing") {
+  const fs::path out = scratch("video") / "roll";
+  const test::Result r = test::occsim_cli({"run", kRoll, "--out", out.string(), "--set",
+                                           "sim.duration_s=0.1", "--set", "render.width=160",
+                                           "--set", "render.height=90", "--video"});
+  REQUIRE(r.code == app::kExitOk);
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
+    CHECK(fs::file_size(out / "animation.mp4") > 0);
+  } else {
+    CHECK_FALSE(fs::exists(out / "animation.mp4"));
+    CHECK(r.err.find("no animation.mp4: the ffmpeg program is not installed") != std::string::npos);
+  }
 }
 
 TEST_CASE("a rerun replaces the previous run directory as a whole") {
