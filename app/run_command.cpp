@@ -18,6 +18,7 @@
 #include "body/hanavan_design.h"
 #include "engine/crash_report.h"
 #include "engine/run_summary.h"
+#include "render/mesh_file.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
 #include "scenes/scene_writer.h"
@@ -58,10 +59,27 @@ std::string run_log(const RunOptions& o, const scenes::Scene& scene,
   return log.str();
 }
 
+// Reads every mesh asset once before simulating, so that a file assimp cannot read is bad input
+// reported up front, not a failure after the run.
+void check_meshes(const scenes::Scene& scene) {
+  std::vector<scenes::Diagnostic> problems;
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    try {
+      render::load_mesh_file(scene.meshes[i].file_path);
+    } catch (const std::runtime_error& e) {
+      problems.push_back({scene.file, 0, "mesh." + std::to_string(i) + ".file",
+                          "\"" + scene.meshes[i].file + "\" is not a mesh assimp reads: " +
+                              e.what() + " (allowed: OBJ, glTF, GLB, STL, PLY, ...)"});
+    }
+  }
+  if (!problems.empty()) throw scenes::InputError(problems);
+}
+
 }  // namespace
 
 int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   const scenes::Scene scene = scenes::read_scene_file(o.scene_path, o.sets);
+  check_meshes(scene);
   const scenes::AnthropometryFile subject =
       scenes::occupant_anthropometry(scene.occupant, scene.file);
   for (const scenes::Diagnostic& w : subject.warnings) err << w.to_string() << '\n';

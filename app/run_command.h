@@ -21,7 +21,7 @@ struct RenderOptions {
   std::string camera;  // empty: the scene's render.camera
   int width = 0;       // 0: the scene's
   int height = 0;
-  double fps = 0;  // 0: every recorded state
+  double fps = 0;      // 0: every recorded state
   bool video = false;  // also encode animation.mp4 with ffmpeg
 };
 

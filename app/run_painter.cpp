@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "render/mesh_file.h"
 #include "render/png_writer.h"
 #include "scenes/assembly.h"
 #include "scenes/vehicle_file.h"
@@ -60,9 +61,23 @@ RunPainter::RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
     const float hu = bounded ? static_cast<float>(s.half_size_m.x()) : kUnboundedHalfSizeM;
     const float hv = bounded ? static_cast<float>(s.half_size_m.y()) : kUnboundedHalfSizeM;
     const bool seat = s.name.rfind("seat", 0) == 0;
+    if (!spec.drawn) {
+      interior_.push_back({-1, Eigen::Matrix4f::Identity(), kInterior});
+      continue;
+    }
     interior_.push_back(
         {renderer_.upload(render::rectangle_mesh(s.point_W_m.cast<float>(), hu * u, hv * v, n)),
          Eigen::Matrix4f::Identity(), seat ? kSeat : kInterior});
+  }
+  for (const scenes::MeshSpec& m : scene.meshes) {
+    Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
+    placement.block<3, 3>(0, 0) =
+        (scenes::orientation_from_roll_pitch_yaw(m.rotation_rad) * m.scale).cast<float>();
+    placement.block<3, 1>(0, 3) = m.position_m.cast<float>();
+    const int link = m.on == "vehicle" ? -1 : a.link_of(*body::segment_named(m.on));
+    meshes_.push_back(
+        {{renderer_.upload(render::load_mesh_file(m.file_path)), placement, m.colour.cast<float>()},
+         link});
   }
   belts_ = scenes::belt_specs(scene, model, a);
   for (std::size_t i = 0; i < belts_.size(); ++i)
@@ -118,8 +133,14 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
   // Interior panels are seen from the occupant's side only, so cameras can look in from outside.
   for (std::size_t i = 0; i < interior_.size(); ++i) {
     const engine::ContactSurface s = scenes::contact_surface(scene_.surfaces[i]);
-    if (s.normal_W.cast<float>().dot(camera.eye_W - s.point_W_m.cast<float>()) > 0)
+    if (interior_[i].mesh >= 0 &&
+        s.normal_W.cast<float>().dot(camera.eye_W - s.point_W_m.cast<float>()) > 0)
       items.push_back(interior_[i]);
+  }
+  for (const Attached& m : meshes_) {
+    render::Instance i = m.instance;
+    if (m.link >= 0) i.model_W = pose_matrix(pose.p_WScm_m[m.link], pose.q_WS[m.link]) * i.model_W;
+    items.push_back(i);
   }
   for (std::size_t b = 0; b < belts_.size(); ++b) {
     std::vector<Eigen::Vector3f> path;

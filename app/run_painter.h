@@ -42,8 +42,13 @@ class RunPainter {
   render::Renderer renderer_;
   render::Captioner captioner_;
   engine::Pulse pulse_;
-  std::vector<int> segment_meshes_;  // per link
-  std::vector<render::Instance> interior_;
+  std::vector<int> segment_meshes_;         // per link
+  std::vector<render::Instance> interior_;  // per surface; mesh -1 when not drawn
+  struct Attached {
+    render::Instance instance;  // model_W: the mesh's placement in its frame
+    int link = -1;              // the segment it rides on; -1 for the vehicle
+  };
+  std::vector<Attached> meshes_;
   std::vector<engine::BeltSpec> belts_;
   std::vector<int> belt_meshes_;
 };

@@ -1,8 +1,8 @@
 #include "app/video.h"
 
 #include <spawn.h>
-#include <unistd.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <vector>
@@ -20,7 +20,8 @@ bool on_path(const std::string& program) {
   for (std::size_t start = 0, end; start <= dirs.size(); start = end + 1) {
     end = dirs.find(':', start);
     if (end == std::string::npos) end = dirs.size();
-    const std::filesystem::path candidate = std::filesystem::path(dirs.substr(start, end - start)) / program;
+    const std::filesystem::path candidate =
+        std::filesystem::path(dirs.substr(start, end - start)) / program;
     if (::access(candidate.c_str(), X_OK) == 0) return true;
   }
   return false;
@@ -35,11 +36,17 @@ bool write_video(const std::string& run_dir, std::ostream& err) {
         << run_dir << "/frames\n";
     return false;
   }
-  const std::string frames = (std::filesystem::path(run_dir) / "frames" / "frame_%05d.png").string();
+  const std::string frames =
+      (std::filesystem::path(run_dir) / "frames" / "frame_%05d.png").string();
   const std::string partial = (std::filesystem::path(run_dir) / "animation.partial.mp4").string();
-  std::vector<std::string> args = {"ffmpeg", "-y", "-loglevel", "error", "-framerate", "30",
-                                   "-i", frames, "-c:v", "libx264", "-pix_fmt", "yuv420p",
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", partial};
+  std::vector<std::string> args = {"ffmpeg",     "-y",
+                                   "-loglevel",  "error",
+                                   "-framerate", "30",
+                                   "-i",         frames,
+                                   "-c:v",       "libx264",
+                                   "-pix_fmt",   "yuv420p",
+                                   "-vf",        "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                   partial};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -4,10 +4,11 @@ add_library(occsim_render
   caption.cpp
   gl_context.cpp
   mesh.cpp
+  mesh_file.cpp
   png_writer.cpp
   renderer.cpp
 )
 target_include_directories(occsim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_render PUBLIC occsim_body Eigen3::Eigen
-                      PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG Threads::Threads
+                      PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG Threads::Threads assimp::assimp
                       occsim_warnings)

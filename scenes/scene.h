@@ -74,6 +74,7 @@ struct SurfaceSpec {
   std::optional<Eigen::Vector3d> u;                   // in-plane axis of the rectangle
   Eigen::Vector2d size_m{0, 0};                       // rectangle; 0 0 = unbounded plane
   double thickness_m = 0.2;  // contact depth beyond which a segment is behind
+  bool drawn = true;         // drawn in frames (false when a mesh shows it)
   engine::ContactCharacteristic characteristic;
 };
 
@@ -97,13 +98,24 @@ struct BeltFileSpec {
   engine::BeltSpec spec;  // webbing, slack, retractor, pretensioner, load limiter, span names
 };
 
+// A mesh asset drawn with the run (visual only: physics stays on the surfaces and solids).
+struct MeshSpec {
+  std::string file;            // as written in the scene
+  std::string file_path;       // resolved against the scene's folder
+  std::string on = "vehicle";  // "vehicle" (W) or a segment name: the frame the mesh rides in
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    // in that frame
+  Eigen::Vector3d rotation_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw: Rz Ry Rx
+  double scale = 1;                                        // file units to metres
+  Eigen::Vector3d colour{0.55, 0.56, 0.6};
+};
+
 // How a run is drawn (render/, app/run_painter).
 struct RenderSpec {
   bool enabled = true;
-  double fps = 1000;   // frames per simulated second (1000: slow motion, one per millisecond)
+  double fps = 1000;  // frames per simulated second (1000: slow motion, one per millisecond)
   int width = 1280;
   int height = 720;
-  std::string camera = "side";  // side, front, top, iso, follow, custom
+  std::string camera = "side";                        // side, front, top, iso, follow, custom
   Eigen::Vector3d camera_position_m{0.3, 3.0, -0.6};  // custom camera, W
   Eigen::Vector3d camera_target_m{0.3, 0.0, -0.3};
   double fov_deg = 35;
@@ -122,6 +134,7 @@ struct Scene {
   SettleSpec settle;
   std::vector<SurfaceSpec> surfaces;
   std::vector<BeltFileSpec> belts;
+  std::vector<MeshSpec> meshes;
   RenderSpec render;
   engine::ChannelGroups output;
 };

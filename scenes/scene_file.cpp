@@ -84,7 +84,7 @@ class SceneReader {
     s.joints = default_joint_resistance();
     in_.check_keys(root, "",
                    {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle",
-                    "surface", "belt", "render", "output"});
+                    "surface", "belt", "mesh", "render", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -98,6 +98,7 @@ class SceneReader {
     read_settle(in_, in_.table(root, "", "settle"), s.settle);
     read_surfaces(in_, root.get("surface"), s);
     read_belts(in_, root.get("belt"), s.belts);
+    read_meshes(in_, root.get("mesh"), file_, s.meshes);
     render(in_.table(root, "", "render"), s.sim, s.render);
     output(in_.table(root, "", "output"), s.output);
     in_.throw_if_any();

@@ -154,6 +154,7 @@ toml::array surfaces_array(const std::vector<SurfaceSpec>& surfaces) {
                   {"tilt_deg", s.tilt_deg},
                   {"size_m", toml::array{s.size_m.x(), s.size_m.y()}},
                   {"thickness_m", s.thickness_m},
+                  {"drawn", s.drawn},
                   {"deflection_m", numbers(c.deflection_m)},
                   {"force_N", numbers(c.force_N)},
                   {"unloading_stiffness_N_per_m", c.unloading_stiffness_N_per_m},
@@ -208,6 +209,18 @@ toml::array belts_array(const std::vector<BeltFileSpec>& belts) {
   return a;
 }
 
+toml::array meshes_array(const std::vector<MeshSpec>& meshes) {
+  toml::array a;
+  for (const MeshSpec& m : meshes)
+    a.push_back(toml::table{{"file", absolute(m.file_path)},
+                            {"on", m.on},
+                            {"position_m", array3(m.position_m)},
+                            {"rotation_deg", array3(degrees(m.rotation_rad))},
+                            {"scale", m.scale},
+                            {"colour", array3(m.colour)}});
+  return a;
+}
+
 toml::table output_table(const engine::ChannelGroups& g) {
   toml::array channels;
   if (g.segments) channels.push_back("segments");
@@ -231,6 +244,7 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},
       {"surface", surfaces_array(scene.surfaces)},
       {"belt", belts_array(scene.belts)},
+      {"mesh", meshes_array(scene.meshes)},
       {"render", toml::table{{"enabled", scene.render.enabled},
                              {"fps", scene.render.fps},
                              {"width", scene.render.width},

@@ -199,7 +199,7 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
     in.check_keys(
         t, k,
         {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "thickness_m", "deflection_m",
-         "force_N", "unloading_stiffness_N_per_m", "damping_Ns_per_m", "friction"});
+         "force_N", "unloading_stiffness_N_per_m", "damping_Ns_per_m", "friction", "drawn"});
     SurfaceSpec s;
     s.name = in.text(t, k, "name", "surface_" + std::to_string(i + 1));
     for (const SurfaceSpec& other : out.surfaces)
@@ -230,8 +230,43 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
     else
       s.size_m = Eigen::Vector2d(size[0], size[1]);
     s.thickness_m = in.number(t, k, "thickness_m", s.thickness_m, {0.001, 10, "m"});
+    s.drawn = in.boolean(t, k, "drawn", s.drawn);
     read_characteristic(in, t, k, s.characteristic);
     out.surfaces.push_back(s);
+  }
+}
+
+void read_meshes(TomlReader& in, const toml::node* node, const std::string& scene_file,
+                 std::vector<MeshSpec>& out) {
+  if (node == nullptr) return;
+  const toml::array* array = node->as_array();
+  if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
+    in.error(node, "mesh", "is not an array of tables (allowed: [[mesh]] blocks)");
+    return;
+  }
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::table& t = *array->get(i)->as_table();
+    const std::string k = "mesh." + std::to_string(i);
+    in.check_keys(t, k, {"file", "on", "position_m", "rotation_deg", "scale", "colour"});
+    MeshSpec m;
+    m.file = in.text(t, k, "file", "");
+    m.file_path = in.override_of(k + ".file") ? m.file : resolve(scene_file, m.file);
+    if (m.file.empty() || !std::ifstream(m.file_path, std::ios::binary))
+      in.error(t.get("file") ? t.get("file") : array->get(i), k + ".file",
+               "\"" + m.file + "\" cannot be read (looked for " + m.file_path +
+                   "; allowed: a mesh file assimp reads, such as OBJ or glTF, relative to the "
+                   "scene's folder)");
+    m.on = in.text(t, k, "on", m.on);
+    if (m.on != "vehicle" && !body::segment_named(m.on))
+      in.error(t.get("on"), k + ".on",
+               "\"" + m.on +
+                   "\" is neither vehicle nor a segment (allowed: vehicle, head, "
+                   "upper_torso, ... l_foot)");
+    m.position_m = in.vector3(t, k, "position_m", m.position_m, kPosition);
+    m.rotation_rad = M_PI / 180 * in.vector3(t, k, "rotation_deg", Eigen::Vector3d::Zero(), kTilt);
+    m.scale = in.number(t, k, "scale", m.scale, {1e-6, 1e6, "m per file unit"});
+    m.colour = in.vector3(t, k, "colour", m.colour, {0, 1, "(linear RGB)"});
+    out.push_back(m);
   }
 }
 

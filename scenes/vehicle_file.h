@@ -24,6 +24,10 @@ void read_surfaces(TomlReader& in, const toml::node* array, Scene& out);
 // Reads the [[belt]] array of tables (absent: no belts).
 void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpec>& out);
 
+// Reads the [[mesh]] array of tables (absent: no meshes); files are resolved against the scene.
+void read_meshes(TomlReader& in, const toml::node* array, const std::string& scene_file,
+                 std::vector<MeshSpec>& out);
+
 // Returns the engine's contact surface for a surface of the scene file (unit normal with the
 // tilt applied, in-plane axis, half sizes).
 engine::ContactSurface contact_surface(const SurfaceSpec& s);

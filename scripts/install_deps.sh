@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev                   # benchmarks/
   libosmesa6-dev                     # render/: off-screen OpenGL (llvmpipe)
   libpng-dev                         # render/: PNG frames
+  libassimp-dev                      # render/: mesh assets (OBJ, glTF) and glTF export
   libstb-dev fonts-dejavu-core       # render/: stb_truetype captions with the DejaVu font
 )
 
