@@ -42,8 +42,9 @@ friction = 0.0
 )";
 
 engine::RunResult run_text(const std::string& toml, const std::vector<std::string>& sets,
-                           std::unique_ptr<scenes::Assembly>* keep = nullptr) {
-  const scenes::Scene scene = scenes::parse_scene(toml, "test_scene.toml", sets);
+                           std::unique_ptr<scenes::Assembly>* keep = nullptr,
+                           const std::string& source = "test_scene.toml") {
+  const scenes::Scene scene = scenes::parse_scene(toml, source, sets);
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
   engine::RunResult r = engine::simulate(*a->world, a->elements, a->settings);
   if (keep) *keep = std::move(a);
@@ -78,7 +79,7 @@ TEST_CASE("seated at rest before the pulse, the seat and floor carry the body's 
   std::unique_ptr<scenes::Assembly> a;
   run_text(test::read_source_file("scenes/frontal_belted.toml"),
            {"pulse.shape=none", "sim.duration_s=0.001", "settle.max_s=2.0", "settle.energy_J=1e-4"},
-           &a);
+           &a, std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml");
   double vertical_N = 0;
   for (const auto& e : a->elements)
     if (const auto* c = dynamic_cast<const engine::Contacts*>(e.get()))
