@@ -148,6 +148,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                          "Frames per simulated second (a divisor of the recorded rate)");
   render_cmd->add_flag("--video", render_options.video, "Also write animation.mp4 with ffmpeg");
 
+  ExportOptions export_options;
+  CLI::App* export_cmd =
+      app.add_subcommand("export", "Write a finished run as an animated glTF binary (run.glb)");
+  export_cmd->add_option("run_dir", export_options.run_dir, "Run directory of occsim run")
+      ->required();
+  export_cmd->add_option("--format", export_options.format, "glb (the only format)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -164,6 +171,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       run_options.render = !no_render;
       return run_scene(run_options, out, err);
     }
+    if (export_cmd->parsed()) return export_run(export_options, out);
     if (render_cmd->parsed()) {
       if (!render_options.camera.empty())
         choice("--camera", render_options.camera,

@@ -18,6 +18,7 @@
 #include "body/hanavan_design.h"
 #include "engine/crash_report.h"
 #include "engine/run_summary.h"
+#include "render/gltf_export.h"
 #include "render/mesh_file.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
@@ -118,8 +119,17 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
-int render_run(const RenderOptions& o, std::ostream& out, std::ostream& err) {
-  const std::filesystem::path dir(o.run_dir);
+namespace {
+
+// A finished run read back: its resolved scene, body and states.
+struct FinishedRun {
+  scenes::Scene scene;
+  body::BodyModel model;
+  engine::Articulation articulation;
+  std::vector<engine::PoseFrame> poses;
+};
+
+FinishedRun read_finished_run(const std::filesystem::path& dir) {
   const std::string scene_path = (dir / "scene.resolved.toml").string();
   const std::string states_path = (dir / "states.csv").string();
   for (const std::string& p : {scene_path, states_path})
@@ -127,14 +137,51 @@ int render_run(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       throw scenes::InputError({{p, 0, "file",
                                  "is missing (allowed: a run directory written by "
                                  "occsim run)"}});
-  const scenes::Scene scene = scenes::read_scene_file(scene_path, {});
-  const body::BodyModel model =
-      body::design_body(scenes::occupant_anthropometry(scene.occupant, scene.file).anthropometry);
-  const engine::Articulation a = engine::full_body_articulation(model);
+  FinishedRun r;
+  r.scene = scenes::read_scene_file(scene_path, {});
+  r.model = body::design_body(
+      scenes::occupant_anthropometry(r.scene.occupant, r.scene.file).anthropometry);
+  r.articulation = engine::full_body_articulation(r.model);
   std::ifstream in(states_path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
-  std::vector<engine::PoseFrame> poses = read_states_csv(text.str(), states_path, a);
+  r.poses = read_states_csv(text.str(), states_path, r.articulation);
+  return r;
+}
+
+}  // namespace
+
+int export_run(const ExportOptions& o, std::ostream& out) {
+  if (o.format != "glb")
+    throw scenes::InputError(
+        {{"command line", 0, "--format", "\"" + o.format + "\" is not allowed (allowed: glb)"}});
+  const FinishedRun r = read_finished_run(o.run_dir);
+  std::vector<render::AnimatedPart> parts;
+  std::vector<double> times;
+  for (const engine::PoseFrame& f : r.poses) times.push_back(f.time_s);
+  for (std::size_t k = 0; k < r.articulation.links.size(); ++k) {
+    const body::Segment s = r.articulation.links[k].segment;
+    render::AnimatedPart part{
+        std::string(body::name_of(s)), render::solid_mesh(r.model.segment(s).solid), {}, {}};
+    for (const engine::PoseFrame& f : r.poses) {
+      part.position_m.push_back(f.p_WScm_m[k]);
+      part.rotation.push_back(f.q_WS[k]);
+    }
+    parts.push_back(std::move(part));
+  }
+  const std::string path = (std::filesystem::path(o.run_dir) / "run.glb").string();
+  render::export_glb(path, parts, times);
+  out << path << ": " << parts.size() << " segments, " << times.size() << " keys\n";
+  return kExitOk;
+}
+
+int render_run(const RenderOptions& o, std::ostream& out, std::ostream& err) {
+  const std::filesystem::path dir(o.run_dir);
+  FinishedRun run = read_finished_run(dir);
+  const scenes::Scene& scene = run.scene;
+  const body::BodyModel& model = run.model;
+  const engine::Articulation& a = run.articulation;
+  std::vector<engine::PoseFrame>& poses = run.poses;
   if (o.fps > 0) {
     const double recorded = scene.render.fps;
     const double every = recorded / o.fps;

@@ -29,6 +29,15 @@ struct RenderOptions {
 // that instant are still written). Throws scenes::InputError for bad input, before any output.
 int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err);
 
+struct ExportOptions {
+  std::string run_dir;
+  std::string format = "glb";
+};
+
+// Writes RUN_DIR/run.glb: the body's segment meshes with one animation track per segment, from
+// the run's states. Throws scenes::InputError for a missing or bad run directory.
+int export_run(const ExportOptions& options, std::ostream& out);
+
 // Re-renders a finished run's frames from its scene.resolved.toml and states.csv, replacing
 // RUN_DIR/frames as a whole. Throws scenes::InputError for a missing or bad run directory.
 int render_run(const RenderOptions& options, std::ostream& out, std::ostream& err);

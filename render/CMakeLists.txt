@@ -3,6 +3,7 @@
 add_library(occsim_render
   caption.cpp
   gl_context.cpp
+  gltf_export.cpp
   mesh.cpp
   mesh_file.cpp
   png_writer.cpp

@@ -33,7 +33,7 @@ occsim_test_suite(app_tests
   app/cli_test.cpp
   app/run_command_test.cpp
 )
-target_link_libraries(app_tests PRIVATE occsim_app nlohmann_json::nlohmann_json)
+target_link_libraries(app_tests PRIVATE occsim_app nlohmann_json::nlohmann_json assimp::assimp)
 
 occsim_test_suite(platform_tests
   engine/bullet_platform_test.cpp

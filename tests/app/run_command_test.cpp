@@ -8,6 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+
 #include "app/exit_codes.h"
 #include "tests/app/cli_runner.h"
 
@@ -134,9 +138,9 @@ TEST_CASE("occsim render redraws a run's frames identical to those drawn during 
 
 TEST_CASE("--video writes animation.mp4 with ffmpeg, or says plainly that ffmpeg is missing") {
   const fs::path out = scratch("video") / "roll";
-  const test::Result r = test::occsim_cli({"run", kRoll, "--out", out.string(), "--set",
-                                           "sim.duration_s=0.1", "--set", "render.width=160",
-                                           "--set", "render.height=90", "--video"});
+  const test::Result r =
+      test::occsim_cli({"run", kRoll, "--out", out.string(), "--set", "sim.duration_s=0.1", "--set",
+                        "render.width=160", "--set", "render.height=90", "--video"});
   REQUIRE(r.code == app::kExitOk);
   if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
     CHECK(fs::file_size(out / "animation.mp4") > 0);
@@ -144,6 +148,23 @@ TEST_CASE("--video writes animation.mp4 with ffmpeg, or says plainly that ffmpeg
     CHECK_FALSE(fs::exists(out / "animation.mp4"));
     CHECK(r.err.find("no animation.mp4: the ffmpeg program is not installed") != std::string::npos);
   }
+}
+
+TEST_CASE("occsim export writes the run as a glTF binary with one animation track per segment") {
+  const fs::path out = scratch("export") / "roll";
+  REQUIRE(test::occsim_cli(
+              {"run", kRoll, "--out", out.string(), "--no-render", "--set", "sim.duration_s=0.2"})
+              .code == app::kExitOk);
+  REQUIRE(test::occsim_cli({"export", out.string(), "--format", "glb"}).code == app::kExitOk);
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile((out / "run.glb").string(), 0);
+  REQUIRE(scene != nullptr);
+  CHECK(scene->mNumMeshes == 15);
+  REQUIRE(scene->mNumAnimations == 1);
+  CHECK(scene->mAnimations[0]->mNumChannels == 15);
+  // 0.2 s at 25 states per second, both ends.
+  CHECK(scene->mAnimations[0]->mChannels[0]->mNumPositionKeys == 6);
+  CHECK(test::occsim_cli({"export", out.string(), "--format", "fbx"}).code == app::kExitBadInput);
 }
 
 TEST_CASE("a rerun replaces the previous run directory as a whole") {

@@ -9,6 +9,7 @@
 #include "app/run_painter.h"
 #include "engine/world.h"
 #include "render/mesh.h"
+#include "render/mesh_file.h"
 #include "render/png_writer.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
@@ -147,6 +148,17 @@ TEST_CASE("the standing body's side view matches the committed golden frame") {
         break;
       }
   CHECK(off <= now.size() / 3 / 200);
+}
+
+TEST_CASE("the shipped seat (OBJ) and interior (glTF) meshes load through assimp") {
+  for (const char* file : {"assets/meshes/seat.obj", "assets/meshes/interior.gltf"}) {
+    CAPTURE(file);
+    const render::Mesh m = render::load_mesh_file(std::string(OCCSIM_SOURCE_DIR) + "/" + file);
+    // Boxes: 8 corners each, 12 triangles each (the seat has 4, the interior 4).
+    CHECK(m.indices.size() == 4 * 12 * 3);
+    CHECK(m.positions.size() == m.normals.size());
+  }
+  CHECK_THROWS_AS(render::load_mesh_file("/nonexistent/mesh.obj"), std::runtime_error);
 }
 
 }  // namespace
