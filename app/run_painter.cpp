@@ -1,6 +1,7 @@
 #include "app/run_painter.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -75,9 +76,12 @@ RunPainter::RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
         (scenes::orientation_from_roll_pitch_yaw(m.rotation_rad) * m.scale).cast<float>();
     placement.block<3, 1>(0, 3) = m.position_m.cast<float>();
     const int link = m.on == "vehicle" ? -1 : a.link_of(*body::segment_named(m.on));
+    const bool hidden =
+        std::find(m.hidden_from.begin(), m.hidden_from.end(), camera) != m.hidden_from.end();
     meshes_.push_back(
         {{renderer_.upload(render::load_mesh_file(m.file_path)), placement, m.colour.cast<float>()},
-         link});
+         link,
+         hidden});
   }
   belts_ = scenes::belt_specs(scene, model, a);
   for (std::size_t i = 0; i < belts_.size(); ++i)
@@ -138,6 +142,7 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
       items.push_back(interior_[i]);
   }
   for (const Attached& m : meshes_) {
+    if (m.hidden) continue;
     render::Instance i = m.instance;
     if (m.link >= 0) i.model_W = pose_matrix(pose.p_WScm_m[m.link], pose.q_WS[m.link]) * i.model_W;
     items.push_back(i);

@@ -47,6 +47,7 @@ class RunPainter {
   struct Attached {
     render::Instance instance;  // model_W: the mesh's placement in its frame
     int link = -1;              // the segment it rides on; -1 for the vehicle
+    bool hidden = false;        // not drawn from this painter's camera
   };
   std::vector<Attached> meshes_;
   std::vector<engine::BeltSpec> belts_;

@@ -102,11 +102,14 @@ struct BeltFileSpec {
 struct MeshSpec {
   std::string file;            // as written in the scene
   std::string file_path;       // resolved against the scene's folder
-  std::string on = "vehicle";  // "vehicle" (W) or a segment name: the frame the mesh rides in
+  // "vehicle" (W; a surface's name means the same, surfaces being fixed in the vehicle) or a
+  // segment name: the frame the mesh rides in.
+  std::string on = "vehicle";
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    // in that frame
   Eigen::Vector3d rotation_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw: Rz Ry Rx
   double scale = 1;                                        // file units to metres
   Eigen::Vector3d colour{0.55, 0.56, 0.6};
+  std::vector<std::string> hidden_from;  // camera presets that do not draw it (it would block)
 };
 
 // How a run is drawn (render/, app/run_painter).

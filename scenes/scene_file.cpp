@@ -98,7 +98,7 @@ class SceneReader {
     read_settle(in_, in_.table(root, "", "settle"), s.settle);
     read_surfaces(in_, root.get("surface"), s);
     read_belts(in_, root.get("belt"), s.belts);
-    read_meshes(in_, root.get("mesh"), file_, s.meshes);
+    read_meshes(in_, root.get("mesh"), file_, s.surfaces, s.meshes);
     render(in_.table(root, "", "render"), s.sim, s.render);
     output(in_.table(root, "", "output"), s.output);
     in_.throw_if_any();

@@ -211,13 +211,17 @@ toml::array belts_array(const std::vector<BeltFileSpec>& belts) {
 
 toml::array meshes_array(const std::vector<MeshSpec>& meshes) {
   toml::array a;
-  for (const MeshSpec& m : meshes)
+  for (const MeshSpec& m : meshes) {
+    toml::array hidden;
+    for (const std::string& c : m.hidden_from) hidden.push_back(c);
     a.push_back(toml::table{{"file", absolute(m.file_path)},
+                            {"hidden_from", std::move(hidden)},
                             {"on", m.on},
                             {"position_m", array3(m.position_m)},
                             {"rotation_deg", array3(degrees(m.rotation_rad))},
                             {"scale", m.scale},
                             {"colour", array3(m.colour)}});
+  }
   return a;
 }
 

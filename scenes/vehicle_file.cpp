@@ -237,7 +237,7 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
 }
 
 void read_meshes(TomlReader& in, const toml::node* node, const std::string& scene_file,
-                 std::vector<MeshSpec>& out) {
+                 const std::vector<SurfaceSpec>& surfaces, std::vector<MeshSpec>& out) {
   if (node == nullptr) return;
   const toml::array* array = node->as_array();
   if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
@@ -247,7 +247,8 @@ void read_meshes(TomlReader& in, const toml::node* node, const std::string& scen
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table& t = *array->get(i)->as_table();
     const std::string k = "mesh." + std::to_string(i);
-    in.check_keys(t, k, {"file", "on", "position_m", "rotation_deg", "scale", "colour"});
+    in.check_keys(t, k,
+                  {"file", "on", "position_m", "rotation_deg", "scale", "colour", "hidden_from"});
     MeshSpec m;
     m.file = in.text(t, k, "file", "");
     m.file_path = in.override_of(k + ".file") ? m.file : resolve(scene_file, m.file);
@@ -257,15 +258,23 @@ void read_meshes(TomlReader& in, const toml::node* node, const std::string& scen
                    "; allowed: a mesh file assimp reads, such as OBJ or glTF, relative to the "
                    "scene's folder)");
     m.on = in.text(t, k, "on", m.on);
+    // Surfaces are fixed in the vehicle: a mesh on one rides in the vehicle frame.
+    for (const SurfaceSpec& s : surfaces)
+      if (s.name == m.on) m.on = "vehicle";
     if (m.on != "vehicle" && !body::segment_named(m.on))
       in.error(t.get("on"), k + ".on",
                "\"" + m.on +
-                   "\" is neither vehicle nor a segment (allowed: vehicle, head, "
-                   "upper_torso, ... l_foot)");
+                   "\" is neither vehicle, a surface nor a segment (allowed: vehicle, a "
+                   "[[surface]] name, head, upper_torso, ... l_foot)");
     m.position_m = in.vector3(t, k, "position_m", m.position_m, kPosition);
     m.rotation_rad = M_PI / 180 * in.vector3(t, k, "rotation_deg", Eigen::Vector3d::Zero(), kTilt);
     m.scale = in.number(t, k, "scale", m.scale, {1e-6, 1e6, "m per file unit"});
     m.colour = in.vector3(t, k, "colour", m.colour, {0, 1, "(linear RGB)"});
+    m.hidden_from = in.strings(t, k, "hidden_from", {});
+    for (const std::string& c : m.hidden_from)
+      if (c != "side" && c != "front" && c != "top" && c != "iso" && c != "follow" && c != "custom")
+        in.error(t.get("hidden_from"), k + ".hidden_from",
+                 "\"" + c + "\" is not a camera (allowed: side, front, top, iso, follow, custom)");
     out.push_back(m);
   }
 }

@@ -26,7 +26,7 @@ void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpe
 
 // Reads the [[mesh]] array of tables (absent: no meshes); files are resolved against the scene.
 void read_meshes(TomlReader& in, const toml::node* array, const std::string& scene_file,
-                 std::vector<MeshSpec>& out);
+                 const std::vector<SurfaceSpec>& surfaces, std::vector<MeshSpec>& out);
 
 // Returns the engine's contact surface for a surface of the scene file (unit normal with the
 // tilt applied, in-plane axis, half sizes).
