@@ -9,6 +9,8 @@ add_library(occsim_app
   run_directory.cpp
   run_painter.cpp
   states_file.cpp
+  sweep.cpp
+  sweep_plan.cpp
   video.cpp
   subject_loader.cpp
 )
@@ -20,3 +22,11 @@ add_executable(occsim main.cpp)
 target_link_libraries(occsim PRIVATE occsim_app occsim_warnings)
 # The binary lands at build/occsim so the README's commands stay short.
 set_target_properties(occsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Distributed sweeps when OpenMPI is installed (mpirun -np K occsim sweep ...).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_sources(occsim_app PRIVATE sweep_mpi.cpp)
+  target_compile_definitions(occsim_app PRIVATE OCCSIM_WITH_MPI)
+  target_link_libraries(occsim_app PRIVATE MPI::MPI_CXX)
+endif()

@@ -8,6 +8,7 @@
 #include "app/guide_report.h"
 #include "app/run_command.h"
 #include "app/subject_loader.h"
+#include "app/sweep.h"
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
 #include "scenes/builtin_subjects.h"
@@ -155,6 +156,21 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->required();
   export_cmd->add_option("--format", export_options.format, "glb (the only format)");
 
+  SweepOptions sweep_options;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a scene over swept values in parallel; write sweep.csv (resumable)");
+  sweep_cmd->add_option("scene", sweep_options.scene_path, "Scene file");
+  sweep_cmd
+      ->add_option("--param", sweep_options.params,
+                   "key=start:stop:step (inclusive) or key=a,b,c; several give the product")
+      ->take_all();
+  sweep_cmd->add_option("--jobs", sweep_options.jobs, "Cases run at once (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--out", sweep_options.out_dir, "Sweep folder");
+  sweep_cmd->add_option("--render", sweep_options.render, "none, first or all (default none)");
+  sweep_cmd->add_option("--shard", sweep_options.shard, "I/N: run the I-th of N shares");
+  sweep_cmd->add_option("--merge", sweep_options.merge_dir, "Assemble DIR/sweep.csv from shards");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -172,6 +188,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       return run_scene(run_options, out, err);
     }
     if (export_cmd->parsed()) return export_run(export_options, out);
+    if (sweep_cmd->parsed()) return run_sweep(sweep_options, out, err);
     if (render_cmd->parsed()) {
       if (!render_options.camera.empty())
         choice("--camera", render_options.camera,

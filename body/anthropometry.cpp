@@ -44,10 +44,10 @@ constexpr double kMaxLength_m = 3.0;
 constexpr double kMaxMass_kg = 500.0;
 
 // Formats an SI value in the report's unit system, e.g. "69.1 in".
-std::string quantity(double si_value, DimensionKind kind, UnitSystem units) {
+std::string quantity(double value_si, DimensionKind kind, UnitSystem units) {
   std::ostringstream out;
   out.precision(6);
-  out << to_units(si_value, kind, units) << ' ' << unit_symbol(kind, units);
+  out << to_units(value_si, kind, units) << ' ' << unit_symbol(kind, units);
   return out.str();
 }
 
@@ -64,12 +64,12 @@ class ProblemList {
   explicit ProblemList(UnitSystem units) : units_(units) {}
 
   // Records an error unless `ok`: "<value> <problem> (allowed <range>)".
-  void require(bool ok, std::string_view symbol, double si_value, std::string_view problem,
+  void require(bool ok, std::string_view symbol, double value_si, std::string_view problem,
                const std::string& allowed) {
     if (ok) return;
     const DimensionInfo* d = dimension_with_symbol(symbol);
     problems_.push_back({std::string(symbol),
-                         quantity(si_value, d->kind, units_) + " " + std::string(problem) +
+                         quantity(value_si, d->kind, units_) + " " + std::string(problem) +
                              " (allowed " + allowed + ")",
                          false});
   }
@@ -79,9 +79,9 @@ class ProblemList {
   // Returns true while nothing has been recorded.
   bool empty() const { return problems_.empty(); }
   // Returns a length or weight formatted in the report's units, for range texts.
-  std::string length(double si_value) const { return quantity(si_value, L, units_); }
-  std::string weight(double si_value) const {
-    return quantity(si_value, DimensionKind::weight, units_);
+  std::string length(double value_si) const { return quantity(value_si, L, units_); }
+  std::string weight(double value_si) const {
+    return quantity(value_si, DimensionKind::weight, units_);
   }
   UnitSystem units() const { return units_; }
   std::vector<DimensionProblem> take() { return std::move(problems_); }
@@ -167,9 +167,9 @@ const DimensionInfo* dimension_with_symbol(std::string_view symbol) {
   return nullptr;
 }
 
-double to_units(double si_value, DimensionKind kind, UnitSystem units) {
-  if (units == UnitSystem::metre_kilogram) return si_value;
-  return kind == L ? units::inches_from_metres(si_value) : units::pounds_from_kilograms(si_value);
+double to_units(double value_si, DimensionKind kind, UnitSystem units) {
+  if (units == UnitSystem::metre_kilogram) return value_si;
+  return kind == L ? units::inches_from_metres(value_si) : units::pounds_from_kilograms(value_si);
 }
 
 double from_units(double value, DimensionKind kind, UnitSystem units) {

@@ -59,7 +59,7 @@ const DimensionInfo* dimension_with_symbol(std::string_view symbol);
 // The unit system values are read and reported in: Hanavan's inches and pounds, or SI.
 enum class UnitSystem { inch_pound, metre_kilogram };
 // Returns the value of an SI quantity of this kind in the unit system.
-double to_units(double si_value, DimensionKind kind, UnitSystem units);
+double to_units(double value_si, DimensionKind kind, UnitSystem units);
 // Returns the SI value of a quantity of this kind given in the unit system.
 double from_units(double value, DimensionKind kind, UnitSystem units);
 // Returns the unit's symbol for this kind ("in", "lb", "m", "kg").

@@ -16,6 +16,7 @@ packages=(
   libpng-dev                         # render/: PNG frames
   libassimp-dev                      # render/: mesh assets (OBJ, glTF) and glTF export
   libstb-dev fonts-dejavu-core       # render/: stb_truetype captions with the DejaVu font
+  libopenmpi-dev openmpi-bin         # app/: sweeps over MPI ranks
 )
 
 missing=()

@@ -32,8 +32,12 @@ target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 occsim_test_suite(app_tests
   app/cli_test.cpp
   app/run_command_test.cpp
+  app/sweep_test.cpp
 )
 target_link_libraries(app_tests PRIVATE occsim_app nlohmann_json::nlohmann_json assimp::assimp)
+# The sweep tests run the occsim program itself, as a user does.
+add_dependencies(app_tests occsim)
+target_compile_definitions(app_tests PRIVATE OCCSIM_BINARY="$<TARGET_FILE:occsim>")
 
 occsim_test_suite(platform_tests
   engine/bullet_platform_test.cpp

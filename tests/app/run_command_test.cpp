@@ -22,20 +22,9 @@ namespace fs = std::filesystem;
 
 const std::string kRoll = std::string(OCCSIM_SOURCE_DIR) + "/scenes/spacewalk_roll.toml";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read(const fs::path& p) { return test::read_text(p); }
 
-// A fresh folder for one test's runs.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("occsim_run_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("run_" + name); }
 
 bool has_partial_folder(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))

@@ -1,0 +1,265 @@
+#include "app/sweep.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "app/exit_codes.h"
+#include "app/sweep_mpi.h"
+#include "app/sweep_plan.h"
+#include "scenes/input_error.h"
+#include "scenes/scene_file.h"
+
+extern char** environ;
+
+namespace occsim::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Writes a file through a temporary name, so that it is either absent or complete.
+void write_atomically(const fs::path& p, const std::string& text) {
+  fs::path partial = p;
+  partial += ".partial-" + std::to_string(::getpid());
+  std::ofstream(partial, std::ios::binary) << text;
+  fs::rename(partial, p);
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// Returns sweep.csv for the plan from what the case folders hold.
+std::string sweep_table(const SweepPlan& plan, const fs::path& dir) {
+  const std::vector<SweepCase> cases = plan.cases();
+  std::vector<std::string> keys;  // summary scalars, in the order of the first summary found
+  std::vector<nlohmann::ordered_json> summaries(cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path s = dir / "cases" / cases[i].id / "summary.json";
+    if (!fs::exists(s)) continue;
+    summaries[i] = nlohmann::ordered_json::parse(read_file(s));
+    if (keys.empty())
+      for (const auto& [k, v] : summaries[i].items())
+        // Wall time differs from run to run; the table must not.
+        if ((v.is_number() || v.is_null()) && k != "wall_time_s" && k != "failure")
+          keys.push_back(k);
+  }
+  std::string out = "case_id";
+  for (const SweepParam& p : plan.params) out += "," + csv_field(p.key);
+  out += ",status";
+  for (const std::string& k : keys) out += "," + k;
+  out += "\n";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    out += csv_field(cases[i].id);
+    for (const std::string& v : cases[i].values) out += "," + csv_field(v);
+    const nlohmann::ordered_json& s = summaries[i];
+    std::string status;
+    if (s.is_object())
+      status =
+          s["complete"].get<bool>() ? "ok" : "failed: unstable: " + s["failure"].get<std::string>();
+    else if (fs::exists(dir / "cases" / (cases[i].id + ".failed")))
+      status = "failed: " + read_file(dir / "cases" / (cases[i].id + ".failed"));
+    else
+      status = "failed: not run";
+    out += "," + csv_field(status);
+    for (const std::string& k : keys)
+      out +=
+          "," + (s.is_object() && s.contains(k) && s[k].is_number() ? s[k].dump() : std::string());
+    out += "\n";
+  }
+  return out;
+}
+
+struct Shard {
+  int index = 1, count = 1;
+};
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  if (text.empty()) return s;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> s.index >> slash >> s.count) || slash != '/' || s.count < 1 || s.index < 1 ||
+      s.index > s.count || in.peek() != std::char_traits<char>::eof())
+    throw scenes::InputError({{"command line", 0, "--shard",
+                               "\"" + text + "\" is not a share (allowed: I/N with 1 <= I <= N)"}});
+  return s;
+}
+
+// A case running in a child process: occsim run with the case's --set values.
+struct Child {
+  pid_t pid;
+  std::size_t index;
+};
+
+pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render) {
+  std::vector<std::string> args = {"/proc/self/exe", "run", plan.scene_path, "--out",
+                                   (dir / "cases" / c.id).string()};
+  if (!render) args.push_back("--no-render");
+  for (const std::string& s : c.sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  const std::string log = (dir / "cases" / (c.id + ".log")).string();
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  pid_t pid = 0;
+  const int r = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (r != 0) throw std::runtime_error("cannot start occsim run for case " + c.id);
+  return pid;
+}
+
+// Records the outcome of a finished child: a failure note for cases that wrote no run folder.
+void record(const SweepCase& c, const fs::path& dir, int status) {
+  const fs::path failed = dir / "cases" / (c.id + ".failed");
+  const fs::path log = dir / "cases" / (c.id + ".log");
+  if (WIFEXITED(status) &&
+      (WEXITSTATUS(status) == kExitOk || WEXITSTATUS(status) == kExitUnstable)) {
+    fs::remove(failed);
+    return;
+  }
+  std::string reason;
+  if (WIFSIGNALED(status)) {
+    reason = "killed by signal " + std::to_string(WTERMSIG(status));
+  } else {
+    std::istringstream in(read_file(log));
+    std::getline(in, reason);
+    if (reason.empty()) reason = "occsim run exited with " + std::to_string(WEXITSTATUS(status));
+  }
+  write_atomically(failed, reason);
+}
+
+// Runs one case to completion in a child process and records its outcome.
+void run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render) {
+  int status = 0;
+  ::waitpid(spawn_case(plan, c, dir, render), &status, 0);
+  record(c, dir, status);
+}
+
+std::string duration(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%d:%02d", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  return text;
+}
+
+}  // namespace
+
+int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
+  if (!o.merge_dir.empty()) {
+    const fs::path dir(o.merge_dir);
+    const SweepPlan plan = parse_plan(read_file(dir / "sweep.plan"), (dir / "sweep.plan").string());
+    write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
+    out << (dir / "sweep.csv").string() << ": " << plan.cases().size() << " cases\n";
+    return kExitOk;
+  }
+  if (o.out_dir.empty())
+    throw scenes::InputError({{"command line", 0, "--out", "missing (allowed: a sweep folder)"}});
+  if (o.render != "none" && o.render != "first" && o.render != "all")
+    throw scenes::InputError({{"command line", 0, "--render",
+                               "\"" + o.render + "\" is not allowed (allowed: none, first, all)"}});
+  const Shard shard = parse_shard(o.shard);
+  SweepPlan plan;
+  plan.scene_path = fs::absolute(o.scene_path).string();
+  for (const std::string& p : o.params) plan.params.push_back(parse_param(p));
+  scenes::read_scene_file(plan.scene_path, {});  // a bad scene stops the sweep before it starts
+  const fs::path dir(o.out_dir);
+  fs::create_directories(dir / "cases");
+  const fs::path plan_file = dir / "sweep.plan";
+  if (fs::exists(plan_file) && read_file(plan_file) != plan_text(plan))
+    throw scenes::InputError({{plan_file.string(), 0, "plan",
+                               "holds a different sweep (allowed: the same command to resume, or "
+                               "a new --out folder)"}});
+  if (!fs::exists(plan_file)) write_atomically(plan_file, plan_text(plan));
+
+  const std::vector<SweepCase> cases = plan.cases();
+  std::vector<std::size_t> todo;
+  std::size_t done = 0, failures = 0, mine = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(shard.count)) != shard.index - 1) continue;
+    ++mine;
+    if (fs::exists(dir / "cases" / cases[i].id / "summary.json"))
+      ++done;  // complete: its folder was renamed into place
+    else
+      todo.push_back(i);
+  }
+#ifdef OCCSIM_WITH_MPI
+  if (mpi_launched()) {
+    // Ranks above 0 run cases; rank 0 hands them out one at a time and writes sweep.csv.
+    const int rank = mpi_sweep(todo, [&](std::size_t i) {
+      run_case(plan, cases[i], dir, o.render == "all" || (o.render == "first" && i == 0));
+    });
+    if (rank == 0 && shard.count == 1) write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
+    if (rank == 0) out << (dir / "sweep.csv").string() << ": " << mine << " cases (MPI)\n";
+    return kExitOk;
+  }
+#endif
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t jobs = static_cast<std::size_t>(o.jobs > 0 ? o.jobs : static_cast<int>(cores));
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t skipped = done;
+  const auto progress = [&] {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::size_t ran = done - skipped;
+    const double eta =
+        ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(mine - done) : 0;
+    err << (terminal ? "\r" : "") << "occsim sweep: " << done << "/" << mine << " cases, "
+        << failures << " failed, " << duration(elapsed) << " elapsed, ETA " << duration(eta)
+        << (terminal ? "   " : "\n") << std::flush;
+  };
+  std::vector<Child> running;
+  std::size_t next = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && running.size() < jobs) {
+      const std::size_t i = todo[next++];
+      const bool render = o.render == "all" || (o.render == "first" && i == 0);
+      running.push_back({spawn_case(plan, cases[i], dir, render), i});
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    for (std::size_t k = 0; k < running.size(); ++k) {
+      if (running[k].pid != pid) continue;
+      record(cases[running[k].index], dir, status);
+      if (!fs::exists(dir / "cases" / cases[running[k].index].id / "summary.json")) ++failures;
+      running.erase(running.begin() + static_cast<long>(k));
+      ++done;
+      progress();
+      break;
+    }
+  }
+  if (terminal) err << "\n";
+  if (shard.count == 1) write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
+  out << (shard.count == 1 ? (dir / "sweep.csv").string() : dir.string()) << ": " << mine
+      << " cases, " << failures << " failed\n";
+  return kExitOk;
+}
+
+}  // namespace occsim::app

@@ -1,0 +1,185 @@
+// occsim sweep, run as a user runs it (the occsim program): identical tables whatever the
+// scheduling, resumable after SIGKILL, failing cases recorded, trends with speed.
+#include <doctest/doctest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+#include "tests/app/cli_runner.h"
+
+namespace occsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kOccsim = OCCSIM_BINARY;
+const std::string kScene = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+const std::string kSpeeds = "pulse.speed_kmh=20:64:4";  // 12 cases
+
+std::string read(const fs::path& p) { return test::read_text(p); }
+
+fs::path scratch(const std::string& name) { return test::scratch_dir("sweep_" + name); }
+
+int sh(const std::string& command) {
+  return std::system((command + " 2>/dev/null >/dev/null").c_str());
+}
+
+std::string sweep(const std::string& name, const std::string& extra) {
+  const fs::path dir = scratch(name);
+  REQUIRE(sh(kOccsim + " sweep " + kScene + " --param " + kSpeeds + " --out " + dir.string() + " " +
+             extra) == 0);
+  return read(dir / "sweep.csv");
+}
+
+std::vector<std::vector<std::string>> rows(const std::string& csv) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::istringstream l(line);
+    for (std::string f; std::getline(l, f, ',');) fields.push_back(f);
+    out.push_back(fields);
+  }
+  return out;
+}
+
+std::vector<double> column(const std::string& csv, const std::string& name) {
+  const auto r = rows(csv);
+  std::size_t c = 0;
+  while (r[0][c] != name) ++c;
+  std::vector<double> v;
+  for (std::size_t i = 1; i < r.size(); ++i) v.push_back(std::stod(r[i][c]));
+  return v;
+}
+
+// Returns Spearman's rank correlation of v with its index (1: strictly increasing).
+double rank_correlation_with_index(const std::vector<double>& v) {
+  const std::size_t n = v.size();
+  std::vector<double> rank(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double below = 0, equal = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      below += v[j] < v[i];
+      equal += v[j] == v[i];
+    }
+    rank[i] = below + (equal + 1) / 2;  // ties share their mean rank
+  }
+  double d2 = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    d2 += (rank[i] - static_cast<double>(i + 1)) * (rank[i] - static_cast<double>(i + 1));
+  const double dn = static_cast<double>(n);
+  return 1 - 6 * d2 / (dn * (dn * dn - 1));
+}
+
+TEST_CASE(
+    "a 12-case speed sweep gives the same sweep.csv with 1 or 2 jobs, over MPI and in shards") {
+  const std::string one = sweep("jobs1", "--jobs 1");
+  CHECK(rows(one).size() == 13);
+  CHECK(sweep("jobs2", "--jobs 2") == one);
+  const fs::path shards = scratch("shards");
+  for (const char* s : {"1/2", "2/2"})
+    REQUIRE(sh(kOccsim + " sweep " + kScene + " --param " + kSpeeds + " --out " + shards.string() +
+               " --shard " + s) == 0);
+  REQUIRE(sh(kOccsim + " sweep --merge " + shards.string()) == 0);
+  CHECK(read(shards / "sweep.csv") == one);
+  if (sh("command -v mpirun") == 0) {
+    const fs::path mpi = scratch("mpi");
+    REQUIRE(sh("mpirun --allow-run-as-root --oversubscribe -np 2 " + kOccsim + " sweep " + kScene +
+               " --param " + kSpeeds + " --out " + mpi.string()) == 0);
+    CHECK(read(mpi / "sweep.csv") == one);
+  } else {
+    MESSAGE("mpirun is not installed: the MPI comparison is not run");
+  }
+}
+
+TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinished cases") {
+  const std::string uninterrupted = sweep("whole", "--jobs 2");
+  const fs::path dir = scratch("killed");
+  std::vector<std::string> args = {kOccsim, "sweep",      kScene,   "--param", kSpeeds,
+                                   "--out", dir.string(), "--jobs", "1"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  REQUIRE(posix_spawn(&pid, argv[0], &files, &attr, argv.data(), environ) == 0);
+  // Wait until a few cases are complete, then kill the sweep and its running case outright.
+  const auto complete = [&] {
+    int n = 0;
+    if (fs::exists(dir / "cases"))
+      for (const auto& e : fs::directory_iterator(dir / "cases"))
+        n += fs::exists(e.path() / "summary.json");
+    return n;
+  };
+  for (int i = 0; i < 600 && complete() < 4; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(-pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const int done_before = complete();
+  CHECK(done_before >= 4);
+  CHECK(done_before < 12);
+  CHECK_FALSE(fs::exists(dir / "sweep.csv"));
+  std::map<std::string, fs::file_time_type> stamps;
+  for (const auto& e : fs::directory_iterator(dir / "cases"))
+    if (fs::exists(e.path() / "summary.json"))
+      stamps[e.path().filename().string()] = fs::last_write_time(e.path() / "summary.json");
+  REQUIRE(sh(kOccsim + " sweep " + kScene + " --param " + kSpeeds + " --out " + dir.string()) == 0);
+  CHECK(read(dir / "sweep.csv") == uninterrupted);
+  // The cases complete before the kill were not run again.
+  for (const auto& [name, stamp] : stamps)
+    CHECK(fs::last_write_time(dir / "cases" / name / "summary.json") == stamp);
+}
+
+TEST_CASE("a case with an impossible parameter fails alone, with its reason in sweep.csv") {
+  const fs::path dir = scratch("impossible");
+  REQUIRE(sh(kOccsim + " sweep " + kScene + " --param pulse.speed_kmh=40,500 --out " +
+             dir.string()) == 0);
+  const auto r = rows(read(dir / "sweep.csv"));
+  REQUIRE(r.size() == 3);
+  CHECK(r[1][2] == "ok");
+  CHECK(read(dir / "sweep.csv")
+            .find("failed: command line: --set pulse.speed_kmh: 500 is outside "
+                  "the allowed range (allowed: 0 to 200 km/h)") != std::string::npos);
+}
+
+TEST_CASE("over 20-64 km/h the belted passenger's excursion, chest 3 ms and belt loads grow") {
+  const std::string csv = sweep("trend", "--jobs 2");
+  for (const char* k :
+       {"head_excursion_x_mm", "chest_3ms_g", "lap_belt_peak_kN", "shoulder_belt_upper_peak_kN"}) {
+    const std::string key(k);
+    CAPTURE(key);
+    const std::vector<double> v = column(csv, k);
+    // Growing with speed: a rank correlation with speed of at least 0.85 (a load-limited belt
+    // plateaus at its cap with filter ripple of 0.1 %, a lap belt dips at the lowest speeds
+    // where the pretensioner dominates), and the 64 km/h value clearly above the 20 km/h one.
+    CHECK(rank_correlation_with_index(v) > 0.85);
+    CHECK(v.back() > 1.5 * v.front());
+  }
+  const std::vector<double> lower = column(csv, "shoulder_belt_lower_peak_kN");
+  CHECK(rank_correlation_with_index(lower) > 0.85);
+  CHECK(lower.back() > 2 * lower.front());
+}
+
+}  // namespace
+}  // namespace occsim
