@@ -1,10 +1,16 @@
 # app/: the occsim command. The library holds the subcommands so that tests can drive them.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot/occsim_plot.py OCCSIM_PLOT_SCRIPT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/plot/occsim_plot.py)
+configure_file(plot/plot_script.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp @ONLY)
 add_library(occsim_app
   body_report.cpp
   channels_csv.cpp
   cli.cpp
   guide_report.cpp
   number_format.cpp
+  plot.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp
   run_command.cpp
   run_directory.cpp
   run_painter.cpp

@@ -6,6 +6,7 @@
 #include "app/body_report.h"
 #include "app/exit_codes.h"
 #include "app/guide_report.h"
+#include "app/plot.h"
 #include "app/run_command.h"
 #include "app/subject_loader.h"
 #include "app/sweep.h"
@@ -133,6 +134,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   bool no_render = false;
   run_cmd->add_flag("--no-render", no_render, "Do not draw frames/ (states.csv is still written)");
   run_cmd->add_flag("--video", run_options.video, "Also write animation.mp4 with ffmpeg");
+  bool no_plot = false;
+  run_cmd->add_flag("--no-plot", no_plot, "Do not draw plots/ (made when matplotlib is installed)");
 
   RenderOptions render_options;
   CLI::App* render_cmd = app.add_subcommand(
@@ -170,6 +173,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   sweep_cmd->add_option("--render", sweep_options.render, "none, first or all (default none)");
   sweep_cmd->add_option("--shard", sweep_options.shard, "I/N: run the I-th of N shares");
   sweep_cmd->add_option("--merge", sweep_options.merge_dir, "Assemble DIR/sweep.csv from shards");
+  bool sweep_no_plot = false;
+  sweep_cmd->add_flag("--no-plot", sweep_no_plot, "Do not draw plots/");
+
+  std::string plot_dir;
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot", "Plot a run (time histories) or a sweep (criteria against the swept value)");
+  plot_cmd->add_option("dir", plot_dir, "Run or sweep directory")->required();
 
   try {
     app.parse(argc, argv);
@@ -185,10 +195,15 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     if (run_cmd->parsed()) {
       run_options.render = !no_render;
+      run_options.plot = !no_plot;
       return run_scene(run_options, out, err);
     }
     if (export_cmd->parsed()) return export_run(export_options, out);
-    if (sweep_cmd->parsed()) return run_sweep(sweep_options, out, err);
+    if (sweep_cmd->parsed()) {
+      sweep_options.plot = !sweep_no_plot;
+      return run_sweep(sweep_options, out, err);
+    }
+    if (plot_cmd->parsed()) return plot_directory(plot_dir, out, err);
     if (render_cmd->parsed()) {
       if (!render_options.camera.empty())
         choice("--camera", render_options.camera,

@@ -11,6 +11,7 @@
 
 #include "app/channels_csv.h"
 #include "app/exit_codes.h"
+#include "app/plot.h"
 #include "app/run_directory.h"
 #include "app/run_painter.h"
 #include "app/states_file.h"
@@ -107,6 +108,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log", run_log(o, scene, subject, *a, run, wall_s));
+  if (o.plot && plotting_available()) make_plots("run", dir.temporary_path().string(), err);
   dir.commit();
   if (o.video && frames > 0) write_video(dir.final_path().string(), err);
   if (!run.complete) {

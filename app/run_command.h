@@ -14,6 +14,7 @@ struct RunOptions {
   std::vector<std::string> sets;  // --set dotted.key=value overrides
   bool render = true;             // draw frames/ (unless render.enabled = false)
   bool video = false;             // also encode animation.mp4 with ffmpeg
+  bool plot = true;               // plots/ when matplotlib is installed
 };
 
 struct RenderOptions {

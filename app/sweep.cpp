@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "app/exit_codes.h"
+#include "app/plot.h"
 #include "app/sweep_mpi.h"
 #include "app/sweep_plan.h"
 #include "scenes/input_error.h"
@@ -113,8 +114,9 @@ struct Child {
 };
 
 pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render) {
-  std::vector<std::string> args = {"/proc/self/exe", "run", plan.scene_path, "--out",
-                                   (dir / "cases" / c.id).string()};
+  std::vector<std::string> args = {
+      "/proc/self/exe", "run", plan.scene_path, "--out", (dir / "cases" / c.id).string(),
+      "--no-plot"};
   if (!render) args.push_back("--no-render");
   for (const std::string& s : c.sets) {
     args.push_back("--set");
@@ -176,6 +178,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
     const fs::path dir(o.merge_dir);
     const SweepPlan plan = parse_plan(read_file(dir / "sweep.plan"), (dir / "sweep.plan").string());
     write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
+    if (o.plot && plotting_available()) make_plots("sweep", dir.string(), err);
     out << (dir / "sweep.csv").string() << ": " << plan.cases().size() << " cases\n";
     return kExitOk;
   }
@@ -257,6 +260,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (terminal) err << "\n";
   if (shard.count == 1) write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
+  if (shard.count == 1 && o.plot && plotting_available()) make_plots("sweep", dir.string(), err);
   out << (shard.count == 1 ? (dir / "sweep.csv").string() : dir.string()) << ": " << mine
       << " cases, " << failures << " failed\n";
   return kExitOk;

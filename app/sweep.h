@@ -16,6 +16,7 @@ struct SweepOptions {
   std::string render = "none";  // none, first, all
   std::string shard;            // "I/N": run the I-th of N shares (1-based)
   std::string merge_dir;        // --merge DIR: assemble sweep.csv only
+  bool plot = true;             // plots/ of every criterion when matplotlib is installed
 };
 
 // Runs (or merges) a sweep; returns the exit code. Throws scenes::InputError for bad input.

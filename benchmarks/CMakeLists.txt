@@ -12,3 +12,9 @@ add_executable(render_benchmark render_benchmark.cpp)
 target_link_libraries(render_benchmark PRIVATE occsim_app occsim_render benchmark::benchmark
                       occsim_warnings)
 target_compile_definitions(render_benchmark PRIVATE OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(sweep_benchmark sweep_benchmark.cpp)
+target_link_libraries(sweep_benchmark PRIVATE nlohmann_json::nlohmann_json occsim_warnings)
+add_dependencies(sweep_benchmark occsim)
+target_compile_definitions(sweep_benchmark PRIVATE OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           OCCSIM_BINARY="$<TARGET_FILE:occsim>")

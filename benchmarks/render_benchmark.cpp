@@ -20,8 +20,8 @@ constexpr int kHeight = 720;
 
 // frontal_belted simulated once, its poses at 1000 frames per simulated second.
 struct Run {
-  scenes::Scene scene = scenes::read_scene_file(
-      std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml", {});
+  scenes::Scene scene =
+      scenes::read_scene_file(std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml", {});
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
   engine::RunResult result = engine::simulate(*a->world, a->elements, a->settings);
 };
@@ -36,7 +36,8 @@ void DrawFrame(benchmark::State& state) {
   app::RunPainter painter(r.scene, r.a->model, r.a->articulation, r.result.poses.front(), kWidth,
                           kHeight, "side");
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(painter.paint(r.result.poses[i++ % r.result.poses.size()]));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(painter.paint(r.result.poses[i++ % r.result.poses.size()]));
 }
 BENCHMARK(DrawFrame)->Unit(benchmark::kMillisecond);
 

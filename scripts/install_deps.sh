@@ -17,6 +17,7 @@ packages=(
   libassimp-dev                      # render/: mesh assets (OBJ, glTF) and glTF export
   libstb-dev fonts-dejavu-core       # render/: stb_truetype captions with the DejaVu font
   libopenmpi-dev openmpi-bin         # app/: sweeps over MPI ranks
+  python3-matplotlib                 # app/: plots, drawn by Debian's /usr/bin/python3
 )
 
 missing=()

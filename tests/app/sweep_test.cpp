@@ -163,6 +163,29 @@ TEST_CASE("a case with an impossible parameter fails alone, with its reason in s
                   "the allowed range (allowed: 0 to 200 km/h)") != std::string::npos);
 }
 
+TEST_CASE("runs and sweeps are plotted through matplotlib when it is installed") {
+  const fs::path dir = scratch("plots");
+  const fs::path run = dir / "run";
+  REQUIRE(sh(kOccsim + " run " + kScene + " --no-render --out " + run.string()) == 0);
+  REQUIRE(sh(kOccsim + " sweep " + kScene + " --param pulse.speed_kmh=30,50 --out " +
+             (dir / "sweep").string()) == 0);
+  if (sh("/usr/bin/python3 -c 'import matplotlib'") != 0) {
+    MESSAGE("matplotlib is not installed: occsim makes no plots");
+    CHECK(sh(kOccsim + " plot " + run.string()) == 1);
+    return;
+  }
+  for (const char* p :
+       {"accelerations.png", "excursions.png", "belts.png", "neck.png", "pulse.png"})
+    CHECK(fs::file_size(run / "plots" / p) > 10000);
+  for (const char* p : {"hic15.png", "chest_3ms_g.png", "head_excursion_x_mm.png"})
+    CHECK(fs::file_size(dir / "sweep" / "plots" / p) > 10000);
+  // Sweep cases plot nothing of their own; occsim plot redraws on request.
+  CHECK_FALSE(fs::exists(dir / "sweep" / "cases" / "pulse.speed_kmh=30" / "plots"));
+  fs::remove_all(run / "plots");
+  CHECK(sh(kOccsim + " plot " + run.string()) == 0);
+  CHECK(fs::exists(run / "plots" / "neck.png"));
+}
+
 TEST_CASE("over 20-64 km/h the belted passenger's excursion, chest 3 ms and belt loads grow") {
   const std::string csv = sweep("trend", "--jobs 2");
   for (const char* k :

@@ -1,0 +1,151 @@
+"""occsim's plots, run by `occsim plot DIR` (and by occsim run / sweep) with Debian's Python.
+
+    python3 occsim_plot.py run DIR     time histories of a run: DIR/channels.csv -> DIR/plots/
+    python3 occsim_plot.py sweep DIR   criteria against the swept value: DIR/sweep.csv -> DIR/plots/
+
+Uses matplotlib's Agg backend (no display). Units are in the channel names (SAE J211 axes).
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# FMVSS 208 limits for the Hybrid III 50th male, marked on the plots for orientation.
+CHEST_3MS_LIMIT_G = 60.0
+NECK_TENSION_LIMIT_N = 4170.0
+
+
+def read_columns(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    columns = {name: [] for name in header}
+    for row in body:
+        for name, value in zip(header, row):
+            try:
+                columns[name].append(float(value))
+            except ValueError:
+                columns[name].append(value)
+    return header, columns
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=110)
+    plt.close(fig)
+
+
+def figure(title, ylabel):
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.set_title(title)
+    ax.set_xlabel("time (ms)")
+    ax.set_ylabel(ylabel)
+    ax.grid(True, alpha=0.3)
+    return fig, ax
+
+
+def run_plots(directory):
+    header, c = read_columns(os.path.join(directory, "channels.csv"))
+    summary = json.load(open(os.path.join(directory, "summary.json")))
+    out = os.path.join(directory, "plots")
+    os.makedirs(out, exist_ok=True)
+    t = [1000.0 * x for x in c["time_s"]]
+    made = []
+    if "head_ar_g" in c:
+        fig, ax = figure("Resultant accelerations (SAE J211: head, pelvis CFC 1000; chest CFC 180)", "g")
+        for name, label in (("head_ar_g", "head"), ("chest_ar_g", "chest"), ("pelvis_ar_g", "pelvis")):
+            if name in c:
+                ax.plot(t, c[name], label=label)
+        ax.axhline(CHEST_3MS_LIMIT_G, color="k", ls="--", lw=0.8, label="chest 3 ms limit 60 g")
+        ax.text(0.01, 0.97, "HIC15 %.0f   HIC36 %.0f   head 3 ms %.1f g   chest 3 ms %.1f g" % (
+            summary.get("hic15") or 0, summary.get("hic36") or 0, summary.get("head_3ms_g") or 0,
+            summary.get("chest_3ms_g") or 0), transform=ax.transAxes, va="top")
+        ax.legend(loc="upper right")
+        save(fig, out, "accelerations.png")
+        made.append("accelerations.png")
+    fig, ax = figure("Forward excursions relative to the vehicle", "mm")
+    for name, label in (("head_x_m", "head"), ("upper_torso_x_m", "chest"),
+                        ("lower_torso_x_m", "pelvis"), ("r_knee_x_m", "right knee")):
+        if name in c:
+            ax.plot(t, [1000.0 * v for v in c[name]], label=label)
+    ax.legend(loc="upper left")
+    save(fig, out, "excursions.png")
+    made.append("excursions.png")
+    belts = [n for n in header if n.startswith("belt_") and not n.endswith("_unfiltered_N")]
+    if belts:
+        fig, ax = figure("Belt forces (CFC 60)", "kN")
+        for name in belts:
+            ax.plot(t, [v / 1000.0 for v in c[name]], label=name[5:-2])
+        ax.legend(loc="upper right")
+        save(fig, out, "belts.png")
+        made.append("belts.png")
+    if "neck_fz_N" in c:
+        fig, ax = figure("Upper neck loads (Fz CFC 1000, My CFC 600)", "Fz (N), tension > 0")
+        ax.plot(t, c["neck_fz_N"], label="Fz", color="C0")
+        ax.axhline(NECK_TENSION_LIMIT_N, color="C0", ls="--", lw=0.8, label="tension limit 4170 N")
+        ax2 = ax.twinx()
+        ax2.plot(t, c["neck_my_Nm"], label="My", color="C3")
+        ax2.set_ylabel("My (N m), flexion > 0")
+        ax.text(0.01, 0.97, "Nij %.2f (Hybrid III 50th intercepts)" % (summary.get("nij") or 0),
+                transform=ax.transAxes, va="top")
+        ax.legend(loc="upper right")
+        save(fig, out, "neck.png")
+        made.append("neck.png")
+    if "vehicle_ax_g" in c:
+        fig, ax = figure("Vehicle pulse (CFC 60)", "x acceleration (g)")
+        ax.plot(t, c["vehicle_ax_g"])
+        save(fig, out, "pulse.png")
+        made.append("pulse.png")
+    if "kinetic_energy_J" in c:
+        fig, ax = figure("Whole body", "kinetic energy (J)")
+        ax.plot(t, c["kinetic_energy_J"])
+        save(fig, out, "energy.png")
+        made.append("energy.png")
+    return made
+
+
+def sweep_plots(directory):
+    header, c = read_columns(os.path.join(directory, "sweep.csv"))
+    status = header.index("status")
+    params = header[1:status]
+    criteria = [n for n in header[status + 1:] if all(isinstance(v, float) or v == "" for v in c[n])]
+    ok = [i for i, s in enumerate(c["status"]) if s == "ok"]
+    out = os.path.join(directory, "plots")
+    os.makedirs(out, exist_ok=True)
+    x_name = params[0]
+    groups = {}
+    for i in ok:
+        key = c[params[1]][i] if len(params) > 1 else None
+        groups.setdefault(key, []).append(i)
+    made = []
+    for name in criteria:
+        values = [c[name][i] for i in ok]
+        if not values or all(v == "" or (isinstance(v, float) and math.isnan(v)) for v in values):
+            continue
+        fig, ax = plt.subplots(figsize=(7, 4.2))
+        for key, rows in groups.items():
+            xs = [c[x_name][i] for i in rows]
+            ys = [c[name][i] for i in rows]
+            label = None if key is None else "%s = %s" % (params[1], key)
+            ax.plot(xs, ys, marker="o", label=label)
+        ax.set_xlabel(x_name)
+        ax.set_ylabel(name)
+        ax.set_title("%s against %s" % (name, x_name))
+        ax.grid(True, alpha=0.3)
+        if len(groups) > 1:
+            ax.legend()
+        save(fig, out, name + ".png")
+        made.append(name + ".png")
+    return made
+
+
+if __name__ == "__main__":
+    kind, directory = sys.argv[1], sys.argv[2]
+    made = run_plots(directory) if kind == "run" else sweep_plots(directory)
+    print("%s: %d plots" % (os.path.join(directory, "plots"), len(made)))
