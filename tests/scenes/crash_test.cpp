@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "app/channels_csv.h"
 #include "engine/contact.h"
@@ -12,6 +13,9 @@
 
 namespace occsim {
 namespace {
+
+// FNV-1a of frontal_belted's channels.csv in the Release build with g++ 12 (see the test).
+constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xc409c30c6e993222ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
@@ -177,6 +181,25 @@ TEST_CASE("two runs of the same scene give byte-identical channels") {
   const test::SceneRun b =
       test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
   CHECK(app::channels_csv(a.result.channels) == app::channels_csv(b.result.channels));
+}
+
+// Returns the 64-bit FNV-1a hash of a text.
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+TEST_CASE("frontal_belted's channels hash to the value pinned for this build configuration") {
+  // Bullet and occsim are bitwise repeatable with the same binary (Release, g++ 12, Debian's
+  // Bullet 3.24 float64); a change of physics, order of operations or compiler moves the hash.
+  // Update the pinned value deliberately, with the reason, when such a change is intended.
+  const test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml");
+  const std::string csv = app::channels_csv(run.result.channels);
+  MESSAGE("frontal_belted channels.csv: " << csv.size() << " bytes, FNV-1a " << fnv1a(csv));
+#if defined(__OPTIMIZE__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+  CHECK(fnv1a(csv) == kPinnedFrontalBeltedHash);
+#endif
 }
 
 }  // namespace
