@@ -12,6 +12,20 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(OCCSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+# Fuzzing build (clang): the libraries get coverage and sanitizers, only the parsers' fuzz
+# targets are built (scripts/fuzz.sh).
+option(OCCSIM_FUZZ "Build the libFuzzer targets instead of the program and tests" OFF)
+# Sanitizer build: the whole program and test suite with AddressSanitizer (with leak checking)
+# and UndefinedBehaviorSanitizer (scripts/sanitize.sh).
+option(OCCSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(OCCSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(OCCSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_library(occsim_warnings INTERFACE)
 target_compile_options(occsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${OCCSIM_WARNINGS_AS_ERRORS}>:-Werror>)
@@ -36,6 +50,10 @@ find_package(Threads REQUIRED)
 add_subdirectory(body)
 add_subdirectory(engine)
 add_subdirectory(scenes)
+if(OCCSIM_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(render)
 add_subdirectory(app)
 

@@ -416,8 +416,10 @@ class SceneReader {
 void merge_missing(toml::table& into, const toml::table& base) {
   for (const auto& [key, node] : base) {
     toml::node* mine = into.get(key);
+    // C++17 lambdas cannot capture structured bindings: name the key first.
+    const toml::key& name = key;
     if (mine == nullptr)
-      node.visit([&](const auto& v) { into.insert(key, v); });
+      node.visit([&](const auto& v) { into.insert(name, v); });
     else if (mine->is_table() && node.is_table())
       merge_missing(*mine->as_table(), *node.as_table());
   }

@@ -96,13 +96,19 @@ TEST_CASE(
                " --shard " + s) == 0);
   REQUIRE(sh(kOccsim + " sweep --merge " + shards.string()) == 0);
   CHECK(read(shards / "sweep.csv") == one);
-  if (sh("command -v mpirun") == 0) {
-    const fs::path mpi = scratch("mpi");
+#ifdef __SANITIZE_ADDRESS__
+  // OpenMPI's runtime is not instrumented and keeps allocations AddressSanitizer reports.
+  const bool mpi = false;
+#else
+  const bool mpi = sh("command -v mpirun") == 0;
+#endif
+  if (mpi) {
+    const fs::path mpi_dir = scratch("mpi");
     REQUIRE(sh("mpirun --allow-run-as-root --oversubscribe -np 2 " + kOccsim + " sweep " + kScene +
-               " --param " + kSpeeds + " --out " + mpi.string()) == 0);
-    CHECK(read(mpi / "sweep.csv") == one);
+               " --param " + kSpeeds + " --out " + mpi_dir.string()) == 0);
+    CHECK(read(mpi_dir / "sweep.csv") == one);
   } else {
-    MESSAGE("mpirun is not installed: the MPI comparison is not run");
+    MESSAGE("mpirun is not installed (or this is a sanitizer build): no MPI comparison");
   }
 }
 
@@ -122,7 +128,10 @@ TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinis
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addopen(&files, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
-  REQUIRE(posix_spawn(&pid, argv[0], &files, &attr, argv.data(), environ) == 0);
+  const int spawned = posix_spawn(&pid, argv[0], &files, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  posix_spawnattr_destroy(&attr);
+  REQUIRE(spawned == 0);
   // Wait until a few cases are complete, then kill the sweep and its running case outright.
   const auto complete = [&] {
     int n = 0;

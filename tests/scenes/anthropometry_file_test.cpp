@@ -42,7 +42,10 @@ TEST_CASE("Inch-pound and metre-kilogram files describe the same subject") {
   const scenes::AnthropometryFile metric =
       scenes::parse_anthropometry(p50_in_metres(), "p50_m.toml");
   const body::Anthropometry& a = metric.anthropometry;
-  const body::Anthropometry& b = scenes::builtin_subject("p50")->anthropometry;
+  // Keep the built-in subject alive: a reference into a returned temporary would dangle
+  // (AddressSanitizer's stack-use-after-scope found it).
+  const std::optional<scenes::AnthropometryFile> builtin = scenes::builtin_subject("p50");
+  const body::Anthropometry& b = builtin->anthropometry;
   for (const body::DimensionInfo& d : body::dimensions())
     // std::to_string keeps 6 decimals: 5e-7 m or kg of rounding.
     CHECK(a.*d.field == doctest::Approx(b.*d.field).epsilon(1e-5));

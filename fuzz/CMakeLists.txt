@@ -1,0 +1,6 @@
+# fuzz/: libFuzzer targets (clang only; configure with -DOCCSIM_FUZZ=ON, see scripts/fuzz.sh).
+foreach(target scene_fuzzer anthropometry_fuzzer pulse_table_fuzzer)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE occsim_scenes occsim_engine occsim_body)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
