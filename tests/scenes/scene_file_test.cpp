@@ -1,7 +1,11 @@
 // Scene files: defaults, the resolved scene, overrides.
 #include <doctest/doctest.h>
 
+#include <toml++/toml.h>
+
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "scenes/scene_file.h"
 #include "scenes/scene_writer.h"
@@ -65,6 +69,51 @@ TEST_CASE("overrides set numbers, strings without quotes, arrays and array eleme
   CHECK(*s.motion.phases[3].target_rad[1] == doctest::Approx(30 * M_PI / 180));
   CHECK(s.joints[body::index_of(body::Joint::r_knee)].axes[0].max_rad ==
         doctest::Approx(120 * M_PI / 180));
+}
+
+// Collects the dotted path of every leaf value of a TOML table (array elements of tables by
+// index; arrays of values count as one leaf).
+void leaf_keys(const toml::table& t, const std::string& prefix,
+               std::vector<std::pair<std::string, const toml::node*>>& out) {
+  for (const auto& [key, node] : t) {
+    const std::string k =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    if (const toml::table* sub = node.as_table()) {
+      leaf_keys(*sub, k, out);
+    } else if (const toml::array* a = node.as_array();
+               a && !a->empty() && a->is_array_of_tables()) {
+      for (std::size_t i = 0; i < a->size(); ++i)
+        leaf_keys(*a->get(i)->as_table(), k + "." + std::to_string(i), out);
+    } else {
+      out.emplace_back(k, &node);
+    }
+  }
+}
+
+TEST_CASE("every key of the scene schema rejects a value of the wrong kind, naming the key") {
+  // The resolved frontal_belted scene holds every key (defaults filled in, surfaces, belts,
+  // meshes): each gets a value of a kind it cannot take, from the command line.
+  const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+  const scenes::Scene scene = scenes::read_scene_file(path, {});
+  const std::string resolved = scenes::resolved_scene_toml(scene);
+  const toml::table root = toml::parse(resolved);
+  std::vector<std::pair<std::string, const toml::node*>> keys;
+  leaf_keys(root, "", keys);
+  int rejected = 0;
+  for (const auto& [k, node] : keys) {
+    CAPTURE(k);
+    // A string key gets a number; every other kind gets a string.
+    const std::string wrong = node->is_string() ? "12345" : "\"wrong kind\"";
+    try {
+      scenes::parse_scene(resolved, path, {k + "=" + wrong});
+      FAIL_CHECK("accepted " << k << "=" << wrong);
+    } catch (const scenes::InputError& e) {
+      CHECK(std::string(e.what()).find("--set " + k) != std::string::npos);
+      ++rejected;
+    }
+  }
+  MESSAGE(rejected << " scene keys rejected a wrong value");
+  CHECK(rejected > 300);
 }
 
 }  // namespace
