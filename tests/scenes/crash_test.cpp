@@ -198,7 +198,10 @@ TEST_CASE("frontal_belted's channels hash to the value pinned for this build con
   const std::string csv = app::channels_csv(run.result.channels);
   MESSAGE("frontal_belted channels.csv: " << csv.size() << " bytes, FNV-1a " << fnv1a(csv));
 #if defined(__OPTIMIZE__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-  CHECK(fnv1a(csv) == kPinnedFrontalBeltedHash);
+  // glibc's libm picks FMA code paths at run time: the pinned value is for x86-64 CPUs with FMA
+  // and AVX2 (all current ones), where sin, cos and atan2 take the same path.
+  if (__builtin_cpu_supports("fma") && __builtin_cpu_supports("avx2"))
+    CHECK(fnv1a(csv) == kPinnedFrontalBeltedHash);
 #endif
 }
 
