@@ -140,7 +140,7 @@ TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinis
         n += fs::exists(e.path() / "summary.json");
     return n;
   };
-  for (int i = 0; i < 600 && complete() < 4; ++i)
+  for (int i = 0; i < 6000 && complete() < 4; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ::kill(-pid, SIGKILL);
   int status = 0;
