@@ -137,7 +137,8 @@ TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinis
     int n = 0;
     if (fs::exists(dir / "cases"))
       for (const auto& e : fs::directory_iterator(dir / "cases"))
-        n += fs::exists(e.path() / "summary.json");
+        n += e.path().filename().string().find(".partial-") == std::string::npos &&
+             fs::exists(e.path() / "summary.json");
     return n;
   };
   for (int i = 0; i < 6000 && complete() < 4; ++i)
@@ -151,10 +152,14 @@ TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinis
   CHECK_FALSE(fs::exists(dir / "sweep.csv"));
   std::map<std::string, fs::file_time_type> stamps;
   for (const auto& e : fs::directory_iterator(dir / "cases"))
-    if (fs::exists(e.path() / "summary.json"))
+    if (e.path().filename().string().find(".partial-") == std::string::npos &&
+        fs::exists(e.path() / "summary.json"))
       stamps[e.path().filename().string()] = fs::last_write_time(e.path() / "summary.json");
   REQUIRE(sh(kOccsim + " sweep " + kScene + " --param " + kSpeeds + " --out " + dir.string()) == 0);
   CHECK(read(dir / "sweep.csv") == uninterrupted);
+  // The killed case's unfinished folder is gone too.
+  for (const auto& e : fs::directory_iterator(dir / "cases"))
+    CHECK(e.path().filename().string().find(".partial-") == std::string::npos);
   // The cases complete before the kill were not run again.
   for (const auto& [name, stamp] : stamps)
     CHECK(fs::last_write_time(dir / "cases" / name / "summary.json") == stamp);
