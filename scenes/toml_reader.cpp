@@ -182,19 +182,9 @@ Eigen::Vector3d TomlReader::vector3(const toml::table& t, const std::string& pre
               describe(r) + ")");
     return fallback;
   }
-  Eigen::Vector3d v;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const toml::node& e = *array->get(i);
-    const std::optional<double> value = e.is_number() ? e.value<double>() : std::nullopt;
-    if (!value || !(*value >= r.min && *value <= r.max)) {
-      error(node, k,
-            "element " + std::to_string(i + 1) + " = " + shown(e) +
-                " is not a number in the allowed range (allowed: " + describe(r) + ")");
-      return fallback;
-    }
-    v[static_cast<int>(i)] = *value;
-  }
-  return v;
+  const std::vector<double> v = numbers(t, prefix, key, {}, r);
+  if (v.size() != 3) return fallback;  // an element was rejected (and reported)
+  return {v[0], v[1], v[2]};
 }
 
 std::vector<double> TomlReader::numbers(const toml::table& t, const std::string& prefix,
