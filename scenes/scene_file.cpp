@@ -40,6 +40,9 @@ const Range kRepeat{1, 10000, "cycles"};
 const Range kDensity{0.1, 5000, "kg/m^3"};
 const Range kDragCoefficient{0, 10, "(dimensionless)"};
 
+// The crash channels' lowest sample rate (SAE J211: 10 kHz for CFC 1000).
+constexpr double kCrashSampleRateHz = 10000;
+
 // Explicit viscous torque c w on a segment of smallest principal inertia I is stable while
 // c dt / I < 2; a segment between two joints sees both, so each joint may use half.
 constexpr double kDampingStabilityLimit = 1.0;
@@ -100,7 +103,7 @@ class SceneReader {
     read_belts(in_, root.get("belt"), s.belts);
     read_meshes(in_, root.get("mesh"), file_, s.surfaces, s.meshes);
     render(in_.table(root, "", "render"), s.sim, s.render);
-    output(in_.table(root, "", "output"), s.output);
+    output(in_.table(root, "", "output"), s.sim, s.output);
     in_.throw_if_any();
     check_with_body(root, s);
     in_.throw_if_any();
@@ -299,7 +302,7 @@ class SceneReader {
     }
   }
 
-  void output(const toml::table& t, engine::ChannelGroups& g) {
+  void output(const toml::table& t, const SimSpec& sim, engine::ChannelGroups& g) {
     in_.check_keys(t, "output", {"channels"});
     if (!t.contains("channels")) return;
     g = {false, false, false, false};
@@ -317,6 +320,12 @@ class SceneReader {
             t.get("channels"), "output.channels",
             "\"" + n + "\" is not a channel group (allowed: segments, joints, whole_body, crash)");
     }
+    // SAE J211: CFC 1000 channels need at least 10 kHz.
+    if (g.crash && sim.sample_rate_hz < kCrashSampleRateHz)
+      in_.error(t.get("channels"), "output.channels",
+                "the crash channels need sim.sample_rate_hz >= 10000 for CFC 1000 filtering "
+                "(SAE J211); it is " +
+                    number_text(sim.sample_rate_hz) + " Hz (allowed: 10000 Hz or more)");
   }
 
   // Checks what needs the occupant's body: subject, posture, maneuver closure, damping stability.
