@@ -54,7 +54,7 @@ RunPainter::RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
   for (const engine::Link& l : a.links)
     segment_meshes_.push_back(renderer_.upload(render::solid_mesh(model.segment(l.segment).solid)));
   for (const scenes::SurfaceSpec& spec : scene.surfaces) {
-    const engine::ContactSurface s = scenes::contact_surface(spec);
+    const engine::ContactSurface& s = surfaces_.emplace_back(scenes::contact_surface(spec));
     const Eigen::Vector3f n = s.normal_W.cast<float>();
     const Eigen::Vector3f u = s.u_W.cast<float>();
     const Eigen::Vector3f v = n.cross(u);
@@ -136,7 +136,7 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
     items.push_back({segment_meshes_[k], pose_matrix(pose.p_WScm_m[k], pose.q_WS[k]), kBody});
   // Interior panels are seen from the occupant's side only, so cameras can look in from outside.
   for (std::size_t i = 0; i < interior_.size(); ++i) {
-    const engine::ContactSurface s = scenes::contact_surface(scene_.surfaces[i]);
+    const engine::ContactSurface& s = surfaces_[i];
     if (interior_[i].mesh >= 0 &&
         s.normal_W.cast<float>().dot(camera.eye_W - s.point_W_m.cast<float>()) > 0)
       items.push_back(interior_[i]);

@@ -9,6 +9,7 @@
 
 #include "body/body_model.h"
 #include "engine/articulation.h"
+#include "engine/contact.h"
 #include "engine/pulse.h"
 #include "engine/simulation.h"
 #include "render/caption.h"
@@ -42,8 +43,9 @@ class RunPainter {
   render::Renderer renderer_;
   render::Captioner captioner_;
   engine::Pulse pulse_;
-  std::vector<int> segment_meshes_;         // per link
-  std::vector<render::Instance> interior_;  // per surface; mesh -1 when not drawn
+  std::vector<int> segment_meshes_;               // per link
+  std::vector<engine::ContactSurface> surfaces_;  // the scene's, as the engine sees them
+  std::vector<render::Instance> interior_;        // per surface; mesh -1 when not drawn
   struct Attached {
     render::Instance instance;  // model_W: the mesh's placement in its frame
     int link = -1;              // the segment it rides on; -1 for the vehicle

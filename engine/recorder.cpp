@@ -43,6 +43,9 @@ Recorder::Recorder(const Articulation& a, ChannelGroups groups,
       groups_(groups),
       elements_(elements),
       frame_accel_W_mps2_(std::move(frame_accel_W_mps2)) {
+  anatomical_axes_.assign(a.links.size(), Eigen::Matrix3d::Identity());
+  for (std::size_t k = 1; k < a.links.size(); ++k)
+    anatomical_axes_[k] = anatomical_from_rotation_vector(*a.links[k].joint);
   // Segment channels in Hanavan's order (head first), whatever the link order.
   for (body::Segment seg : body::all_segments())
     if (const int k = a.link_of(seg); k >= 0) segment_order_.push_back(k);
@@ -123,14 +126,10 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
     }
   }
   if (groups_.joints) {
-    for (std::size_t k = 1; k < s.links.size(); ++k) {
-      const Eigen::Matrix3d P = anatomical_from_rotation_vector(*articulation_.links[k].joint);
-      push(v, kDegPerRad * (P * s.joints[k].phi_rad));
-    }
-    for (std::size_t k = 1; k < s.links.size(); ++k) {
-      const Eigen::Matrix3d P = anatomical_from_rotation_vector(*articulation_.links[k].joint);
-      push(v, P * step.loads.joint_torque_C_Nm[k]);
-    }
+    for (std::size_t k = 1; k < s.links.size(); ++k)
+      push(v, kDegPerRad * (anatomical_axes_[k] * s.joints[k].phi_rad));
+    for (std::size_t k = 1; k < s.links.size(); ++k)
+      push(v, anatomical_axes_[k] * step.loads.joint_torque_C_Nm[k]);
   }
   if (groups_.whole_body) {
     const WholeBodyMotion w = whole_body_motion(articulation_, s);

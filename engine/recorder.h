@@ -54,10 +54,11 @@ class Recorder {
   std::function<Eigen::Vector3d(double)> frame_accel_W_mps2_;
   Channels channels_;
   std::vector<int> segment_order_;  // link index of each segment, in body::all_segments() order
-  std::vector<Eigen::Vector3d> p_start_W_m_;  // per link, at the first sample
-  std::vector<int> accelerometer_links_;      // head, upper torso, lower torso
-  std::vector<int> section_links_;            // children of the neck and lumbar joints
-  std::vector<int> knee_links_;               // the shanks, whose joint centre is the knee
+  std::vector<Eigen::Matrix3d> anatomical_axes_;  // per link: P of its joint (joint_angles.h)
+  std::vector<Eigen::Vector3d> p_start_W_m_;      // per link, at the first sample
+  std::vector<int> accelerometer_links_;          // head, upper torso, lower torso
+  std::vector<int> section_links_;                // children of the neck and lumbar joints
+  std::vector<int> knee_links_;                   // the shanks, whose joint centre is the knee
   std::vector<Eigen::Vector3d> knee_start_W_m_;
 
   // Returns the centre of link k's joint to its parent, in W.
