@@ -24,6 +24,7 @@
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
 #include "scenes/scene_writer.h"
+#include "scenes/text_file.h"
 #include "scenes/toml_reader.h"
 
 namespace occsim::app {
@@ -144,10 +145,9 @@ FinishedRun read_finished_run(const std::filesystem::path& dir) {
   r.model = body::design_body(
       scenes::occupant_anthropometry(r.scene.occupant, r.scene.file).anthropometry);
   r.articulation = engine::full_body_articulation(r.model);
-  std::ifstream in(states_path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  r.poses = read_states_csv(text.str(), states_path, r.articulation);
+  r.poses =
+      read_states_csv(scenes::read_input_file(states_path, "a states.csv written by occsim run"),
+                      states_path, r.articulation);
   return r;
 }
 

@@ -1,7 +1,5 @@
 #include "app/sweep.h"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,26 +12,21 @@
 #include <sstream>
 #include <thread>
 
+#include "app/child_process.h"
 #include "app/exit_codes.h"
 #include "app/plot.h"
 #include "app/sweep_mpi.h"
 #include "app/sweep_plan.h"
 #include "scenes/input_error.h"
 #include "scenes/scene_file.h"
-
-extern char** environ;
+#include "scenes/text_file.h"
 
 namespace occsim::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_file(const fs::path& p) { return scenes::read_text_file(p.string()).value_or(""); }
 
 // Writes a file through a temporary name, so that it is either absent or complete.
 void write_atomically(const fs::path& p, const std::string& text) {
@@ -122,19 +115,9 @@ pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir,
     args.push_back("--set");
     args.push_back(s);
   }
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  const std::string log = (dir / "cases" / (c.id + ".log")).string();
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  pid_t pid = 0;
-  const int r = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  if (r != 0) throw std::runtime_error("cannot start occsim run for case " + c.id);
+  const pid_t pid =
+      start_program(std::move(args), "/dev/null", (dir / "cases" / (c.id + ".log")).string());
+  if (pid < 0) throw std::runtime_error("cannot start occsim run for case " + c.id);
   return pid;
 }
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scenes/text_file.h"
 #include "scenes/toml_reader.h"
 
 namespace occsim::scenes {
@@ -128,11 +129,7 @@ AnthropometryFile parse_anthropometry(std::string_view toml_text, const std::str
 }
 
 AnthropometryFile read_anthropometry_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({{path, 0, "file", "cannot be read (allowed: a readable TOML file)"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_anthropometry(text.str(), path);
+  return parse_anthropometry(read_input_file(path, "a readable TOML file"), path);
 }
 
 }  // namespace occsim::scenes

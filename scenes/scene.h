@@ -100,8 +100,8 @@ struct BeltFileSpec {
 
 // A mesh asset drawn with the run (visual only: physics stays on the surfaces and solids).
 struct MeshSpec {
-  std::string file;            // as written in the scene
-  std::string file_path;       // resolved against the scene's folder
+  std::string file;       // as written in the scene
+  std::string file_path;  // resolved against the scene's folder
   // "vehicle" (W; a surface's name means the same, surfaces being fixed in the vehicle) or a
   // segment name: the frame the mesh rides in.
   std::string on = "vehicle";

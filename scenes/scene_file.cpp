@@ -11,6 +11,7 @@
 #include "scenes/assembly.h"
 #include "scenes/embedded_assets.h"
 #include "scenes/scene_overrides.h"
+#include "scenes/text_file.h"
 #include "scenes/toml_reader.h"
 #include "scenes/vehicle_file.h"
 
@@ -211,14 +212,8 @@ class SceneReader {
     m.reverse = in_.boolean(t, k, "reverse", m.reverse);
     m.period_s = in_.number(t, k, "period_s", m.period_s, kPhaseTime);
     m.hold_other_joints = in_.boolean(t, k, "hold_other_joints", m.hold_other_joints);
-    const toml::node* phases = t.get("phase");
-    if (phases == nullptr) return;
-    const toml::array* array = phases->as_array();
-    if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
-      in_.error(phases, "motion.phase",
-                "is not an array of tables (allowed: [[motion.phase]] blocks)");
-      return;
-    }
+    const toml::array* array = in_.tables(t.get("phase"), "motion.phase");
+    if (array == nullptr) return;
     for (std::size_t i = 0; i < array->size(); ++i) {
       const toml::table& p = *array->get(i)->as_table();
       const std::string pk = "motion.phase." + std::to_string(i);
@@ -451,13 +446,11 @@ toml::table with_bases(toml::table root, const std::string& source, int depth,
   const std::filesystem::path p(*name);
   const std::string path =
       p.is_absolute() ? p.string() : (std::filesystem::path(source).parent_path() / p).string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  const std::optional<std::string> text = read_text_file(path);
+  if (!text)
     fail("\"" + *name + "\" cannot be read (looked for " + path + "; allowed: a scene file)");
-  std::ostringstream text;
-  text << in.rdbuf();
   base_files.push_back(path);
-  toml::table base_root = with_bases(parse_toml(text.str(), path), path, depth - 1, base_files);
+  toml::table base_root = with_bases(parse_toml(*text, path), path, depth - 1, base_files);
   // The scene keeps its own identity: its name defaults to its own file stem.
   if (toml::table* meta = base_root["scene"].as_table())
     for (const char* own : {"base", "name", "description"}) meta->erase(own);
@@ -504,11 +497,7 @@ Scene parse_scene(std::string_view toml_text, const std::string& source,
 }
 
 Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({{path, 0, "file", "cannot be read (allowed: a readable TOML file)"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str(), path, overrides);
+  return parse_scene(read_input_file(path, "a readable TOML file"), path, overrides);
 }
 
 }  // namespace occsim::scenes

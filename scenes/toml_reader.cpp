@@ -101,6 +101,16 @@ const toml::table& TomlReader::table(const toml::table& t, const std::string& pr
   return kEmpty;
 }
 
+const toml::array* TomlReader::tables(const toml::node* node, const std::string& key) {
+  if (node == nullptr) return nullptr;
+  const toml::array* array = node->as_array();
+  if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
+    error(node, key, "is not an array of tables (allowed: [[" + key + "]] blocks)");
+    return nullptr;
+  }
+  return array;
+}
+
 double TomlReader::number(const toml::table& t, const std::string& prefix, std::string_view key,
                           double fallback, const Range& r) {
   const toml::node* node = t.get(key);

@@ -49,6 +49,9 @@ class TomlReader {
                   std::initializer_list<std::string_view> allowed);
   // Returns the sub-table `key` of `t`, an empty table if absent (and reports a non-table).
   const toml::table& table(const toml::table& t, const std::string& prefix, std::string_view key);
+  // Returns the array of tables `node` (dotted key `key`), nullptr if absent; reports a value
+  // that is not one ([[key]] blocks; an empty array is allowed).
+  const toml::array* tables(const toml::node* node, const std::string& key);
   // Returns the number at `key`, `fallback` if absent; reports non-numbers and values outside r.
   double number(const toml::table& t, const std::string& prefix, std::string_view key,
                 double fallback, const Range& r);

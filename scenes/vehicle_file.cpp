@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "scenes/belt_landmarks.h"
+#include "scenes/text_file.h"
 
 namespace occsim::scenes {
 namespace {
@@ -143,17 +144,15 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
     // A table named on the command line is relative to the working folder, one in a file to
     // the file's folder.
     out.table_path = in.override_of("pulse.table") ? out.table : resolve(scene_file, out.table);
-    std::ifstream file(out.table_path, std::ios::binary);
-    if (!file) {
+    const std::optional<std::string> text = read_text_file(out.table_path);
+    if (!text) {
       in.error(t.get("table"), "pulse.table",
                "\"" + out.table + "\" cannot be read (looked for " + out.table_path +
                    "; allowed: a CSV file time_s,accel_g relative to the scene's folder)");
       return;
     }
-    std::ostringstream text;
-    text << file.rdbuf();
     try {
-      const engine::PulseSpec table = engine::read_pulse_table(text.str(), out.table);
+      const engine::PulseSpec table = engine::read_pulse_table(*text, out.table);
       p.table_time_s = table.table_time_s;
       p.table_accel_g = table.table_accel_g;
     } catch (const std::runtime_error& e) {
@@ -187,12 +186,8 @@ engine::ContactSurface contact_surface(const SurfaceSpec& spec) {
 }
 
 void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
-  if (node == nullptr) return;
-  const toml::array* array = node->as_array();
-  if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
-    in.error(node, "surface", "is not an array of tables (allowed: [[surface]] blocks)");
-    return;
-  }
+  const toml::array* array = in.tables(node, "surface");
+  if (array == nullptr) return;
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table& t = *array->get(i)->as_table();
     const std::string k = "surface." + std::to_string(i);
@@ -238,12 +233,8 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
 
 void read_meshes(TomlReader& in, const toml::node* node, const std::string& scene_file,
                  const std::vector<SurfaceSpec>& surfaces, std::vector<MeshSpec>& out) {
-  if (node == nullptr) return;
-  const toml::array* array = node->as_array();
-  if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
-    in.error(node, "mesh", "is not an array of tables (allowed: [[mesh]] blocks)");
-    return;
-  }
+  const toml::array* array = in.tables(node, "mesh");
+  if (array == nullptr) return;
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table& t = *array->get(i)->as_table();
     const std::string k = "mesh." + std::to_string(i);
@@ -280,12 +271,8 @@ void read_meshes(TomlReader& in, const toml::node* node, const std::string& scen
 }
 
 void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec>& out) {
-  if (node == nullptr) return;
-  const toml::array* array = node->as_array();
-  if (array == nullptr || (!array->empty() && !array->is_array_of_tables())) {
-    in.error(node, "belt", "is not an array of tables (allowed: [[belt]] blocks)");
-    return;
-  }
+  const toml::array* array = in.tables(node, "belt");
+  if (array == nullptr) return;
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table& t = *array->get(i)->as_table();
     const std::string k = "belt." + std::to_string(i);

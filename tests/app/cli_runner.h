@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "scenes/text_file.h"
 
 namespace occsim::test {
 
@@ -29,10 +30,7 @@ inline Result occsim_cli(std::vector<std::string> args) {
 
 // Returns the contents of a file (empty if it cannot be read).
 inline std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return scenes::read_text_file(p.string()).value_or("");
 }
 
 // Returns an empty folder for one test's outputs, below the temporary folder.

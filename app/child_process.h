@@ -1,0 +1,26 @@
+// Other programs occsim starts (its own `occsim run` for sweep cases, Python for plots, ffmpeg
+// for videos), with their output sent to files.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace occsim::app {
+
+// Starts args[0] (a path, or a name looked up on PATH) with the arguments, its stdout written to
+// stdout_path and its stderr to stderr_path (empty: inherited); returns its process id, or -1 if
+// it cannot be started.
+pid_t start_program(std::vector<std::string> args, const std::string& stdout_path = "",
+                    const std::string& stderr_path = "");
+
+// Returns the exit code of a program run to completion as start_program starts it, or -1 if it
+// could not start or did not exit normally.
+int run_program(std::vector<std::string> args, const std::string& stdout_path = "",
+                const std::string& stderr_path = "");
+
+// Returns true if `program` is an executable on PATH.
+bool on_path(const std::string& program);
+
+}  // namespace occsim::app
