@@ -23,11 +23,6 @@ bool plotting_available() {
 }
 
 bool make_plots(const std::string& kind, const std::string& dir, std::ostream& err) {
-  if (!plotting_available()) {
-    err << "occsim: no plots: " << kPython
-        << " cannot import matplotlib (apt-get install python3-matplotlib)\n";
-    return false;
-  }
   const std::filesystem::path script = std::filesystem::path(dir) / ".occsim_plot.py";
   const std::filesystem::path log = std::filesystem::path(dir) / ".occsim_plot.log";
   std::ofstream(script) << kPlotScript;
@@ -52,6 +47,11 @@ int plot_directory(const std::string& dir, std::ostream& out, std::ostream& err)
     throw scenes::InputError({{dir, 0, "dir",
                                "holds neither channels.csv nor sweep.csv (allowed: "
                                "a run or sweep directory)"}});
+  if (!plotting_available()) {
+    err << "occsim: no plots: " << kPython
+        << " cannot import matplotlib (apt-get install python3-matplotlib)\n";
+    return 1;
+  }
   if (!make_plots(kind, dir, err)) return 1;
   out << (d / "plots").string() << ": " << kind << " plots\n";
   return 0;

@@ -10,8 +10,9 @@ namespace occsim::app {
 // Returns true if /usr/bin/python3 can import matplotlib.
 bool plotting_available();
 
-// Writes DIR/plots/*.png for a run directory (kind "run") or a sweep directory (kind "sweep");
-// returns false and says why on `err` if the plotting tool is missing or fails.
+// Writes DIR/plots/*.png for a run directory (kind "run") or a sweep directory (kind "sweep"),
+// with the plotting tool available (plotting_available()); returns false and says why on `err`
+// if the plot script fails.
 bool make_plots(const std::string& kind, const std::string& dir, std::ostream& err);
 
 // occsim plot DIR: plots a sweep (DIR/sweep.csv) or a run (DIR/channels.csv); returns the exit
