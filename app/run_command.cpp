@@ -54,6 +54,9 @@ std::string run_log(const RunOptions& o, const scenes::Scene& scene,
   log << "\nscene: " << scene.name << " (" << scene.file << ")\n"
       << "subject: " << subject.name << ", " << a.model.mass_kg << " kg\n";
   for (const scenes::Diagnostic& w : subject.warnings) log << "warning: " << w.to_string() << '\n';
+  if (run.statistics.settle_steps > 0)
+    log << "settled: " << run.statistics.settle_steps << " steps, kinetic energy "
+        << run.statistics.settle_end_kinetic_energy_J << " J at t = 0\n";
   log << "time step: " << scene.sim.time_step_s << " s, steps: " << run.statistics.steps
       << ", samples: " << run.channels.rows() << " x " << run.channels.names.size() << " channels\n"
       << "wall time: " << wall_s << " s ("

@@ -50,7 +50,6 @@ class StatisticsGatherer {
         std::max(stats_.max_linear_momentum_Ns, w.linear_momentum_W_Ns.norm());
     stats_.max_com_displacement_m =
         std::max(stats_.max_com_displacement_m, (w.p_WCm_m - stats_.p_WCm_start_m).norm());
-    stats_.p_WCm_end_m = w.p_WCm_m;
     stats_.R_W_base_end = s.links[0].R_WS;
   }
   void sampled(const BodyState& s) {

@@ -47,7 +47,7 @@ struct RunStatistics {
   double max_segment_angular_momentum_Nms = 0;  // max over time of sum |L_i|
   double max_linear_momentum_Ns = 0;
   double max_com_displacement_m = 0;
-  Eigen::Vector3d p_WCm_start_m, p_WCm_end_m;
+  Eigen::Vector3d p_WCm_start_m;
   Eigen::Matrix3d R_W_base_start, R_W_base_end;
   std::vector<double> sample_time_s;               // at every sample
   std::vector<Eigen::Vector3d> p_W_base_sample_m;  // base centre of mass at every sample
