@@ -60,7 +60,9 @@ std::string run_log(const RunOptions& o, const scenes::Scene& scene,
   log << "time step: " << scene.sim.time_step_s << " s, steps: " << run.statistics.steps
       << ", samples: " << run.channels.rows() << " x " << run.channels.names.size() << " channels\n"
       << "wall time: " << wall_s << " s ("
-      << 1e6 * wall_s / static_cast<double>(std::max(1L, run.statistics.steps)) << " us per step)\n"
+      << 1e6 * wall_s /
+             static_cast<double>(std::max(1L, run.statistics.steps + run.statistics.settle_steps))
+      << " us per step, settling included)\n"
       << (run.complete ? std::string("complete") : "unstable: " + run.failure) << '\n';
   return log.str();
 }
