@@ -12,19 +12,22 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(OCCSIM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
-# Fuzzing build (clang): the libraries get coverage and sanitizers, only the parsers' fuzz
-# targets are built (scripts/fuzz.sh).
-option(OCCSIM_FUZZ "Build the libFuzzer targets instead of the program and tests" OFF)
-# Sanitizer build: the whole program and test suite with AddressSanitizer (with leak checking)
-# and UndefinedBehaviorSanitizer (scripts/sanitize.sh).
+# Checked build (scripts/sanitize.sh, scripts/fuzz.sh): the whole program and test suite with
+# AddressSanitizer (with leak checking) and UndefinedBehaviorSanitizer. With clang the parsers'
+# fuzz targets in fuzz/ are built too, and the code they reach carries libFuzzer's coverage
+# instrumentation (OCCSIM_FUZZ_COVERAGE: the input readers only; on the physics it would double
+# the sanitized test suite's time).
 option(OCCSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-if(OCCSIM_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+set(OCCSIM_FUZZ OFF)
+set(OCCSIM_FUZZ_COVERAGE "")
 if(OCCSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(OCCSIM_SANITIZED=1)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(OCCSIM_FUZZ ON)
+    set(OCCSIM_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
+  endif()
 endif()
 add_library(occsim_warnings INTERFACE)
 target_compile_options(occsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -50,12 +53,11 @@ find_package(Threads REQUIRED)
 add_subdirectory(body)
 add_subdirectory(engine)
 add_subdirectory(scenes)
-if(OCCSIM_FUZZ)
-  add_subdirectory(fuzz)
-  return()
-endif()
 add_subdirectory(render)
 add_subdirectory(app)
+if(OCCSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

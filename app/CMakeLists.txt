@@ -9,6 +9,7 @@ add_library(occsim_app
   child_process.cpp
   cli.cpp
   guide_report.cpp
+  interrupt.cpp
   number_format.cpp
   plot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp

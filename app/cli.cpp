@@ -6,6 +6,7 @@
 #include "app/body_report.h"
 #include "app/exit_codes.h"
 #include "app/guide_report.h"
+#include "app/interrupt.h"
 #include "app/plot.h"
 #include "app/run_command.h"
 #include "app/subject_loader.h"
@@ -219,6 +220,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   } catch (const scenes::InputError& e) {
     err << e.what() << '\n';
     return kExitBadInput;
+  } catch (const Interrupted& e) {
+    err << "occsim: " << e.what() << ": unfinished outputs removed, earlier results untouched\n";
+    return 128 + e.signal();
   }
 }
 

@@ -2,5 +2,9 @@
 #include <iostream>
 
 #include "app/cli.h"
+#include "app/interrupt.h"
 
-int main(int argc, char** argv) { return occsim::app::run(argc, argv, std::cout, std::cerr); }
+int main(int argc, char** argv) {
+  occsim::app::install_interrupt_handlers();
+  return occsim::app::run(argc, argv, std::cout, std::cerr);
+}

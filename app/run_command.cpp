@@ -1,7 +1,5 @@
 #include "app/run_command.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +9,7 @@
 
 #include "app/channels_csv.h"
 #include "app/exit_codes.h"
+#include "app/interrupt.h"
 #include "app/plot.h"
 #include "app/run_directory.h"
 #include "app/run_painter.h"
@@ -75,9 +74,10 @@ void check_meshes(const scenes::Scene& scene) {
     try {
       render::load_mesh_file(scene.meshes[i].file_path);
     } catch (const std::runtime_error& e) {
-      problems.push_back({scene.file, 0, "mesh." + std::to_string(i) + ".file",
-                          "\"" + scene.meshes[i].file + "\" is not a mesh assimp reads: " +
-                              e.what() + " (allowed: OBJ, glTF, GLB, STL, PLY, ...)"});
+      scenes::Diagnostic d = scene.meshes[i].file_given_at;
+      d.problem = "\"" + scene.meshes[i].file + "\" is not a mesh assimp reads: " + e.what() +
+                  " (allowed: OBJ, glTF, GLB, STL, PLY, ...)";
+      problems.push_back(std::move(d));
     }
   }
   if (!problems.empty()) throw scenes::InputError(problems);
@@ -94,7 +94,9 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
 
   const auto start = std::chrono::steady_clock::now();
+  a->settings.stop_requested = interrupt_requested;
   engine::RunResult run = engine::simulate(*a->world, a->elements, a->settings);
+  throw_if_interrupted();
   std::vector<engine::SummaryValue> values = engine::run_summary(run, a->motion);
   if (scene.output.crash) {
     const std::vector<engine::SummaryValue> crash = engine::add_crash_channels(run.channels);
@@ -115,6 +117,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log", run_log(o, scene, subject, *a, run, wall_s));
   if (o.plot && plotting_available()) make_plots("run", dir.temporary_path().string(), err);
+  throw_if_interrupted();
   dir.commit();
   if (o.video && frames > 0) write_video(dir.final_path().string(), err);
   if (!run.complete) {
@@ -203,15 +206,13 @@ int render_run(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       kept.push_back(poses[i]);
     poses = std::move(kept);
   }
-  const std::filesystem::path staging = dir / ("frames.partial-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(staging);
-  const int frames = render_frames(scene, model, a, poses, staging.string(),
+  RunDirectory frames_dir(dir / "frames");
+  const int frames = render_frames(scene, model, a, poses, frames_dir.temporary_path().string(),
                                    o.width > 0 ? o.width : scene.render.width,
                                    o.height > 0 ? o.height : scene.render.height,
                                    o.camera.empty() ? scene.render.camera : o.camera);
-  std::filesystem::remove_all(dir / "frames");
-  std::filesystem::rename(staging, dir / "frames");
-  out << (dir / "frames").string() << ": " << frames << " frames\n";
+  frames_dir.commit();
+  out << frames_dir.final_path().string() << ": " << frames << " frames\n";
   if (o.video) write_video(dir.string(), err);
   return kExitOk;
 }

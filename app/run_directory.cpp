@@ -1,14 +1,41 @@
 #include "app/run_directory.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <fstream>
 #include <stdexcept>
 
 namespace occsim::app {
+namespace {
+
+// Removes the folders that runs into `final_path` killed outright (SIGKILL, power loss) left
+// beside it: FINAL.partial-PID and FINAL.previous-PID whose process no longer exists.
+void remove_abandoned_siblings(const std::filesystem::path& final_path) {
+  const std::filesystem::path parent =
+      final_path.has_parent_path() ? final_path.parent_path() : std::filesystem::path(".");
+  std::error_code error;
+  if (!std::filesystem::is_directory(parent, error)) return;
+  const std::string name = final_path.filename().string();
+  for (const auto& entry : std::filesystem::directory_iterator(parent, error)) {
+    const std::string sibling = entry.path().filename().string();
+    for (const std::string suffix : {".partial-", ".previous-"}) {
+      if (sibling.rfind(name + suffix, 0) != 0) continue;
+      const std::string pid_text = sibling.substr(name.size() + suffix.size());
+      if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos)
+        continue;
+      const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+      if (::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove_all(entry.path(), error);
+    }
+  }
+}
+
+}  // namespace
 
 RunDirectory::RunDirectory(std::filesystem::path final_path) : final_(std::move(final_path)) {
   if (final_.filename().empty()) final_ = final_.parent_path();
+  remove_abandoned_siblings(final_);
   temporary_ = final_;
   temporary_ += ".partial-" + std::to_string(::getpid());
   std::filesystem::remove_all(temporary_);

@@ -1,6 +1,7 @@
 // A run directory written atomically: files go to a temporary sibling folder that is renamed
 // to the final name only when every file is complete, so an interrupted run never leaves a
-// folder that looks finished.
+// folder that looks finished. The temporary folder is removed when the run unwinds (an error,
+// SIGINT, SIGTERM); one left by a run killed outright is removed by the next run to that name.
 #pragma once
 
 #include <filesystem>

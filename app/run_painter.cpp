@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "app/interrupt.h"
 #include "render/mesh_file.h"
 #include "render/png_writer.h"
 #include "scenes/assembly.h"
@@ -171,6 +172,7 @@ int render_frames(const scenes::Scene& scene, const body::BodyModel& model,
   RunPainter painter(scene, model, a, poses.front(), width, height, camera);
   render::PngWriter writer;
   for (std::size_t i = 0; i < poses.size(); ++i) {
+    throw_if_interrupted();
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05zu.png", i);
     writer.write((std::filesystem::path(dir) / name).string(), painter.paint(poses[i]), width,

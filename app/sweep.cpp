@@ -1,5 +1,6 @@
 #include "app/sweep.h"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,12 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "app/child_process.h"
 #include "app/exit_codes.h"
+#include "app/interrupt.h"
 #include "app/plot.h"
 #include "app/sweep_mpi.h"
 #include "app/sweep_plan.h"
@@ -100,6 +103,27 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
+// Returns if the scene takes at least one of the parameter's values (trying them in order);
+// throws the first value's scenes::InputError, naming --param, if it takes none.
+void check_some_value_accepted(const std::string& scene_path, const SweepParam& p) {
+  std::optional<scenes::InputError> first;
+  for (const std::string& v : p.values) {
+    try {
+      scenes::read_scene_file(scene_path, {p.key + "=" + v});
+      return;
+    } catch (const scenes::InputError& e) {
+      if (!first) first = e;
+    }
+  }
+  std::vector<scenes::Diagnostic> diagnostics = first->diagnostics();
+  for (scenes::Diagnostic& d : diagnostics)
+    if (d.key == "--set " + p.key) {
+      d.key = "--param " + p.key;
+      d.problem += "; no value of the sweep is accepted";
+    }
+  throw scenes::InputError(diagnostics);
+}
+
 // A case running in a child process: occsim run with the case's --set values.
 struct Child {
   pid_t pid;
@@ -148,6 +172,16 @@ void run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bo
   record(c, dir, status);
 }
 
+// Stops the running cases (SIGTERM: each removes its unfinished folder) and waits for them, then
+// throws Interrupted; the cases complete so far stay, and rerunning the sweep finishes it.
+[[noreturn]] void stop_cases(const std::vector<Child>& running, std::ostream& err) {
+  for (const Child& c : running) ::kill(c.pid, SIGTERM);
+  for (const Child& c : running) ::waitpid(c.pid, nullptr, 0);
+  err << "\noccsim sweep: stopped " << running.size()
+      << " running cases; rerun the same command to finish the sweep\n";
+  throw Interrupted(interrupt_signal());
+}
+
 std::string duration(double s) {
   char text[32];
   std::snprintf(text, sizeof text, "%d:%02d", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
@@ -174,7 +208,10 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   SweepPlan plan;
   plan.scene_path = fs::absolute(o.scene_path).string();
   for (const std::string& p : o.params) plan.params.push_back(parse_param(p));
-  scenes::read_scene_file(plan.scene_path, {});  // a bad scene stops the sweep before it starts
+  // A bad scene, or a parameter none of whose values it takes (an unknown key, a wrong kind),
+  // stops the sweep before it starts; a single impossible value fails its cases alone.
+  scenes::read_scene_file(plan.scene_path, {});
+  for (const SweepParam& p : plan.params) check_some_value_accepted(plan.scene_path, p);
   const fs::path dir(o.out_dir);
   fs::create_directories(dir / "cases");
   const fs::path plan_file = dir / "sweep.plan";
@@ -236,8 +273,9 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
       const bool render = o.render == "all" || (o.render == "first" && i == 0);
       running.push_back({spawn_case(plan, cases[i], dir, render), i});
     }
+    if (interrupt_requested()) stop_cases(running, err);
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    const pid_t pid = ::waitpid(-1, &status, 0);  // returns early (EINTR) on SIGINT or SIGTERM
     for (std::size_t k = 0; k < running.size(); ++k) {
       if (running[k].pid != pid) continue;
       record(cases[running[k].index], dir, status);

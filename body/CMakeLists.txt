@@ -12,3 +12,4 @@ add_library(occsim_body
 )
 target_include_directories(occsim_body PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_body PUBLIC Eigen3::Eigen PRIVATE occsim_warnings)
+target_compile_options(occsim_body PRIVATE ${OCCSIM_FUZZ_COVERAGE})

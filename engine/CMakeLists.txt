@@ -30,3 +30,5 @@ add_library(occsim_engine
 target_include_directories(occsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_engine PUBLIC occsim_body Eigen3::Eigen PRIVATE PkgConfig::BULLET
                       occsim_warnings)
+# The pulse table reader is a parser the fuzz targets reach (see the top-level CMakeLists.txt).
+set_source_files_properties(pulse.cpp PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")

@@ -72,13 +72,20 @@ namespace {
 // (dt / tau = 0.002 at dt = 1e-4 s), and absent once the run proper starts.
 constexpr double kSettleDragTimeConstantS = 0.05;
 
+// Returns the number of steps in 1 ms of simulated time (at least 1): how often the loops check
+// the kinetic energy and the stop request.
+long steps_per_ms(const World& world) {
+  return std::max(1L, std::lround(1e-3 / world.time_step_s()));
+}
+
 // Returns the number of settling steps: steps from t = -settle_max_s until the kinetic energy
-// falls below the threshold (checked every 1 ms), then moves the clock to t = 0.
+// falls below the threshold (checked every 1 ms), then moves the clock to t = 0; sets `stopped`
+// if settings.stop_requested() ended it.
 long settle(World& world, std::vector<std::unique_ptr<ForceElement>>& elements,
-            const SimulationSettings& settings, double& energy_J) {
+            const SimulationSettings& settings, double& energy_J, bool& stopped) {
   const Articulation& a = world.articulation();
   const long max_steps = std::lround(settings.settle_max_s / world.time_step_s());
-  const long check_every = std::max(1L, std::lround(1e-3 / world.time_step_s()));
+  const long check_every = steps_per_ms(world);
   world.set_time(-settings.settle_max_s);
   Loads loads = Loads::zero(a.links.size());
   long n = 0;
@@ -93,6 +100,8 @@ long settle(World& world, std::vector<std::unique_ptr<ForceElement>>& elements,
     if (n % check_every == check_every - 1) {
       energy_J = whole_body_motion(a, world.state()).kinetic_energy_J;
       if (n > check_every * 10 && energy_J < settings.settle_energy_J) break;
+      stopped = settings.stop_requested();
+      if (stopped) break;
     }
   }
   world.set_time(0);
@@ -117,9 +126,11 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
   const double dt = world.time_step_s();
   RunResult result;
   double settle_energy = 0;
-  const long settle_steps =
-      settings.settle_max_s > 0 ? settle(world, elements, settings, settle_energy) : 0;
-  const long steps = std::lround(settings.duration_s / dt);
+  const long settle_steps = settings.settle_max_s > 0
+                                ? settle(world, elements, settings, settle_energy, result.stopped)
+                                : 0;
+  const long steps = result.stopped ? 0 : std::lround(settings.duration_s / dt);
+  const long check_every = steps_per_ms(world);
   Recorder recorder(a, settings.channels, elements, settings.frame_accel_W_mps2);
   recorder.reserve(static_cast<std::size_t>(steps / settings.steps_per_sample + 2));
   StatisticsGatherer gatherer(a, world.state());
@@ -158,7 +169,12 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
       recorder.sample(world.state(), step);
       gatherer.sampled(world.state());
     }
+    if ((n + 1) % check_every == 0 && settings.stop_requested()) {
+      result.stopped = true;
+      break;
+    }
   }
+  if (result.stopped) result.complete = false;
   result.channels = recorder.channels();
   result.statistics = std::move(gatherer.statistics());
   return result;

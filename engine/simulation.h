@@ -36,6 +36,9 @@ struct SimulationSettings {
   std::function<Eigen::Vector3d(double)> frame_accel_W_mps2 = [](double) {
     return Eigen::Vector3d::Zero().eval();
   };
+  // Polled every millisecond of simulated time; returning true ends the run early with
+  // RunResult::stopped set (the caller was asked to stop, e.g. by SIGINT).
+  std::function<bool()> stop_requested = [] { return false; };
 };
 
 // Extremes and end points gathered every step, for summary.json.
@@ -61,8 +64,9 @@ struct PoseFrame {
 };
 
 struct RunResult {
-  bool complete = true;
-  std::string failure;  // for an unstable run: segment, quantity, value, limit and time
+  bool complete = true;  // ran for the whole duration
+  bool stopped = false;  // ended early (not complete) because settings.stop_requested() said so
+  std::string failure;   // for an unstable run: segment, quantity, value, limit and time
   Channels channels;
   RunStatistics statistics;
   std::vector<PoseFrame> poses;  // every steps_per_pose steps

@@ -32,3 +32,4 @@ add_library(occsim_scenes
 target_include_directories(occsim_scenes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_scenes PUBLIC occsim_body occsim_engine tomlplusplus::tomlplusplus
                       PRIVATE occsim_warnings)
+target_compile_options(occsim_scenes PRIVATE ${OCCSIM_FUZZ_COVERAGE})

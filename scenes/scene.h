@@ -18,6 +18,7 @@
 #include "engine/pulse.h"
 #include "engine/recorder.h"
 #include "engine/simulation.h"
+#include "scenes/input_error.h"
 
 namespace occsim::scenes {
 
@@ -102,6 +103,8 @@ struct BeltFileSpec {
 struct MeshSpec {
   std::string file;       // as written in the scene
   std::string file_path;  // resolved against the scene's folder
+  // Where `file` was given (problem left empty), for problems found once the file is read.
+  Diagnostic file_given_at;
   // "vehicle" (W; a surface's name means the same, surfaces being fixed in the vehicle) or a
   // segment name: the frame the mesh rides in.
   std::string on = "vehicle";

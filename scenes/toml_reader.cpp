@@ -60,20 +60,21 @@ std::optional<std::string> TomlReader::override_of(const std::string& key) const
   return std::nullopt;
 }
 
-void TomlReader::error(const toml::node* node, const std::string& key, std::string problem) {
+Diagnostic TomlReader::locate(const toml::node* node, const std::string& key,
+                              std::string problem) const {
   // Nodes from the file carry their line; values copied in (--set overrides, keys of a base
   // scene) carry none.
   if (node == nullptr || line_of(*node) == 0) {
-    if (const std::optional<std::string> k = override_of(key)) {
-      diagnostics_.push_back({"command line", 0, "--set " + *k, std::move(problem)});
-      return;
-    }
-    if (node != nullptr && !base_file_.empty()) {
-      diagnostics_.push_back({base_file_ + " (base scene)", 0, key, std::move(problem)});
-      return;
-    }
+    if (const std::optional<std::string> k = override_of(key))
+      return {"command line", 0, "--set " + *k, std::move(problem)};
+    if (node != nullptr && !base_file_.empty())
+      return {base_file_ + " (base scene)", 0, key, std::move(problem)};
   }
-  diagnostics_.push_back({file_, node ? line_of(*node) : 0, key, std::move(problem)});
+  return {file_, node ? line_of(*node) : 0, key, std::move(problem)};
+}
+
+void TomlReader::error(const toml::node* node, const std::string& key, std::string problem) {
+  diagnostics_.push_back(locate(node, key, std::move(problem)));
 }
 
 void TomlReader::check_keys(const toml::table& t, const std::string& prefix,

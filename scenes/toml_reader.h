@@ -42,6 +42,9 @@ class TomlReader {
   // Returns the --set override that set `key` (or a table above it), or nothing.
   std::optional<std::string> override_of(const std::string& key) const;
 
+  // Returns the diagnostic for a problem with the value `node` (nullptr: the key is absent) of
+  // dotted key `key`: this file and the node's line, the --set override or the base scene.
+  Diagnostic locate(const toml::node* node, const std::string& key, std::string problem) const;
   // Records a problem with the value `node` (nullptr: the key is absent) of dotted key `key`.
   void error(const toml::node* node, const std::string& key, std::string problem);
   // Reports every key of `t` not in `allowed`; `prefix` is t's dotted key ("" for the root).

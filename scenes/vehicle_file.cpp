@@ -124,7 +124,9 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
   const bool analytic = p.shape == engine::PulseShape::half_sine ||
                         p.shape == engine::PulseShape::haversine ||
                         p.shape == engine::PulseShape::trapezoid;
-  if (analytic && p.speed_kmh <= 0)
+  // (A speed that is not a number is reported as such, not again as missing.)
+  const bool speed_unreadable = t.get("speed_kmh") && !t.get("speed_kmh")->is_number();
+  if (analytic && p.speed_kmh <= 0 && !speed_unreadable)
     in.error(t.get("speed_kmh") ? t.get("speed_kmh") : where, "pulse.speed_kmh",
              "a " + shape + " pulse needs a velocity change (allowed: above 0 to 200 km/h)");
   if (analytic && p.duration_s <= 0 && !(p.shape == engine::PulseShape::half_sine && p.crush_m > 0))
@@ -136,6 +138,10 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
     in.error(t.get("rise_s") ? t.get("rise_s") : where, "pulse.rise_s",
              "rise_s + fall_s leave no plateau within duration_s (allowed: rise_s + fall_s < "
              "duration_s)");
+  if (p.shape != engine::PulseShape::table && !out.table.empty())
+    in.error(t.get("table"), "pulse.table",
+             "\"" + out.table + "\" is given but shape is \"" + shape +
+                 "\" (allowed: a table only with shape = \"table\", or no shape)");
   if (p.shape == engine::PulseShape::table) {
     if (out.table.empty()) {
       in.error(where, "pulse.table", "a table pulse needs a file (allowed: a CSV time_s,accel_g)");
@@ -243,6 +249,7 @@ void read_meshes(TomlReader& in, const toml::node* node, const std::string& scen
     MeshSpec m;
     m.file = in.text(t, k, "file", "");
     m.file_path = in.override_of(k + ".file") ? m.file : resolve(scene_file, m.file);
+    m.file_given_at = in.locate(t.get("file"), k + ".file", "");
     if (m.file.empty() || !std::ifstream(m.file_path, std::ios::binary))
       in.error(t.get("file") ? t.get("file") : array->get(i), k + ".file",
                "\"" + m.file + "\" cannot be read (looked for " + m.file_path +

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages occsim builds and tests with (run as root on a fresh machine).
 # Does nothing when every package is already installed, so repeated runs cost a second.
+#   bash scripts/install_deps.sh [--checked]   (--checked: also clang, for the checked build)
 set -euo pipefail
 
 packages=(
@@ -19,6 +20,9 @@ packages=(
   libopenmpi-dev openmpi-bin         # app/: sweeps over MPI ranks
   python3-matplotlib                 # app/: plots, drawn by Debian's /usr/bin/python3
 )
+if [ "${1:-}" = "--checked" ]; then
+  packages+=(clang)                  # scripts/checked_build.sh: sanitizers and libFuzzer
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -32,6 +32,7 @@ target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 occsim_test_suite(app_tests
   app/cli_test.cpp
   app/run_command_test.cpp
+  app/interrupt_test.cpp
   app/sweep_test.cpp
 )
 target_link_libraries(app_tests PRIVATE occsim_app nlohmann_json::nlohmann_json assimp::assimp)

@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -136,4 +137,85 @@ TEST_CASE("Hanavan units show each segment's weight in pounds") {
   REQUIRE(r.code == app::kExitOk);
   // Head weight .079 W = .079 * 161.9 lb = 12.790 lb (Eq. 2e).
   CHECK(r.out.find("head            12.790") != std::string::npos);
+}
+
+TEST_CASE(
+    "every flag of run, render, export, sweep and plot rejects a bad value, writing nothing") {
+  // One complete run to point render and export at (10 ms of the frontal crash, 1000 frames/s).
+  const std::filesystem::path dir = test::scratch_dir("cli_flags");
+  const std::string run = (dir / "run").string();
+  const std::string scene = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+  REQUIRE(occsim_cli({"run", scene, "--out", run, "--no-plot", "--set", "sim.duration_s=0.01",
+                      "--set", "render.width=64", "--set", "render.height=36"})
+              .code == app::kExitOk);
+  const std::string missing = (dir / "missing").string();
+  const std::string out = (dir / "out").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"run", missing + ".toml"},
+       missing + ".toml: file: cannot be read (allowed: a readable TOML file)\n"},
+      {{"run", scene, "--set", "sim.duration_s"},
+       "command line: --set sim.duration_s: is not an override (allowed: dotted.key=value, e.g. "
+       "sim.duration_s=0.5)\n"},
+      {{"run", scene, "--frobnicate"},
+       "occsim: command line: The following argument was not expected: --frobnicate (see occsim "
+       "--help)\n"},
+      {{"render", missing},
+       missing + "/scene.resolved.toml: file: is missing (allowed: a run directory written by "
+                 "occsim run)\n"},
+      {{"render", run, "--width", "5"},
+       "occsim: command line: --width: Value 5 not in range 16 to 7680 (see occsim --help)\n"},
+      {{"render", run, "--height", "99999"},
+       "occsim: command line: --height: Value 99999 not in range 16 to 4320 (see occsim --help)\n"},
+      {{"render", run, "--fps", "7"},
+       "command line: --fps: 7 frames/s does not divide the recorded 1000 (allowed: 1000 / n for "
+       "a whole number n)\n"},
+      {{"render", run, "--camera", "fisheye"},
+       "command line: --camera: \"fisheye\" is not allowed (allowed: side, front, top, iso, "
+       "follow, custom)\n"},
+      {{"export", run, "--format", "obj"},
+       "command line: --format: \"obj\" is not allowed (allowed: glb)\n"},
+      {{"sweep", scene, "--param", "pulse.speed_kmh=20"},
+       "command line: --out: missing (allowed: a sweep folder)\n"},
+      {{"sweep", scene, "--param", "speed", "--out", out},
+       "command line: --param speed: is not a sweep parameter (allowed: key=start:stop:step or "
+       "key=a,b,c)\n"},
+      {{"sweep", scene, "--param", "pulse.speed_kmh=1:0:1", "--out", out},
+       "command line: --param pulse.speed_kmh=1:0:1: is not a range (allowed: start:stop:step "
+       "with numbers, step > 0, stop >= start)\n"},
+      {{"sweep", scene, "--param", "pulse.speeed_kmh=20:40:10", "--out", out},
+       "command line: --param pulse.speeed_kmh: unknown key (allowed: shape, speed_kmh, "
+       "duration_s, crush_m, rise_s, fall_s, table, scale_table_to_speed, braking_g, start_s; did "
+       "you mean speed_kmh?); no value of the sweep is accepted\n"},
+      {{"sweep", scene, "--param", "pulse.speed_kmh=x,y", "--out", out},
+       "command line: --param pulse.speed_kmh: \"x\" is not a number (allowed: 0 to 200 km/h); no "
+       "value of the sweep is accepted\n"},
+      {{"sweep", scene, "--param", "pulse.speed_kmh=20", "--jobs", "0", "--out", out},
+       "occsim: command line: --jobs: Value 0 not in range 1 to 1024 (see occsim --help)\n"},
+      {{"sweep", scene, "--param", "pulse.speed_kmh=20", "--render", "maybe", "--out", out},
+       "command line: --render: \"maybe\" is not allowed (allowed: none, first, all)\n"},
+      {{"sweep", scene, "--param", "pulse.speed_kmh=20", "--shard", "3/2", "--out", out},
+       "command line: --shard: \"3/2\" is not a share (allowed: I/N with 1 <= I <= N)\n"},
+      {{"sweep", "--merge", missing},
+       missing + "/sweep.plan: scene: missing (allowed: a sweep.plan written by occsim sweep)\n"},
+      {{"plot", missing},
+       missing + ": dir: holds neither channels.csv nor sweep.csv (allowed: a run or sweep "
+                 "directory)\n"},
+  };
+  for (const Case& c : cases) {
+    std::string command;
+    for (const std::string& a : c.args) command += a + " ";
+    CAPTURE(command);
+    const Result r = occsim_cli(c.args);
+    CHECK(r.code == app::kExitBadInput);
+    CHECK(r.out.empty());
+    CHECK(r.err == c.message);
+    // Nothing new beside the one complete run.
+    CHECK(std::distance(std::filesystem::directory_iterator(dir),
+                        std::filesystem::directory_iterator()) == 1);
+  }
+  MESSAGE(cases.size() << " bad command lines rejected");
 }

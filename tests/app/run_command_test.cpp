@@ -81,6 +81,28 @@ TEST_CASE("a bad override exits with 2, names it, and writes no run directory") 
   CHECK(fs::is_empty(dir));
 }
 
+TEST_CASE("a mesh assimp cannot read is bad input naming the scene's line and key, or the --set") {
+  const fs::path dir = scratch("bad_mesh");
+  std::ofstream(dir / "broken.glb", std::ios::binary) << "glTF but not really";
+  const fs::path scene = dir / "scene.toml";
+  std::ofstream(scene) << "[sim]\nduration_s = 0.01\n\n[[mesh]]\nfile = \"broken.glb\"\n";
+  const fs::path out = dir / "run";
+  const test::Result from_file = test::occsim_cli({"run", scene.string(), "--out", out.string()});
+  CHECK(from_file.code == app::kExitBadInput);
+  CHECK(from_file.err.rfind(scene.string() + ":5: mesh.0.file: \"broken.glb\" is not a mesh "
+                                             "assimp reads: ",
+                            0) == 0);
+  CHECK(from_file.err.find("(allowed: OBJ, glTF, GLB, STL, PLY, ...)") != std::string::npos);
+  const std::string broken = (dir / "broken.glb").string();
+  const test::Result from_set = test::occsim_cli(
+      {"run", scene.string(), "--out", out.string(), "--set", "mesh.0.file=" + broken});
+  CHECK(from_set.code == app::kExitBadInput);
+  CHECK(from_set.err.rfind("command line: --set mesh.0.file: \"" + broken + "\" is not a mesh",
+                           0) == 0);
+  CHECK_FALSE(fs::exists(out));
+  CHECK_FALSE(has_partial_folder(dir));
+}
+
 TEST_CASE("an unstable run exits with 3, names segment, quantity and time, and marks the summary") {
   const fs::path dir = scratch("unstable");
   const fs::path out = dir / "roll";

@@ -2,24 +2,15 @@
 // scheduling, resumable after SIGKILL, failing cases recorded, trends with speed.
 #include <doctest/doctest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <fcntl.h>
-
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
-#include <thread>
 #include <vector>
 
-extern char** environ;
-
 #include "tests/app/cli_runner.h"
+#include "tests/app/program_runner.h"
 
 namespace occsim {
 namespace {
@@ -96,42 +87,30 @@ TEST_CASE(
                " --shard " + s) == 0);
   REQUIRE(sh(kOccsim + " sweep --merge " + shards.string()) == 0);
   CHECK(read(shards / "sweep.csv") == one);
-#ifdef __SANITIZE_ADDRESS__
-  // OpenMPI's runtime is not instrumented and keeps allocations AddressSanitizer reports.
-  const bool mpi = false;
-#else
-  const bool mpi = sh("command -v mpirun") == 0;
-#endif
-  if (mpi) {
+  if (sh("command -v mpirun") == 0) {
     const fs::path mpi_dir = scratch("mpi");
-    REQUIRE(sh("mpirun --allow-run-as-root --oversubscribe -np 2 " + kOccsim + " sweep " + kScene +
-               " --param " + kSpeeds + " --out " + mpi_dir.string()) == 0);
+#ifdef OCCSIM_SANITIZED
+    // OpenMPI unloads its components before the leak check: only the slow unwinder reaches the
+    // suppressed OpenMPI libraries below them on the stack. (Not for every test: with llvmpipe's
+    // JIT it deadlocks in libgcc's unwinder.)
+    const std::string env = "ASAN_OPTIONS=$ASAN_OPTIONS:fast_unwind_on_malloc=0 ";
+#else
+    const std::string env;
+#endif
+    REQUIRE(sh(env + "mpirun --allow-run-as-root --oversubscribe -np 2 " + kOccsim + " sweep " +
+               kScene + " --param " + kSpeeds + " --out " + mpi_dir.string()) == 0);
     CHECK(read(mpi_dir / "sweep.csv") == one);
   } else {
-    MESSAGE("mpirun is not installed (or this is a sanitizer build): no MPI comparison");
+    MESSAGE("mpirun is not installed: no MPI comparison");
   }
 }
 
 TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinished cases") {
   const std::string uninterrupted = sweep("whole", "--jobs 2");
   const fs::path dir = scratch("killed");
-  std::vector<std::string> args = {kOccsim, "sweep",      kScene,   "--param", kSpeeds,
-                                   "--out", dir.string(), "--jobs", "1"};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, argv[0], &files, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  posix_spawnattr_destroy(&attr);
-  REQUIRE(spawned == 0);
+  const pid_t pid = test::start_occsim(
+      {"sweep", kScene, "--param", kSpeeds, "--out", dir.string(), "--jobs", "1"});
+  REQUIRE(pid > 0);
   // Wait until a few cases are complete, then kill the sweep and its running case outright.
   const auto complete = [&] {
     int n = 0;
@@ -141,11 +120,9 @@ TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinis
              fs::exists(e.path() / "summary.json");
     return n;
   };
-  for (int i = 0; i < 6000 && complete() < 4; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  test::wait_until([&] { return complete() >= 4; }, 60);
   ::kill(-pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  test::wait_for_exit(pid);
   const int done_before = complete();
   CHECK(done_before >= 4);
   CHECK(done_before < 12);

@@ -66,7 +66,8 @@ TEST_CASE("Segment centres of mass fall within Hanavan's Table II range") {
       {Segment::r_shank, {39.8, 47.6}}};
   for (const std::string& name : scenes::builtin_subject_names()) {
     const body::BodyModel model = test::composite_model(name);
-    for (const auto& [segment, range] : table_ii) {
+    for (const auto& [segment_in_table, range] : table_ii) {
+      const Segment segment = segment_in_table;  // a named variable: CAPTURE cannot take a binding
       const body::SegmentModel& s = model.segment(segment);
       const double percent = 100 * s.com_from_proximal_end_m / body::axial_length_m(s.solid);
       CAPTURE(name);
@@ -89,7 +90,8 @@ TEST_CASE("Segment specific gravities of the median and larger composites fall w
       {Segment::r_foot, {1.12, 2.14}}};
   for (const std::string name : {"p50", "p75", "p95"}) {
     const body::BodyModel model = test::composite_model(name);
-    for (const auto& [segment, range] : table_iii) {
+    for (const auto& [segment_in_table, range] : table_iii) {
+      const Segment segment = segment_in_table;  // a named variable: CAPTURE cannot take a binding
       const double sg = model.segment(segment).specific_gravity;
       CAPTURE(name);
       CAPTURE(body::name_of(segment));
@@ -126,7 +128,8 @@ TEST_CASE("Joint pivots sit at the subject's landmarks in the standing posture")
       {body::Joint::r_knee, {0, hip_y, a.stature_m - a.tibiale_height_m}},
       {body::Joint::r_ankle, {0, hip_y, a.stature_m - a.sphyrion_height_m}},
       {body::Joint::l_ankle, {0, -hip_y, a.stature_m - a.sphyrion_height_m}}};
-  for (const auto& [joint, p_B_expected] : expected) {
+  for (const auto& [joint_in_table, p_B_expected] : expected) {
+    const body::Joint joint = joint_in_table;  // a named variable: CAPTURE cannot take a binding
     const body::JointModel& jm = model.joint(joint);
     const body::SegmentPose& parent = pose[body::index_of(body::parent_of(joint))];
     const body::SegmentPose& child = pose[body::index_of(body::child_of(joint))];

@@ -47,7 +47,8 @@ TEST_CASE("left joints mirror right ones in the sagittal plane") {
                                            {Joint::r_wrist, Joint::l_wrist},
                                            {Joint::r_hip, Joint::l_hip},
                                            {Joint::r_knee, Joint::l_knee}};
-  for (const auto& [right, left] : pairs) {
+  for (const auto& [right_in_pair, left] : pairs) {
+    const Joint right = right_in_pair;  // a named variable: CAPTURE cannot take a binding
     CAPTURE(body::name_of(right));
     const Eigen::Matrix3d R = relative_rotation(right, angles);
     CHECK((mirror * R * mirror - relative_rotation(left, angles)).norm() < kTolerance);

@@ -14,8 +14,9 @@
 namespace occsim {
 namespace {
 
-// FNV-1a of frontal_belted's channels.csv in the Release build with g++ 12 (see the test).
-constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xc409c30c6e993222ull;
+// FNV-1a of frontal_belted's channels.csv in the Release build with g++ 12 (see the test); other
+// configurations (clang, sanitizers, no optimization) only print theirs.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xc409c30c6e993222ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
@@ -197,7 +198,7 @@ TEST_CASE("frontal_belted's channels hash to the value pinned for this build con
   const test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml");
   const std::string csv = app::channels_csv(run.result.channels);
   MESSAGE("frontal_belted channels.csv: " << csv.size() << " bytes, FNV-1a " << fnv1a(csv));
-#if defined(__OPTIMIZE__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__OPTIMIZE__) && !defined(__clang__) && !defined(OCCSIM_SANITIZED)
   // glibc's libm picks FMA code paths at run time: the pinned value is for x86-64 CPUs with FMA
   // and AVX2 (all current ones), where sin, cos and atan2 take the same path.
   if (__builtin_cpu_supports("fma") && __builtin_cpu_supports("avx2"))

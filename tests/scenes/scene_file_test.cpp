@@ -100,7 +100,8 @@ TEST_CASE("every key of the scene schema rejects a value of the wrong kind, nami
   std::vector<std::pair<std::string, const toml::node*>> keys;
   leaf_keys(root, "", keys);
   int rejected = 0;
-  for (const auto& [k, node] : keys) {
+  for (const auto& [key, node] : keys) {
+    const std::string k = key;  // a named variable: CAPTURE cannot take a binding
     CAPTURE(k);
     // A string key gets a number; every other kind gets a string.
     const std::string wrong = node->is_string() ? "12345" : "\"wrong kind\"";
@@ -114,6 +115,106 @@ TEST_CASE("every key of the scene schema rejects a value of the wrong kind, nami
   }
   MESSAGE(rejected << " scene keys rejected a wrong value");
   CHECK(rejected > 300);
+}
+
+// Returns the --set value that puts `x` into every number of the leaf `node` (an array of numbers
+// keeps its length).
+std::string every_number_set_to(const toml::node& node, const std::string& x) {
+  const toml::array* a = node.as_array();
+  if (!a) return x;
+  std::string text = "[";
+  for (std::size_t i = 0; i < a->size(); ++i) text += (i ? ", " : "") + x;
+  return text + "]";
+}
+
+TEST_CASE("every number of the scene schema has a range, and a value outside it names the range") {
+  // Each numeric key of the resolved frontal_belted scene gets a value far above and one far
+  // below any physical one (integers: +-2e9; reals: +-1e30): at least one of the two must be
+  // rejected with a message giving the key and the allowed range. Keys whose number is free in
+  // both directions are listed: only positions and offsets in a frame may be (none today).
+  const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+  const std::string resolved = scenes::resolved_scene_toml(scenes::read_scene_file(path, {}));
+  std::vector<std::pair<std::string, const toml::node*>> keys;
+  const toml::table root = toml::parse(resolved);
+  leaf_keys(root, "", keys);
+  int numeric = 0;
+  int out_of_range_rejected = 0;
+  std::vector<std::string> unbounded;
+  for (const auto& [key, node] : keys) {
+    const toml::array* a = node->as_array();
+    const toml::node* first = a && !a->empty() ? a->get(0) : node;
+    if (!first->is_number()) continue;
+    ++numeric;
+    const bool integer = first->is_integer();
+    bool rejected_with_range = false;
+    for (const char* sign : {"", "-"}) {
+      const std::string value =
+          every_number_set_to(*node, sign + std::string(integer ? "2000000000" : "1e30"));
+      try {
+        scenes::parse_scene(resolved, path, {key + "=" + value});
+      } catch (const scenes::InputError& e) {
+        const std::string message = e.what();
+        const std::string k = key;  // a named variable: CAPTURE cannot take a binding
+        CAPTURE(k);
+        CAPTURE(message);
+        CHECK(message.find("--set " + key) != std::string::npos);
+        rejected_with_range = message.find("allowed") != std::string::npos;
+        CHECK(rejected_with_range);
+      }
+    }
+    if (rejected_with_range)
+      ++out_of_range_rejected;
+    else
+      unbounded.push_back(key);
+  }
+  std::string list;
+  for (const std::string& k : unbounded) list += " " + k;
+  MESSAGE(numeric << " numeric keys, " << out_of_range_rejected
+                  << " reject a value outside their range; free in both directions:" << list);
+  CHECK(unbounded.empty());
+  CHECK(numeric > 200);
+}
+
+TEST_CASE("every string of the scene schema but names and the description rejects an unknown word") {
+  // Each string key of the resolved frontal_belted scene (choices, subjects, files, segment and
+  // surface names) gets a word it cannot mean; the message names the key and what is allowed.
+  const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+  const std::string resolved = scenes::resolved_scene_toml(scenes::read_scene_file(path, {}));
+  const toml::table root = toml::parse(resolved);
+  std::vector<std::pair<std::string, const toml::node*>> keys;
+  leaf_keys(root, "", keys);
+  std::vector<std::string> free_text;
+  int strings = 0;
+  for (const auto& [key, node] : keys) {
+    const toml::array* a = node->as_array();
+    const toml::node* first = a && !a->empty() ? a->get(0) : node;
+    if (!first->is_string()) continue;
+    ++strings;
+    const std::string value = a ? "[\"no_such_word\"]" : "no_such_word";
+    try {
+      scenes::parse_scene(resolved, path, {key + "=" + value});
+      free_text.push_back(key);
+    } catch (const scenes::InputError& e) {
+      const std::string message = e.what();
+      const std::string k = key;  // a named variable: CAPTURE cannot take a binding
+      CAPTURE(k);
+      CAPTURE(message);
+      // A renamed surface is reported where the scene refers to it by its old name.
+      CHECK((message.find("--set " + key) != std::string::npos ||
+             message.find("is not a [[surface]] name") != std::string::npos));
+      CHECK(message.find("allowed") != std::string::npos);
+    }
+  }
+  std::string list;
+  for (const std::string& k : free_text) {
+    list += " " + k;
+    // Only names (of the scene, its belts, surfaces nothing refers to) and the description are
+    // free text.
+    const bool name = k.size() > 5 && k.compare(k.size() - 5, 5, ".name") == 0;
+    CHECK_MESSAGE((name || k == "scene.description"), k << " accepts any word");
+  }
+  MESSAGE(strings << " string keys; free text:" << list);
+  CHECK(strings > 20);
 }
 
 }  // namespace

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Everything CI checks (.ci/run): installs the dependencies, builds the Release program and runs
+# the whole test suite, then the whole suite again in the checked build (AddressSanitizer,
+# UndefinedBehaviorSanitizer, leak checking), then each parser's fuzz target for a fixed budget.
+#   bash scripts/test.sh [fuzz seconds per target, default 30]
+# About 15 min on 2 cores from a fresh machine; the Release suite alone is
+#   bash scripts/build.sh && ctest --test-dir build --output-on-failure -j2
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+ctest --test-dir build --output-on-failure -j"$(nproc)"
+bash scripts/sanitize.sh
+bash scripts/fuzz.sh "${1:-30}"

@@ -1,0 +1,157 @@
+// Outputs survive interruption: SIGINT and SIGTERM unwind a run or a sweep, removing what was
+// unfinished; SIGKILL leaves only a folder named as unfinished, which the next run removes.
+// Nothing truncated is ever presented under a finished name.
+#include <doctest/doctest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/exit_codes.h"
+#include "tests/app/cli_runner.h"
+#include "tests/app/program_runner.h"
+
+namespace occsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBelted = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+
+fs::path scratch(const std::string& name) { return test::scratch_dir("interrupt_" + name); }
+
+// Returns the unfinished folders (NAME.partial-PID) directly in `dir`.
+std::vector<fs::path> partial_folders(const fs::path& dir) {
+  std::vector<fs::path> found;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".partial-") != std::string::npos)
+      found.push_back(e.path());
+  return found;
+}
+
+// Returns the number of files in the frames folder of the first unfinished run folder in `dir`.
+std::size_t unfinished_frames(const fs::path& dir) {
+  for (const fs::path& p : partial_folders(dir))
+    if (fs::is_directory(p / "frames"))
+      return static_cast<std::size_t>(
+          std::distance(fs::directory_iterator(p / "frames"), fs::directory_iterator()));
+  return 0;
+}
+
+// Returns true if a file is a whole PNG: the signature first and the IEND chunk last.
+bool whole_png(const fs::path& p) {
+  const std::string bytes = test::read_text(p);
+  const std::string signature = "\x89PNG\r\n\x1a\n";
+  const std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return bytes.size() > signature.size() + iend.size() && bytes.rfind(signature, 0) == 0 &&
+         bytes.compare(bytes.size() - iend.size(), iend.size(), iend) == 0;
+}
+
+// Returns the exit code of a process that exited (-1 if a signal ended it).
+int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+
+// Writes a short complete run (10 ms of crash) to `out` in-process, as the earlier result that
+// an interrupted rerun must leave untouched.
+void earlier_run(const fs::path& out) {
+  REQUIRE(test::occsim_cli(
+              {"run", kBelted, "--out", out.string(), "--no-plot", "--set", "sim.duration_s=0.01"})
+              .code == app::kExitOk);
+}
+
+TEST_CASE("SIGINT during the simulation exits with 130 and writes nothing") {
+  const fs::path dir = scratch("sigint");
+  const fs::path log = scratch("sigint_log") / "stderr.txt";
+  // 20 s of simulated time take about 4 s (20 us per step): 1 s in, the run is mid-simulation.
+  const pid_t pid = test::start_occsim({"run", kBelted, "--out", (dir / "belted").string(),
+                                        "--no-plot", "--set", "sim.duration_s=20"},
+                                       log.string());
+  REQUIRE(pid > 0);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  REQUIRE(partial_folders(dir).empty());
+  ::kill(pid, SIGINT);
+  const auto sent = std::chrono::steady_clock::now();
+  const int status = test::wait_for_exit(pid);
+  const double stop_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  CHECK(exit_code(status) == 128 + SIGINT);
+  // The run polls every millisecond of simulated time (10 steps): it stops well within 2 s even
+  // in the sanitizer build.
+  CHECK(stop_s < 2);
+  CHECK(fs::is_empty(dir));
+  CHECK(test::read_text(log).find("interrupted by SIGINT") != std::string::npos);
+}
+
+TEST_CASE("SIGTERM while frames are written keeps the earlier run whole and removes the new one") {
+  const fs::path dir = scratch("sigterm");
+  const fs::path out = dir / "belted";
+  earlier_run(out);
+  const std::string earlier_summary = test::read_text(out / "summary.json");
+  const pid_t pid = test::start_occsim({"run", kBelted, "--out", out.string(), "--no-plot"});
+  REQUIRE(pid > 0);
+  REQUIRE(test::wait_until([&] { return unfinished_frames(dir) >= 3; }, 120));
+  ::kill(pid, SIGTERM);
+  CHECK(exit_code(test::wait_for_exit(pid)) == 128 + SIGTERM);
+  CHECK(partial_folders(dir).empty());
+  CHECK(test::read_text(out / "summary.json") == earlier_summary);
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(out / "frames")) {
+    CHECK(whole_png(e.path()));
+    ++frames;
+  }
+  CHECK(frames == 11);  // 10 ms at 1000 frames/s, both ends
+}
+
+TEST_CASE("SIGKILL leaves only a folder named unfinished, which the next run to it removes") {
+  const fs::path dir = scratch("sigkill");
+  const fs::path out = dir / "belted";
+  const pid_t pid = test::start_occsim({"run", kBelted, "--out", out.string(), "--no-plot"});
+  REQUIRE(pid > 0);
+  REQUIRE(test::wait_until([&] { return unfinished_frames(dir) >= 3; }, 120));
+  ::kill(pid, SIGKILL);
+  test::wait_for_exit(pid);
+  CHECK_FALSE(fs::exists(out));
+  const std::vector<fs::path> left = partial_folders(dir);
+  REQUIRE(left.size() == 1);
+  // summary.json is the last file written: the unfinished folder has none.
+  CHECK_FALSE(fs::exists(left.front() / "summary.json"));
+  earlier_run(out);
+  CHECK(partial_folders(dir).empty());
+  CHECK(fs::exists(out / "summary.json"));
+}
+
+TEST_CASE("SIGTERM to a sweep stops its running cases, leaves nothing unfinished, and resumes") {
+  const fs::path dir = scratch("sweep");
+  // Two cases of 6 and 7 s simulated (over a second of computing each), run side by side.
+  const std::vector<std::string> args = {"sweep",    kBelted,      "--param", "sim.duration_s=6,7",
+                                         "--out",    dir.string(), "--jobs",  "2",
+                                         "--no-plot"};
+  const pid_t pid = test::start_occsim(args);
+  REQUIRE(pid > 0);
+  // Both cases are mid-simulation 1 s in.
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  ::kill(pid, SIGTERM);  // the sweep only, as a batch system's time limit would
+  CHECK(exit_code(test::wait_for_exit(pid)) == 128 + SIGTERM);
+  // The sweep waited for its cases: nothing of its process group is left running.
+  CHECK((::kill(-pid, 0) == -1 && errno == ESRCH));
+  CHECK(partial_folders(dir / "cases").empty());
+  CHECK_FALSE(fs::exists(dir / "sweep.csv"));
+  // The rerun runs the occsim program too: sweep cases are started as /proc/self/exe.
+  std::string rerun = OCCSIM_BINARY;
+  for (const std::string& a : args) rerun += " " + a;
+  REQUIRE(std::system((rerun + " >/dev/null 2>&1").c_str()) == 0);
+  const std::vector<std::string> rows = test::lines(test::read_text(dir / "sweep.csv"));
+  REQUIRE(rows.size() == 3);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    CAPTURE(rows[i]);
+    CHECK(rows[i].find(",ok,") != std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace occsim
