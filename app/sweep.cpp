@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -145,14 +145,15 @@ pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir,
   return pid;
 }
 
-// Records the outcome of a finished child: a failure note for cases that wrote no run folder.
-void record(const SweepCase& c, const fs::path& dir, int status) {
+// Records the outcome of a finished child (a failure note for cases that wrote no run folder);
+// returns true if the case ran to its end (an unstable one wrote its folder but failed).
+bool record(const SweepCase& c, const fs::path& dir, int status) {
   const fs::path failed = dir / "cases" / (c.id + ".failed");
   const fs::path log = dir / "cases" / (c.id + ".log");
   if (WIFEXITED(status) &&
       (WEXITSTATUS(status) == kExitOk || WEXITSTATUS(status) == kExitUnstable)) {
     fs::remove(failed);
-    return;
+    return WEXITSTATUS(status) == kExitOk;
   }
   std::string reason;
   if (WIFSIGNALED(status)) {
@@ -163,6 +164,7 @@ void record(const SweepCase& c, const fs::path& dir, int status) {
     if (reason.empty()) reason = "occsim run exited with " + std::to_string(WEXITSTATUS(status));
   }
   write_atomically(failed, reason);
+  return false;
 }
 
 // Runs one case to completion in a child process and records its outcome.
@@ -278,8 +280,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
     const pid_t pid = ::waitpid(-1, &status, 0);  // returns early (EINTR) on SIGINT or SIGTERM
     for (std::size_t k = 0; k < running.size(); ++k) {
       if (running[k].pid != pid) continue;
-      record(cases[running[k].index], dir, status);
-      if (!fs::exists(dir / "cases" / cases[running[k].index].id / "summary.json")) ++failures;
+      if (!record(cases[running[k].index], dir, status)) ++failures;
       running.erase(running.begin() + static_cast<long>(k));
       ++done;
       progress();

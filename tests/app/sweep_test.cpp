@@ -154,6 +154,22 @@ TEST_CASE("a case with an impossible parameter fails alone, with its reason in s
                   "the allowed range (allowed: 0 to 200 km/h)") != std::string::npos);
 }
 
+TEST_CASE("a case that becomes unstable is a failed case, with its segment and time in sweep.csv") {
+  const fs::path dir = scratch("unstable");
+  // A runaway limit of 1 rad/s is crossed as soon as the crash swings the head; 500 is not.
+  const std::string log = (dir / "stdout.txt").string();
+  REQUIRE(std::system((kOccsim + " sweep " + kScene +
+                       " --param sim.max_angular_speed_rad_s=1,500 --no-plot --out " +
+                       (dir / "sweep").string() + " >" + log + " 2>/dev/null")
+                          .c_str()) == 0);
+  CHECK(read(log).find(": 2 cases, 1 failed") != std::string::npos);
+  const std::vector<std::string> r = test::lines(read(dir / "sweep" / "sweep.csv"));
+  REQUIRE(r.size() == 3);
+  CHECK(r[1].find("failed: unstable: ") != std::string::npos);
+  CHECK(r[1].find("exceeds the runaway limit 1 rad/s at t = ") != std::string::npos);
+  CHECK(r[2].find(",ok,") != std::string::npos);
+}
+
 TEST_CASE("runs and sweeps are plotted through matplotlib when it is installed") {
   const fs::path dir = scratch("plots");
   const fs::path run = dir / "run";
