@@ -35,13 +35,13 @@ std::vector<fs::path> partial_folders(const fs::path& dir) {
   return found;
 }
 
-// Returns the number of files in the frames folder of the first unfinished run folder in `dir`.
+// Returns the number of PNG frames in the unfinished folders in `dir` (a run's, with its frames/
+// inside, or occsim render's frames.partial-PID).
 std::size_t unfinished_frames(const fs::path& dir) {
+  std::size_t n = 0;
   for (const fs::path& p : partial_folders(dir))
-    if (fs::is_directory(p / "frames"))
-      return static_cast<std::size_t>(
-          std::distance(fs::directory_iterator(p / "frames"), fs::directory_iterator()));
-  return 0;
+    for (const auto& e : fs::recursive_directory_iterator(p)) n += e.path().extension() == ".png";
+  return n;
 }
 
 // Returns true if a file is a whole PNG: the signature first and the IEND chunk last.
@@ -123,6 +123,23 @@ TEST_CASE("SIGKILL leaves only a folder named unfinished, which the next run to 
   earlier_run(out);
   CHECK(partial_folders(dir).empty());
   CHECK(fs::exists(out / "summary.json"));
+}
+
+TEST_CASE("SIGTERM while occsim render redraws a run leaves the run's frames as they were") {
+  const fs::path dir = scratch("render");
+  const fs::path out = dir / "belted";
+  // States every millisecond of the 0.2 s crash, drawn again at full size: about 4 s.
+  REQUIRE(
+      test::occsim_cli({"run", kBelted, "--out", out.string(), "--no-plot", "--no-render"}).code ==
+      app::kExitOk);
+  const pid_t pid = test::start_occsim({"render", out.string()});
+  REQUIRE(pid > 0);
+  REQUIRE(test::wait_until([&] { return unfinished_frames(out) >= 3; }, 120));
+  ::kill(pid, SIGTERM);
+  CHECK(exit_code(test::wait_for_exit(pid)) == 128 + SIGTERM);
+  CHECK(partial_folders(out).empty());
+  // The run was drawn without frames: there are still none, rather than a part of them.
+  CHECK_FALSE(fs::exists(out / "frames"));
 }
 
 TEST_CASE("SIGTERM to a sweep stops its running cases, leaves nothing unfinished, and resumes") {
