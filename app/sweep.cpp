@@ -167,13 +167,6 @@ bool record(const SweepCase& c, const fs::path& dir, int status) {
   return false;
 }
 
-// Runs one case to completion in a child process and records its outcome.
-void run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render) {
-  int status = 0;
-  ::waitpid(spawn_case(plan, c, dir, render), &status, 0);
-  record(c, dir, status);
-}
-
 // Stops the running cases (SIGTERM: each removes its unfinished folder) and waits for them, then
 // throws Interrupted; the cases complete so far stay, and rerunning the sweep finishes it.
 [[noreturn]] void stop_cases(const std::vector<Child>& running, std::ostream& err) {
@@ -182,6 +175,17 @@ void run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bo
   err << "\noccsim sweep: stopped " << running.size()
       << " running cases; rerun the same command to finish the sweep\n";
   throw Interrupted(interrupt_signal());
+}
+
+// Runs one case to completion in a child process and records its outcome; on SIGINT or
+// SIGTERM stops it and throws Interrupted.
+void run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
+              std::ostream& err) {
+  const std::vector<Child> child = {{spawn_case(plan, c, dir, render), 0}};
+  int status = 0;
+  while (::waitpid(child.front().pid, &status, 0) < 0)
+    if (interrupt_requested()) stop_cases(child, err);
+  record(c, dir, status);
 }
 
 std::string duration(double s) {
@@ -238,7 +242,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   if (mpi_launched()) {
     // Ranks above 0 run cases; rank 0 hands them out one at a time and writes sweep.csv.
     const int rank = mpi_sweep(todo, [&](std::size_t i) {
-      run_case(plan, cases[i], dir, o.render == "all" || (o.render == "first" && i == 0));
+      run_case(plan, cases[i], dir, o.render == "all" || (o.render == "first" && i == 0), err);
     });
     if (rank == 0 && shard.count == 1) write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
     if (rank == 0) out << (dir / "sweep.csv").string() << ": " << mine << " cases (MPI)\n";
