@@ -15,6 +15,7 @@
 #include "body/named_postures.h"
 #include "scenes/builtin_subjects.h"
 #include "scenes/input_error.h"
+#include "scenes/scene.h"
 
 namespace occsim::app {
 namespace {
@@ -37,12 +38,12 @@ struct GuideOptions {
   throw scenes::InputError({{kCommandLine, 0, flag, problem}});
 }
 
-// Returns the index of `value` in `allowed`, or reports the flag's allowed values.
-template <std::size_t N>
-std::size_t choice(const std::string& flag, const std::string& value,
-                   const std::array<const char*, N>& allowed) {
+// Returns the index of `value` in `allowed` (an array of names), or reports the flag's allowed
+// values.
+template <class Names>
+std::size_t choice(const std::string& flag, const std::string& value, const Names& allowed) {
   std::string list;
-  for (std::size_t i = 0; i < N; ++i) {
+  for (std::size_t i = 0; i < allowed.size(); ++i) {
     if (value == allowed[i]) return i;
     list += (i ? ", " : "") + std::string(allowed[i]);
   }
@@ -207,8 +208,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (plot_cmd->parsed()) return plot_directory(plot_dir, out, err);
     if (render_cmd->parsed()) {
       if (!render_options.camera.empty())
-        choice("--camera", render_options.camera,
-               std::array<const char*, 6>{"side", "front", "top", "iso", "follow", "custom"});
+        choice("--camera", render_options.camera, scenes::kCameraPresets);
       return render_run(render_options, out, err);
     }
     std::string result;

@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "body/segment.h"
@@ -116,6 +117,11 @@ struct MeshSpec {
 };
 
 // How a run is drawn (render/, app/run_painter).
+// The camera presets a scene's render.camera, occsim render --camera and a mesh's hidden_from
+// may name (app/run_painter.cpp places each).
+inline constexpr std::array<std::string_view, 6> kCameraPresets = {"side", "front",  "top",
+                                                                   "iso",  "follow", "custom"};
+
 struct RenderSpec {
   bool enabled = true;
   double fps = 1000;  // frames per simulated second (1000: slow motion, one per millisecond)

@@ -283,7 +283,8 @@ class SceneReader {
     r.width = in_.integer(t, k, "width", r.width, {16, 7680, "pixels"});
     r.height = in_.integer(t, k, "height", r.height, {16, 4320, "pixels"});
     r.camera =
-        in_.choice(t, k, "camera", r.camera, {"side", "front", "top", "iso", "follow", "custom"});
+        in_.choice(t, k, "camera", r.camera,
+                   std::vector<std::string_view>(kCameraPresets.begin(), kCameraPresets.end()));
     r.camera_position_m =
         in_.vector3(t, k, "camera_position_m", r.camera_position_m, {-100, 100, "m"});
     r.camera_target_m = in_.vector3(t, k, "camera_target_m", r.camera_target_m, {-100, 100, "m"});

@@ -168,7 +168,7 @@ std::string TomlReader::text(const toml::table& t, const std::string& prefix, st
 
 std::string TomlReader::choice(const toml::table& t, const std::string& prefix,
                                std::string_view key, const std::string& fallback,
-                               std::initializer_list<std::string_view> allowed) {
+                               const std::vector<std::string_view>& allowed) {
   const std::string value = text(t, prefix, key, fallback);
   std::string list;
   for (std::string_view a : allowed) {

@@ -69,7 +69,7 @@ class TomlReader {
                    const std::string& fallback);
   // Returns the string at `key` if it is one of `allowed`, `fallback` if absent.
   std::string choice(const toml::table& t, const std::string& prefix, std::string_view key,
-                     const std::string& fallback, std::initializer_list<std::string_view> allowed);
+                     const std::string& fallback, const std::vector<std::string_view>& allowed);
   // Returns the array of three numbers at `key`, `fallback` if absent, each within r.
   Eigen::Vector3d vector3(const toml::table& t, const std::string& prefix, std::string_view key,
                           const Eigen::Vector3d& fallback, const Range& r);

@@ -1,6 +1,7 @@
 #include "scenes/vehicle_file.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -269,10 +270,15 @@ void read_meshes(TomlReader& in, const toml::node* node, const std::string& scen
     m.scale = in.number(t, k, "scale", m.scale, {1e-6, 1e6, "m per file unit"});
     m.colour = in.vector3(t, k, "colour", m.colour, {0, 1, "(linear RGB)"});
     m.hidden_from = in.strings(t, k, "hidden_from", {});
-    for (const std::string& c : m.hidden_from)
-      if (c != "side" && c != "front" && c != "top" && c != "iso" && c != "follow" && c != "custom")
-        in.error(t.get("hidden_from"), k + ".hidden_from",
-                 "\"" + c + "\" is not a camera (allowed: side, front, top, iso, follow, custom)");
+    for (const std::string& c : m.hidden_from) {
+      if (std::find(kCameraPresets.begin(), kCameraPresets.end(), c) != kCameraPresets.end())
+        continue;
+      std::string cameras;
+      for (std::string_view p : kCameraPresets)
+        cameras += (cameras.empty() ? "" : ", ") + std::string(p);
+      in.error(t.get("hidden_from"), k + ".hidden_from",
+               "\"" + c + "\" is not a camera (allowed: " + cameras + ")");
+    }
     out.push_back(m);
   }
 }
