@@ -42,6 +42,19 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return dir;
 }
 
+// Returns true if a file or folder is named as unfinished (NAME.partial-PID).
+inline bool is_partial(const std::filesystem::path& p) {
+  return p.filename().string().find(".partial-") != std::string::npos;
+}
+
+// Returns the unfinished folders (NAME.partial-PID) directly in `dir`.
+inline std::vector<std::filesystem::path> partial_folders(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> found;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (is_partial(e.path())) found.push_back(e.path());
+  return found;
+}
+
 // Returns the lines of a text.
 inline std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> result;

@@ -26,14 +26,7 @@ const std::string kBelted = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_be
 
 fs::path scratch(const std::string& name) { return test::scratch_dir("interrupt_" + name); }
 
-// Returns the unfinished folders (NAME.partial-PID) directly in `dir`.
-std::vector<fs::path> partial_folders(const fs::path& dir) {
-  std::vector<fs::path> found;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".partial-") != std::string::npos)
-      found.push_back(e.path());
-  return found;
-}
+using test::partial_folders;
 
 // Returns the number of PNG frames in the unfinished folders in `dir` (a run's, with its frames/
 // inside, or occsim render's frames.partial-PID).

@@ -26,11 +26,7 @@ std::string read(const fs::path& p) { return test::read_text(p); }
 
 fs::path scratch(const std::string& name) { return test::scratch_dir("run_" + name); }
 
-bool has_partial_folder(const fs::path& dir) {
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".partial-") != std::string::npos) return true;
-  return false;
-}
+bool has_partial_folder(const fs::path& dir) { return !test::partial_folders(dir).empty(); }
 
 TEST_CASE("occsim run writes channels, summary, the resolved scene and a log") {
   const fs::path dir = scratch("outputs");

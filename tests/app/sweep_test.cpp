@@ -113,30 +113,27 @@ TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinis
   REQUIRE(pid > 0);
   // Wait until a few cases are complete, then kill the sweep and its running case outright.
   const auto complete = [&] {
-    int n = 0;
+    std::vector<fs::path> found;
     if (fs::exists(dir / "cases"))
       for (const auto& e : fs::directory_iterator(dir / "cases"))
-        n += e.path().filename().string().find(".partial-") == std::string::npos &&
-             fs::exists(e.path() / "summary.json");
-    return n;
+        if (!test::is_partial(e.path()) && fs::exists(e.path() / "summary.json"))
+          found.push_back(e.path());
+    return found;
   };
-  test::wait_until([&] { return complete() >= 4; }, 60);
+  test::wait_until([&] { return complete().size() >= 4; }, 60);
   ::kill(-pid, SIGKILL);
   test::wait_for_exit(pid);
-  const int done_before = complete();
+  const std::size_t done_before = complete().size();
   CHECK(done_before >= 4);
   CHECK(done_before < 12);
   CHECK_FALSE(fs::exists(dir / "sweep.csv"));
   std::map<std::string, fs::file_time_type> stamps;
-  for (const auto& e : fs::directory_iterator(dir / "cases"))
-    if (e.path().filename().string().find(".partial-") == std::string::npos &&
-        fs::exists(e.path() / "summary.json"))
-      stamps[e.path().filename().string()] = fs::last_write_time(e.path() / "summary.json");
+  for (const fs::path& p : complete())
+    stamps[p.filename().string()] = fs::last_write_time(p / "summary.json");
   REQUIRE(sh(kOccsim + " sweep " + kScene + " --param " + kSpeeds + " --out " + dir.string()) == 0);
   CHECK(read(dir / "sweep.csv") == uninterrupted);
   // The killed case's unfinished folder is gone too.
-  for (const auto& e : fs::directory_iterator(dir / "cases"))
-    CHECK(e.path().filename().string().find(".partial-") == std::string::npos);
+  CHECK(test::partial_folders(dir / "cases").empty());
   // The cases complete before the kill were not run again.
   for (const auto& [name, stamp] : stamps)
     CHECK(fs::last_write_time(dir / "cases" / name / "summary.json") == stamp);
