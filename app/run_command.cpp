@@ -19,7 +19,6 @@
 #include "engine/crash_report.h"
 #include "engine/run_summary.h"
 #include "render/gltf_export.h"
-#include "render/mesh_file.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
 #include "scenes/scene_writer.h"
@@ -66,28 +65,12 @@ std::string run_log(const RunOptions& o, const scenes::Scene& scene,
   return log.str();
 }
 
-// Reads every mesh asset once before simulating, so that a file assimp cannot read is bad input
-// reported up front, not a failure after the run.
-void check_meshes(const scenes::Scene& scene) {
-  std::vector<scenes::Diagnostic> problems;
-  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
-    try {
-      render::load_mesh_file(scene.meshes[i].file_path);
-    } catch (const std::runtime_error& e) {
-      scenes::Diagnostic d = scene.meshes[i].file_given_at;
-      d.problem = "\"" + scene.meshes[i].file + "\" is not a mesh assimp reads: " + e.what() +
-                  " (allowed: OBJ, glTF, GLB, STL, PLY, ...)";
-      problems.push_back(std::move(d));
-    }
-  }
-  if (!problems.empty()) throw scenes::InputError(problems);
-}
-
 }  // namespace
 
 int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   const scenes::Scene scene = scenes::read_scene_file(o.scene_path, o.sets);
-  check_meshes(scene);
+  // Mesh files are read before simulating: one assimp cannot read is bad input up front.
+  const std::vector<render::Mesh> mesh_assets = load_scene_meshes(scene);
   const scenes::AnthropometryFile subject =
       scenes::occupant_anthropometry(scene.occupant, scene.file);
   for (const scenes::Diagnostic& w : subject.warnings) err << w.to_string() << '\n';
@@ -109,7 +92,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("states.csv", states_csv(a->articulation, run.poses));
   int frames = 0;
   if (o.render && scene.render.enabled)
-    frames = render_frames(scene, a->model, a->articulation, run.poses,
+    frames = render_frames(scene, mesh_assets, a->model, a->articulation, run.poses,
                            (dir.temporary_path() / "frames").string(), scene.render.width,
                            scene.render.height, scene.render.camera);
   dir.write("channels.csv", channels_csv(run.channels));
@@ -207,10 +190,10 @@ int render_run(const RenderOptions& o, std::ostream& out, std::ostream& err) {
     poses = std::move(kept);
   }
   RunDirectory frames_dir(dir / "frames");
-  const int frames = render_frames(scene, model, a, poses, frames_dir.temporary_path().string(),
-                                   o.width > 0 ? o.width : scene.render.width,
-                                   o.height > 0 ? o.height : scene.render.height,
-                                   o.camera.empty() ? scene.render.camera : o.camera);
+  const int frames = render_frames(
+      scene, load_scene_meshes(scene), model, a, poses, frames_dir.temporary_path().string(),
+      o.width > 0 ? o.width : scene.render.width, o.height > 0 ? o.height : scene.render.height,
+      o.camera.empty() ? scene.render.camera : o.camera);
   frames_dir.commit();
   out << frames_dir.final_path().string() << ": " << frames << " frames\n";
   if (o.video) write_video(dir.string(), err);

@@ -40,9 +40,10 @@ Eigen::Vector3d point_W(const engine::BeltPoint& p, const engine::PoseFrame& pos
 
 }  // namespace
 
-RunPainter::RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
-                       const engine::Articulation& a, const engine::PoseFrame& first, int width,
-                       int height, const std::string& camera)
+RunPainter::RunPainter(const scenes::Scene& scene, const std::vector<render::Mesh>& mesh_assets,
+                       const body::BodyModel& model, const engine::Articulation& a,
+                       const engine::PoseFrame& first, int width, int height,
+                       const std::string& camera)
     : scene_(scene),
       articulation_(a),
       camera_(camera),
@@ -71,7 +72,8 @@ RunPainter::RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
         {renderer_.upload(render::rectangle_mesh(s.point_W_m.cast<float>(), hu * u, hv * v, n)),
          Eigen::Matrix4f::Identity(), seat ? kSeat : kInterior});
   }
-  for (const scenes::MeshSpec& m : scene.meshes) {
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    const scenes::MeshSpec& m = scene.meshes[i];
     Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
     placement.block<3, 3>(0, 0) =
         (scenes::orientation_from_roll_pitch_yaw(m.rotation_rad) * m.scale).cast<float>();
@@ -80,9 +82,7 @@ RunPainter::RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
     const bool hidden =
         std::find(m.hidden_from.begin(), m.hidden_from.end(), camera) != m.hidden_from.end();
     meshes_.push_back(
-        {{renderer_.upload(render::load_mesh_file(m.file_path)), placement, m.colour.cast<float>()},
-         link,
-         hidden});
+        {{renderer_.upload(mesh_assets.at(i)), placement, m.colour.cast<float>()}, link, hidden});
   }
   belts_ = scenes::belt_specs(scene, model, a);
   for (std::size_t i = 0; i < belts_.size(); ++i)
@@ -164,12 +164,30 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
   return rgba;
 }
 
-int render_frames(const scenes::Scene& scene, const body::BodyModel& model,
-                  const engine::Articulation& a, const std::vector<engine::PoseFrame>& poses,
-                  const std::string& dir, int width, int height, const std::string& camera) {
+std::vector<render::Mesh> load_scene_meshes(const scenes::Scene& scene) {
+  std::vector<render::Mesh> meshes;
+  std::vector<scenes::Diagnostic> problems;
+  for (const scenes::MeshSpec& m : scene.meshes) {
+    try {
+      meshes.push_back(render::load_mesh_file(m.file_path));
+    } catch (const std::runtime_error& e) {
+      scenes::Diagnostic d = m.file_given_at;
+      d.problem = "\"" + m.file + "\" is not a mesh assimp reads: " + e.what() +
+                  " (allowed: OBJ, glTF, GLB, STL, PLY, ...)";
+      problems.push_back(std::move(d));
+    }
+  }
+  if (!problems.empty()) throw scenes::InputError(problems);
+  return meshes;
+}
+
+int render_frames(const scenes::Scene& scene, const std::vector<render::Mesh>& mesh_assets,
+                  const body::BodyModel& model, const engine::Articulation& a,
+                  const std::vector<engine::PoseFrame>& poses, const std::string& dir, int width,
+                  int height, const std::string& camera) {
   if (poses.empty()) return 0;
   std::filesystem::create_directories(dir);
-  RunPainter painter(scene, model, a, poses.front(), width, height, camera);
+  RunPainter painter(scene, mesh_assets, model, a, poses.front(), width, height, camera);
   render::PngWriter writer;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     throw_if_interrupted();

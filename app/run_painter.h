@@ -21,11 +21,11 @@ namespace occsim::app {
 class RunPainter {
  public:
   // Prepares the meshes of a scene's occupant and interior for width x height frames seen by
-  // `camera` (side, front, top, iso, follow, custom); `first` is the pose at t = 0, which
-  // frames the presets.
-  RunPainter(const scenes::Scene& scene, const body::BodyModel& model,
-             const engine::Articulation& a, const engine::PoseFrame& first, int width, int height,
-             const std::string& camera);
+  // `camera` (side, front, top, iso, follow, custom); `mesh_assets` are the scene's mesh files
+  // as load_scene_meshes reads them; `first` is the pose at t = 0, which frames the presets.
+  RunPainter(const scenes::Scene& scene, const std::vector<render::Mesh>& mesh_assets,
+             const body::BodyModel& model, const engine::Articulation& a,
+             const engine::PoseFrame& first, int width, int height, const std::string& camera);
   // Returns the frame of a pose, RGBA8, top row first.
   std::vector<std::uint8_t> paint(const engine::PoseFrame& pose);
   // Returns the camera for a pose (it moves only for "follow").
@@ -56,10 +56,15 @@ class RunPainter {
   std::vector<int> belt_meshes_;
 };
 
+// Returns the scene's mesh files read through assimp, in scene order (scene.meshes); throws
+// scenes::InputError naming the file, line and key of each one assimp cannot read.
+std::vector<render::Mesh> load_scene_meshes(const scenes::Scene& scene);
+
 // Renders one PNG per pose into `dir` (frame_00000.png, ...), encoding on a second thread;
-// returns the number of frames.
-int render_frames(const scenes::Scene& scene, const body::BodyModel& model,
-                  const engine::Articulation& a, const std::vector<engine::PoseFrame>& poses,
-                  const std::string& dir, int width, int height, const std::string& camera);
+// returns the number of frames. `mesh_assets` as for RunPainter.
+int render_frames(const scenes::Scene& scene, const std::vector<render::Mesh>& mesh_assets,
+                  const body::BodyModel& model, const engine::Articulation& a,
+                  const std::vector<engine::PoseFrame>& poses, const std::string& dir, int width,
+                  int height, const std::string& camera);
 
 }  // namespace occsim::app

@@ -22,6 +22,7 @@ constexpr int kHeight = 720;
 struct Run {
   scenes::Scene scene =
       scenes::read_scene_file(std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml", {});
+  std::vector<render::Mesh> meshes = app::load_scene_meshes(scene);
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
   engine::RunResult result = engine::simulate(*a->world, a->elements, a->settings);
 };
@@ -33,8 +34,8 @@ Run& run() {
 
 void DrawFrame(benchmark::State& state) {
   Run& r = run();
-  app::RunPainter painter(r.scene, r.a->model, r.a->articulation, r.result.poses.front(), kWidth,
-                          kHeight, "side");
+  app::RunPainter painter(r.scene, r.meshes, r.a->model, r.a->articulation, r.result.poses.front(),
+                          kWidth, kHeight, "side");
   std::size_t i = 0;
   for (auto _ : state)
     benchmark::DoNotOptimize(painter.paint(r.result.poses[i++ % r.result.poses.size()]));
@@ -43,8 +44,8 @@ BENCHMARK(DrawFrame)->Unit(benchmark::kMillisecond);
 
 void EncodePng(benchmark::State& state) {
   Run& r = run();
-  app::RunPainter painter(r.scene, r.a->model, r.a->articulation, r.result.poses.front(), kWidth,
-                          kHeight, "side");
+  app::RunPainter painter(r.scene, r.meshes, r.a->model, r.a->articulation, r.result.poses.front(),
+                          kWidth, kHeight, "side");
   const std::vector<std::uint8_t> frame = painter.paint(r.result.poses[100]);
   const std::string path = (std::filesystem::temp_directory_path() / "occsim_bench.png").string();
   for (auto _ : state) render::write_png(path, frame, kWidth, kHeight);
@@ -56,8 +57,8 @@ void RenderRunFrames(benchmark::State& state) {
   Run& r = run();
   const std::string dir = (std::filesystem::temp_directory_path() / "occsim_bench_frames").string();
   for (auto _ : state)
-    app::render_frames(r.scene, r.a->model, r.a->articulation, r.result.poses, dir, kWidth, kHeight,
-                       "side");
+    app::render_frames(r.scene, r.meshes, r.a->model, r.a->articulation, r.result.poses, dir,
+                       kWidth, kHeight, "side");
   state.counters["frames_per_s"] = benchmark::Counter(
       static_cast<double>(r.result.poses.size() * state.iterations()), benchmark::Counter::kIsRate);
 }

@@ -82,8 +82,8 @@ TEST_CASE("a rendered frame has the requested size and shows the body where its 
   Standing s;
   for (const char* camera : {"side", "front"}) {
     CAPTURE(camera);
-    app::RunPainter painter(s.scene, s.a->model, s.a->articulation, s.pose, kWidth, kHeight,
-                            camera);
+    app::RunPainter painter(s.scene, app::load_scene_meshes(s.scene), s.a->model, s.a->articulation,
+                            s.pose, kWidth, kHeight, camera);
     const std::vector<std::uint8_t> rgba = painter.paint(s.pose);
     REQUIRE(rgba.size() == static_cast<std::size_t>(kWidth) * kHeight * 4);
     const PixelBox drawn = drawn_box(rgba);
@@ -103,9 +103,11 @@ TEST_CASE("a rendered frame has the requested size and shows the body where its 
 
 TEST_CASE("rendering the same state twice gives identical pixels") {
   Standing s;
-  app::RunPainter painter(s.scene, s.a->model, s.a->articulation, s.pose, kWidth, kHeight, "iso");
+  app::RunPainter painter(s.scene, app::load_scene_meshes(s.scene), s.a->model, s.a->articulation,
+                          s.pose, kWidth, kHeight, "iso");
   CHECK(painter.paint(s.pose) == painter.paint(s.pose));
-  app::RunPainter again(s.scene, s.a->model, s.a->articulation, s.pose, kWidth, kHeight, "iso");
+  app::RunPainter again(s.scene, app::load_scene_meshes(s.scene), s.a->model, s.a->articulation,
+                        s.pose, kWidth, kHeight, "iso");
   CHECK(again.paint(s.pose) == painter.paint(s.pose));
 }
 
@@ -128,7 +130,8 @@ std::vector<std::uint8_t> read_rgb_png(const std::string& path, int& w, int& h) 
 
 TEST_CASE("the standing body's side view matches the committed golden frame") {
   Standing s;
-  app::RunPainter painter(s.scene, s.a->model, s.a->articulation, s.pose, kWidth, kHeight, "side");
+  app::RunPainter painter(s.scene, app::load_scene_meshes(s.scene), s.a->model, s.a->articulation,
+                          s.pose, kWidth, kHeight, "side");
   const std::string out =
       (std::filesystem::temp_directory_path() / "occsim_golden_check.png").string();
   render::write_png(out, painter.paint(s.pose), kWidth, kHeight);
