@@ -264,13 +264,8 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
         << failures << " failed, " << duration(elapsed) << " elapsed, ETA " << duration(eta)
         << (terminal ? "   " : "\n") << std::flush;
   };
-  // Unfinished folders that a killed sweep left behind for this process's cases are removed
-  // before those cases are redone (other shards' cases are left alone: they may be running).
-  for (const std::size_t i : todo) {
-    const std::string stem = cases[i].id + ".partial-";
-    for (const auto& e : fs::directory_iterator(dir / "cases"))
-      if (e.path().filename().string().rfind(stem, 0) == 0) fs::remove_all(e.path());
-  }
+  // A case killed with its sweep left CASE.partial-PID; the case's rerun removes it (RunDirectory
+  // clears the abandoned folders beside the one it writes), here and under MPI alike.
   std::vector<Child> running;
   std::size_t next = 0;
   while (next < todo.size() || !running.empty()) {
