@@ -8,25 +8,27 @@
 namespace occsim::engine {
 namespace {
 
-// Returns a description of the first runaway in the state, or an empty string.
+// Returns a description of the first runaway in the state, or an empty string. Runs every
+// step: the message is composed only for a runaway.
 std::string find_runaway(const Articulation& a, const BodyState& s, const RunawayLimits& limits) {
   for (std::size_t k = 0; k < s.links.size(); ++k) {
     const LinkState& ls = s.links[k];
     const double speed = ls.v_WScm_mps.norm();
     const double spin = ls.w_WS_rad_s.norm();
+    const bool not_a_number = !ls.p_WScm_m.allFinite() || !ls.R_WS.allFinite() ||
+                              !std::isfinite(speed) || !std::isfinite(spin);
+    if (!not_a_number && speed <= limits.max_speed_mps && spin <= limits.max_angular_speed_rad_s)
+      continue;
     std::ostringstream out;
     out << body::name_of(a.links[k].segment) << ": ";
-    if (!ls.p_WScm_m.allFinite() || !ls.R_WS.allFinite() || !std::isfinite(speed) ||
-        !std::isfinite(spin))
+    if (not_a_number)
       out << "position or velocity is not a number";
     else if (speed > limits.max_speed_mps)
       out << "speed " << speed << " m/s exceeds the runaway limit " << limits.max_speed_mps
           << " m/s";
-    else if (spin > limits.max_angular_speed_rad_s)
+    else
       out << "angular speed " << spin << " rad/s exceeds the runaway limit "
           << limits.max_angular_speed_rad_s << " rad/s";
-    else
-      continue;
     out << " at t = " << s.time_s << " s";
     return out.str();
   }
@@ -62,10 +64,6 @@ class StatisticsGatherer {
   const Articulation& a_;
   RunStatistics stats_;
 };
-
-}  // namespace
-
-namespace {
 
 // Time constant of the drag that brings the body to rest while it settles (MADYMO-style
 // equilibrium pre-simulation): -m v / tau on every segment, far inside explicit stability
