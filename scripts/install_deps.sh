@@ -21,7 +21,9 @@ packages=(
   python3-matplotlib                 # app/: plots, drawn by Debian's /usr/bin/python3
 )
 if [ "${1:-}" = "--checked" ]; then
-  packages+=(clang)                  # scripts/checked_build.sh: sanitizers and libFuzzer
+  # scripts/checked_build.sh: clang, and the sanitizer and libFuzzer runtimes (only recommended
+  # by clang, so not installed with --no-install-recommends unless named)
+  packages+=(clang libclang-rt-dev)
 fi
 
 missing=()
