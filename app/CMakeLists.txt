@@ -15,6 +15,7 @@ add_library(occsim_app
   ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp
   run_command.cpp
   run_directory.cpp
+  run_log.cpp
   run_painter.cpp
   states_file.cpp
   sweep.cpp

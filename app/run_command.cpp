@@ -12,6 +12,7 @@
 #include "app/interrupt.h"
 #include "app/plot.h"
 #include "app/run_directory.h"
+#include "app/run_log.h"
 #include "app/run_painter.h"
 #include "app/states_file.h"
 #include "app/video.h"
@@ -41,28 +42,6 @@ std::string summary_json(const scenes::Scene& scene, const engine::RunResult& ru
   for (const engine::SummaryValue& v : values)
     j[v.name] = v.value ? nlohmann::ordered_json(*v.value) : nlohmann::ordered_json();
   return j.dump(2) + "\n";
-}
-
-std::string run_log(const RunOptions& o, const scenes::Scene& scene,
-                    const scenes::AnthropometryFile& subject, const scenes::Assembly& a,
-                    const engine::RunResult& run, double wall_s) {
-  std::ostringstream log;
-  log << "occsim run " << o.scene_path;
-  for (const std::string& s : o.sets) log << " --set " << s;
-  log << "\nscene: " << scene.name << " (" << scene.file << ")\n"
-      << "subject: " << subject.name << ", " << a.model.mass_kg << " kg\n";
-  for (const scenes::Diagnostic& w : subject.warnings) log << "warning: " << w.to_string() << '\n';
-  if (run.statistics.settle_steps > 0)
-    log << "settled: " << run.statistics.settle_steps << " steps, kinetic energy "
-        << run.statistics.settle_end_kinetic_energy_J << " J at t = 0\n";
-  log << "time step: " << scene.sim.time_step_s << " s, steps: " << run.statistics.steps
-      << ", samples: " << run.channels.rows() << " x " << run.channels.names.size() << " channels\n"
-      << "wall time: " << wall_s << " s ("
-      << 1e6 * wall_s /
-             static_cast<double>(std::max(1L, run.statistics.steps + run.statistics.settle_steps))
-      << " us per step, settling included)\n"
-      << (run.complete ? std::string("complete") : "unstable: " + run.failure) << '\n';
-  return log.str();
 }
 
 }  // namespace
@@ -98,7 +77,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("channels.csv", channels_csv(run.channels));
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
-  dir.write("run.log", run_log(o, scene, subject, *a, run, wall_s));
+  dir.write("run.log", run_log(o.scene_path, o.sets, scene, subject, *a, run, wall_s));
   if (o.plot && plotting_available()) make_plots("run", dir.temporary_path().string(), err);
   throw_if_interrupted();
   dir.commit();

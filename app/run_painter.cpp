@@ -56,21 +56,21 @@ RunPainter::RunPainter(const scenes::Scene& scene, const std::vector<render::Mes
   for (const engine::Link& l : a.links)
     segment_meshes_.push_back(renderer_.upload(render::solid_mesh(model.segment(l.segment).solid)));
   for (const scenes::SurfaceSpec& spec : scene.surfaces) {
-    const engine::ContactSurface& s = surfaces_.emplace_back(scenes::contact_surface(spec));
-    const Eigen::Vector3f n = s.normal_W.cast<float>();
-    const Eigen::Vector3f u = s.u_W.cast<float>();
-    const Eigen::Vector3f v = n.cross(u);
-    const bool bounded = s.half_size_m.x() > 0;
-    const float hu = bounded ? static_cast<float>(s.half_size_m.x()) : kUnboundedHalfSizeM;
-    const float hv = bounded ? static_cast<float>(s.half_size_m.y()) : kUnboundedHalfSizeM;
-    const bool seat = s.name.rfind("seat", 0) == 0;
-    if (!spec.drawn) {
-      interior_.push_back({-1, Eigen::Matrix4f::Identity(), kInterior});
-      continue;
+    if (!spec.drawn) continue;
+    const bool seat = spec.name.rfind("seat", 0) == 0;
+    for (const engine::ContactFace& f :
+         scenes::contact_surface(scenes::surface_on_track(scene, spec)).faces) {
+      const Eigen::Vector3f n = f.normal_W.cast<float>();
+      const Eigen::Vector3f u = f.u_W.cast<float>();
+      const Eigen::Vector3f v = n.cross(u);
+      const bool bounded = f.half_size_m.x() > 0;
+      const float hu = bounded ? static_cast<float>(f.half_size_m.x()) : kUnboundedHalfSizeM;
+      const float hv = bounded ? static_cast<float>(f.half_size_m.y()) : kUnboundedHalfSizeM;
+      interior_.push_back(
+          {f,
+           {renderer_.upload(render::rectangle_mesh(f.point_W_m.cast<float>(), hu * u, hv * v, n)),
+            Eigen::Matrix4f::Identity(), seat ? kSeat : kInterior}});
     }
-    interior_.push_back(
-        {renderer_.upload(render::rectangle_mesh(s.point_W_m.cast<float>(), hu * u, hv * v, n)),
-         Eigen::Matrix4f::Identity(), seat ? kSeat : kInterior});
   }
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     const scenes::MeshSpec& m = scene.meshes[i];
@@ -125,7 +125,7 @@ std::string RunPainter::caption(double t_s) const {
       dv -= pulse_.accel_g(t) * engine::kStandardGravity * 1e-4;
     std::snprintf(
         text, sizeof text, "%s   t = %.1f ms   vehicle %.1f g   delta-v %.1f of %.0f km/h",
-        scene_.name.c_str(), 1e3 * t_s, pulse_.accel_g(t_s), 3.6 * dv, scene_.pulse.spec.speed_kmh);
+        scene_.name.c_str(), 1e3 * t_s, pulse_.accel_g(t_s), 3.6 * dv, 3.6 * pulse_.delta_v_mps());
   }
   return text;
 }
@@ -135,13 +135,11 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
   std::vector<render::Instance> items;
   for (std::size_t k = 0; k < segment_meshes_.size(); ++k)
     items.push_back({segment_meshes_[k], pose_matrix(pose.p_WScm_m[k], pose.q_WS[k]), kBody});
-  // Interior panels are seen from the occupant's side only, so cameras can look in from outside.
-  for (std::size_t i = 0; i < interior_.size(); ++i) {
-    const engine::ContactSurface& s = surfaces_[i];
-    if (interior_[i].mesh >= 0 &&
-        s.normal_W.cast<float>().dot(camera.eye_W - s.point_W_m.cast<float>()) > 0)
-      items.push_back(interior_[i]);
-  }
+  // Interior faces are seen from their outside only, so cameras can look in through a panel
+  // from behind it and see a box from every side.
+  for (const Panel& p : interior_)
+    if (p.face.normal_W.cast<float>().dot(camera.eye_W - p.face.point_W_m.cast<float>()) > 0)
+      items.push_back(p.instance);
   for (const Attached& m : meshes_) {
     if (m.hidden) continue;
     render::Instance i = m.instance;

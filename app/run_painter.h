@@ -43,9 +43,12 @@ class RunPainter {
   render::Renderer renderer_;
   render::Captioner captioner_;
   engine::Pulse pulse_;
-  std::vector<int> segment_meshes_;               // per link
-  std::vector<engine::ContactSurface> surfaces_;  // the scene's, as the engine sees them
-  std::vector<render::Instance> interior_;        // per surface; mesh -1 when not drawn
+  std::vector<int> segment_meshes_;  // per link
+  struct Panel {                     // one drawn face of an interior surface
+    engine::ContactFace face;
+    render::Instance instance;
+  };
+  std::vector<Panel> interior_;  // the faces of the drawn surfaces
   struct Attached {
     render::Instance instance;  // model_W: the mesh's placement in its frame
     int link = -1;              // the segment it rides on; -1 for the vehicle

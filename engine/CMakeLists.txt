@@ -10,8 +10,10 @@ add_library(occsim_engine
   fluid_drag.cpp
   fluid_drag_field.cpp
   joint_drive.cpp
+  initial_pose.cpp
   injury_criteria.cpp
   joint_angles.cpp
+  joint_axis_inertia.cpp
   joint_resistance.cpp
   maneuver.cpp
   passive_joints.cpp
@@ -20,7 +22,9 @@ add_library(occsim_engine
   run_summary.cpp
   simulation.cpp
   smith_kane.cpp
+  seated_pose.cpp
   section_load.cpp
+  self_contact.cpp
   so3.cpp
   solid_support.cpp
   uniform_field.cpp

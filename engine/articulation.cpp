@@ -36,11 +36,21 @@ int Articulation::link_of(body::Joint j) const {
   return -1;
 }
 
+Eigen::Vector3d joint_centre_W_m(const Articulation& a, const BodyState& s, int k) {
+  return s.links[k].p_WScm_m + s.links[k].R_WS * a.links[k].pivot_in_child_m;
+}
+
 Articulation full_body_articulation(const body::BodyModel& model) {
   Articulation a;
   a.links.push_back(link_for(model, body::Segment::lower_torso));
   for (body::Joint j : body::all_joints())
     a.links.push_back(joint_link(model, j, a.link_of(body::parent_of(j))));
+  return a;
+}
+
+Articulation single_segment_articulation(const body::BodyModel& model, body::Segment s) {
+  Articulation a;
+  a.links.push_back(link_for(model, s));
   return a;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/body_model.h"
+#include "engine/body_state.h"
 
 namespace occsim::engine {
 
@@ -33,9 +34,15 @@ struct Articulation {
   int link_of(body::Joint j) const;
 };
 
+// Returns the centre of link k's joint to its parent in state s, in W (m).
+Eigen::Vector3d joint_centre_W_m(const Articulation& a, const BodyState& s, int k);
+
 // Returns the whole body: the lower torso as the floating base and one link per joint, in the
 // order of body::all_joints().
 Articulation full_body_articulation(const body::BodyModel& model);
+
+// Returns an articulation of one free segment (for tests of what acts on a single segment).
+Articulation single_segment_articulation(const body::BodyModel& model, body::Segment s);
 
 // Returns a two-segment articulation for one joint: the joint's parent segment as a base welded
 // to the world, the child segment hanging from it (for tests of a single joint).

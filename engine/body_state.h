@@ -16,7 +16,7 @@ struct LinkState {
 
 struct JointState {
   Eigen::Matrix3d R_PC;                 // child frame to parent frame
-  Eigen::Vector3d phi_rad;              // rotation vector from the joint's zero (zero frame)
+  Eigen::Vector3d q_rad;                // joint coordinates from the joint's zero (joint_angles.h)
   Eigen::Vector3d w_PC_in_child_rad_s;  // child's angular velocity relative to the parent
 };
 

@@ -1,20 +1,78 @@
 #include "engine/contact.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <cmath>
-
-#include "engine/solid_support.h"
 
 namespace occsim::engine {
 namespace {
 
 // Sliding speed below which friction is scaled down (it would chatter at exact rest).
 constexpr double kFrictionSmoothingMps = 1e-3;
-// Fraction of explicit integration's viscous stability limit (c dt / m < 1 for a free mass
-// pressed on a surface) that the smoothed friction may use.
-constexpr double kFrictionStabilityFraction = 0.25;
+// A probe sliding into a face's bounds joins its contact when it is no deeper than the contact's
+// deflection plus this: the same indentation continued, not a segment come round the edge.
+constexpr double kJoinToleranceM = 1e-3;
+
+// In-plane coordinates of a point relative to a face's centre.
+Eigen::Vector2d in_plane(const ContactFace& f, const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d d = p_W - f.point_W_m;
+  return {d.dot(f.u_W), d.dot(f.normal_W.cross(f.u_W))};
+}
+
+bool bounded(const ContactFace& f) { return f.half_size_m.x() > 0; }
+
+// Returns the edge fade w of a point of a face's plane (in-plane coordinates q): 1 inside the
+// edge band, falling to 0 at the edges, negative outside.
+double edge_weight(const ContactFace& f, const Eigen::Vector2d& q) {
+  if (!bounded(f)) return 1;
+  const double inside =
+      std::min(f.half_size_m.x() - std::abs(q.x()), f.half_size_m.y() - std::abs(q.y()));
+  return std::min(1.0, inside / kEdgeBandM);
+}
+
+// Clips the segment a + t (b - a), t in [0, 1], to the rectangle |x| <= h.x, |y| <= h.y
+// (Liang-Barsky); returns false if it misses, else the parameters where it enters and leaves.
+bool clip_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& h,
+                  double t[2]) {
+  if (h.x() <= 0 || h.y() <= 0) return false;
+  const Eigen::Vector2d e = b - a;
+  t[0] = 0;
+  t[1] = 1;
+  const double p[4] = {-e.x(), e.x(), -e.y(), e.y()};
+  const double r[4] = {a.x() + h.x(), h.x() - a.x(), a.y() + h.y(), h.y() - a.y()};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (r[i] < 0) return false;
+      continue;
+    }
+    const double ratio = r[i] / p[i];
+    if (p[i] < 0)
+      t[0] = std::max(t[0], ratio);
+    else
+      t[1] = std::min(t[1], ratio);
+  }
+  return t[0] <= t[1];
+}
 
 }  // namespace
+
+std::vector<ContactFace> box_faces(const ContactFace& front, double depth_m) {
+  const Eigen::Vector3d n = front.normal_W;
+  const Eigen::Vector3d u = front.u_W;
+  const Eigen::Vector3d v = n.cross(u);
+  const double hu = front.half_size_m.x();
+  const double hv = front.half_size_m.y();
+  const double hd = depth_m / 2;
+  const Eigen::Vector3d centre = front.point_W_m - hd * n;
+  std::vector<ContactFace> faces = {front};
+  faces.push_back({centre - hd * n, -n, u, {hu, hv}});
+  faces.push_back({centre + hu * u, u, v, {hv, hd}});
+  faces.push_back({centre - hu * u, -u, v, {hv, hd}});
+  faces.push_back({centre + hv * v, v, n, {hd, hu}});
+  faces.push_back({centre - hv * v, -v, n, {hd, hu}});
+  return faces;
+}
 
 double loading_force_N(const ContactCharacteristic& c, double delta_m) {
   const std::vector<double>& x = c.deflection_m;
@@ -26,89 +84,277 @@ double loading_force_N(const ContactCharacteristic& c, double delta_m) {
 
 Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
                    std::vector<ContactSurface> s, double time_step_s)
-    : surfaces_(std::move(s)),
-      time_step_s_(time_step_s),
-      max_penetration_(a.links.size() * surfaces_.size(), 0.0),
-      surface_force_(surfaces_.size(), Eigen::Vector3d::Zero()) {
+    : surfaces_(std::move(s)), time_step_s_(time_step_s) {
+  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+    for (std::size_t f = 0; f < surfaces_[i].faces.size(); ++f) face_surface_.push_back(i);
+    faces_W_.push_back(surfaces_[i].faces);
+  }
   for (const Link& l : a.links) {
-    solids_.push_back(model.segment(l.segment).solid);
-    rims_.push_back(rim_points_m(model.segment(l.segment).solid));
-    // The farthest point from the centre of mass bounds the solid: a support point along the
-    // longest axis, or a rim point.
     const body::Solid& solid = model.segment(l.segment).solid;
-    double r = 0;
-    const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                    Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
-    for (const Eigen::Vector3d& d : axes) r = std::max(r, support_point_m(solid, d).norm());
-    for (const Eigen::Vector3d& q : rims_.back()) r = std::max(r, q.norm());
-    bounding_radius_m_.push_back(r);
+    solids_.push_back(solid);
+    probes_.push_back(contact_probes(solid));
+    bounding_radius_m_.push_back(bounding_radius_m(solid));
     mass_kg_.push_back(l.mass_kg);
+    inertia_kg_m2_.push_back(l.principal_inertia_kg_m2);
+  }
+  const std::size_t faces = face_surface_.size();
+  for (std::size_t k = 0; k < a.links.size(); ++k)
+    for (std::size_t f = 0; f < faces; ++f) {
+      pairs_.push_back({probe_state_.size(), 0});
+      probe_state_.resize(probe_state_.size() + probes_[k].size());
+    }
+  surface_force_.assign(surfaces_.size(), Eigen::Vector3d::Zero());
+}
+
+bool Contacts::meets(std::size_t s, std::size_t k) const {
+  const ContactSurface& surface = surfaces_[s];
+  if (surface.carrier == static_cast<int>(k)) return false;
+  return surface.acts_on.empty() || std::find(surface.acts_on.begin(), surface.acts_on.end(),
+                                              static_cast<int>(k)) != surface.acts_on.end();
+}
+
+ContactFace face_in_world(const ContactSurface& surface, const ContactFace& f,
+                          const BodyState& state) {
+  if (surface.carrier < 0) return f;
+  const LinkState& c = state.links[surface.carrier];
+  return {c.p_WScm_m + c.R_WS * f.point_W_m, c.R_WS * f.normal_W, c.R_WS * f.u_W, f.half_size_m};
+}
+
+void Contacts::place_faces(const BodyState& state) {
+  for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+    if (surfaces_[s].carrier < 0) continue;
+    for (std::size_t i = 0; i < surfaces_[s].faces.size(); ++i)
+      faces_W_[s][i] = face_in_world(surfaces_[s], surfaces_[s].faces[i], state);
+  }
+}
+
+double Contacts::inverse_mass(std::size_t k, const LinkState& ls, const Eigen::Vector3d& r_W,
+                              const Eigen::Vector3d& t) const {
+  const Eigen::Vector3d rt_S = ls.R_WS.transpose() * r_W.cross(t);
+  return 1 / mass_kg_[k] + rt_S.dot(inertia_kg_m2_[k].cwiseInverse().cwiseProduct(rt_S));
+}
+
+bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& pair,
+                     const LinkState& ls, const LinkState* carrier, double time_s, Hit& hit) {
+  const Eigen::Vector3d& n = f.normal_W;
+  const double depth_of_centre = -n.dot(ls.p_WScm_m - f.point_W_m);
+  const std::vector<ContactProbe>& probes = probes_[k];
+  Probe* probe = &probe_state_[pair.first_probe];
+  const double radius = bounding_radius_m_[k];
+  const bool was_in_contact = pair.delta_m > 0;
+  // Wholly in front of the plane, or wholly behind it and not in contact: nothing to compute.
+  if (depth_of_centre < -radius ||
+      (depth_of_centre > radius && !was_in_contact && probe[0].state != ProbeState::unknown)) {
+    const ProbeState all = depth_of_centre < 0 ? ProbeState::in_front : ProbeState::behind;
+    std::fill(probe, probe + probes.size(), Probe{all, 0});
+    pair.delta_m = 0;
+    return false;
+  }
+  const Eigen::Vector3d n_S = ls.R_WS.transpose() * n;
+  const ContactCharacteristic& c = surfaces_[s].characteristic;
+  // Each probe's deepest point: its depth d and its place in the face's plane.
+  std::array<double, kContactSections> d{};
+  std::array<Eigen::Vector2d, kContactSections> q{};
+  // How far the patch in contact was compressed: a probe that joins it shares that memory.
+  double patch_memory = 0;
+  for (std::size_t i = 0; i < probes.size(); ++i)
+    if (probe[i].state == ProbeState::in_contact)
+      patch_memory = std::max(patch_memory, probe[i].delta_max_m);
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const Eigen::Vector3d q_S = probe_support_m(solids_[k], probes[i], -n_S);
+    d[i] = depth_of_centre - n_S.dot(q_S);
+    q[i] = in_plane(f, ls.p_WScm_m + ls.R_WS * q_S);
+    Probe& p = probe[i];
+    const ProbeState before = p.state;
+    if (d[i] <= 0) {
+      p = {ProbeState::in_front, 0};
+      continue;
+    }
+    const bool joins = was_in_contact && d[i] <= pair.delta_m + kJoinToleranceM;
+    if (before == ProbeState::unknown) {
+      const bool inside = edge_weight(f, q[i]) > 0;
+      p.state = inside && d[i] <= kStartToleranceM ? ProbeState::in_contact : ProbeState::behind;
+    } else if (edge_weight(f, q[i]) <= 0)
+      p.state = before == ProbeState::in_contact || before == ProbeState::slid_off
+                    ? ProbeState::slid_off
+                    : ProbeState::behind;
+    else if (before == ProbeState::in_front)
+      p.state = ProbeState::in_contact;
+    else if (before != ProbeState::in_contact) {
+      p.state = joins ? ProbeState::in_contact : ProbeState::behind;
+      if (joins) p.delta_max_m = std::max({p.delta_max_m, patch_memory, d[i]});
+    }
+    // A probe that slid off an edge keeps its memory: the part of the segment between it and the
+    // edge is still the compressed part.
+    if (p.state != ProbeState::in_contact && p.state != ProbeState::slid_off) p.delta_max_m = 0;
+  }
+  // The deflection and the elastic force: the largest over the probes in contact and, between a
+  // section in contact and its neighbour, over the points where the line of their deepest
+  // points (straight: the solid is linear between sections) enters the face's inner edge band:
+  // there the deepest point of the part over the face lies when a section is beyond the edge.
+  double delta = 0, elastic = 0;
+  // A probe pressed d deep with edge weight w carries w f(d), f on its own loading or unloading
+  // branch (the material's memory is of how far it was compressed, d, not of w d).
+  auto consider = [&](double w, double d_i, double delta_max_i) {
+    if (d_i <= 0 || w <= 0) return;
+    delta = std::max(delta, w * d_i);
+    double f_i = loading_force_N(c, d_i);
+    if (d_i < delta_max_i)
+      f_i = std::min(f_i, std::max(0.0, loading_force_N(c, delta_max_i) -
+                                            c.unloading_stiffness_N_per_m * (delta_max_i - d_i)));
+    elastic = std::max(elastic, w * f_i);
+  };
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    if (probe[i].state != ProbeState::in_contact) continue;
+    consider(edge_weight(f, q[i]), d[i], probe[i].delta_max_m);
+  }
+  if (bounded(f))
+    for (std::size_t i = 0; i + 1 < probes.size(); ++i) {
+      const ProbeState a = probe[i].state, b = probe[i + 1].state;
+      if (a != ProbeState::in_contact && b != ProbeState::in_contact) continue;
+      // The part between a probe in contact and its neighbour is the same surface of the
+      // segment. Toward a neighbour in contact or slid off an edge it is pressed as they are
+      // (interpolated); toward one in front or behind the plane, no deeper and no more
+      // compressed before than the probe in contact (what came round the edge from behind was
+      // not pressed from the front).
+      auto has_memory = [](ProbeState x) {
+        return x == ProbeState::in_contact || x == ProbeState::slid_off;
+      };
+      if (a == ProbeState::unknown || b == ProbeState::unknown) continue;
+      const std::size_t pressed = a == ProbeState::in_contact ? i : i + 1;
+      const bool joined = has_memory(a) && has_memory(b);
+      double t[2];
+      const Eigen::Vector2d inner = f.half_size_m - Eigen::Vector2d::Constant(kEdgeBandM);
+      if (!clip_segment(q[i], q[i + 1], inner, t)) continue;
+      for (double ti : t) {
+        if (ti <= 0 || ti >= 1) continue;
+        double d_t = d[i] + ti * (d[i + 1] - d[i]);
+        double memory_t = probe[pressed].delta_max_m;
+        if (joined)
+          memory_t = (1 - ti) * probe[i].delta_max_m + ti * probe[i + 1].delta_max_m;
+        else
+          d_t = std::min(d_t, d[pressed]);
+        consider(1, d_t, memory_t);
+      }
+    }
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    if (probe[i].state != ProbeState::in_contact) continue;
+    probe[i].delta_max_m = std::max(probe[i].delta_max_m, d[i]);
+  }
+  pair.delta_m = delta;
+  if (delta <= 0) {
+    // The contact is over: what slid off the edges is now merely behind the plane.
+    for (std::size_t i = 0; i < probes.size(); ++i)
+      if (probe[i].state == ProbeState::slid_off) probe[i].state = ProbeState::behind;
+    return false;
+  }
+  if (!was_in_contact && delta > deepest_onset_.depth_m)
+    deepest_onset_ = {delta, time_s, static_cast<int>(k), static_cast<int>(s)};
+  // The contact point: the w d-weighted centre of what penetrates, over the probes in contact.
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  double total = 0;
+  auto add = [&](const Eigen::Vector3d& q_S) {
+    const double depth = depth_of_centre - n_S.dot(q_S);
+    if (depth <= 0) return;
+    const double w = edge_weight(f, in_plane(f, ls.p_WScm_m + ls.R_WS * q_S));
+    if (w <= 0) return;
+    weighted += w * depth * q_S;
+    total += w * depth;
+  };
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    if (probe[i].state != ProbeState::in_contact) continue;
+    add(probe_support_m(solids_[k], probes[i], -n_S));
+    for (const Eigen::Vector3d& r : probes[i].rim_m) add(r);
+  }
+  const Eigen::Vector3d r_W = ls.R_WS * (weighted / total);
+  Eigen::Vector3d v = ls.v_WScm_mps + ls.w_WS_rad_s.cross(r_W);
+  if (carrier) {
+    const Eigen::Vector3d p_W = ls.p_WScm_m + r_W;
+    v -= carrier->v_WScm_mps + carrier->w_WS_rad_s.cross(p_W - carrier->p_WScm_m);
+  }
+  const double ramp = std::min(1.0, delta / c.damping_ramp_m);
+  hit = {s, std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v)), n, r_W, v};
+  return true;
+}
+
+void Contacts::find_start_penetrations(const BodyState& state) {
+  for (std::size_t k = 0; k < solids_.size(); ++k) {
+    const LinkState& ls = state.links[k];
+    for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+      double deepest = 0;
+      // The body's own surfaces overlap their neighbours at the joints by design.
+      if (!meets(s, k) || surfaces_[s].carrier >= 0) continue;
+      for (const ContactProbe& probe : probes_[k]) {
+        // Inside the surface's solid: behind every face (within its bounds), by the least depth.
+        double inside = INFINITY;
+        for (const ContactFace& f : faces_W_[s]) {
+          const Eigen::Vector3d n_S = ls.R_WS.transpose() * f.normal_W;
+          const Eigen::Vector3d p_W =
+              ls.p_WScm_m + ls.R_WS * probe_support_m(solids_[k], probe, -n_S);
+          double d = -f.normal_W.dot(p_W - f.point_W_m);
+          if (surfaces_[s].faces.size() == 1 && edge_weight(f, in_plane(f, p_W)) <= 0) d = 0;
+          inside = std::min(inside, d);
+        }
+        deepest = std::max(deepest, inside);
+      }
+      // Far behind a lone face (beyond the segment's own size) is merely on its other side.
+      if (deepest > kStartToleranceM && deepest < 2 * bounding_radius_m_[k])
+        start_penetrations_.push_back({static_cast<int>(k), static_cast<int>(s), deepest});
+    }
   }
 }
 
 void Contacts::add_loads(const BodyState& state, Loads& loads) {
+  place_faces(state);
+  if (!started_) find_start_penetrations(state);
+  started_ = true;
   for (Eigen::Vector3d& f : surface_force_) f.setZero();
+  const std::size_t faces = face_surface_.size();
   for (std::size_t k = 0; k < solids_.size(); ++k) {
     const LinkState& ls = state.links[k];
+    hits_.clear();
+    std::size_t face = 0;
     for (std::size_t s = 0; s < surfaces_.size(); ++s) {
-      const ContactSurface& surface = surfaces_[s];
-      const Eigen::Vector3d& n = surface.normal_W;
-      double& delta_max = max_penetration_[k * surfaces_.size() + s];
-      const double depth_of_centre = -n.dot(ls.p_WScm_m - surface.point_W_m);
-      // Far from the plane (or far behind it): no contact, without computing the solid's shape.
-      if (depth_of_centre < -bounding_radius_m_[k] ||
-          depth_of_centre > bounding_radius_m_[k] + surface.thickness_m) {
-        delta_max = 0;
-        continue;
+      const int c = surfaces_[s].carrier;
+      const LinkState* carrier = c >= 0 ? &state.links[c] : nullptr;
+      const bool meet = meets(s, k);
+      for (const ContactFace& f : faces_W_[s]) {
+        Hit hit;
+        if (meet && touch(k, s, f, pairs_[k * faces + face], ls, carrier, state.time_s, hit))
+          hits_.push_back(hit);
+        ++face;
       }
-      const Eigen::Vector3d n_S = ls.R_WS.transpose() * n;
-      Eigen::Vector3d r_S = support_point_m(solids_[k], -n_S);
-      const double delta = depth_of_centre - n_S.dot(r_S);
-      if (delta <= 0 || delta > surface.thickness_m) {
-        delta_max = 0;
-        continue;
-      }
-      if (!rims_[k].empty()) {
-        Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
-        double total = 0;
-        for (const Eigen::Vector3d& q : rims_[k]) {
-          const double depth = depth_of_centre - n_S.dot(q);
-          if (depth <= 0) continue;
-          weighted += depth * q;
-          total += depth;
-        }
-        if (total > 0) r_S = weighted / total;
-      }
-      const Eigen::Vector3d r_W = ls.R_WS * r_S;
-      const Eigen::Vector3d p = ls.p_WScm_m + r_W;
-      if (surface.half_size_m.x() > 0) {
-        const Eigen::Vector3d d = p - surface.point_W_m;
-        const Eigen::Vector3d v_axis = n.cross(surface.u_W);
-        if (std::abs(d.dot(surface.u_W)) > surface.half_size_m.x() ||
-            std::abs(d.dot(v_axis)) > surface.half_size_m.y())
-          continue;
-      }
-      const ContactCharacteristic& c = surface.characteristic;
-      double elastic = loading_force_N(c, delta);
-      if (delta >= delta_max)
-        delta_max = delta;
-      else
-        elastic = std::min(elastic,
-                           std::max(0.0, loading_force_N(c, delta_max) -
-                                             c.unloading_stiffness_N_per_m * (delta_max - delta)));
-      const Eigen::Vector3d v = ls.v_WScm_mps + ls.w_WS_rad_s.cross(r_W);
-      const double normal = std::max(0.0, elastic - c.damping_Ns_per_m * n.dot(v));
-      const Eigen::Vector3d v_slide = v - n.dot(v) * n;
+    }
+    if (hits_.empty()) continue;
+    const double shares = static_cast<double>(hits_.size());
+    for (const Hit& h : hits_) {
+      const double mu = surfaces_[h.surface].characteristic.friction_coefficient;
+      Eigen::Vector3d force = h.normal_N * h.normal_W;
+      const Eigen::Vector3d v_slide = h.v_W - h.normal_W.dot(h.v_W) * h.normal_W;
       const double slide = v_slide.norm();
-      const double smoothing =
-          std::max(kFrictionSmoothingMps, c.friction_coefficient * normal * time_step_s_ /
-                                              (kFrictionStabilityFraction * mass_kg_[k]));
-      const Eigen::Vector3d friction = -c.friction_coefficient * normal * v_slide /
-                                       std::sqrt(slide * slide + smoothing * smoothing);
-      const Eigen::Vector3d force = normal * n + friction;
+      const int c = surfaces_[h.surface].carrier;
+      if (mu > 0 && slide > 0) {
+        const Eigen::Vector3d t = v_slide / slide;
+        double inverse = inverse_mass(k, ls, h.r_W, t);
+        if (c >= 0) {
+          const LinkState& cs = state.links[c];
+          inverse += inverse_mass(c, cs, ls.p_WScm_m + h.r_W - cs.p_WScm_m, t);
+        }
+        const double m_eff = 1 / inverse;
+        const double coulomb =
+            mu * h.normal_N * slide /
+            std::sqrt(slide * slide + kFrictionSmoothingMps * kFrictionSmoothingMps);
+        const double no_reversal = kFrictionStepFraction * m_eff * slide / time_step_s_ / shares;
+        force -= std::min(coulomb, no_reversal) * t;
+      }
       loads.force_W_N[k] += force;
-      loads.torque_W_Nm[k] += r_W.cross(force);
-      surface_force_[s] += force;
+      loads.torque_W_Nm[k] += h.r_W.cross(force);
+      surface_force_[h.surface] += force;
+      if (c >= 0) {
+        const Eigen::Vector3d r_c = ls.p_WScm_m + h.r_W - state.links[c].p_WScm_m;
+        loads.force_W_N[c] -= force;
+        loads.torque_W_Nm[c] -= r_c.cross(force);
+      }
     }
   }
 }

@@ -1,28 +1,61 @@
-// Contact between the segments' Hanavan solids and the vehicle's interior surfaces, in the spirit
-// of MADYMO's contact characteristics.
+// Contact between the segments' Hanavan solids and the vehicle's interior, in the spirit of
+// MADYMO's force-deflection contacts, made so that no force can appear out of nowhere.
 //
-// A surface is a plane (optionally bounded to a rectangle) in W with an outward normal n. A
-// solid penetrates it by delta = the depth of its deepest point (its support point along -n).
-// The force acts at that point for the smooth head and hands; for solids with flat ends and
-// straight sides it acts at the depth-weighted centre of the penetrating rim points, so that a
-// face or a side lying on the plane is loaded at its middle instead of at a corner that would
-// flip from step to step. The normal force is
-//   loading:   F = f(delta), a piecewise-linear force-deflection curve;
-//   unloading: F = max(0, f(delta_max) - k_u (delta_max - delta)), with delta_max the deepest
-//              penetration so far (hysteresis: reloading climbs the same line back to f);
-// plus damping c * d(delta)/dt, and the total never pulls. Friction opposes the sliding velocity
-// at the point: mu F_n v / sqrt(v^2 + v_s^2). Below the smoothing speed v_s friction acts as a
-// viscous force of coefficient mu F_n / v_s; explicit integration needs that coefficient times
-// dt below the segment's mass, so v_s = max(1 mm/s, 4 mu F_n dt / m) (a quarter of the limit).
+// Surfaces. A contact surface is a set of flat faces in W, each with an outward normal n (toward
+// the occupant): an unbounded plane (one face), a panel (one rectangle, open behind) or a closed
+// box (six rectangles, for parts that are solid in a car: knee bolster, instrument panel, seat
+// pan). The faces of a surface share one characteristic.
+//
+// Probes. Each segment is probed by cross-sections of its solid (solid_support.h): seven
+// ellipses from end to end for elliptical cylinders and frusta, the exact support point for the
+// ellipsoid and the sphere. A probe's depth behind a face is d = -n . (p - p_face) at its point
+// p deepest along -n.
+//
+// Contact starts only from the front. Per probe and face the element keeps a state: in front
+// (d <= 0), behind (d > 0, not in contact) or in contact. At the first step a probe behind a
+// face is in contact only if it lies within kStartToleranceM of the plane and inside the bounds
+// (a body placed on a seat touches it); deeper, nothing says it came from the front. A probe comes
+// into contact when it crosses the face's plane from the front inside the face's bounds, or when it
+// slides into the bounds no deeper than the face's present contact (it joins the pressed-in patch).
+// It stays in contact while it is behind the plane and inside the bounds; a probe that crosses the
+// plane beside a panel, or comes round an edge behind it, is behind and feels nothing (a closed
+// box's other faces meet it there). Between a probe in contact and one that slid off an edge while
+// in contact, the part of the segment still over the face keeps pressing it (see below).
+//
+// Deflection and point. Each probe in contact has an edge weight w in [0, 1], fading from 1 to 0
+// over the last kEdgeBandM inside the face's edges (a rounded edge: the force stays continuous
+// as a segment slides off); the contact's deflection is delta = max w d.
+// The force acts at the w d-weighted centre of the penetrating rim points and support points of
+// the probes in contact, so a face or a side lying on the plane is loaded in its middle, not at
+// a flipping corner.
+//
+// Normal force, along n:
+//   F = max(0, max_i w_i f_e(d_i) + c min(1, delta / delta_c) d(delta)/dt), where
+//   f_e(d_i) is the loading curve f(d_i), or below the probe's deepest compression d_max,i of
+//     this contact the unloading line f(d_max,i) - k_u (d_max,i - d_i) (hysteresis, kept where
+//     the surface was pressed and of how far it was pressed, not of the edge's weight: a long
+//     segment whose deepest part slides off an edge loads the rest of the face along its own
+//     curve, and a segment sliding along an edge does not reload a steep unloading line);
+//   d(delta)/dt = -n . v at the contact point, and the damping c ramps in over the first delta_c
+//     of deflection: no force at first touch.
+// Friction opposes the sliding velocity v_t at the contact point: mu F v_t / sqrt(|v_t|^2 + v_s^2)
+// (v_s = 1 mm/s), capped so that one step cannot reverse the sliding: at most
+// kFrictionStepFraction m_eff |v_t| / dt, shared among the segment's contacts, with m_eff the
+// segment's effective mass at the point along v_t (1/m_eff = 1/m + (r x t)^T I_W^-1 (r x t)),
+// and for a surface carried by a link the two links' in series. On such a surface velocities
+// are relative to the carrier, and the carrier takes the opposite force at the same point.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "body/body_model.h"
 #include "engine/articulation.h"
 #include "engine/force_element.h"
+#include "engine/solid_support.h"
 
 namespace occsim::engine {
 
@@ -30,47 +63,136 @@ struct ContactCharacteristic {
   std::vector<double> deflection_m;  // increasing, starting at 0
   std::vector<double> force_N;       // loading force at each deflection (extrapolated linearly)
   double unloading_stiffness_N_per_m = 0;  // k_u; must be >= the curve's slopes
-  double damping_Ns_per_m = 0;
+  double damping_Ns_per_m = 0;             // c, reached at damping_ramp_m of deflection
+  double damping_ramp_m = 0.01;            // delta_c > 0
   double friction_coefficient = 0;
 };
 
-// Contact is only felt within a surface's thickness: a segment deeper than that is behind the
-// surface (it came round the edge of a bounded panel, or under the seat), not in it.
+// A flat face of a contact surface, in W.
+struct ContactFace {
+  Eigen::Vector3d point_W_m;          // the rectangle's centre (a point of an unbounded plane)
+  Eigen::Vector3d normal_W;           // unit, out of the surface toward the occupant
+  Eigen::Vector3d u_W;                // unit, in the plane: the rectangle's first axis
+  Eigen::Vector2d half_size_m{0, 0};  // half extents along u and n x u; 0 0 = unbounded
+};
+
+// A surface of the vehicle (faces in W) or of the body itself (faces in the frame of the link
+// that carries it, which takes the reaction: the abdomen against the thighs).
 struct ContactSurface {
   std::string name;
-  Eigen::Vector3d point_W_m;          // a point of the plane (the rectangle's centre)
-  Eigen::Vector3d normal_W;           // unit, pointing out of the surface toward the occupant
-  Eigen::Vector3d u_W;                // unit, in the plane: the rectangle's first axis
-  Eigen::Vector2d half_size_m{0, 0};  // half extents along u and n x u; 0 = unbounded
-  double thickness_m = 0.2;           // deepest penetration that still counts as contact
+  std::vector<ContactFace> faces;  // one for a plane or a panel, six for a box
   ContactCharacteristic characteristic;
+  int carrier = -1;          // the link carrying the faces; -1: the vehicle (faces in W)
+  std::vector<int> acts_on;  // the links it meets; empty: every link but its carrier
 };
+
+// Returns the six outward faces of a closed box whose front face is `front`, extending depth_m
+// behind it (front, back, and the four sides).
+std::vector<ContactFace> box_faces(const ContactFace& front, double depth_m);
+
+// Returns a face of the surface in W for the state (faces of a surface carried by a link are
+// given in the link's frame).
+ContactFace face_in_world(const ContactSurface& surface, const ContactFace& face,
+                          const BodyState& state);
 
 // Returns the loading force (N) of a characteristic at deflection delta (m).
 double loading_force_N(const ContactCharacteristic& c, double delta_m);
+
+// Width (m) of the band inside a face's edges over which contact fades out.
+inline constexpr double kEdgeBandM = 0.01;
+// Depth within which a probe found behind a face at the first step is taken as touching it.
+inline constexpr double kStartToleranceM = 1e-3;
+// Fraction of a segment's sliding velocity that friction may remove in one step.
+inline constexpr double kFrictionStepFraction = 0.5;
 
 class Contacts : public ForceElement {
  public:
   // Contact between every segment of `a` and every surface, integrated with time step dt.
   Contacts(const body::BodyModel& model, const Articulation& a, std::vector<ContactSurface> s,
            double time_step_s);
-  // Adds the contact forces (at the contact points, with their moments).
+  // Adds the contact forces (at the contact points, with their moments) and advances the
+  // probes' contact states.
   void add_loads(const BodyState& state, Loads& loads) override;
   // Channels: the resultant force each surface exerts, contact_<surface>_N.
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
   // Returns the total normal plus friction force each surface applied in the last add_loads, W.
   const std::vector<Eigen::Vector3d>& surface_forces_W_N() const { return surface_force_; }
+  // Returns the surfaces.
+  const std::vector<ContactSurface>& surfaces() const { return surfaces_; }
+
+  // The deepest deflection at which a contact started so far: a contact entered from the front
+  // starts within one step's travel of the face.
+  struct Onset {
+    double depth_m = 0;
+    double time_s = 0;
+    int link = -1;
+    int surface = -1;
+  };
+  // Returns the deepest contact onset of the run so far.
+  const Onset& deepest_onset() const { return deepest_onset_; }
+  // A segment found inside a vehicle surface when the run started (behind every face of a box,
+  // or just behind a panel or plane within its bounds): it is not in contact with it (nothing
+  // says it came from the front), which a scene rarely means.
+  struct StartPenetration {
+    int link = -1;
+    int surface = -1;
+    double depth_m = 0;
+  };
+  // Returns the segments that started inside a surface deeper than kStartToleranceM.
+  const std::vector<StartPenetration>& start_penetrations() const { return start_penetrations_; }
 
  private:
+  // unknown: before the first step (see add_loads); in_front: d <= 0; behind: d > 0, not in
+  // contact (came from beside or behind the face);
+  // in_contact; slid_off: behind the plane beyond an edge after being in contact (the part of
+  // the segment between it and the edge may still press the face).
+  enum class ProbeState : std::uint8_t { unknown, in_front, behind, in_contact, slid_off };
+  struct Probe {  // one probe of a segment against one face
+    ProbeState state = ProbeState::unknown;
+    double delta_max_m = 0;  // deepest deflection while in contact (hysteresis)
+  };
+  struct Pair {                   // one segment against one face
+    std::size_t first_probe = 0;  // into probes_state_
+    double delta_m = 0;           // present deflection (0: not in contact)
+  };
+  struct Hit {  // a contact found this step, before friction
+    std::size_t surface;
+    double normal_N;
+    Eigen::Vector3d normal_W, r_W, v_W;  // v_W relative to the surface
+  };
+
+  // Updates the probes of link k against face f (in W) of surface s; returns true with the hit
+  // if the segment is in contact with the face. `carrier` is the carrying link's state, if any.
+  bool touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& pair, const LinkState& ls,
+             const LinkState* carrier, double time_s, Hit& hit);
+  // Returns true if surface s meets link k.
+  bool meets(std::size_t s, std::size_t k) const;
+  // Places the faces of the surfaces carried by links in W for the state.
+  void place_faces(const BodyState& state);
+  // Returns 1 / the effective mass (1/kg) of link k at r_W (from its centre) along t.
+  double inverse_mass(std::size_t k, const LinkState& ls, const Eigen::Vector3d& r_W,
+                      const Eigen::Vector3d& t) const;
+  // Records the segments that start inside a surface: behind every face of a box, or behind a
+  // lone face within its bounds and less than the segment's size deep.
+  void find_start_penetrations(const BodyState& state);
+
   std::vector<ContactSurface> surfaces_;
-  std::vector<body::Solid> solids_;                 // per link
-  std::vector<std::vector<Eigen::Vector3d>> rims_;  // per link, solid frame
-  std::vector<double> bounding_radius_m_;           // per link: no point of the solid is farther
-  std::vector<double> mass_kg_;                     // per link
+  std::vector<std::vector<ContactFace>> faces_W_;  // per surface, in W (placed each step)
+  std::vector<body::Solid> solids_;                // per link
+  std::vector<std::vector<ContactProbe>> probes_;  // per link
+  std::vector<double> bounding_radius_m_;          // per link
+  std::vector<double> mass_kg_;                    // per link
+  std::vector<Eigen::Vector3d> inertia_kg_m2_;     // per link, principal, segment frame
   double time_step_s_;
-  std::vector<double> max_penetration_;  // per (link, surface): hysteresis memory
+  std::vector<std::size_t> face_surface_;  // per face (all surfaces' faces in order): surface
+  std::vector<Pair> pairs_;                // [link * faces + face]
+  std::vector<Probe> probe_state_;
   std::vector<Eigen::Vector3d> surface_force_;
+  std::vector<Hit> hits_;  // scratch
+  Onset deepest_onset_;
+  std::vector<StartPenetration> start_penetrations_;
+  bool started_ = false;
 };
 
 }  // namespace occsim::engine

@@ -76,13 +76,14 @@ class Post {
   double period_;
 };
 
+// Returns the largest of scale * x over both series.
 std::optional<double> max_of(const std::vector<double>& a, const std::vector<double>& b,
                              double scale) {
   if (a.empty() && b.empty()) return std::nullopt;
   double m = -INFINITY;
   for (const auto* v : {&a, &b})
-    for (double x : *v) m = std::max(m, x);
-  return scale * m;
+    for (double x : *v) m = std::max(m, scale * x);
+  return m;
 }
 
 std::optional<double> signed_extreme(const std::vector<double>& x, double scale) {
@@ -109,6 +110,8 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   post.filtered("lumbar_fz_unfiltered_N", "lumbar_fz_N", 1000);
   post.filtered("lumbar_my_unfiltered_Nm", "lumbar_my_Nm", 600);
   post.filter_belts();
+  const std::vector<double> femur_r = post.filtered("r_femur_fz_unfiltered_N", "r_femur_fz_N", 600);
+  const std::vector<double> femur_l = post.filtered("l_femur_fz_unfiltered_N", "l_femur_fz_N", 600);
   post.commit();
 
   std::vector<SummaryValue> s;
@@ -128,9 +131,14 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   s.push_back({"head_excursion_z_mm", signed_extreme(post.column("head_z_m"), 1000)});
   s.push_back(
       {"knee_excursion_x_mm", max_of(post.column("r_knee_x_m"), post.column("l_knee_x_m"), 1000)});
+  s.push_back({"t1_excursion_x_mm", peak(post.column("t1_x_m"), 1000)});
+  s.push_back({"pelvis_excursion_x_mm", peak(post.column("h_point_x_m"), 1000)});
   s.push_back({"shoulder_belt_upper_peak_kN", peak(post.column("belt_shoulder_upper_N"), 1e-3)});
   s.push_back({"shoulder_belt_lower_peak_kN", peak(post.column("belt_shoulder_lower_N"), 1e-3)});
   s.push_back({"lap_belt_peak_kN", peak(post.column("belt_lap_outboard_N"), 1e-3)});
+  s.push_back({"lap_belt_inboard_peak_kN", peak(post.column("belt_lap_inboard_N"), 1e-3)});
+  // The peak compression of either femur (FMVSS 208 limits it to 10 kN).
+  s.push_back({"femur_force_peak_kN", max_of(femur_r, femur_l, -1e-3)});
   s.push_back({"neck_tension_peak_N", peak(neck_fz)});
   s.push_back({"neck_flexion_moment_peak_Nm", peak(neck_my)});
   if (!neck_fz.empty()) s.push_back({"nij", nij(neck_fz, neck_my, kHybridIII50thMale)});

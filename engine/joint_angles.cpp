@@ -1,5 +1,6 @@
 #include "engine/joint_angles.h"
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 
@@ -12,8 +13,8 @@ using body::Joint;
 
 constexpr std::array<const char*, 3> kAxisNames = {"flexion", "abduction", "twist"};
 
-// Which rotation-vector component (0 = x, 1 = y, 2 = z of the zero-pose child frame) carries
-// each anatomical angle, and with which sign.
+// Which joint coordinate (0 = swing about x, 1 = swing about y of the zero-pose child frame,
+// 2 = twist about its z) carries each anatomical angle, and with which sign.
 struct AxisMap {
   int component;
   double sign;
@@ -77,20 +78,47 @@ Eigen::Matrix3d zero_rotation(Joint j) {
   return R;
 }
 
-Eigen::Matrix3d anatomical_from_rotation_vector(Joint j) {
+Eigen::Matrix3d anatomical_from_joint_coordinates(Joint j) {
   Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
   const JointAxes& axes = axes_of(j);
   for (int i = 0; i < 3; ++i) P(i, axes[i].component) = axes[i].sign;
   return P;
 }
 
+Eigen::Vector3d joint_coordinates_rad(const Eigen::Matrix3d& R) {
+  // The swing takes z to the child's axis a = R z along the great circle: about z x a.
+  const Eigen::Vector3d a = R.col(2);
+  const double planar = std::hypot(a.x(), a.y());
+  const double angle = std::atan2(planar, a.z());
+  Eigen::Vector3d swing = Eigen::Vector3d::Zero();
+  if (planar > 0) swing = angle / planar * Eigen::Vector3d(-a.y(), a.x(), 0);
+  const Eigen::Matrix3d twist = rotation_from_vector(swing).transpose() * R;  // about z
+  return {swing.x(), swing.y(), std::atan2(twist(1, 0), twist(0, 0))};
+}
+
+Eigen::Matrix3d rotation_from_joint_coordinates(const Eigen::Vector3d& q_rad) {
+  return rotation_from_vector(Eigen::Vector3d(q_rad.x(), q_rad.y(), 0)) *
+         Eigen::AngleAxisd(q_rad.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+Eigen::Matrix3d joint_velocity_map(const Eigen::Vector3d& q_rad) {
+  // R = exp(s) Rz(t): omega = Rz(t)^T J_r(s) ds/dt + z dt/dt, in the child frame.
+  const Eigen::Matrix3d J =
+      Eigen::AngleAxisd(-q_rad.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      right_jacobian(Eigen::Vector3d(q_rad.x(), q_rad.y(), 0));
+  Eigen::Matrix3d M;
+  M << J.col(0), J.col(1), Eigen::Vector3d::UnitZ();
+  return M;
+}
+
 Eigen::Vector3d anatomical_angles_rad(Joint j, const Eigen::Matrix3d& R_PC) {
-  return anatomical_from_rotation_vector(j) * rotation_vector(zero_rotation(j).transpose() * R_PC);
+  return anatomical_from_joint_coordinates(j) *
+         joint_coordinates_rad(zero_rotation(j).transpose() * R_PC);
 }
 
 Eigen::Matrix3d relative_rotation(Joint j, const Eigen::Vector3d& angles_rad) {
-  return zero_rotation(j) *
-         rotation_from_vector(anatomical_from_rotation_vector(j).transpose() * angles_rad);
+  return zero_rotation(j) * rotation_from_joint_coordinates(
+                                anatomical_from_joint_coordinates(j).transpose() * angles_rad);
 }
 
 }  // namespace occsim::engine

@@ -19,15 +19,16 @@ JointDrives::JointDrives(const Articulation& a, const PrescribedMotion& motion, 
 void JointDrives::add_loads(const BodyState& state, Loads& loads) {
   for (const Drive& d : drives_) {
     const JointTarget target = motion_.target(d.joint, state.time_s);
-    const Eigen::Matrix3d P = anatomical_from_rotation_vector(d.joint);
-    const Eigen::Vector3d phi_target = P.transpose() * target.angles_rad;
-    const Eigen::Matrix3d R_target = zero_rotation(d.joint) * rotation_from_vector(phi_target);
+    const Eigen::Matrix3d P = anatomical_from_joint_coordinates(d.joint);
+    const Eigen::Vector3d q_target = P.transpose() * target.angles_rad;
+    const Eigen::Matrix3d R_target =
+        zero_rotation(d.joint) * rotation_from_joint_coordinates(q_target);
     const JointState& js = state.joints[d.link];
     // Rotation from the actual child frame to the target one, and the target's angular
     // velocity expressed in the actual child frame.
     const Eigen::Matrix3d R_error = js.R_PC.transpose() * R_target;
     const Eigen::Vector3d w_target =
-        R_error * (right_jacobian(phi_target) * (P.transpose() * target.rates_rad_s));
+        R_error * (joint_velocity_map(q_target) * (P.transpose() * target.rates_rad_s));
     loads.joint_torque_C_Nm[d.link] +=
         d.stiffness_Nm_per_rad.cwiseProduct(rotation_vector(R_error)) +
         d.damping_Nms_per_rad.cwiseProduct(w_target - js.w_PC_in_child_rad_s);

@@ -1,42 +1,64 @@
 #include "engine/joint_resistance.h"
 
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "engine/joint_angles.h"
-#include "engine/so3.h"
 
 namespace occsim::engine {
 namespace {
 
-// Returns S'(e): the stop torque magnitude at penetration e >= 0 past a limit.
-double stop_torque_Nm(const JointResistance& r, double e) {
-  const double ratio = e / r.stop_stiffening_rad;
-  return r.stop_stiffness_Nm_per_rad * e * (1.0 + ratio * ratio);
+// Returns the penetration (rad) at which the exponential reaches M_max.
+double linear_from_rad(const StopEnd& end, double max_moment_Nm) {
+  return end.growth_rad * std::log1p(max_moment_Nm / end.moment_Nm);
 }
 
 }  // namespace
 
-Eigen::Vector3d elastic_torque_anatomical_Nm(const JointResistance& r,
-                                             const Eigen::Vector3d& angles_rad) {
-  Eigen::Vector3d torque;
+double stop_moment_Nm(const StopEnd& end, double max_moment_Nm, double e_rad) {
+  if (end.moment_Nm <= 0) return 0;
+  const double e_max = linear_from_rad(end, max_moment_Nm);
+  if (e_rad <= e_max) return end.moment_Nm * std::expm1(e_rad / end.growth_rad);
+  return max_moment_Nm + stop_stiffness_Nm_per_rad(end, max_moment_Nm, e_max) * (e_rad - e_max);
+}
+
+double stop_stiffness_Nm_per_rad(const StopEnd& end, double max_moment_Nm, double e_rad) {
+  if (end.moment_Nm <= 0) return 0;
+  const double e = std::min(e_rad, linear_from_rad(end, max_moment_Nm));
+  return end.moment_Nm / end.growth_rad * std::exp(e / end.growth_rad);
+}
+
+Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vector3d& a_rad,
+                                     const Eigen::Vector3d& a_dot_rad_s) {
+  Eigen::Vector3d moment;
   for (int i = 0; i < 3; ++i) {
     const AxisResistance& ax = r.axes[i];
-    const double a = angles_rad[i];
-    double t = -ax.stiffness_Nm_per_rad * (a - ax.neutral_rad);
-    if (a > ax.max_rad) t -= stop_torque_Nm(r, a - ax.max_rad);
-    if (a < ax.min_rad) t += stop_torque_Nm(r, ax.min_rad - a);
-    torque[i] = t;
+    const double a = a_rad[i];
+    double m = -ax.stiffness_Nm_per_rad * (a - ax.neutral_rad);
+    // Past a limit the stop pushes back toward the range: e and its rate measured into the stop.
+    auto stop = [&](const StopEnd& end, double e, double e_dot) {
+      const double elastic = stop_moment_Nm(end, r.stop_max_moment_Nm, e);
+      const double viscous =
+          r.stop_damping_time_s * stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, e) * e_dot;
+      return std::max(0.0, elastic + viscous);
+    };
+    if (a > ax.max_rad) m -= stop(ax.stop[1], a - ax.max_rad, a_dot_rad_s[i]);
+    if (a < ax.min_rad) m += stop(ax.stop[0], ax.min_rad - a, -a_dot_rad_s[i]);
+    moment[i] = m;
   }
-  return torque;
+  return moment;
 }
 
 Eigen::Vector3d resistance_torque_child_Nm(body::Joint j, const JointResistance& r,
-                                           const Eigen::Vector3d& phi_rad,
+                                           const Eigen::Vector3d& q_rad,
                                            const Eigen::Vector3d& omega_rel_child_rad_s) {
-  const Eigen::Matrix3d P = anatomical_from_rotation_vector(j);
-  // Power balance: tau . omega = tau . J_r dphi/dt = -dV/dphi . dphi/dt gives tau = -J_r^-T dV.
-  const Eigen::Vector3d generalized = P.transpose() * elastic_torque_anatomical_Nm(r, P * phi_rad);
-  Eigen::Vector3d torque = right_jacobian_inverse(phi_rad).transpose() * generalized;
+  const Eigen::Matrix3d P = anatomical_from_joint_coordinates(j);
+  // omega = M dq/dt, a = P q; by power balance tau . omega = Q . da/dt, so tau = M^-T P^T Q.
+  const Eigen::Matrix3d M_inv = joint_velocity_map(q_rad).inverse();
+  const Eigen::Vector3d a_dot = P * (M_inv * omega_rel_child_rad_s);
+  const Eigen::Vector3d generalized = P.transpose() * anatomical_moment_Nm(r, P * q_rad, a_dot);
+  Eigen::Vector3d torque = M_inv.transpose() * generalized;
   torque -= r.damping_Nms_per_rad * omega_rel_child_rad_s;
   if (r.friction_Nm > 0) {
     const double speed = omega_rel_child_rad_s.norm();

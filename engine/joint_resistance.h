@@ -1,11 +1,19 @@
-// Passive joint resistance: elastic torque about a neutral pose, range-of-motion stops that
-// stiffen steeply past the anatomical limits, viscous damping and smoothed Coulomb friction.
+// Passive joint resistance: elastic torque about a neutral pose, end-of-range stops that stiffen
+// exponentially past the range of motion and dissipate like tissue, viscous damping and smoothed
+// Coulomb friction.
 //
-// With anatomical angles a (rad, see joint_angles.h) and per-axis limits [min, max], the
-// potential is V(a) = sum_i ( k_i (a_i - n_i)^2 / 2 + S(e_i) ), where e_i is how far a_i lies
-// outside [min_i, max_i] and S'(e) = k_stop e (1 + (e / e_ref)^2): zero at the limit, stiffening
-// with penetration. The torque on the child, in its frame, is -J_r^-T P^T dV/da (exactly
-// conservative), plus -c w - f w / sqrt(|w|^2 + w_s^2) with w the child's angular velocity
+// With anatomical angles a (rad, see joint_angles.h) and per-axis limits [min, max], e_i is how
+// far a_i lies past a limit. Each end of each axis resists with the end-of-range moment of the
+// passive-moment literature (Anderson 1999's double exponential, per end):
+//   S(e) = M_0 (exp(e / g) - 1)                     while S <= M_max,
+//   S(e) = M_max + k_max (e - e_max)                 beyond (past the data: linear, k_max = S'),
+// M_0 and g per end and axis, M_max per joint. The elastic part is the potential
+// V(a) = sum_i (k_i (a_i - n_i)^2 / 2 + integral of S), so its torque on the child, in the
+// child's frame, is -M^-T P^T dV/da (exactly conservative; a = P q, omega = M dq/dt, see
+// joint_angles.h). Inside a stop the tissue is also
+// viscous (Kelvin-Voigt): the stop's moment is max(0, S(e) + tau S'(e) de/dt), tau the stop's
+// damping time, so a stop dissipates in proportion to how hard it is pressed and never pulls.
+// Added to all of it: -c w - f w / sqrt(|w|^2 + w_s^2) with w the child's angular velocity
 // relative to the parent in the child frame.
 #pragma once
 
@@ -16,11 +24,18 @@
 
 namespace occsim::engine {
 
+// One end of an axis's range: S(e) = moment_Nm (exp(e / growth_rad) - 1).
+struct StopEnd {
+  double moment_Nm = 0;        // M_0
+  double growth_rad = 0.0873;  // g: the angle over which the moment grows e-fold
+};
+
 struct AxisResistance {
   double min_rad = 0;               // range-of-motion limit (anatomical angle)
   double max_rad = 0;               // range-of-motion limit (anatomical angle)
   double neutral_rad = 0;           // angle of zero elastic torque
   double stiffness_Nm_per_rad = 0;  // elastic stiffness about the neutral angle
+  std::array<StopEnd, 2> stop;      // at min, at max
 };
 
 struct JointResistance {
@@ -28,22 +43,28 @@ struct JointResistance {
   double damping_Nms_per_rad = 0;      // viscous, on the relative angular velocity
   double friction_Nm = 0;              // Coulomb-like, smoothed below friction_speed_rad_per_s
   double friction_speed_rad_per_s = 0.05;
-  double stop_stiffness_Nm_per_rad = 0;  // stiffness at the range-of-motion limit
-  double stop_stiffening_rad = 0.0873;   // e_ref: the stop torque doubles its slope at e = e_ref
+  double stop_max_moment_Nm = 200;     // M_max: beyond it a stop stiffens no more
+  double stop_damping_time_s = 0.005;  // tau
 };
 
-// Returns the generalized elastic and stop torques (N m) on the anatomical angles: -dV/da.
-Eigen::Vector3d elastic_torque_anatomical_Nm(const JointResistance& r,
-                                             const Eigen::Vector3d& angles_rad);
+// Returns a stop's moment S(e) (N m) at penetration e >= 0 past its limit (rad).
+double stop_moment_Nm(const StopEnd& end, double max_moment_Nm, double e_rad);
+// Returns a stop's stiffness S'(e) (N m/rad) at penetration e >= 0 (rad).
+double stop_stiffness_Nm_per_rad(const StopEnd& end, double max_moment_Nm, double e_rad);
 
-// Returns the resistance torque on the child segment, in the child frame (N m), for rotation
-// vector phi from the joint's zero and relative angular velocity omega (child frame, rad/s).
+// Returns the generalized moments (N m) on the anatomical angles a with rates a_dot: the elastic
+// moment -k (a - n) plus each stop's moment, damping included.
+Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vector3d& a_rad,
+                                     const Eigen::Vector3d& a_dot_rad_s);
+
+// Returns the resistance torque on the child segment, in the child frame (N m), for joint
+// coordinates q and relative angular velocity omega (child frame, rad/s).
 Eigen::Vector3d resistance_torque_child_Nm(body::Joint j, const JointResistance& r,
-                                           const Eigen::Vector3d& phi_rad,
+                                           const Eigen::Vector3d& q_rad,
                                            const Eigen::Vector3d& omega_rel_child_rad_s);
 
-// Returns the largest viscous coefficient (N m s/rad) the joint presents to the integrator:
-// damping plus friction over its smoothing speed.
+// Returns the largest viscous coefficient (N m s/rad) the joint presents to the integrator
+// outside its stops: damping plus friction over its smoothing speed.
 double effective_damping_Nms_per_rad(const JointResistance& r);
 
 }  // namespace occsim::engine

@@ -38,14 +38,15 @@ void push(std::vector<double>& v, const Eigen::Vector3d& x) {
 
 Recorder::Recorder(const Articulation& a, ChannelGroups groups,
                    const std::vector<std::unique_ptr<ForceElement>>& elements,
-                   std::function<Eigen::Vector3d(double)> frame_accel_W_mps2)
+                   std::function<Eigen::Vector3d(double)> frame_accel_W_mps2, CrashSensors sensors)
     : articulation_(a),
       groups_(groups),
       elements_(elements),
-      frame_accel_W_mps2_(std::move(frame_accel_W_mps2)) {
+      frame_accel_W_mps2_(std::move(frame_accel_W_mps2)),
+      sensors_(std::move(sensors)) {
   anatomical_axes_.assign(a.links.size(), Eigen::Matrix3d::Identity());
   for (std::size_t k = 1; k < a.links.size(); ++k)
-    anatomical_axes_[k] = anatomical_from_rotation_vector(*a.links[k].joint);
+    anatomical_axes_[k] = anatomical_from_joint_coordinates(*a.links[k].joint);
   // Segment channels in Hanavan's order (head first), whatever the link order.
   for (body::Segment seg : body::all_segments())
     if (const int k = a.link_of(seg); k >= 0) segment_order_.push_back(k);
@@ -94,23 +95,40 @@ Recorder::Recorder(const Articulation& a, ChannelGroups groups,
         add_xyz(n, std::string(name) + "_m", "unfiltered_Nm");
       }
     }
-    for (body::Joint knee : {body::Joint::r_knee, body::Joint::l_knee}) {
-      if (const int k = a.link_of(knee); k >= 0) {
-        knee_links_.push_back(k);
-        add_xyz(n, std::string(body::name_of(knee)) + "_", "m");
-      }
+    // Femur load cells: the axial force, SAE J211 sign (tension positive: the thigh's z axis
+    // points to the knee, so tension pulls the part beyond the cut toward the hip, -z).
+    for (const MidShaftCut& cut : sensors_.femurs)
+      n.push_back(std::string(body::name_of(a.links[cut.link].segment)).substr(0, 2) +
+                  "femur_fz_unfiltered_N");
+    // Excursions: the knee joint centres; T1 at the neck joint, on top of Hanavan's rigid upper
+    // torso; the H-point midway between the hip joint centres.
+    using body::Joint;
+    const std::pair<const char*, std::vector<Joint>> landmarks[] = {
+        {"r_knee", {Joint::r_knee}},
+        {"l_knee", {Joint::l_knee}},
+        {"t1", {Joint::neck}},
+        {"h_point", {Joint::r_hip, Joint::l_hip}}};
+    for (const auto& [name, joints] : landmarks) {
+      Landmark l;
+      for (Joint j : joints)
+        if (const int k = a.link_of(j); k >= 0) l.joint_links.push_back(k);
+      if (l.joint_links.size() != joints.size()) continue;
+      landmarks_.push_back(l);
+      add_xyz(n, std::string(name) + "_", "m");
     }
   }
 }
 
-Eigen::Vector3d Recorder::joint_centre_W(const BodyState& s, int k) const {
-  return s.links[k].p_WScm_m + s.links[k].R_WS * articulation_.links[k].pivot_in_child_m;
+Eigen::Vector3d Recorder::landmark_W(const BodyState& s, const Landmark& l) const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const int k : l.joint_links) sum += joint_centre_W_m(articulation_, s, k);
+  return sum / static_cast<double>(l.joint_links.size());
 }
 
 void Recorder::sample(const BodyState& s, const StepRecord& step) {
   if (p_start_W_m_.empty()) {
     for (const LinkState& ls : s.links) p_start_W_m_.push_back(ls.p_WScm_m);
-    for (const int k : knee_links_) knee_start_W_m_.push_back(joint_centre_W(s, k));
+    for (Landmark& l : landmarks_) l.start_W_m = landmark_W(s, l);
   }
   std::vector<double>& v = channels_.values;
   v.push_back(s.time_s);
@@ -127,7 +145,7 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
   }
   if (groups_.joints) {
     for (std::size_t k = 1; k < s.links.size(); ++k)
-      push(v, kDegPerRad * (anatomical_axes_[k] * s.joints[k].phi_rad));
+      push(v, kDegPerRad * (anatomical_axes_[k] * s.joints[k].q_rad));
     for (std::size_t k = 1; k < s.links.size(); ++k)
       push(v, anatomical_axes_[k] * step.loads.joint_torque_C_Nm[k]);
   }
@@ -154,8 +172,11 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
       push(v, load.force_N);
       push(v, load.moment_Nm);
     }
-    for (std::size_t i = 0; i < knee_links_.size(); ++i)
-      push(v, joint_centre_W(s, knee_links_[i]) - knee_start_W_m_[i]);
+    for (const MidShaftCut& cut : sensors_.femurs)
+      v.push_back(-mid_shaft_force_N(articulation_, cut, step.before, step.loads, step.accel_W_mps2,
+                                     step.alpha_W_rad_s2, sensors_.gravity_W_mps2 - frame_accel)
+                       .z());
+    for (const Landmark& l : landmarks_) push(v, landmark_W(s, l) - l.start_W_m);
   }
 }
 

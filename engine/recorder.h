@@ -11,6 +11,7 @@
 #include "engine/body_state.h"
 #include "engine/channels.h"
 #include "engine/force_element.h"
+#include "engine/section_load.h"
 
 namespace occsim::engine {
 
@@ -19,9 +20,18 @@ struct ChannelGroups {
   bool segments = true;
   bool joints = true;
   bool whole_body = true;
-  // Vehicle pulse, unfiltered accelerometers (head, upper torso, lower torso) and section loads
-  // (upper neck, lumbar) for the crash criteria.
+  // Vehicle pulse, unfiltered accelerometers (head, upper torso, lower torso), section loads
+  // (upper neck, lumbar, mid-femur) and landmark excursions (knees, T1, H-point) for the crash
+  // criteria.
   bool crash = false;
+};
+
+// What the crash group's sensors need to know of the body and the field: where the femurs' load
+// cells cut the thighs (right, left), and gravity (the field acceleration is gravity minus the
+// frame's acceleration).
+struct CrashSensors {
+  std::vector<MidShaftCut> femurs;
+  Eigen::Vector3d gravity_W_mps2 = Eigen::Vector3d::Zero();
 };
 
 // What one integration step did: the state it started from, the loads applied during it and
@@ -39,7 +49,7 @@ class Recorder {
   // (for accelerometers) the acceleration of W in inertial space as a function of time.
   Recorder(const Articulation& a, ChannelGroups groups,
            const std::vector<std::unique_ptr<ForceElement>>& elements,
-           std::function<Eigen::Vector3d(double)> frame_accel_W_mps2);
+           std::function<Eigen::Vector3d(double)> frame_accel_W_mps2, CrashSensors sensors);
   // Reserves room for this many samples.
   void reserve(std::size_t samples) { channels_.values.reserve(samples * channels_.names.size()); }
   // Appends one sample of state s, reached by the step `step`.
@@ -52,17 +62,22 @@ class Recorder {
   ChannelGroups groups_;
   const std::vector<std::unique_ptr<ForceElement>>& elements_;
   std::function<Eigen::Vector3d(double)> frame_accel_W_mps2_;
+  CrashSensors sensors_;
   Channels channels_;
   std::vector<int> segment_order_;  // link index of each segment, in body::all_segments() order
   std::vector<Eigen::Matrix3d> anatomical_axes_;  // per link: P of its joint (joint_angles.h)
   std::vector<Eigen::Vector3d> p_start_W_m_;      // per link, at the first sample
   std::vector<int> accelerometer_links_;          // head, upper torso, lower torso
   std::vector<int> section_links_;                // children of the neck and lumbar joints
-  std::vector<int> knee_links_;                   // the shanks, whose joint centre is the knee
-  std::vector<Eigen::Vector3d> knee_start_W_m_;
+  // Landmarks whose excursion is recorded: each the mean of some links' joint centres.
+  struct Landmark {
+    std::vector<int> joint_links;
+    Eigen::Vector3d start_W_m;
+  };
+  std::vector<Landmark> landmarks_;
 
-  // Returns the centre of link k's joint to its parent, in W.
-  Eigen::Vector3d joint_centre_W(const BodyState& s, int k) const;
+  // Returns the landmark's position in W.
+  Eigen::Vector3d landmark_W(const BodyState& s, const Landmark& l) const;
 };
 
 }  // namespace occsim::engine

@@ -37,4 +37,39 @@ SectionLoad section_load(const Articulation& a, int k, const BodyState& before, 
   return {child.R_WS.transpose() * force, child.R_WS.transpose() * moment};
 }
 
+MidShaftCut mid_shaft_cut(const body::BodyModel& model, const Articulation& a, body::Segment s) {
+  const body::Frustum& f = std::get<body::Frustum>(model.segment(s).solid);
+  // The part beyond the cut is itself a frustum, from the mean radius to the distal one.
+  const body::Frustum distal{0.5 * (f.proximal_radius_m + f.distal_radius_m), f.distal_radius_m,
+                             0.5 * f.length_m};
+  MidShaftCut cut;
+  cut.link = a.link_of(s);
+  cut.distal_mass_kg = model.segment(s).mass_kg * body::volume_m3(distal) / body::volume_m3(f);
+  // Solid frame: z from the proximal end toward the distal one, origin at the centroid.
+  const double cut_z = 0.5 * f.length_m - body::centroid_from_proximal_end_m(f);
+  cut.p_distal_com_m = {0, 0, cut_z + body::centroid_from_proximal_end_m(distal)};
+  return cut;
+}
+
+Eigen::Vector3d mid_shaft_force_N(const Articulation& a, const MidShaftCut& cut,
+                                  const BodyState& before, const Loads& loads,
+                                  const std::vector<Eigen::Vector3d>& accel_W,
+                                  const std::vector<Eigen::Vector3d>& alpha_W,
+                                  const Eigen::Vector3d& g_field_W_mps2) {
+  const int k = cut.link;
+  const LinkState& s = before.links[k];
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < a.links.size(); ++i)
+    if (static_cast<int>(i) != k && in_subtree(a, static_cast<int>(i), k))
+      force += a.links[i].mass_kg * accel_W[i] - loads.force_W_N[i];
+  // The part beyond the cut: its acceleration as a point of the segment; its field load, and the
+  // segment's contact loads (all that is not the segment's field load).
+  const Eigen::Vector3d r = s.R_WS * cut.p_distal_com_m;
+  const Eigen::Vector3d accel =
+      accel_W[k] + alpha_W[k].cross(r) + s.w_WS_rad_s.cross(s.w_WS_rad_s.cross(r));
+  const Eigen::Vector3d contact = loads.force_W_N[k] - a.links[k].mass_kg * g_field_W_mps2;
+  force += cut.distal_mass_kg * (accel - g_field_W_mps2) - contact;
+  return s.R_WS.transpose() * force;
+}
+
 }  // namespace occsim::engine

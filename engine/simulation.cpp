@@ -128,8 +128,9 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
                                 ? settle(world, elements, settings, settle_energy, result.stopped)
                                 : 0;
   const long steps = result.stopped ? 0 : std::lround(settings.duration_s / dt);
+  result.start_state = world.state();
   const long check_every = steps_per_ms(world);
-  Recorder recorder(a, settings.channels, elements, settings.frame_accel_W_mps2);
+  Recorder recorder(a, settings.channels, elements, settings.frame_accel_W_mps2, settings.sensors);
   recorder.reserve(static_cast<std::size_t>(steps / settings.steps_per_sample + 2));
   StatisticsGatherer gatherer(a, world.state());
   gatherer.statistics().settle_steps = settle_steps;

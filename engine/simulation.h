@@ -36,6 +36,8 @@ struct SimulationSettings {
   std::function<Eigen::Vector3d(double)> frame_accel_W_mps2 = [](double) {
     return Eigen::Vector3d::Zero().eval();
   };
+  // The crash group's femur load cells and gravity (see CrashSensors).
+  CrashSensors sensors;
   // Polled every millisecond of simulated time; returning true ends the run early with
   // RunResult::stopped set (the caller was asked to stop, e.g. by SIGINT).
   std::function<bool()> stop_requested = [] { return false; };
@@ -69,6 +71,7 @@ struct RunResult {
   std::string failure;   // for an unstable run: segment, quantity, value, limit and time
   Channels channels;
   RunStatistics statistics;
+  BodyState start_state;         // at t = 0, after settling
   std::vector<PoseFrame> poses;  // every steps_per_pose steps
 };
 

@@ -44,14 +44,4 @@ Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& phi_rad) {
   return Eigen::Matrix3d::Identity() - a * k + b * k * k;
 }
 
-Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& phi_rad) {
-  const double theta = phi_rad.norm();
-  const Eigen::Matrix3d k = skew(phi_rad);
-  // 1/t^2 - (1 + cos t) / (2 t sin t), written with cot(t/2) so that it stays finite at pi.
-  double c = 1.0 / 12.0;
-  if (theta >= kSmallAngleRad)
-    c = 1.0 / (theta * theta) - 1.0 / (2.0 * theta * std::tan(0.5 * theta));
-  return Eigen::Matrix3d::Identity() + 0.5 * k + c * k * k;
-}
-
 }  // namespace occsim::engine

@@ -17,9 +17,6 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R);
 // Returns the right Jacobian J_r(phi): body angular velocity = J_r * dphi/dt.
 Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& phi_rad);
 
-// Returns the inverse of the right Jacobian, finite for |phi| < 2 pi.
-Eigen::Matrix3d right_jacobian_inverse(const Eigen::Vector3d& phi_rad);
-
 // Returns the skew-symmetric matrix v^ with v^ w = v x w.
 Eigen::Matrix3d skew(const Eigen::Vector3d& v);
 

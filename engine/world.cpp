@@ -50,21 +50,6 @@ struct World::Bullet {
   std::vector<btVector3> omega, velocity;
 };
 
-InitialPose initial_pose_from_angles(const Articulation& a,
-                                     const std::array<Eigen::Vector3d, body::kJointCount>& angles,
-                                     const Eigen::Matrix3d& R_W_base,
-                                     const Eigen::Vector3d& p_W_base_m) {
-  InitialPose initial;
-  initial.R_W_base = R_W_base;
-  initial.p_W_base_m = p_W_base_m;
-  initial.R_PC.assign(a.links.size(), Eigen::Matrix3d::Identity());
-  for (std::size_t k = 1; k < a.links.size(); ++k) {
-    const body::Joint j = *a.links[k].joint;
-    initial.R_PC[k] = relative_rotation(j, angles[body::index_of(j)]);
-  }
-  return initial;
-}
-
 World::World(const body::BodyModel& model, Articulation a, const InitialPose& pose,
              double time_step_s, bool with_colliders)
     : articulation_(std::move(a)), time_step_s_(time_step_s), bullet_(std::make_unique<Bullet>()) {
@@ -173,16 +158,22 @@ void World::refresh_state() {
     const LinkState& child = state_.links[k];
     JointState& j = state_.joints[k];
     j.R_PC = parent.R_WS.transpose() * child.R_WS;
-    // The rotation vector jumps from +pi to -pi about the opposite axis as a joint turns past
-    // 180 degrees; the equivalent vector phi - 2 pi phi/|phi| continues the previous one, so
-    // joint angles (and the stops that act on them) stay continuous beyond 180 degrees.
-    Eigen::Vector3d phi = rotation_vector(zero_rotation(*l.joint).transpose() * j.R_PC);
-    const double angle = phi.norm();
-    if (has_state_ && angle > 0) {
-      const Eigen::Vector3d other = phi - (2 * M_PI / angle) * phi;
-      if ((other - j.phi_rad).norm() < (phi - j.phi_rad).norm()) phi = other;
+    // The swing's axis flips as a limb swings past 180 degrees, and the twist jumps from +pi to
+    // -pi as it turns past 180: the equivalent swing s - 2 pi s/|s| (the same rotation) and the
+    // twist's nearest 2 pi turn continue the previous state, so joint angles (and the stops that
+    // act on them) stay continuous beyond.
+    Eigen::Vector3d q = joint_coordinates_rad(zero_rotation(*l.joint).transpose() * j.R_PC);
+    if (has_state_) {
+      const Eigen::Vector2d swing = q.head<2>();
+      const double angle = swing.norm();
+      if (angle > 0) {
+        const Eigen::Vector2d other = swing - (2 * M_PI / angle) * swing;
+        if ((other - j.q_rad.head<2>()).norm() < (swing - j.q_rad.head<2>()).norm())
+          q.head<2>() = other;
+      }
+      q.z() += 2 * M_PI * std::round((j.q_rad.z() - q.z()) / (2 * M_PI));
     }
-    j.phi_rad = phi;
+    j.q_rad = q;
     j.w_PC_in_child_rad_s = child.R_WS.transpose() * (child.w_WS_rad_s - parent.w_WS_rad_s);
   }
   has_state_ = true;

@@ -13,22 +13,9 @@
 #include "body/body_model.h"
 #include "engine/articulation.h"
 #include "engine/body_state.h"
+#include "engine/initial_pose.h"
 
 namespace occsim::engine {
-
-// Where the body starts: the base pose in W and every joint's rotation, at rest.
-struct InitialPose {
-  Eigen::Matrix3d R_W_base = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p_W_base_m = Eigen::Vector3d::Zero();  // base centre of mass
-  std::vector<Eigen::Matrix3d> R_PC;  // per link (entry 0 unused): child to parent rotation
-};
-
-// Returns the initial pose with the joints at these anatomical angles (rad, per body::Joint) and
-// the base centre of mass at p_W_base_m with orientation R_W_base.
-InitialPose initial_pose_from_angles(const Articulation& a,
-                                     const std::array<Eigen::Vector3d, body::kJointCount>& angles,
-                                     const Eigen::Matrix3d& R_W_base,
-                                     const Eigen::Vector3d& p_W_base_m);
 
 class World {
  public:

@@ -24,6 +24,7 @@ add_library(occsim_scenes
   scene_file.cpp
   scene_overrides.cpp
   scene_writer.cpp
+  seating.cpp
   text_file.cpp
   toml_reader.cpp
   vehicle_file.cpp

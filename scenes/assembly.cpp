@@ -14,10 +14,12 @@
 #include "engine/joint_angles.h"
 #include "engine/joint_drive.h"
 #include "engine/passive_joints.h"
+#include "engine/self_contact.h"
 #include "engine/solid_support.h"
 #include "engine/uniform_field.h"
 #include "scenes/belt_landmarks.h"
 #include "scenes/builtin_subjects.h"
+#include "scenes/seating.h"
 #include "scenes/vehicle_file.h"
 
 namespace occsim::scenes {
@@ -71,26 +73,10 @@ Eigen::Matrix3d orientation_from_roll_pitch_yaw(const Eigen::Vector3d& rpy) {
 
 namespace {
 
-// Returns the smallest signed distance (m) from the plane of `surface` to the given segments'
-// solids (negative: penetration).
-double clearance_m(const body::BodyModel& model, const engine::World& world,
-                   const engine::ContactSurface& surface,
-                   std::initializer_list<body::Segment> segments) {
-  double d = INFINITY;
-  const engine::Articulation& a = world.articulation();
-  for (body::Segment s : segments) {
-    const engine::LinkState& ls = world.state().links[a.link_of(s)];
-    const Eigen::Vector3d r =
-        ls.R_WS *
-        engine::support_point_m(model.segment(s).solid, -(ls.R_WS.transpose() * surface.normal_W));
-    d = std::min(d, surface.normal_W.dot(ls.p_WScm_m + r - surface.point_W_m));
-  }
-  return d;
-}
-
-engine::ContactSurface surface_named(const Scene& scene, const std::string& name) {
+// Returns the front face of the scene's surface with this name.
+engine::ContactFace face_named(const Scene& scene, const std::string& name) {
   for (const SurfaceSpec& s : scene.surfaces)
-    if (s.name == name) return contact_surface(s);
+    if (s.name == name) return front_face(surface_on_track(scene, s));
   throw std::logic_error("surface " + name + " checked by the parser is missing");
 }
 
@@ -116,48 +102,33 @@ std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const body::BodyMod
   return belts;
 }
 
-Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engine::World& world,
-                                       const engine::ContactSurface& cushion,
-                                       const engine::ContactSurface& back, double gap_m) {
-  using body::Segment;
-  const double to_cushion =
-      gap_m - clearance_m(model, world, cushion,
-                          {Segment::lower_torso, Segment::r_thigh, Segment::l_thigh});
-  const double to_back =
-      gap_m - clearance_m(model, world, back, {Segment::lower_torso, Segment::upper_torso});
-  // Solve n_c . t = to_cushion and n_b . t = to_back for t = (tx, 0, tz).
-  Eigen::Matrix2d n;
-  n << cushion.normal_W.x(), cushion.normal_W.z(), back.normal_W.x(), back.normal_W.z();
-  const Eigen::Vector2d t = n.fullPivLu().solve(Eigen::Vector2d(to_cushion, to_back));
-  return {t.x(), 0, t.y()};
-}
-
-Eigen::Vector3d cushion_placement_shift_m(const body::BodyModel& model, const engine::World& world,
-                                          const engine::ContactSurface& cushion, double gap_m) {
-  using body::Segment;
-  return (gap_m - clearance_m(model, world, cushion,
-                              {Segment::lower_torso, Segment::r_thigh, Segment::l_thigh})) *
-         cushion.normal_W;
-}
-
 std::unique_ptr<Assembly> assemble(const Scene& scene) {
   auto a = std::make_unique<Assembly>();
   a->model = body::design_body(occupant_anthropometry(scene.occupant, scene.file).anthropometry);
   a->articulation = engine::full_body_articulation(a->model);
-  const std::array<Eigen::Vector3d, body::kJointCount> angles =
+  std::array<Eigen::Vector3d, body::kJointCount> angles =
       initial_joint_angles_rad(a->model, scene.occupant);
-  a->pose = engine::initial_pose_from_angles(
-      a->articulation, angles, orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad),
-      scene.occupant.position_m);
-  if (scene.occupant.placement != "free") {
-    const engine::World trial(a->model, a->articulation, a->pose, scene.sim.time_step_s, false);
-    const engine::ContactSurface cushion = surface_named(scene, scene.occupant.seat_cushion);
+  const Eigen::Matrix3d R_W_base = orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad);
+  a->pose = engine::initial_pose_from_angles(a->articulation, angles, R_W_base,
+                                             scene.occupant.position_m);
+  const OccupantSpec& o = scene.occupant;
+  if (o.placement != "free") {
+    const engine::BodyState posed = engine::posed_state(a->articulation, a->pose);
+    const engine::ContactFace cushion = face_named(scene, o.seat_cushion);
     a->pose.p_W_base_m +=
-        scene.occupant.placement == "seat"
-            ? seat_placement_shift_m(a->model, trial, cushion,
-                                     surface_named(scene, scene.occupant.seat_back),
-                                     scene.occupant.seat_gap_m)
-            : cushion_placement_shift_m(a->model, trial, cushion, scene.occupant.seat_gap_m);
+        o.placement == "seat"
+            ? seat_placement_shift_m(a->model, a->articulation, posed, cushion,
+                                     face_named(scene, o.seat_back), o.seat_gap_m)
+            : cushion_placement_shift_m(a->model, a->articulation, posed, cushion, o.seat_gap_m);
+  }
+  FootRests rests;
+  if (!o.heel_rest.empty()) rests.heel = face_named(scene, o.heel_rest);
+  if (!o.foot_rest.empty()) rests.sole = face_named(scene, o.foot_rest);
+  if (rests.heel || rests.sole) {
+    angles = rest_feet(a->model, a->articulation, angles, R_W_base, a->pose.p_W_base_m,
+                       scene.joints, rests);
+    a->pose =
+        engine::initial_pose_from_angles(a->articulation, angles, R_W_base, a->pose.p_W_base_m);
   }
   a->motion = engine::PrescribedMotion(scene.motion, angles);
   a->world = std::make_unique<engine::World>(a->model, a->articulation, a->pose,
@@ -178,9 +149,13 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
         joints[body::index_of(j)].axes[axis].neutral_rad = angles[body::index_of(j)][axis];
   a->elements.push_back(
       std::make_unique<engine::PassiveJoints>(a->articulation, joints, a->motion));
-  if (!scene.surfaces.empty()) {
-    std::vector<engine::ContactSurface> surfaces;
-    for (const SurfaceSpec& s : scene.surfaces) surfaces.push_back(contact_surface(s));
+  std::vector<engine::ContactSurface> surfaces;
+  for (const SurfaceSpec& s : scene.surfaces)
+    surfaces.push_back(contact_surface(surface_on_track(scene, s)));
+  if (scene.occupant.self_contact)
+    for (engine::ContactSurface& s : engine::self_contact_surfaces(a->model, a->articulation))
+      surfaces.push_back(std::move(s));
+  if (!surfaces.empty()) {
     a->elements.push_back(std::make_unique<engine::Contacts>(a->model, a->articulation, surfaces,
                                                              scene.sim.time_step_s));
   }
@@ -196,6 +171,9 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
   a->settings.steps_per_sample =
       static_cast<int>(std::lround(1.0 / (scene.sim.sample_rate_hz * scene.sim.time_step_s)));
   a->settings.channels = scene.output;
+  a->settings.sensors.gravity_W_mps2 = scene.sim.gravity_mps2;
+  for (body::Segment thigh : {body::Segment::r_thigh, body::Segment::l_thigh})
+    a->settings.sensors.femurs.push_back(engine::mid_shaft_cut(a->model, a->articulation, thigh));
   a->settings.limits = scene.sim.limits;
   a->settings.steps_per_pose =
       static_cast<int>(std::lround(1.0 / (scene.render.fps * scene.sim.time_step_s)));

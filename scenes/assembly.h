@@ -43,18 +43,6 @@ struct Assembly {
   engine::SimulationSettings settings;
 };
 
-// Returns the translation (W, m) that puts a body, posed as in `world`, on the seat: its lower
-// torso and thighs `gap_m` above the cushion plane and its torsos `gap_m` in front of the back
-// plane, moving only in x and z.
-Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engine::World& world,
-                                       const engine::ContactSurface& cushion,
-                                       const engine::ContactSurface& back, double gap_m);
-
-// Returns the translation (W, m) along the cushion's normal that puts the lower torso and thighs
-// `gap_m` above the cushion.
-Eigen::Vector3d cushion_placement_shift_m(const body::BodyModel& model, const engine::World& world,
-                                          const engine::ContactSurface& cushion, double gap_m);
-
 // Returns the engine's belts of a scene for a body model and articulation: anchors in W and
 // body points (landmarks resolved) in segment frames.
 std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,

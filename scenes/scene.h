@@ -37,7 +37,17 @@ struct OccupantSpec {
   std::string placement = "free";
   std::string seat_cushion = "seat_cushion";
   std::string seat_back = "seat_back";
+  // The seat's place on its track (m, + forward): the seat_cushion and seat_back surfaces move
+  // along x by this much (test procedures seat small occupants forward, large ones rearward).
+  double seat_track_m = 0;
   double seat_gap_m = 0.005;
+  // Surfaces the feet rest on after placement ("" = legs as posed): each knee's flexion is set so
+  // that the heel rests on heel_rest, each ankle's so that the foot rests against foot_rest
+  // (scenes/seating.h).
+  std::string heel_rest;
+  std::string foot_rest;
+  // The body's contact with itself (engine/self_contact.h: the thighs against the abdomen).
+  bool self_contact = true;
   // "anatomical": joint resistance is neutral in the standing posture (the file's neutral_deg);
   // "initial": every neutral angle is the initial posture's (a relaxed seated occupant).
   std::string neutral = "anatomical";
@@ -75,8 +85,8 @@ struct SurfaceSpec {
   double tilt_deg = 0;                                // then turned about y by this angle
   std::optional<Eigen::Vector3d> u;                   // in-plane axis of the rectangle
   Eigen::Vector2d size_m{0, 0};                       // rectangle; 0 0 = unbounded plane
-  double thickness_m = 0.2;  // contact depth beyond which a segment is behind
-  bool drawn = true;         // drawn in frames (false when a mesh shows it)
+  double depth_m = 0;  // > 0: a closed box extending this far behind the rectangle; 0: a panel
+  bool drawn = true;   // drawn in frames (false when a mesh shows it)
   engine::ContactCharacteristic characteristic;
 };
 

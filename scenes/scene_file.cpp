@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
 #include "engine/joint_angles.h"
+#include "engine/joint_axis_inertia.h"
 #include "scenes/assembly.h"
 #include "scenes/embedded_assets.h"
 #include "scenes/scene_overrides.h"
@@ -32,8 +34,9 @@ const Range kSampleRate{1, 1e6, "Hz"};
 const Range kSpeedLimit{1, 1e4, "m/s"};
 const Range kSpinLimit{1, 1e5, "rad/s"};
 const Range kStiffness{0, 1e6, "N m/rad"};
-const Range kStopStiffness{0, 1e7, "N m/rad"};
-const Range kStiffening{0.1, 90, "deg"};
+const Range kStopMoment{0, 1e5, "N m"};
+const Range kStopGrowth{0.1, 90, "deg"};
+const Range kStopDampingTime{0, 1, "s"};
 const Range kDamping{0, 1e4, "N m s/rad"};
 const Range kFriction{0, 1e4, "N m"};
 const Range kPhaseTime{0, 3600, "s"};
@@ -44,9 +47,11 @@ const Range kDragCoefficient{0, 10, "(dimensionless)"};
 // The crash channels' lowest sample rate (SAE J211: 10 kHz for CFC 1000).
 constexpr double kCrashSampleRateHz = 10000;
 
-// Explicit viscous torque c w on a segment of smallest principal inertia I is stable while
-// c dt / I < 2; a segment between two joints sees both, so each joint may use half.
+// Explicit viscous torque c w on a segment of inertia I is stable while c dt / I < 2, and an
+// explicit spring k while k dt^2 / I < 4; a segment between two joints sees both, so each joint
+// may use half of the first, a quarter of the second.
 constexpr double kDampingStabilityLimit = 1.0;
+constexpr double kStiffnessStabilityLimit = 1.0;
 
 std::string joint_list() {
   std::string list;
@@ -116,22 +121,23 @@ class SceneReader {
  private:
   void joint(const toml::table& t, const std::string& k, engine::JointResistance& r) {
     in_.check_keys(t, k,
-                   {"damping_Nms_per_rad", "friction_Nm", "stop_stiffness_Nm_per_rad",
-                    "stop_stiffening_deg", "flexion", "abduction", "twist"});
+                   {"damping_Nms_per_rad", "friction_Nm", "stop_max_moment_Nm",
+                    "stop_damping_time_s", "flexion", "abduction", "twist"});
     r.damping_Nms_per_rad =
         in_.number(t, k, "damping_Nms_per_rad", r.damping_Nms_per_rad, kDamping);
     r.friction_Nm = in_.number(t, k, "friction_Nm", r.friction_Nm, kFriction);
-    r.stop_stiffness_Nm_per_rad =
-        in_.number(t, k, "stop_stiffness_Nm_per_rad", r.stop_stiffness_Nm_per_rad, kStopStiffness);
-    r.stop_stiffening_rad =
-        kRadPerDeg *
-        in_.number(t, k, "stop_stiffening_deg", r.stop_stiffening_rad / kRadPerDeg, kStiffening);
+    r.stop_max_moment_Nm =
+        in_.number(t, k, "stop_max_moment_Nm", r.stop_max_moment_Nm, kStopMoment);
+    r.stop_damping_time_s =
+        in_.number(t, k, "stop_damping_time_s", r.stop_damping_time_s, kStopDampingTime);
     for (int axis = 0; axis < 3; ++axis) {
       const char* name = engine::anatomical_axis_name(axis);
       const toml::table& a = in_.table(t, k, name);
       const std::string ak = dotted(k, name);
       engine::AxisResistance& ax = r.axes[axis];
-      in_.check_keys(a, ak, {"min_deg", "max_deg", "neutral_deg", "stiffness_Nm_per_rad"});
+      in_.check_keys(a, ak,
+                     {"min_deg", "max_deg", "neutral_deg", "stiffness_Nm_per_rad", "stop_Nm",
+                      "stop_growth_deg"});
       ax.min_rad = kRadPerDeg * in_.number(a, ak, "min_deg", ax.min_rad / kRadPerDeg, kLimitDeg);
       ax.max_rad = kRadPerDeg * in_.number(a, ak, "max_deg", ax.max_rad / kRadPerDeg, kLimitDeg);
       ax.neutral_rad =
@@ -143,19 +149,36 @@ class SceneReader {
                   "the range of motion is empty: max_deg " + number_text(ax.max_rad / kRadPerDeg) +
                       " < min_deg " + number_text(ax.min_rad / kRadPerDeg) +
                       " (allowed: min_deg <= max_deg)");
+      // Both ends of the range: [at min_deg, at max_deg].
+      const std::vector<double> moment =
+          in_.numbers(a, ak, "stop_Nm", {ax.stop[0].moment_Nm, ax.stop[1].moment_Nm}, kStopMoment);
+      const std::vector<double> growth = in_.numbers(
+          a, ak, "stop_growth_deg",
+          {ax.stop[0].growth_rad / kRadPerDeg, ax.stop[1].growth_rad / kRadPerDeg}, kStopGrowth);
+      for (const auto& [key, values] :
+           {std::pair{"stop_Nm", &moment}, {"stop_growth_deg", &growth}})
+        if (values->size() != 2)
+          in_.error(a.get(key), dotted(ak, key),
+                    "is not [at min_deg, at max_deg] (allowed: two numbers)");
+      if (moment.size() == 2 && growth.size() == 2)
+        for (int end = 0; end < 2; ++end) ax.stop[end] = {moment[end], kRadPerDeg * growth[end]};
     }
   }
 
   void occupant(const toml::table& t, OccupantSpec& o) {
     const std::string k = "occupant";
-    in_.check_keys(
-        t, k,
-        {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m", "orientation_deg",
-         "placement", "seat_cushion", "seat_back", "seat_gap_m", "neutral"});
+    in_.check_keys(t, k,
+                   {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
+                    "orientation_deg", "placement", "seat_cushion", "seat_back", "seat_track_m",
+                    "seat_gap_m", "heel_rest", "foot_rest", "self_contact", "neutral"});
     o.placement = in_.choice(t, k, "placement", o.placement, {"free", "cushion", "seat"});
     o.seat_cushion = in_.text(t, k, "seat_cushion", o.seat_cushion);
     o.seat_back = in_.text(t, k, "seat_back", o.seat_back);
     o.seat_gap_m = in_.number(t, k, "seat_gap_m", o.seat_gap_m, {0, 0.5, "m"});
+    o.seat_track_m = in_.number(t, k, "seat_track_m", o.seat_track_m, {-1, 1, "m"});
+    o.heel_rest = in_.text(t, k, "heel_rest", o.heel_rest);
+    o.foot_rest = in_.text(t, k, "foot_rest", o.foot_rest);
+    o.self_contact = in_.boolean(t, k, "self_contact", o.self_contact);
     o.neutral = in_.choice(t, k, "neutral", o.neutral, {"anatomical", "initial"});
     o.subject = in_.text(t, k, "subject", o.subject);
     o.anthropometry = in_.text(t, k, "anthropometry", o.anthropometry);
@@ -352,21 +375,26 @@ class SceneReader {
       if (!extra_.empty()) throw InputError(extra_);
       return;
     }
-    if (s.occupant.placement != "free")
-      for (const std::string* name : {&s.occupant.seat_cushion, &s.occupant.seat_back}) {
-        if (s.occupant.placement == "cushion" && name == &s.occupant.seat_back) continue;
-        bool found = false;
-        for (const SurfaceSpec& surface : s.surfaces) found |= surface.name == *name;
-        if (!found)
-          in_.error(occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion")
-                        ? occ.get(name == &s.occupant.seat_back ? "seat_back" : "seat_cushion")
-                        : occ.get("placement"),
-                    name == &s.occupant.seat_back ? "occupant.seat_back" : "occupant.seat_cushion",
-                    "\"" + *name +
-                        "\" is not a [[surface]] name (allowed: the names of the "
-                        "scene's surfaces, for placement = \"" +
-                        s.occupant.placement + "\")");
-      }
+    // Surfaces the occupant is placed on or rests its feet on must exist.
+    const bool seated = s.occupant.placement != "free";
+    const std::tuple<const char*, const std::string*, bool, const char*> named[] = {
+        {"seat_cushion", &s.occupant.seat_cushion, seated,
+         "for placement = \"seat\" or \"cushion\""},
+        {"seat_back", &s.occupant.seat_back, s.occupant.placement == "seat",
+         "for placement = \"seat\""},
+        {"heel_rest", &s.occupant.heel_rest, !s.occupant.heel_rest.empty(), "or \"\" for none"},
+        {"foot_rest", &s.occupant.foot_rest, !s.occupant.foot_rest.empty(), "or \"\" for none"}};
+    for (const auto& [key, name, needed, when] : named) {
+      if (!needed) continue;
+      bool found = false;
+      for (const SurfaceSpec& surface : s.surfaces) found |= surface.name == *name;
+      if (!found)
+        in_.error(occ.get(key) ? occ.get(key) : occ.get("placement"),
+                  std::string("occupant.") + key,
+                  "\"" + *name +
+                      "\" is not a [[surface]] name (allowed: the names of the scene's surfaces, " +
+                      when + ")");
+    }
     if (!body::named_posture(s.occupant.posture, model)) {
       in_.error(occ.get("posture"), "occupant.posture",
                 "\"" + s.occupant.posture +
@@ -386,13 +414,15 @@ class SceneReader {
       const std::string key = p.key == "joint" ? "joints" : p.key;
       in_.error(pt.get(key) ? pt.get(key) : phases_->get(i), dotted(pk, key), p.message);
     }
+    std::array<bool, body::kJointCount> damping_stable;
     for (body::Joint j : body::all_joints()) {
       const double inertia =
           std::min(model.segment(body::parent_of(j)).principal_inertia_kg_m2.minCoeff(),
                    model.segment(body::child_of(j)).principal_inertia_kg_m2.minCoeff());
       const engine::JointResistance& r = s.joints[body::index_of(j)];
       const double c = engine::effective_damping_Nms_per_rad(r);
-      if (c * s.sim.time_step_s / inertia <= kDampingStabilityLimit) continue;
+      damping_stable[body::index_of(j)] = c * s.sim.time_step_s / inertia <= kDampingStabilityLimit;
+      if (damping_stable[body::index_of(j)]) continue;
       std::ostringstream problem;
       problem << c << " N m s/rad (damping plus friction / friction speed) makes explicit "
               << "integration unstable at sim.time_step_s = " << s.sim.time_step_s
@@ -406,6 +436,68 @@ class SceneReader {
           here = jt->as_table() ? jt->as_table()->get("damping_Nms_per_rad") : jt;
       in_.error(here, "joints." + std::string(body::name_of(j)) + ".damping_Nms_per_rad",
                 problem.str());
+    }
+    check_stop_stability(root, s, model, damping_stable);
+  }
+
+  // Rejects end-of-range stops whose stiffest (linear) part, or its tissue damping, explicit
+  // integration cannot hold at the scene's time step about that axis (for joints whose own
+  // damping passed its check: one problem, one message).
+  void check_stop_stability(const toml::table& root, const Scene& s, const body::BodyModel& model,
+                            const std::array<bool, body::kJointCount>& damping_stable) {
+    const double dt = s.sim.time_step_s;
+    for (body::Joint j : body::all_joints()) {
+      if (!damping_stable[body::index_of(j)]) continue;
+      const engine::JointResistance& r = s.joints[body::index_of(j)];
+      const std::string jk = "joints." + std::string(body::name_of(j));
+      const toml::table* jt = nullptr;
+      if (const toml::node* joints = root.get("joints"); joints && joints->as_table())
+        if (const toml::node* n = joints->as_table()->get(body::name_of(j))) jt = n->as_table();
+      for (int axis = 0; axis < 3; ++axis) {
+        const double inertia = engine::joint_axis_inertia_kg_m2(model, j, axis);
+        const std::string ak = jk + "." + engine::anatomical_axis_name(axis);
+        for (const engine::StopEnd& end : r.axes[axis].stop) {
+          // The linear part's slope: the stiffest the stop gets.
+          const double k = engine::stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, INFINITY);
+          const double c = r.stop_damping_time_s * k + r.damping_Nms_per_rad;
+          std::ostringstream problem;
+          std::string key;
+          if (k * dt * dt / inertia > kStiffnessStabilityLimit) {
+            key = ak + ".stop_growth_deg";
+            problem << "the stop stiffens to " << k
+                    << " N m/rad beyond stop_max_moment_Nm = " << r.stop_max_moment_Nm
+                    << " N m, more than explicit integration holds at "
+                    << "sim.time_step_s = " << dt << " s about this axis (allowed: up to "
+                    << kStiffnessStabilityLimit * inertia / (dt * dt) << " N m/rad for the "
+                    << "lighter segment's " << inertia << " kg m^2: a larger growth angle, a "
+                    << "smaller stop_max_moment_Nm or a smaller time step)";
+          } else if (c * dt / inertia > kDampingStabilityLimit) {
+            key = jk + ".stop_damping_time_s";
+            problem << "the stop's damping reaches " << c << " N m s/rad (stop_damping_time_s "
+                    << "times the stop's " << k << " N m/rad, plus damping_Nms_per_rad), more "
+                    << "than explicit integration holds at sim.time_step_s = " << dt << " s "
+                    << "about " << engine::anatomical_axis_name(axis) << " (allowed: "
+                    << "stop_damping_time_s up to "
+                    << std::max(0.0,
+                                (kDampingStabilityLimit * inertia / dt - r.damping_Nms_per_rad) / k)
+                    << " s, or a smaller time step)";
+          } else {
+            continue;
+          }
+          const toml::node* here = nullptr;
+          if (jt) {
+            const toml::node* axis_table = jt->get(engine::anatomical_axis_name(axis));
+            here = key.find("stop_damping_time_s") != std::string::npos
+                       ? jt->get("stop_damping_time_s")
+                       : (axis_table && axis_table->as_table()
+                              ? axis_table->as_table()->get("stop_growth_deg")
+                              : nullptr);
+            if (!here) here = jt;
+          }
+          in_.error(here, key, problem.str());
+          break;
+        }
+      }
     }
   }
 

@@ -32,7 +32,11 @@ toml::table occupant_table(const OccupantSpec& o) {
                 {"placement", o.placement},
                 {"seat_cushion", o.seat_cushion},
                 {"seat_back", o.seat_back},
+                {"seat_track_m", o.seat_track_m},
                 {"seat_gap_m", o.seat_gap_m},
+                {"heel_rest", o.heel_rest},
+                {"foot_rest", o.foot_rest},
+                {"self_contact", o.self_contact},
                 {"neutral", o.neutral}};
   toml::table angles;
   for (body::Joint j : body::all_joints())
@@ -58,14 +62,17 @@ toml::table joints_table(const std::array<engine::JointResistance, body::kJointC
     const engine::JointResistance& r = joints[body::index_of(j)];
     toml::table jt{{"damping_Nms_per_rad", r.damping_Nms_per_rad},
                    {"friction_Nm", r.friction_Nm},
-                   {"stop_stiffness_Nm_per_rad", r.stop_stiffness_Nm_per_rad},
-                   {"stop_stiffening_deg", degrees(r.stop_stiffening_rad)}};
+                   {"stop_max_moment_Nm", r.stop_max_moment_Nm},
+                   {"stop_damping_time_s", r.stop_damping_time_s}};
     for (int axis = 0; axis < 3; ++axis) {
       const engine::AxisResistance& a = r.axes[axis];
       toml::table at{{"min_deg", degrees(a.min_rad)},
                      {"max_deg", degrees(a.max_rad)},
                      {"neutral_deg", degrees(a.neutral_rad)},
-                     {"stiffness_Nm_per_rad", a.stiffness_Nm_per_rad}};
+                     {"stiffness_Nm_per_rad", a.stiffness_Nm_per_rad},
+                     {"stop_Nm", toml::array{a.stop[0].moment_Nm, a.stop[1].moment_Nm}},
+                     {"stop_growth_deg",
+                      toml::array{degrees(a.stop[0].growth_rad), degrees(a.stop[1].growth_rad)}}};
       at.is_inline(true);
       jt.insert(engine::anatomical_axis_name(axis), std::move(at));
     }
@@ -153,12 +160,13 @@ toml::array surfaces_array(const std::vector<SurfaceSpec>& surfaces) {
                   {"normal", array3(s.normal)},
                   {"tilt_deg", s.tilt_deg},
                   {"size_m", toml::array{s.size_m.x(), s.size_m.y()}},
-                  {"thickness_m", s.thickness_m},
+                  {"depth_m", s.depth_m},
                   {"drawn", s.drawn},
                   {"deflection_m", numbers(c.deflection_m)},
                   {"force_N", numbers(c.force_N)},
                   {"unloading_stiffness_N_per_m", c.unloading_stiffness_N_per_m},
                   {"damping_Ns_per_m", c.damping_Ns_per_m},
+                  {"damping_ramp_m", c.damping_ramp_m},
                   {"friction", c.friction_coefficient}};
     if (s.u) t.insert("u", array3(*s.u));
     a.push_back(std::move(t));

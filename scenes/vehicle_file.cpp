@@ -27,6 +27,7 @@ const Range kDeflection{0, 1, "m"};
 const Range kForce{0, 1e7, "N"};
 const Range kStiffness{0, 1e9, "N/m"};
 const Range kDamping{0, 1e6, "N s/m"};
+const Range kDampingRamp{1e-4, 1, "m"};
 const Range kFriction{0, 2, "(coefficient)"};
 const Range kStrainStiffness{1, 1e7, "N per unit strain"};
 const Range kSlack{0, 1, "m"};
@@ -70,6 +71,8 @@ void read_characteristic(TomlReader& in, const toml::table& t, const std::string
                  " N/m is below the loading curve's steepest slope (allowed: " +
                  number_text(steepest) + " to 1e9 N/m)");
   c.damping_Ns_per_m = in.number(t, k, "damping_Ns_per_m", c.damping_Ns_per_m, kDamping);
+  // Damping reaches its full value over the first segment of the loading curve by default.
+  c.damping_ramp_m = in.number(t, k, "damping_ramp_m", c.deflection_m[1], kDampingRamp);
   c.friction_coefficient = in.number(t, k, "friction", c.friction_coefficient, kFriction);
 }
 
@@ -178,18 +181,32 @@ void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out) {
   out.energy_J = in.number(t, "settle", "energy_J", out.energy_J, kEnergy);
 }
 
+engine::ContactFace front_face(const SurfaceSpec& spec) {
+  engine::ContactFace f;
+  f.point_W_m = spec.point_m;
+  f.normal_W = Eigen::AngleAxisd(spec.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitY()) *
+               spec.normal.normalized();
+  f.u_W = perpendicular(f.normal_W);
+  if (spec.u) f.u_W = (*spec.u - spec.u->dot(f.normal_W) * f.normal_W).normalized();
+  f.half_size_m = spec.size_m / 2;
+  return f;
+}
+
 engine::ContactSurface contact_surface(const SurfaceSpec& spec) {
   engine::ContactSurface s;
   s.name = spec.name;
-  s.point_W_m = spec.point_m;
-  s.normal_W = Eigen::AngleAxisd(spec.tilt_deg * M_PI / 180, Eigen::Vector3d::UnitY()) *
-               spec.normal.normalized();
-  s.u_W = perpendicular(s.normal_W);
-  if (spec.u) s.u_W = (*spec.u - spec.u->dot(s.normal_W) * s.normal_W).normalized();
-  s.half_size_m = spec.size_m / 2;
-  s.thickness_m = spec.thickness_m;
+  const engine::ContactFace front = front_face(spec);
+  s.faces = spec.depth_m > 0 ? engine::box_faces(front, spec.depth_m)
+                             : std::vector<engine::ContactFace>{front};
   s.characteristic = spec.characteristic;
   return s;
+}
+
+SurfaceSpec surface_on_track(const Scene& scene, const SurfaceSpec& s) {
+  SurfaceSpec moved = s;
+  if (s.name == scene.occupant.seat_cushion || s.name == scene.occupant.seat_back)
+    moved.point_m.x() += scene.occupant.seat_track_m;
+  return moved;
 }
 
 void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
@@ -198,10 +215,10 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
   for (std::size_t i = 0; i < array->size(); ++i) {
     const toml::table& t = *array->get(i)->as_table();
     const std::string k = "surface." + std::to_string(i);
-    in.check_keys(
-        t, k,
-        {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "thickness_m", "deflection_m",
-         "force_N", "unloading_stiffness_N_per_m", "damping_Ns_per_m", "friction", "drawn"});
+    in.check_keys(t, k,
+                  {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "depth_m",
+                   "deflection_m", "force_N", "unloading_stiffness_N_per_m", "damping_Ns_per_m",
+                   "damping_ramp_m", "friction", "drawn"});
     SurfaceSpec s;
     s.name = in.text(t, k, "name", "surface_" + std::to_string(i + 1));
     for (const SurfaceSpec& other : out.surfaces)
@@ -219,7 +236,7 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
       s.u = in.vector3(t, k, "u", Eigen::Vector3d::UnitX(), kUnit);
       SurfaceSpec without_u = s;
       without_u.u.reset();
-      const Eigen::Vector3d n = contact_surface(without_u).normal_W;
+      const Eigen::Vector3d n = front_face(without_u).normal_W;
       if ((*s.u - s.u->dot(n) * n).norm() < 1e-6) {
         in.error(t.get("u"), k + ".u", "is along the normal (allowed: a direction in the plane)");
         s.u.reset();
@@ -231,7 +248,11 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
                "is not [width, height] (allowed: two sizes in m; 0 0 = unbounded)");
     else
       s.size_m = Eigen::Vector2d(size[0], size[1]);
-    s.thickness_m = in.number(t, k, "thickness_m", s.thickness_m, {0.001, 10, "m"});
+    s.depth_m = in.number(t, k, "depth_m", s.depth_m, kSize);
+    if (s.depth_m > 0 && (s.size_m.x() <= 0 || s.size_m.y() <= 0))
+      in.error(t.get("depth_m"), k + ".depth_m",
+               "a box needs a bounded front face (allowed: 0 for an unbounded plane, or size_m "
+               "of two sizes above 0)");
     s.drawn = in.boolean(t, k, "drawn", s.drawn);
     read_characteristic(in, t, k, s.characteristic);
     out.surfaces.push_back(s);
@@ -368,6 +389,12 @@ void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec
       in.error(t.get("retractor_span"), k + ".retractor_span",
                "-1 (no retractor) but a pretensioner or load limiter is enabled (allowed: the "
                "index of the retractor's span)");
+    // Slack is webbing the retractor has not taken up: without one it would be ignored.
+    if (b.spec.slack_m > 0 && b.spec.retractor_span < 0)
+      in.error(t.get("slack_m"), k + ".slack_m",
+               number_text(b.spec.slack_m) +
+                   " m of slack on a belt without a retractor span, where nothing takes it up "
+                   "(allowed: 0 with retractor_span = -1, or the index of the retractor's span)");
     out.push_back(b);
   }
 }

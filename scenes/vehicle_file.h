@@ -28,9 +28,17 @@ void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpe
 void read_meshes(TomlReader& in, const toml::node* array, const std::string& scene_file,
                  const std::vector<SurfaceSpec>& surfaces, std::vector<MeshSpec>& out);
 
-// Returns the engine's contact surface for a surface of the scene file (unit normal with the
-// tilt applied, in-plane axis, half sizes).
+// Returns the front face of a surface of the scene file (unit normal with the tilt applied,
+// in-plane axis, half sizes), in W.
+engine::ContactFace front_face(const SurfaceSpec& s);
+
+// Returns the engine's contact surface for a surface of the scene file: its front face, or the
+// six faces of a closed box when depth_m > 0.
 engine::ContactSurface contact_surface(const SurfaceSpec& s);
+
+// Returns a surface of the scene where the run has it: the seat's cushion and back
+// (occupant.seat_cushion, occupant.seat_back) moved along x by occupant.seat_track_m.
+SurfaceSpec surface_on_track(const Scene& scene, const SurfaceSpec& s);
 
 // Returns the names of the belt landmarks a [[belt]] `through` entry may use.
 const std::vector<std::string>& belt_landmark_names();

@@ -24,6 +24,7 @@ occsim_test_suite(scenes_tests
   scenes/bad_input_test.cpp
   scenes/crash_test.cpp
   scenes/free_floating_test.cpp
+  scenes/kinematic_sanity_test.cpp
   scenes/scene_file_test.cpp
   scenes/swimming_test.cpp
 )
@@ -46,6 +47,7 @@ occsim_test_suite(platform_tests
 target_link_libraries(platform_tests PRIVATE PkgConfig::BULLET)
 
 occsim_test_suite(engine_tests
+  engine/contact_test.cpp
   engine/crash_math_test.cpp
   engine/fluid_drag_test.cpp
   engine/joint_angles_test.cpp

@@ -1,6 +1,8 @@
-// Anatomical joint angles: signs, mirror symmetry and the ankle's zero.
+// Anatomical joint angles: signs, mirror symmetry, the ankle's zero, and the swing-twist
+// coordinates they are made of.
 #include <doctest/doctest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "engine/joint_angles.h"
@@ -71,6 +73,39 @@ TEST_CASE("anatomical angles read back the angles a rotation was made from") {
   for (Joint j : body::all_joints()) {
     CAPTURE(body::name_of(j));
     CHECK((anatomical_angles_rad(j, relative_rotation(j, angles)) - angles).norm() < 1e-9);
+  }
+}
+
+TEST_CASE("a flexed joint that turns about its own axis keeps its flexion and gains only twist") {
+  // The head flexed 75 degrees, then turned 40 degrees about its own long axis: a rotation-vector
+  // decomposition would report about 26 degrees of abduction here (half the product of the two).
+  const double d = M_PI / 180;
+  const Eigen::Matrix3d flexed = relative_rotation(Joint::neck, Eigen::Vector3d(75 * d, 0, 0));
+  const Eigen::Matrix3d turned =
+      flexed * Eigen::AngleAxisd(40 * d, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d a = anatomical_angles_rad(Joint::neck, turned) / d;
+  CHECK(a[kFlexion] == doctest::Approx(75));
+  CHECK(std::abs(a[kAbduction]) < 1e-9);
+  CHECK(std::abs(a[kTwist]) == doctest::Approx(40));
+  // The swing alone sets where the head's axis points: the twist leaves it where it was.
+  CHECK((turned.col(2) - flexed.col(2)).norm() < kTolerance);
+}
+
+TEST_CASE("the joint velocity map turns coordinate rates into the relative angular velocity") {
+  const Eigen::Vector3d samples[] = {{0.3, -0.2, 0.5}, {1.4, 0.6, -2.0}, {-2.5, 0.4, 3.0}};
+  const Eigen::Vector3d rate(0.7, -0.4, 0.2);
+  const double h = 1e-6;
+  for (const Eigen::Vector3d& q : samples) {
+    CAPTURE(q.transpose());
+    const Eigen::Matrix3d dR = (rotation_from_joint_coordinates(q + h * rate) -
+                                rotation_from_joint_coordinates(q - h * rate)) /
+                               (2 * h);
+    const Eigen::Matrix3d omega_hat = rotation_from_joint_coordinates(q).transpose() * dR;
+    const Eigen::Vector3d omega(omega_hat(2, 1), omega_hat(0, 2), omega_hat(1, 0));
+    // Central differences with h = 1e-6: truncation h^2 ~ 1e-12, round-off 1e-16 / h ~ 1e-10.
+    CHECK((joint_velocity_map(q) * rate - omega).norm() < 1e-8);
+    // Coordinates read back from the rotation they make (swings below 180 degrees).
+    CHECK((joint_coordinates_rad(rotation_from_joint_coordinates(q)) - q).norm() < 1e-9);
   }
 }
 

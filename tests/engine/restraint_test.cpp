@@ -1,11 +1,9 @@
-// One-way belt springs and contact characteristics on a single body, against their laws.
+// One-way belt springs on a single body, against their law.
 #include <doctest/doctest.h>
 
 #include <cmath>
 
 #include "engine/belt.h"
-#include "engine/contact.h"
-#include "tests/test_support.h"
 
 namespace occsim::engine {
 namespace {
@@ -103,85 +101,6 @@ TEST_CASE("a pretensioner pulls webbing in after it fires, up to its force cap")
   CHECK(tension(belts, 1.0, 0.002, 0) == doctest::Approx(1e5 * 0.01 / 0.99).epsilon(1e-9));
   // Fully fired it would make 8.7 kN; it stops at the cap.
   CHECK(tension(belts, 1.0, 0.02, 0) == doctest::Approx(2000).epsilon(1e-9));
-}
-
-// A sphere (a hand, radius 45 mm) over a plane z = 0 facing up (-z): its centre at
-// z = -0.045 + depth.
-struct SphereOnPlane {
-  body::BodyModel model = test::composite_model("p50");
-  Articulation a;
-  ContactSurface plane;
-  SphereOnPlane() {
-    Link hand;
-    hand.segment = body::Segment::r_hand;
-    hand.mass_kg = 0.5;
-    hand.principal_inertia_kg_m2 = Eigen::Vector3d::Constant(4e-4);
-    hand.pivot_in_parent_m.setZero();
-    hand.pivot_in_child_m.setZero();
-    a.links.push_back(hand);
-    plane.name = "plane";
-    plane.point_W_m.setZero();
-    plane.normal_W = Eigen::Vector3d(0, 0, -1);
-    plane.u_W = Eigen::Vector3d::UnitX();
-    plane.characteristic = {{0, 0.01, 0.02}, {0, 100, 400}, 50000, 0, 0};
-  }
-  double radius() const {
-    return std::get<body::Sphere>(model.segment(body::Segment::r_hand).solid).radius_m;
-  }
-  // Returns the force the plane exerts on the sphere at this depth and velocity.
-  Eigen::Vector3d force(Contacts& c, double depth,
-                        const Eigen::Vector3d& v = Eigen::Vector3d::Zero()) {
-    BodyState s = body_at(0, 0);
-    s.links[0].p_WScm_m = Eigen::Vector3d(0, 0, -radius() + depth);
-    s.links[0].v_WScm_mps = v;
-    Loads loads = Loads::zero(1);
-    c.add_loads(s, loads);
-    return loads.force_W_N[0];
-  }
-};
-
-TEST_CASE("contact loads along the force-deflection curve and unloads along the steeper line") {
-  SphereOnPlane rig;
-  Contacts c(rig.model, rig.a, {rig.plane}, 1e-4);
-  CHECK(rig.force(c, -0.001).norm() == 0);
-  // Loading: the curve, pushing the sphere up (-z).
-  CHECK(rig.force(c, 0.005).z() == doctest::Approx(-50));
-  CHECK(rig.force(c, 0.015).z() == doctest::Approx(-250));
-  // Unloading from 15 mm at 50 kN/m: 250 - 50000 * 0.002 = 150 N at 13 mm (loading gives 190).
-  CHECK(rig.force(c, 0.013).z() == doctest::Approx(-150));
-  // Reloading climbs the same line back to the curve.
-  CHECK(rig.force(c, 0.015).z() == doctest::Approx(-250));
-  // Unloaded past the line's zero (10 mm) the surface no longer pushes.
-  CHECK(rig.force(c, 0.0095).norm() == 0);
-}
-
-TEST_CASE("contact damping resists penetration and friction opposes sliding, never pulling") {
-  SphereOnPlane rig;
-  rig.plane.characteristic.damping_Ns_per_m = 100;
-  rig.plane.characteristic.friction_coefficient = 0.5;
-  Contacts c(rig.model, rig.a, {rig.plane}, 1e-4);
-  // Moving into the plane at 1 m/s adds 100 N; sliding along +x at 1 m/s meets mu * N.
-  const Eigen::Vector3d f = rig.force(c, 0.005, {1, 0, 1});
-  CHECK(f.z() == doctest::Approx(-150));
-  // Friction is smoothed below v_s = 4 mu N dt / m = 0.06 m/s (its stability bound): at 1 m/s
-  // it is mu N / sqrt(1 + v_s^2).
-  const double v_s = 4 * 0.5 * 150 * 1e-4 / 0.5;
-  CHECK(f.x() == doctest::Approx(-0.5 * 150 / std::sqrt(1 + v_s * v_s)));
-  // Leaving fast: damping would pull, the force is clamped at zero.
-  CHECK(rig.force(c, 0.004, {0, 0, -5}).norm() == 0);
-}
-
-TEST_CASE("a bounded surface ends at its edges and a segment behind it feels nothing") {
-  SphereOnPlane rig;
-  rig.plane.half_size_m = Eigen::Vector2d(0.1, 0.1);
-  rig.plane.point_W_m = Eigen::Vector3d(0.3, 0, 0);  // the sphere is outside the rectangle
-  Contacts outside(rig.model, rig.a, {rig.plane}, 1e-4);
-  CHECK(rig.force(outside, 0.005).norm() == 0);
-  rig.plane.point_W_m.setZero();
-  rig.plane.half_size_m.setZero();
-  rig.plane.thickness_m = 0.05;
-  Contacts thin(rig.model, rig.a, {rig.plane}, 1e-4);
-  CHECK(rig.force(thin, 0.06).norm() == 0);
 }
 
 }  // namespace

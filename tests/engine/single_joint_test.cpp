@@ -89,13 +89,13 @@ TEST_CASE("a passive forearm pendulum swings with the closed-form small-angle pe
 
 TEST_CASE("the joint's elastic and viscous torques follow the configured law") {
   JointResistance r;
-  r.axes[kFlexion] = {-3, 3, 0.1, 4.0};  // min, max, neutral, stiffness
+  r.axes[kFlexion] = {-3, 3, 0.1, 4.0, {}};  // min, max, neutral, stiffness
   r.damping_Nms_per_rad = 0.5;
-  const Eigen::Matrix3d P = anatomical_from_rotation_vector(Joint::r_elbow);
+  const Eigen::Matrix3d P = anatomical_from_joint_coordinates(Joint::r_elbow);
   // A pure flexion of 0.4 rad at 2 rad/s: torque about flexion = -4 (0.4 - 0.1) - 0.5 * 2.
-  const Eigen::Vector3d phi = P.transpose() * Eigen::Vector3d(0.4, 0, 0);
+  const Eigen::Vector3d q = P.transpose() * Eigen::Vector3d(0.4, 0, 0);
   const Eigen::Vector3d omega = P.transpose() * Eigen::Vector3d(2.0, 0, 0);
-  const Eigen::Vector3d torque = P * resistance_torque_child_Nm(Joint::r_elbow, r, phi, omega);
+  const Eigen::Vector3d torque = P * resistance_torque_child_Nm(Joint::r_elbow, r, q, omega);
   CHECK(torque[kFlexion] == doctest::Approx(-4 * 0.3 - 1.0));
   CHECK(std::abs(torque[kAbduction]) + std::abs(torque[kTwist]) < 1e-15);
 }
@@ -104,7 +104,7 @@ TEST_CASE("a damped elastic joint oscillates with the closed-form frequency and 
   Rig rig;
   JointResistance r;
   const double k = 2.0, c = 0.01;
-  r.axes[kFlexion] = {-3, 3, 0, k};
+  r.axes[kFlexion] = {-3, 3, 0, k, {}};
   r.damping_Nms_per_rad = c;
   const double inertia = rig.inertia_about_elbow();
   const double w0 = std::sqrt(k / inertia);
@@ -133,9 +133,9 @@ TEST_CASE("the elastic joint torque is conservative in three dimensions") {
   // keeps kinetic plus elastic energy constant; a torque of -K phi alone would not.
   Rig rig;
   JointResistance r;
-  r.axes[kFlexion] = {-3, 3, 0, 3.0};
-  r.axes[kAbduction] = {-3, 3, 0, 1.0};
-  r.axes[kTwist] = {-3, 3, 0, 0.2};
+  r.axes[kFlexion] = {-3, 3, 0, 3.0, {}};
+  r.axes[kAbduction] = {-3, 3, 0, 1.0, {}};
+  r.axes[kTwist] = {-3, 3, 0, 0.2, {}};
   const auto energy = [&](const BodyState& s) {
     const Eigen::Vector3d a = anatomical_angles_rad(Joint::r_elbow, s.joints[1].R_PC);
     double e = 0;
@@ -168,9 +168,8 @@ TEST_CASE("the elastic joint torque is conservative in three dimensions") {
 TEST_CASE("the elbow's range-of-motion stop holds the forearm against gravity at its limit") {
   Rig rig;
   JointResistance r;
-  r.axes[kFlexion] = {0, 150 * M_PI / 180, 0, 0};  // no hyperextension, no elastic torque
-  r.stop_stiffness_Nm_per_rad = 30;
-  r.stop_stiffening_rad = 5 * M_PI / 180;
+  // No hyperextension, no elastic torque; the default elbow's bony stop.
+  r.axes[kFlexion] = {0, 150 * M_PI / 180, 0, 0, {StopEnd{2, 1.7 * M_PI / 180}, StopEnd{}}};
   r.damping_Nms_per_rad = 0.3;
   // Upper arm straight forward: gravity pulls the straight forearm into hyperextension.
   const Eigen::Matrix3d forward = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).matrix();
@@ -181,12 +180,40 @@ TEST_CASE("the elbow's range-of-motion stop holds the forearm against gravity at
   CHECK(e > 0);
   CHECK(e < 5 * M_PI / 180);
   // At rest the stop torque balances gravity's moment m g d cos(e) about the elbow.
-  const double stop = r.stop_stiffness_Nm_per_rad * e *
-                      (1 + (e / r.stop_stiffening_rad) * (e / r.stop_stiffening_rad));
+  const double stop = stop_moment_Nm(r.axes[kFlexion].stop[0], r.stop_max_moment_Nm, e);
   const double gravity_moment =
       rig.forearm().mass_kg * kG * rig.forearm().pivot_in_child_m.norm() * std::cos(e);
   // After 3 s (40 damping time constants) the residual motion is far below 0.1 %.
   CHECK(stop == doctest::Approx(gravity_moment).epsilon(1e-3));
+}
+
+TEST_CASE(
+    "an end-of-range stop grows exponentially, then linearly past its data, and never pulls") {
+  const StopEnd end{2.0, 5 * M_PI / 180};  // M_0 = 2 N m, growth 5 degrees
+  const double max_moment = 100;
+  // Anderson's form: S(e) = M_0 (exp(e / g) - 1); 10 degrees past: 2 (e^2 - 1).
+  CHECK(stop_moment_Nm(end, max_moment, 0) == 0);
+  CHECK(stop_moment_Nm(end, max_moment, 10 * M_PI / 180) == doctest::Approx(2 * std::expm1(2.0)));
+  // It reaches M_max at e = g ln(1 + M_max / M_0), then rises with the slope it had there.
+  const double e_max = end.growth_rad * std::log1p(max_moment / end.moment_Nm);
+  const double k_max = (max_moment + end.moment_Nm) / end.growth_rad;
+  CHECK(stop_moment_Nm(end, max_moment, e_max) == doctest::Approx(max_moment));
+  CHECK(stop_moment_Nm(end, max_moment, e_max + 0.1) == doctest::Approx(max_moment + 0.1 * k_max));
+  CHECK(stop_stiffness_Nm_per_rad(end, max_moment, e_max + 1) == doctest::Approx(k_max));
+  JointResistance r;
+  r.axes[kFlexion] = {-1, 1, 0, 0, {end, end}};
+  r.stop_max_moment_Nm = max_moment;
+  r.stop_damping_time_s = 0.005;
+  const double e = 10 * M_PI / 180;
+  const Eigen::Vector3d past(1 + e, 0, 0);
+  // Pressed further in at 2 rad/s the tissue adds tau S'(e) 2 (Kelvin-Voigt), against the motion.
+  const double S = stop_moment_Nm(end, max_moment, e);
+  const double viscous = 0.005 * stop_stiffness_Nm_per_rad(end, max_moment, e) * 2;
+  CHECK(anatomical_moment_Nm(r, past, {2, 0, 0})[kFlexion] == doctest::Approx(-(S + viscous)));
+  // Leaving fast the viscous part would pull the joint back into the stop: the stop lets go.
+  CHECK(anatomical_moment_Nm(r, past, {-200, 0, 0})[kFlexion] == 0);
+  // The other end pushes the other way.
+  CHECK(anatomical_moment_Nm(r, -past, {0, 0, 0})[kFlexion] == doctest::Approx(S));
 }
 
 }  // namespace

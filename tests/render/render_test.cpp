@@ -153,8 +153,8 @@ TEST_CASE("the standing body's side view matches the committed golden frame") {
   CHECK(off <= now.size() / 3 / 200);
 }
 
-TEST_CASE("the shipped seat (OBJ) and interior (glTF) meshes load through assimp") {
-  for (const char* file : {"assets/meshes/seat.obj", "assets/meshes/interior.gltf"}) {
+TEST_CASE("seat (OBJ) and interior (glTF) mesh files load through assimp") {
+  for (const char* file : {"tests/render/meshes/seat.obj", "tests/render/meshes/interior.gltf"}) {
     CAPTURE(file);
     const render::Mesh m = render::load_mesh_file(std::string(OCCSIM_SOURCE_DIR) + "/" + file);
     // Boxes: 8 corners each, 12 triangles each (the seat has 4, the interior 4).

@@ -16,7 +16,7 @@ namespace {
 
 // FNV-1a of frontal_belted's channels.csv in the Release build with g++ 12 (see the test); other
 // configurations (clang, sanitizers, no optimization) only print theirs.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xc409c30c6e993222ull;
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xea04de3cf39dabfbull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
@@ -145,7 +145,12 @@ TEST_CASE("without belts the head travels much further and stops against the int
   MESSAGE("head excursion belted " << belted.at("head_excursion_x_mm") << " mm, unbelted "
                                    << unbelted.at("head_excursion_x_mm") << " mm");
   CHECK(unbelted.at("head_excursion_x_mm") > 1.5 * belted.at("head_excursion_x_mm"));
-  CHECK(unbelted.at("knee_excursion_x_mm") > 5 * belted.at("knee_excursion_x_mm"));
+  // Unbelted, the knees cross the 48 mm to the bolster and crush it, loading the femurs as the
+  // pelvis stops on them (FMVSS 208 allows 10 kN); belted, the lap belt holds them near it.
+  CHECK(unbelted.at("knee_excursion_x_mm") > 100);
+  CHECK(belted.at("knee_excursion_x_mm") < 60);
+  CHECK(unbelted.at("femur_force_peak_kN") > 3);
+  CHECK(unbelted.at("femur_force_peak_kN") > 4 * belted.at("femur_force_peak_kN"));
   test::SceneRun run = test::run_scene_file("scenes/frontal_unbelted.toml");
   const std::vector<double> windshield = run.result.channels.column_values("contact_windshield_N");
   const std::vector<double> dashboard = run.result.channels.column_values("contact_dashboard_N");

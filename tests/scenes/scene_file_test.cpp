@@ -28,13 +28,28 @@ TEST_CASE("an empty scene is valid: every key has a default") {
   CHECK_FALSE(s.drag.enabled);
 }
 
-TEST_CASE("the default joint resistance gives every joint a range, stiffness and damping") {
+TEST_CASE("every built-in subject takes the default joints at the crash scenes' time step") {
+  // The stops' stiffest parts and their tissue damping are checked against the lighter segment's
+  // inertia about each axis (the p5's are the smallest): the defaults must pass for every subject.
+  for (const char* subject : {"p5", "p25", "p50", "p75", "p95"}) {
+    CAPTURE(subject);
+    CHECK_NOTHROW(scenes::parse_scene("[sim]\ntime_step_s = 1e-4\n", "s.toml",
+                                      {std::string("occupant.subject=") + subject}));
+  }
+}
+
+TEST_CASE("the default joint resistance gives every joint a range, stiffness, stops and damping") {
   for (body::Joint j : body::all_joints()) {
     CAPTURE(body::name_of(j));
     const engine::JointResistance& r = scenes::default_joint_resistance()[body::index_of(j)];
     CHECK(r.damping_Nms_per_rad > 0);
-    CHECK(r.stop_stiffness_Nm_per_rad > 0);
+    CHECK(r.stop_damping_time_s > 0);
+    CHECK(r.stop_max_moment_Nm > 0);
     for (const engine::AxisResistance& a : r.axes) {
+      for (const engine::StopEnd& end : a.stop) {
+        CHECK(end.moment_Nm > 0);
+        CHECK(end.growth_rad > 0);
+      }
       CHECK(a.min_rad < a.max_rad);
       CHECK(a.min_rad <= a.neutral_rad);
       CHECK(a.neutral_rad <= a.max_rad);
@@ -175,7 +190,8 @@ TEST_CASE("every number of the scene schema has a range, and a value outside it 
   CHECK(numeric > 200);
 }
 
-TEST_CASE("every string of the scene schema but names and the description rejects an unknown word") {
+TEST_CASE(
+    "every string of the scene schema but names and the description rejects an unknown word") {
   // Each string key of the resolved frontal_belted scene (choices, subjects, files, segment and
   // surface names) gets a word it cannot mean; the message names the key and what is allowed.
   const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";

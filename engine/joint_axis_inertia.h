@@ -1,0 +1,16 @@
+// The moment of inertia a joint's resistance drives about each of its anatomical axes, for the
+// limits of explicit integration (c dt / I, k dt^2 / I): the smaller of the parent's and the
+// child's moments of inertia about that axis through the joint centre, in the joint's zero pose,
+// I = u^T I_cm u + m (|r|^2 - (u . r)^2) (parallel axes), r from the segment's centre of mass to
+// the joint centre.
+#pragma once
+
+#include "body/body_model.h"
+
+namespace occsim::engine {
+
+// Returns the smaller segment inertia (kg m^2) about anatomical axis `axis` (kFlexion,
+// kAbduction, kTwist) of joint j through the joint centre.
+double joint_axis_inertia_kg_m2(const body::BodyModel& model, body::Joint j, int axis);
+
+}  // namespace occsim::engine

@@ -1,0 +1,170 @@
+#include "scenes/seating.h"
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "engine/initial_pose.h"
+#include "engine/joint_angles.h"
+#include "engine/solid_support.h"
+
+namespace occsim::scenes {
+namespace {
+
+using body::Joint;
+using body::Segment;
+
+// Returns the signed distance (m) from a face's plane to a point (negative: behind).
+double height_above(const engine::ContactFace& f, const Eigen::Vector3d& p_W) {
+  return f.normal_W.dot(p_W - f.point_W_m);
+}
+
+// Returns the smallest signed distance (m) from the face's plane to the segments' solids.
+double clearance_m(const body::BodyModel& model, const engine::Articulation& a,
+                   const engine::BodyState& s, const engine::ContactFace& face,
+                   std::initializer_list<Segment> segments) {
+  double d = INFINITY;
+  for (Segment seg : segments) {
+    const engine::LinkState& ls = s.links[a.link_of(seg)];
+    const Eigen::Vector3d r =
+        ls.R_WS *
+        engine::support_point_m(model.segment(seg).solid, -(ls.R_WS.transpose() * face.normal_W));
+    d = std::min(d, height_above(face, ls.p_WScm_m + r));
+  }
+  return d;
+}
+
+// Returns the height (m) above the face of the lowest point of a foot's front (true) or rear
+// cross-section: its toes or its heel.
+double rim_clearance_m(const body::BodyModel& model, const engine::Articulation& a,
+                       const engine::BodyState& s, Segment foot, const engine::ContactFace& f,
+                       bool front) {
+  const body::Solid& solid = model.segment(foot).solid;
+  const engine::LinkState& ls = s.links[a.link_of(foot)];
+  const std::vector<engine::ContactProbe> probes = engine::contact_probes(solid);
+  const engine::ContactProbe& rim = front ? probes.back() : probes.front();
+  const Eigen::Vector3d q =
+      engine::probe_support_m(solid, rim, -(ls.R_WS.transpose() * f.normal_W));
+  return height_above(f, ls.p_WScm_m + ls.R_WS * q);
+}
+
+constexpr double kScanStepRad = M_PI / 180;
+constexpr int kBisections = 40;  // 1 degree / 2^40: far below a micrometre at the heel
+
+// Returns the root of g on [lo, hi] (g(lo), g(hi) of opposite signs) by bisection.
+template <class G>
+double bisect(G g, double lo, double hi) {
+  const bool lo_negative = g(lo) < 0;
+  for (int i = 0; i < kBisections; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if ((g(mid) < 0) == lo_negative)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+Eigen::Vector3d seat_placement_shift_m(const body::BodyModel& model, const engine::Articulation& a,
+                                       const engine::BodyState& s,
+                                       const engine::ContactFace& cushion,
+                                       const engine::ContactFace& back, double gap_m) {
+  const double to_cushion =
+      gap_m -
+      clearance_m(model, a, s, cushion, {Segment::lower_torso, Segment::r_thigh, Segment::l_thigh});
+  const double to_back =
+      gap_m - clearance_m(model, a, s, back, {Segment::lower_torso, Segment::upper_torso});
+  // Solve n_c . t = to_cushion and n_b . t = to_back for t = (tx, 0, tz).
+  Eigen::Matrix2d n;
+  n << cushion.normal_W.x(), cushion.normal_W.z(), back.normal_W.x(), back.normal_W.z();
+  const Eigen::Vector2d t = n.fullPivLu().solve(Eigen::Vector2d(to_cushion, to_back));
+  return {t.x(), 0, t.y()};
+}
+
+Eigen::Vector3d cushion_placement_shift_m(const body::BodyModel& model,
+                                          const engine::Articulation& a, const engine::BodyState& s,
+                                          const engine::ContactFace& cushion, double gap_m) {
+  return (gap_m - clearance_m(model, a, s, cushion,
+                              {Segment::lower_torso, Segment::r_thigh, Segment::l_thigh})) *
+         cushion.normal_W;
+}
+
+std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
+    const body::BodyModel& model, const engine::Articulation& a,
+    std::array<Eigen::Vector3d, body::kJointCount> angles, const Eigen::Matrix3d& R_W_base,
+    const Eigen::Vector3d& p_W_base_m,
+    const std::array<engine::JointResistance, body::kJointCount>& ranges, const FootRests& rests) {
+  auto state = [&] {
+    return engine::posed_state(a,
+                               engine::initial_pose_from_angles(a, angles, R_W_base, p_W_base_m));
+  };
+  std::vector<engine::ContactFace> faces;
+  if (rests.heel) faces.push_back(*rests.heel);
+  if (rests.sole) faces.push_back(*rests.sole);
+  const std::pair<Joint, Joint> legs[] = {{Joint::r_knee, Joint::r_ankle},
+                                          {Joint::l_knee, Joint::l_ankle}};
+  for (const auto& [knee, ankle] : legs) {
+    const Segment foot = body::child_of(ankle);
+    double& knee_flexion = angles[body::index_of(knee)][engine::kFlexion];
+    double& ankle_flexion = angles[body::index_of(ankle)][engine::kFlexion];
+    const engine::AxisResistance& kr = ranges[body::index_of(knee)].axes[engine::kFlexion];
+    const engine::AxisResistance& ar = ranges[body::index_of(ankle)].axes[engine::kFlexion];
+    // The foot's gap to whichever rest it is nearer (a long leg's heel lands on the toe pan).
+    auto foot_gap = [&] {
+      double gap = INFINITY;
+      const engine::BodyState s = state();
+      for (const engine::ContactFace& f : faces)
+        gap = std::min(gap, clearance_m(model, a, s, f, {foot}));
+      return gap - rests.gap_m;
+    };
+    // Sets the knee, for the present ankle, so that the foot rests on the nearer rest: the root
+    // on the extended side of the shank's lowest swing (feet forward), else on the flexed side,
+    // else the lowest swing (the rests are out of reach).
+    auto rest_foot = [&] {
+      auto gap_at = [&](double flexion) {
+        knee_flexion = flexion;
+        return foot_gap();
+      };
+      double lowest = kr.min_rad, lowest_gap = INFINITY;
+      for (double f = kr.min_rad; f <= kr.max_rad; f += kScanStepRad)
+        if (const double g = gap_at(f); g < lowest_gap) lowest = f, lowest_gap = g;
+      double flexion = lowest;
+      if (lowest_gap < 0 && gap_at(kr.min_rad) > 0)
+        flexion = bisect(gap_at, kr.min_rad, lowest);
+      else if (lowest_gap < 0 && gap_at(kr.max_rad) > 0)
+        flexion = bisect(gap_at, lowest, kr.max_rad);
+      knee_flexion = flexion;
+    };
+    if (!rests.sole) {
+      rest_foot();
+      continue;
+    }
+    // The ankle, with the knee following it, so that the toes rest against the sole's face: the
+    // root nearest to the posed ankle among those that keep the foot out of both rests; without
+    // one (the face out of reach), the posed ankle.
+    const double posed = ankle_flexion;
+    auto toe_gap = [&](double flexion) {
+      ankle_flexion = flexion;
+      rest_foot();
+      return rim_clearance_m(model, a, state(), foot, *rests.sole, true) - rests.gap_m;
+    };
+    auto clear = [&] { return foot_gap() >= -1e-6; };
+    double best = posed, best_distance = INFINITY;
+    double previous = toe_gap(ar.min_rad);
+    for (double f = ar.min_rad + kScanStepRad; f <= ar.max_rad + 1e-12; f += kScanStepRad) {
+      const double g = toe_gap(f);
+      if ((g < 0) != (previous < 0)) {
+        const double root = bisect(toe_gap, f - kScanStepRad, f);
+        toe_gap(root);
+        if (std::abs(root - posed) < best_distance && clear())
+          best = root, best_distance = std::abs(root - posed);
+      }
+      previous = g;
+    }
+    toe_gap(best);
+  }
+  return angles;
+}
+
+}  // namespace occsim::scenes

@@ -1,0 +1,267 @@
+// Interior contact on a single segment against its law (engine/contact.h): the force-deflection
+// curve with hysteresis, damping that ramps in, friction that cannot reverse sliding, contact only
+// from the front of a face, long segments over an edge, closed boxes.
+#include <doctest/doctest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "engine/contact.h"
+#include "engine/self_contact.h"
+#include "tests/test_support.h"
+
+namespace occsim::engine {
+namespace {
+
+constexpr double kDt = 1e-4;
+
+// One free segment of the p50 body (its Hanavan solid, mass and inertia) against surfaces.
+struct Rig {
+  body::BodyModel model = test::composite_model("p50");
+  Articulation a;
+  std::vector<ContactSurface> surfaces;
+  double t = 0;
+  explicit Rig(body::Segment s) : a(single_segment_articulation(model, s)) {}
+  // Adds a surface of one face with the characteristic (0, 0.01, 0.02) m -> (0, 100, 400) N,
+  // unloading at 50 kN/m, no damping, no friction.
+  ContactSurface& add(const ContactFace& f, double depth_m = 0) {
+    ContactSurface s;
+    s.name = "s" + std::to_string(surfaces.size());
+    s.faces = depth_m > 0 ? box_faces(f, depth_m) : std::vector<ContactFace>{f};
+    s.characteristic = {{0, 0.01, 0.02}, {0, 100, 400}, 50000, 0, 0.01, 0};
+    surfaces.push_back(s);
+    return surfaces.back();
+  }
+  double radius() const {
+    return std::get<body::Sphere>(model.segment(body::Segment::r_hand).solid).radius_m;
+  }
+  // Returns the force the surfaces exert on the segment with its centre at p, one step later
+  // than the previous call.
+  Eigen::Vector3d force(Contacts& c, const Eigen::Vector3d& p,
+                        const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
+                        const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+    BodyState s;
+    s.time_s = t;
+    t += kDt;
+    s.links.push_back({R, p, v, Eigen::Vector3d::Zero()});
+    s.joints.resize(1);
+    Loads loads = Loads::zero(1);
+    c.add_loads(s, loads);
+    return loads.force_W_N[0];
+  }
+};
+
+// The plane z = 0 facing up (-z), unbounded or a rectangle of half size h centred at x0.
+ContactFace floor_face(double h = 0, double x0 = 0) {
+  return {Eigen::Vector3d(x0, 0, 0), Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitX(),
+          Eigen::Vector2d(h, h)};
+}
+
+TEST_CASE("contact loads along the force-deflection curve and unloads along the steeper line") {
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face());
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const double r = rig.radius();
+  CHECK(rig.force(c, {0, 0, -r - 0.001}).norm() == 0);
+  // Loading: the curve, pushing the sphere up (-z).
+  CHECK(rig.force(c, {0, 0, -r + 0.005}).z() == doctest::Approx(-50));
+  CHECK(rig.force(c, {0, 0, -r + 0.015}).z() == doctest::Approx(-250));
+  // Unloading from 15 mm at 50 kN/m: 250 - 50000 * 0.002 = 150 N at 13 mm (loading gives 190).
+  CHECK(rig.force(c, {0, 0, -r + 0.013}).z() == doctest::Approx(-150));
+  // Reloading climbs the same line back to the curve.
+  CHECK(rig.force(c, {0, 0, -r + 0.015}).z() == doctest::Approx(-250));
+  // Unloaded past the line's zero (10 mm) the surface no longer pushes.
+  CHECK(rig.force(c, {0, 0, -r + 0.0095}).norm() == 0);
+}
+
+TEST_CASE("contact damping ramps in over the first deflection instead of acting at first touch") {
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face()).characteristic.damping_Ns_per_m = 1000;
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const double r = rig.radius();
+  const Eigen::Vector3d in(0, 0, 7);  // a hand arriving at 7 m/s
+  rig.force(c, {0, 0, -r - 0.001}, in);
+  // 0.7 mm in (one step's travel): elastic 7 N, damping 1000 * 0.07 * 7 = 490 N, not the 7 kN
+  // that full damping from zero penetration would give.
+  CHECK(-rig.force(c, {0, 0, -r + 0.0007}, in).z() == doctest::Approx(7 + 490));
+  // Beyond the 10 mm ramp the damping is complete: 400 N at 20 mm plus 7 kN.
+  CHECK(-rig.force(c, {0, 0, -r + 0.02}, in).z() == doctest::Approx(400 + 7000));
+  // Leaving fast: damping would pull, the force is clamped at zero.
+  CHECK(rig.force(c, {0, 0, -r + 0.019}, {0, 0, -5}).norm() == 0);
+}
+
+TEST_CASE("friction opposes sliding with mu N and cannot reverse a light segment in one step") {
+  Rig rig(body::Segment::r_hand);
+  ContactSurface& s = rig.add(floor_face());
+  s.characteristic.friction_coefficient = 0.5;
+  s.characteristic.deflection_m = {0, 0.01};
+  s.characteristic.force_N = {0, 100000};  // a hard surface: 5 kN at 50 mm
+  s.characteristic.unloading_stiffness_N_per_m = 5e7;
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const double r = rig.radius();
+  const double m = rig.a.links[0].mass_kg;
+  rig.force(c, {0, 0, -r - 0.001});
+  // Sliding fast under 500 N, friction is Coulomb's: mu N against the motion (the 1 mm/s
+  // smoothing leaves 1e-6 of it at 1 m/s).
+  const Eigen::Vector3d fast = rig.force(c, {0, 0, -r + 0.00005}, {1, 0, 0});
+  CHECK(-fast.z() == doctest::Approx(500));
+  CHECK(fast.x() == doctest::Approx(0.5 * fast.z()).epsilon(1e-6));
+  // Under 5 kN, mu N dt / m = 0.5 m/s would reverse a 0.05 m/s slide: friction takes at most
+  // half of the sliding velocity at the contact point in one step.
+  const Eigen::Vector3d slow = rig.force(c, {0, 0, -r + 0.0005}, {0.05, 0, 0});
+  CHECK(-slow.z() == doctest::Approx(5000));
+  CHECK(-slow.x() < 0.5 * -slow.z());
+  // The point of contact lies r below the centre: a force F along -x changes the point's
+  // velocity by F dt (1/m + r^2/I).
+  const double I = rig.a.links[0].principal_inertia_kg_m2.y();
+  const double dv_point = -slow.x() * kDt * (1 / m + r * r / I);
+  CHECK(dv_point == doctest::Approx(kFrictionStepFraction * 0.05));
+}
+
+TEST_CASE("a segment that comes round a panel's edge from behind is not in contact with it") {
+  // The knee bolster case: a shank passing under the panel's lower edge and rising behind it.
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face(0.1));
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  // 30 mm behind the plane and beside the rectangle, sliding in under it in 1 mm steps: the
+  // old model found it 30 mm deep at once.
+  for (double x = 0.25; x > 0; x -= 0.001) {
+    CAPTURE(x);
+    REQUIRE(rig.force(c, {x, 0, 0.03}).norm() == 0);
+  }
+  // Back out in front of the face and pressed in from the front: now it is in contact.
+  const double r = rig.radius();
+  rig.force(c, {0, 0, -r - 0.002});
+  CHECK(rig.force(c, {0, 0, -r + 0.005}).z() == doctest::Approx(-50));
+  CHECK(c.deepest_onset().depth_m <= 0.005);
+}
+
+TEST_CASE("a segment that crosses a panel's plane beside it feels nothing over the panel") {
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face(0.1));
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const double r = rig.radius();
+  rig.force(c, {0.3, 0, -r - 0.01});
+  rig.force(c, {0.3, 0, -r + 0.01});  // through the plane, 0.3 m beside the panel
+  for (double x = 0.3; x > -0.05; x -= 0.001) REQUIRE(rig.force(c, {x, 0, -r + 0.01}).norm() == 0);
+}
+
+TEST_CASE("a contact starts within one step's travel of the face") {
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face(0.2));
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const double r = rig.radius();
+  const double speed = 10;
+  for (double z = -r - 0.01; z < -r + 0.01; z += speed * kDt)
+    rig.force(c, {0, 0, z}, {0, 0, speed});
+  CHECK(c.deepest_onset().depth_m > 0);
+  CHECK(c.deepest_onset().depth_m <= speed * kDt);
+}
+
+TEST_CASE("a long segment keeps its contact while any part of it presses the face") {
+  // A shank lying along x, tilted 5 degrees so that its distal end is deepest, over a support
+  // whose edge passes under it: it slides out along +x in 1 mm steps.
+  constexpr double kTilt = 5 * M_PI / 180;
+  Rig rig(body::Segment::r_shank);
+  rig.add(floor_face(0.3, -0.3));  // the support ends at x = 0
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const body::Frustum& f = std::get<body::Frustum>(rig.model.segment(body::Segment::r_shank).solid);
+  // Shank axis z_S along +x, tilted down toward +x; x_S up.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(-kTilt, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                            (Eigen::Matrix3d() << 0, 0, 1, 0, 1, 0, -1, 0, 0).finished();
+  const double proximal = body::centroid_from_proximal_end_m(f);
+  // The proximal rim (the larger) touches the plane; the tilt puts the distal rim deeper.
+  const double z = -f.proximal_radius_m * std::cos(kTilt) + proximal * std::sin(kTilt) + 0.002;
+  double previous = -1, largest_step = 0, peak = 0;
+  bool lost = false;
+  // Lowered onto the support from 10 mm above it, then slid from the distal end 20 mm inside the
+  // edge to the proximal end 20 mm inside it.
+  const double x0 = -0.02 - (f.length_m - proximal);
+  rig.force(c, {x0, 0, z - 0.01}, Eigen::Vector3d::Zero(), R);
+  for (double x = x0; x < proximal - 0.02; x += 0.001) {
+    const double F = -rig.force(c, {x, 0, z}, Eigen::Vector3d::Zero(), R).z();
+    if (previous >= 0) largest_step = std::max(largest_step, std::abs(F - previous));
+    peak = std::max(peak, F);
+    lost = lost || F <= 0;
+    previous = F;
+  }
+  MESSAGE("peak " << peak << " N, largest change in one 1 mm step " << largest_step << " N");
+  CHECK(!lost);
+  CHECK(peak > 0);
+  // The edge band fades a probe over 10 mm, the probes lie 60 mm apart: a 1 mm move changes the
+  // force by at most a tenth of the deepest probe's, with margin for the tilt.
+  CHECK(largest_step < 0.15 * peak);
+}
+
+TEST_CASE("a closed box pushes a segment out through the face it entered") {
+  // A knee bolster: the front face looks back (-x), 0.1 m deep, 0.3 m high, 0.4 m wide.
+  Rig rig(body::Segment::r_hand);
+  rig.add({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d::UnitZ(),
+           Eigen::Vector2d(0.15, 0.2)},
+          0.1);
+  const std::vector<ContactFace>& faces = rig.surfaces[0].faces;
+  REQUIRE(faces.size() == 6);
+  for (const ContactFace& f : faces) {
+    // Every face looks away from the box's centre at (0.05, 0, 0).
+    CHECK(f.normal_W.dot(f.point_W_m - Eigen::Vector3d(0.05, 0, 0)) > 0);
+  }
+  const double r = rig.radius();
+  SUBCASE("from the front") {
+    Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+    rig.force(c, {-r - 0.001, 0, 0});
+    const Eigen::Vector3d f = rig.force(c, {-r + 0.005, 0, 0});
+    CHECK(f.x() == doctest::Approx(-50));
+    CHECK(std::abs(f.z()) < 1e-9);
+  }
+  SUBCASE("from below") {
+    Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+    rig.force(c, {0.05, 0, 0.15 + r + 0.001});
+    const Eigen::Vector3d f = rig.force(c, {0.05, 0, 0.15 + r - 0.005});
+    CHECK(f.z() == doctest::Approx(50));
+    CHECK(std::abs(f.x()) < 1e-9);
+  }
+}
+
+TEST_CASE("a surface carried by a segment pushes the segment pressing it and itself back equally") {
+  // The abdomen (the lower torso's front face) against a thigh: two free links, the thigh's
+  // solid 5 mm into the face and sliding along it at 1 m/s.
+  body::BodyModel model = test::composite_model("p50");
+  Articulation a = full_body_articulation(model);
+  std::vector<ContactSurface> surfaces = self_contact_surfaces(model, a);
+  REQUIRE(surfaces.size() == 1);
+  const int torso = a.link_of(body::Segment::lower_torso);
+  const int thigh = a.link_of(body::Segment::r_thigh);
+  BodyState s;
+  s.links.assign(a.links.size(), {Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, -5),
+                                  Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  s.joints.resize(a.links.size());
+  // The thigh lies across in front of the torso (its axis along y), its lowest point 5 mm behind
+  // the face x = a of the torso at the origin.
+  const auto& torso_solid =
+      std::get<body::EllipticalCylinder>(model.segment(body::Segment::lower_torso).solid);
+  const auto& thigh_solid = std::get<body::Frustum>(model.segment(body::Segment::r_thigh).solid);
+  s.links[torso].p_WScm_m.setZero();
+  s.links[thigh].R_WS = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const double r = 0.5 * (thigh_solid.proximal_radius_m + thigh_solid.distal_radius_m);
+  s.links[thigh].p_WScm_m = Eigen::Vector3d(torso_solid.semi_axis_x_m + r + 0.02, 0, 0);
+  s.links[thigh].v_WScm_mps = Eigen::Vector3d(0, 0, 1);
+  Contacts c(model, a, surfaces, kDt);
+  Loads loads = Loads::zero(a.links.size());
+  c.add_loads(s, loads);  // in front: no force
+  CHECK(loads.force_W_N[thigh].norm() == 0);
+  s.links[thigh].p_WScm_m.x() -= 0.025 + (thigh_solid.proximal_radius_m - r);
+  loads = Loads::zero(a.links.size());
+  c.add_loads(s, loads);
+  // Pushed out along the face's normal (+x), dragged against its sliding; the carrier takes the
+  // opposite force and moment: the pair is internal, it changes no momentum of the body.
+  CHECK(loads.force_W_N[thigh].x() > 0);
+  CHECK(loads.force_W_N[thigh].z() < 0);
+  CHECK((loads.force_W_N[thigh] + loads.force_W_N[torso]).norm() < 1e-9);
+  const Eigen::Vector3d moment =
+      loads.torque_W_Nm[thigh] + s.links[thigh].p_WScm_m.cross(loads.force_W_N[thigh]) +
+      loads.torque_W_Nm[torso] + s.links[torso].p_WScm_m.cross(loads.force_W_N[torso]);
+  CHECK(moment.norm() < 1e-9);
+}
+
+}  // namespace
+}  // namespace occsim::engine

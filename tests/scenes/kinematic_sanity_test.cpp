@@ -1,0 +1,285 @@
+// Kinematic sanity of every shipped crash scene and of the belted passenger swept over 20-64 km/h
+// with the p5, p50 and p95 subjects: no contact force out of nowhere, joints within their ranges,
+// legs that stay in front of the seat, no chatter, contacts entered from the front, criteria that
+// do not depend on the time step, and the seating each scene describes.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "engine/cfc_filter.h"
+#include "engine/contact.h"
+#include "engine/crash_report.h"
+#include "engine/joint_angles.h"
+#include "engine/seated_pose.h"
+#include "scenes/assembly.h"
+#include "scenes/scene_file.h"
+
+namespace occsim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// One run of a scene, kept with its assembly (for its contacts and body) and its scene.
+struct Case {
+  std::string label;
+  scenes::Scene scene;
+  std::unique_ptr<scenes::Assembly> assembly;
+  engine::RunResult result;
+  std::map<std::string, double> summary;
+  const engine::Contacts* contacts = nullptr;
+  std::vector<double> column(const std::string& name) const {
+    return result.channels.column_values(name);
+  }
+};
+
+std::unique_ptr<Case> run_case(const std::string& file, const std::vector<std::string>& sets) {
+  auto c = std::make_unique<Case>();
+  c->label = file;
+  for (const std::string& s : sets) c->label += " --set " + s;
+  c->scene = scenes::read_scene_file(std::string(OCCSIM_SOURCE_DIR) + "/" + file, sets);
+  c->assembly = scenes::assemble(c->scene);
+  c->result = engine::simulate(*c->assembly->world, c->assembly->elements, c->assembly->settings);
+  for (const engine::SummaryValue& v : engine::add_crash_channels(c->result.channels))
+    if (v.value) c->summary[v.name] = *v.value;
+  for (const auto& e : c->assembly->elements)
+    if (const auto* k = dynamic_cast<const engine::Contacts*>(e.get())) c->contacts = k;
+  return c;
+}
+
+const char* const kSceneFiles[] = {"scenes/frontal_belted.toml", "scenes/frontal_unbelted.toml",
+                                   "scenes/sled_rigid_seat_belted.toml"};
+
+// Every shipped crash scene and the belted speed sweep, each run once for all the checks. The
+// subjects sit where frontal_belted.toml's comment seats them on the seat track (as test
+// procedures do: a p5 forward, a p95 rearward).
+const std::vector<std::unique_ptr<Case>>& all_cases() {
+  static const std::vector<std::unique_ptr<Case>> cases = [] {
+    std::vector<std::unique_ptr<Case>> out;
+    for (const char* f : kSceneFiles) out.push_back(run_case(f, {}));
+    const std::pair<const char*, const char*> subjects[] = {
+        {"p5", "0.06"}, {"p50", "0.0"}, {"p95", "-0.04"}};
+    for (const char* speed : {"20", "40", "56", "64"})
+      for (const auto& [subject, track] : subjects)
+        out.push_back(run_case(
+            "scenes/frontal_belted.toml",
+            {std::string("pulse.speed_kmh=") + speed, std::string("occupant.subject=") + subject,
+             std::string("occupant.seat_track_m=") + track}));
+    return out;
+  }();
+  return cases;
+}
+
+bool belted(const Case& c) { return !c.scene.belts.empty(); }
+
+// Returns the largest head-on-T1 flexion (deg) of the NBDL 15 g volunteers: head minus T1
+// rotation, over every test and instant of the records shipped in assets/validation/nbdl.
+double nbdl_largest_neck_flexion_deg() {
+  auto read = [](const std::string& name) {
+    std::ifstream in(std::string(OCCSIM_SOURCE_DIR) + "/assets/validation/nbdl/" + name);
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    std::getline(in, line);  // header: time_s, test_1635, ...
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream cells(line);
+      std::string cell;
+      while (std::getline(cells, cell, ',')) row.push_back(cell.empty() ? NAN : std::stod(cell));
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  const auto head = read("head_y_rotation_deg.csv");
+  const auto t1 = read("t1_y_rotation_deg.csv");
+  double largest = 0;
+  for (std::size_t i = 0; i < std::min(head.size(), t1.size()); ++i)
+    for (std::size_t j = 1; j < std::min(head[i].size(), t1[i].size()); ++j)
+      if (std::isfinite(head[i][j] - t1[i][j])) largest = std::max(largest, head[i][j] - t1[i][j]);
+  return largest;
+}
+
+TEST_CASE("no contact force rises by more than 2 kN within one step") {
+  for (const auto& c : all_cases()) {
+    CAPTURE(c->label);
+    // Sampled at 10 kHz with a 1e-4 s step: consecutive samples are consecutive steps.
+    REQUIRE(c->scene.sim.sample_rate_hz * c->scene.sim.time_step_s == doctest::Approx(1));
+    double largest = 0;
+    std::string where;
+    for (const std::string& name : c->result.channels.names) {
+      if (name.rfind("contact_", 0) != 0) continue;
+      const std::vector<double> f = c->column(name);
+      for (std::size_t i = 1; i < f.size(); ++i)
+        if (f[i] - f[i - 1] > largest) largest = f[i] - f[i - 1], where = name;
+    }
+    MESSAGE(c->label << ": largest rise " << largest << " N in one step (" << where << ")");
+    // The bound: a 0.1 ms step of any contact is at most 2 kN (the landed program's edge
+    // entries made 23-83 kN in one step).
+    CHECK(largest <= 2000);
+  }
+}
+
+TEST_CASE("every joint stays within its range of motion plus 15 degrees") {
+  // A human neck goes further: the NBDL volunteers flexed their heads on T1 up to 83 degrees at
+  // only 15 g (2 of the 7 beyond 60 + 15); the neck's flexion is held to that instead.
+  const double neck_flexion_bound_deg = nbdl_largest_neck_flexion_deg();
+  CHECK(neck_flexion_bound_deg == doctest::Approx(83).epsilon(0.01));
+  for (const auto& c : all_cases()) {
+    CAPTURE(c->label);
+    for (body::Joint j : body::all_joints()) {
+      const engine::JointResistance& r = c->scene.joints[body::index_of(j)];
+      for (int axis = 0; axis < 3; ++axis) {
+        const std::string name =
+            std::string(body::name_of(j)) + "_" + engine::anatomical_axis_name(axis) + "_deg";
+        const std::vector<double> a = c->column(name);
+        const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
+        const double min_deg = r.axes[axis].min_rad * kRadToDeg - 15;
+        double max_deg = r.axes[axis].max_rad * kRadToDeg + 15;
+        if (j == body::Joint::neck && axis == engine::kFlexion) max_deg = neck_flexion_bound_deg;
+        CAPTURE(name);
+        CHECK(*lo >= min_deg);
+        CHECK(*hi <= max_deg);
+      }
+    }
+  }
+}
+
+TEST_CASE("no knee ends more than 50 mm rearward of where it started: the legs stay in front") {
+  for (const auto& c : all_cases()) {
+    CAPTURE(c->label);
+    for (const char* knee : {"r_knee", "l_knee"}) {
+      CAPTURE(knee);
+      const double x = c->column(std::string(knee) + "_x_m").back();
+      if (belted(*c)) {
+        // Belted, the occupant ends in its rebound, pressed back into the seat: the knee is held
+        // to where it started relative to the pelvis (H-point), which legs thrown up or folded
+        // under the seat leave far behind (the landed program's knee ended 388 mm back).
+        CHECK(x - c->column("h_point_x_m").back() >= -0.05);
+      } else {
+        // Unbelted, the whole body flies back off the panel with its legs straightening: no knee
+        // may end under the seat, behind the cushion's front edge and below its surface.
+        const engine::ContactFace* found = nullptr;
+        for (const engine::ContactSurface& surface : c->contacts->surfaces())
+          if (surface.name == c->scene.occupant.seat_cushion) found = &surface.faces.front();
+        REQUIRE(found != nullptr);
+        const engine::ContactFace& cushion = *found;
+        const Eigen::Vector3d edge_W =
+            cushion.point_W_m +
+            cushion.half_size_m.x() * cushion.u_W.x() / std::abs(cushion.u_W.x()) * cushion.u_W;
+        const engine::SeatedPose p =
+            engine::seated_pose(c->assembly->model, c->assembly->articulation,
+                                c->result.start_state, c->contacts->surfaces());
+        const int side = std::string(knee) == "r_knee" ? 0 : 1;
+        const Eigen::Vector3d end_W =
+            p.knee_W_m[side] + Eigen::Vector3d(x, c->column(std::string(knee) + "_y_m").back(),
+                                               c->column(std::string(knee) + "_z_m").back());
+        const bool behind_edge = end_W.x() < edge_W.x();
+        const bool below_surface = cushion.normal_W.dot(end_W - cushion.point_W_m) < 0;
+        CHECK_FALSE((behind_edge && below_surface));
+      }
+    }
+  }
+}
+
+TEST_CASE(
+    "the pelvis shows no contact chatter: its CFC 1000 peak is at most 1.5 times its CFC 180") {
+  for (const auto& c : all_cases()) {
+    CAPTURE(c->label);
+    const double T = c->scene.sim.time_step_s;
+    std::vector<double> axes[3];
+    const char* names[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i)
+      axes[i] = engine::cfc_filter(c->column(std::string("pelvis_a") + names[i] + "_unfiltered_g"),
+                                   T, 180);
+    double cfc180 = 0;
+    for (std::size_t k = 0; k < axes[0].size(); ++k)
+      cfc180 = std::max(cfc180, std::sqrt(axes[0][k] * axes[0][k] + axes[1][k] * axes[1][k] +
+                                          axes[2][k] * axes[2][k]));
+    const double cfc1000 = c->summary.at("pelvis_peak_g");
+    MESSAGE(c->label << ": pelvis " << cfc1000 << " g at CFC 1000, " << cfc180 << " g at CFC 180");
+    // The landed program's edge entries gave 62 g against 31 g in the sled; a smooth pelvis
+    // response has little content between 300 and 1650 Hz.
+    CHECK(cfc1000 <= 1.5 * cfc180);
+  }
+}
+
+TEST_CASE("every contact starts at the face it meets, from its front") {
+  for (const auto& c : all_cases()) {
+    CAPTURE(c->label);
+    REQUIRE(c->contacts != nullptr);
+    // Nothing starts inside a surface (a segment there is behind its faces, not in contact).
+    CHECK(c->contacts->start_penetrations().empty());
+    // A contact entered from the front starts within one step's travel of the face: at most the
+    // fastest point of a segment (its centre's speed plus its spin times the 0.3 m a segment's
+    // surface lies from its centre at most) times the step.
+    double speed = 0, spin = 0;
+    for (body::Segment s : body::all_segments()) {
+      const std::string n(body::name_of(s));
+      const std::vector<double> vx = c->column(n + "_vx_mps"), vy = c->column(n + "_vy_mps"),
+                                vz = c->column(n + "_vz_mps"), wx = c->column(n + "_wx_rad_s"),
+                                wy = c->column(n + "_wy_rad_s"), wz = c->column(n + "_wz_rad_s");
+      for (std::size_t i = 0; i < vx.size(); ++i) {
+        speed = std::max(speed, std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]));
+        spin = std::max(spin, std::sqrt(wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]));
+      }
+    }
+    const double one_step_m = (speed + 0.3 * spin) * c->scene.sim.time_step_s;
+    MESSAGE(c->label << ": deepest onset " << 1e3 * c->contacts->deepest_onset().depth_m
+                     << " mm, one step's travel " << 1e3 * one_step_m << " mm");
+    CHECK(c->contacts->deepest_onset().depth_m <= one_step_m);
+  }
+}
+
+TEST_CASE("halving the time step changes the criteria by less than 5 %") {
+  // 1e-4 s is the step the crash scenes need: at 5e-5 s every criterion below moves by less
+  // than the 5 % (by 1.5 % at most when this was written).
+  for (const char* file : kSceneFiles) {
+    const std::unique_ptr<Case> coarse = run_case(file, {});
+    const std::unique_ptr<Case> fine =
+        run_case(file, {"sim.time_step_s=5e-5", "sim.sample_rate_hz=20000"});
+    for (const char* k :
+         {"hic15", "chest_3ms_g", "head_excursion_x_mm", "shoulder_belt_upper_peak_kN",
+          "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN", "lap_belt_inboard_peak_kN"}) {
+      if (!coarse->summary.count(k)) continue;
+      const std::string key(k);
+      CAPTURE(file);
+      CAPTURE(key);
+      CHECK(fine->summary.at(k) == doctest::Approx(coarse->summary.at(k)).epsilon(0.05));
+    }
+  }
+}
+
+// Returns the seated pose of a case at t = 0.
+engine::SeatedPose seated(const Case& c) {
+  return engine::seated_pose(c.assembly->model, c.assembly->articulation, c.result.start_state,
+                             c.contacts->surfaces());
+}
+
+double gap_mm(const engine::SeatedPose& p, const std::string& surface) {
+  for (const engine::SurfaceClearance& c : p.clearances)
+    if (c.surface == surface) return 1e3 * c.clearance_m;
+  return INFINITY;
+}
+
+TEST_CASE("the settled passenger sits as the scene describes it: heels down, feet on the toe pan") {
+  const Case& belted = *all_cases().front();
+  const engine::SeatedPose p = seated(belted);
+  // Resting on them: within a few millimetres of the floor and the toe pan (pressed in by the
+  // legs' weight on 100-200 kN/m carpet, or just touching).
+  CHECK(std::abs(gap_mm(p, "floor")) < 5);
+  CHECK(std::abs(gap_mm(p, "toe_pan")) < 5);
+  CHECK(gap_mm(p, "seat_back") < 5);
+  // The knee bolster some 50 mm ahead of the knees' fronts (the shanks' top rims), near enough
+  // for the knees to meet it.
+  CHECK(gap_mm(p, "knee_bolster") > 40);
+  CHECK(gap_mm(p, "knee_bolster") < 80);
+  const Case& sled = *all_cases()[2];
+  // The sled's comment: knee supports 60 mm ahead of the knees.
+  CHECK(gap_mm(seated(sled), "knee_support") == doctest::Approx(60).epsilon(0.15));
+}
+
+}  // namespace
+}  // namespace occsim
