@@ -50,6 +50,7 @@ find_package(PNG REQUIRED)
 find_package(assimp 5.2 REQUIRED)
 find_package(Threads REQUIRED)
 
+add_subdirectory(io)
 add_subdirectory(body)
 add_subdirectory(engine)
 add_subdirectory(scenes)

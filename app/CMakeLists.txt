@@ -8,9 +8,11 @@ add_library(occsim_app
   channels_csv.cpp
   child_process.cpp
   cli.cpp
+  failure_report.cpp
   guide_report.cpp
   interrupt.cpp
   number_format.cpp
+  output_memory.cpp
   plot.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp
   run_command.cpp
@@ -24,8 +26,12 @@ add_library(occsim_app
   subject_loader.cpp
 )
 target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(occsim_app PUBLIC occsim_scenes occsim_body occsim_render
+target_link_libraries(occsim_app PUBLIC occsim_io occsim_scenes occsim_body occsim_render
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json occsim_warnings)
+
+# The readers of states.csv and sweep.plan are parsers the fuzz targets reach.
+set_source_files_properties(states_file.cpp sweep_plan.cpp PROPERTIES COMPILE_OPTIONS
+                            "${OCCSIM_FUZZ_COVERAGE}")
 
 add_executable(occsim main.cpp)
 target_link_libraries(occsim PRIVATE occsim_app occsim_warnings)

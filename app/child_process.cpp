@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 
@@ -28,6 +29,7 @@ pid_t start_program(std::vector<std::string> args, const std::string& stdout_pat
   pid_t pid = 0;
   const int r = posix_spawnp(&pid, argv[0], &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
+  if (r != 0) errno = r;
   return r == 0 ? pid : -1;
 }
 

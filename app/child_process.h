@@ -10,8 +10,8 @@
 namespace occsim::app {
 
 // Starts args[0] (a path, or a name looked up on PATH) with the arguments, its stdout written to
-// stdout_path and its stderr to stderr_path (empty: inherited); returns its process id, or -1 if
-// it cannot be started.
+// stdout_path and its stderr to stderr_path (empty: inherited); returns its process id, or -1
+// with errno set to the reason if it cannot be started (or an output file cannot be opened).
 pid_t start_program(std::vector<std::string> args, const std::string& stdout_path = "",
                     const std::string& stderr_path = "");
 

@@ -5,8 +5,8 @@
 
 #include "app/body_report.h"
 #include "app/exit_codes.h"
+#include "app/failure_report.h"
 #include "app/guide_report.h"
-#include "app/interrupt.h"
 #include "app/plot.h"
 #include "app/run_command.h"
 #include "app/subject_loader.h"
@@ -217,12 +217,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (postures->parsed()) result = run_postures();
     out << result;
     return kExitOk;
-  } catch (const scenes::InputError& e) {
-    err << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const Interrupted& e) {
-    err << "occsim: " << e.what() << ": unfinished outputs removed, earlier results untouched\n";
-    return 128 + e.signal();
+  } catch (...) {
+    return report_failure(std::current_exception(), err);
   }
 }
 

@@ -1,10 +1,28 @@
-// occsim: the command-line front end. All logic lives in cli.cpp so that tests can run it.
+// occsim: the command-line front end. All logic lives in cli.cpp so that tests can run it; here
+// are the process-wide settings and the last-resort handlers, so that no exception ever leaves
+// main and a failure to write standard output is an error too (occsim guide > /dev/full).
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 
 #include "app/cli.h"
+#include "app/exit_codes.h"
+#include "app/failure_report.h"
 #include "app/interrupt.h"
+#include "io/output_file.h"
 
 int main(int argc, char** argv) {
+  occsim::app::install_last_resort_handler();
   occsim::app::install_interrupt_handlers();
-  return occsim::app::run(argc, argv, std::cout, std::cerr);
+  occsim::io::fail_writes_past_file_size_limit();
+  try {
+    const int code = occsim::app::run(argc, argv, std::cout, std::cerr);
+    if (!std::cout.flush()) {
+      std::cerr << "occsim: standard output: cannot write: " << std::strerror(errno) << '\n';
+      return occsim::app::kExitOutputFailed;
+    }
+    return code;
+  } catch (...) {
+    return occsim::app::report_failure(std::current_exception(), std::cerr);
+  }
 }

@@ -1,13 +1,16 @@
 #include "app/plot.h"
 
 #include "app/child_process.h"
+#include "app/exit_codes.h"
 #include "app/plot_script.h"
+#include "io/input_file.h"
+#include "io/output_file.h"
 #include "scenes/input_error.h"
 
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace occsim::app {
@@ -25,16 +28,17 @@ bool plotting_available() {
 bool make_plots(const std::string& kind, const std::string& dir, std::ostream& err) {
   const std::filesystem::path script = std::filesystem::path(dir) / ".occsim_plot.py";
   const std::filesystem::path log = std::filesystem::path(dir) / ".occsim_plot.log";
-  std::ofstream(script) << kPlotScript;
+  io::write_file(script, kPlotScript);
   const int code = run_program({kPython, script.string(), kind, dir}, "/dev/null", log.string());
-  std::filesystem::remove(script);
+  std::error_code ignored;
+  std::filesystem::remove(script, ignored);
   if (code != 0) {
-    std::ifstream in(log);
+    std::istringstream in(io::read_own_file(log.string()).value_or(""));
     std::string last, line;
     while (std::getline(in, line)) last = line;
     err << "occsim: plots failed: " << last << '\n';
   }
-  std::filesystem::remove(log);
+  std::filesystem::remove(log, ignored);
   return code == 0;
 }
 
@@ -50,11 +54,11 @@ int plot_directory(const std::string& dir, std::ostream& out, std::ostream& err)
   if (!plotting_available()) {
     err << "occsim: no plots: " << kPython
         << " cannot import matplotlib (apt-get install python3-matplotlib)\n";
-    return 1;
+    return kExitNoPlots;
   }
-  if (!make_plots(kind, dir, err)) return 1;
+  if (!make_plots(kind, dir, err)) return kExitNoPlots;
   out << (d / "plots").string() << ": " << kind << " plots\n";
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace occsim::app

@@ -3,13 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/channels_csv.h"
 #include "app/exit_codes.h"
 #include "app/interrupt.h"
+#include "app/output_memory.h"
 #include "app/plot.h"
 #include "app/run_directory.h"
 #include "app/run_log.h"
@@ -19,6 +19,7 @@
 #include "body/hanavan_design.h"
 #include "engine/crash_report.h"
 #include "engine/run_summary.h"
+#include "io/output_error.h"
 #include "render/gltf_export.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
@@ -54,7 +55,11 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       scenes::occupant_anthropometry(scene.occupant, scene.file);
   for (const scenes::Diagnostic& w : subject.warnings) err << w.to_string() << '\n';
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
+  check_outputs_fit(scene, estimate_outputs(*a, scene.output.crash), memory_limit_bytes());
 
+  // The run's folder is made before simulating, so that one that cannot be written fails now,
+  // not after the simulation.
+  RunDirectory dir(o.out_dir.empty() ? "runs/" + scene.name : o.out_dir);
   const auto start = std::chrono::steady_clock::now();
   a->settings.stop_requested = interrupt_requested;
   engine::RunResult run = engine::simulate(*a->world, a->elements, a->settings);
@@ -67,13 +72,17 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  RunDirectory dir(o.out_dir.empty() ? "runs/" + scene.name : o.out_dir);
   dir.write("states.csv", states_csv(a->articulation, run.poses));
   int frames = 0;
-  if (o.render && scene.render.enabled)
-    frames = render_frames(scene, mesh_assets, a->model, a->articulation, run.poses,
-                           (dir.temporary_path() / "frames").string(), scene.render.width,
-                           scene.render.height, scene.render.camera);
+  if (o.render && scene.render.enabled) {
+    try {
+      frames = render_frames(scene, mesh_assets, a->model, a->articulation, run.poses,
+                             (dir.temporary_path() / "frames").string(), scene.render.width,
+                             scene.render.height, scene.render.camera);
+    } catch (const io::OutputError& e) {
+      throw dir.shown_as_final(e);
+    }
+  }
   dir.write("channels.csv", channels_csv(run.channels));
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
@@ -168,11 +177,18 @@ int render_run(const RenderOptions& o, std::ostream& out, std::ostream& err) {
       kept.push_back(poses[i]);
     poses = std::move(kept);
   }
+  const std::vector<render::Mesh> mesh_assets = load_scene_meshes(scene);
   RunDirectory frames_dir(dir / "frames");
-  const int frames = render_frames(
-      scene, load_scene_meshes(scene), model, a, poses, frames_dir.temporary_path().string(),
-      o.width > 0 ? o.width : scene.render.width, o.height > 0 ? o.height : scene.render.height,
-      o.camera.empty() ? scene.render.camera : o.camera);
+  int frames = 0;
+  try {
+    frames = render_frames(scene, mesh_assets, model, a, poses,
+                           frames_dir.temporary_path().string(),
+                           o.width > 0 ? o.width : scene.render.width,
+                           o.height > 0 ? o.height : scene.render.height,
+                           o.camera.empty() ? scene.render.camera : o.camera);
+  } catch (const io::OutputError& e) {
+    throw frames_dir.shown_as_final(e);
+  }
   frames_dir.commit();
   out << frames_dir.final_path().string() << ": " << frames << " frames\n";
   if (o.video) write_video(dir.string(), err);

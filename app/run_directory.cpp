@@ -4,8 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <fstream>
-#include <stdexcept>
+
+#include "io/output_file.h"
 
 namespace occsim::app {
 namespace {
@@ -38,8 +38,13 @@ RunDirectory::RunDirectory(std::filesystem::path final_path) : final_(std::move(
   remove_abandoned_siblings(final_);
   temporary_ = final_;
   temporary_ += ".partial-" + std::to_string(::getpid());
-  std::filesystem::remove_all(temporary_);
-  std::filesystem::create_directories(temporary_);
+  std::error_code ignored;
+  std::filesystem::remove_all(temporary_, ignored);
+  try {
+    io::create_folders(temporary_);
+  } catch (const io::OutputError& e) {
+    throw shown_as_final(e);
+  }
 }
 
 RunDirectory::~RunDirectory() {
@@ -49,22 +54,36 @@ RunDirectory::~RunDirectory() {
 }
 
 void RunDirectory::write(const std::string& name, const std::string& contents) {
-  std::ofstream out(temporary_ / name, std::ios::binary);
-  out << contents;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + (temporary_ / name).string());
+  try {
+    io::write_file(temporary_ / name, contents);
+  } catch (const io::OutputError& e) {
+    throw shown_as_final(e);
+  }
+}
+
+io::OutputError RunDirectory::shown_as_final(const io::OutputError& e) const {
+  const std::string temporary = temporary_.string();
+  std::string path = e.path();
+  if (path.rfind(temporary, 0) == 0) path = final_.string() + path.substr(temporary.size());
+  return io::OutputError(path, e.action(), e.reason());
 }
 
 void RunDirectory::commit() {
   // The previous run, if any, is moved aside first so that the final name is taken over by a
-  // complete folder in one rename.
+  // complete folder in one rename; if that rename fails the previous run is put back.
   std::filesystem::path previous = final_;
   previous += ".previous-" + std::to_string(::getpid());
-  const bool had_previous = std::filesystem::exists(final_);
-  if (had_previous) std::filesystem::rename(final_, previous);
-  std::filesystem::rename(temporary_, final_);
+  std::error_code ignored;
+  const bool had_previous = std::filesystem::exists(final_, ignored);
+  if (had_previous) io::rename_path(final_, previous);
+  try {
+    io::rename_path(temporary_, final_);
+  } catch (const io::OutputError& e) {
+    if (had_previous) std::filesystem::rename(previous, final_, ignored);
+    throw io::OutputError(final_.string(), "put the finished run in place", e.reason());
+  }
   committed_ = true;
-  if (had_previous) std::filesystem::remove_all(previous);
+  if (had_previous) std::filesystem::remove_all(previous, ignored);
 }
 
 }  // namespace occsim::app

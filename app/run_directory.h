@@ -1,25 +1,33 @@
 // A run directory written atomically: files go to a temporary sibling folder that is renamed
 // to the final name only when every file is complete, so an interrupted run never leaves a
 // folder that looks finished. The temporary folder is removed when the run unwinds (an error,
-// SIGINT, SIGTERM); one left by a run killed outright is removed by the next run to that name.
+// SIGINT, SIGTERM, a file that cannot be written); one left by a run killed outright is removed
+// by the next run to that name. An earlier run's folder is replaced only by a complete one: if
+// the final rename fails, it is put back. File-system failures throw io::OutputError naming the
+// final path (FINAL/channels.csv, not the temporary folder's).
 #pragma once
 
 #include <filesystem>
 #include <string>
 
+#include "io/output_error.h"
+
 namespace occsim::app {
 
 class RunDirectory {
  public:
-  // Prepares a temporary folder next to `final_path` (its parent is created if needed).
+  // Prepares a temporary folder next to `final_path` (its parent is created if needed); throws
+  // io::OutputError.
   explicit RunDirectory(std::filesystem::path final_path);
   // Removes the temporary folder unless commit() ran.
   ~RunDirectory();
   RunDirectory(const RunDirectory&) = delete;
   RunDirectory& operator=(const RunDirectory&) = delete;
 
-  // Writes a file into the temporary folder.
+  // Writes a file into the temporary folder; throws io::OutputError.
   void write(const std::string& name, const std::string& contents);
+  // Returns `e` (thrown for a path in the temporary folder) naming the path in the final folder.
+  io::OutputError shown_as_final(const io::OutputError& e) const;
   // Replaces final_path (an earlier run's folder, if any) with the temporary folder.
   void commit();
   // Returns the temporary folder being written.

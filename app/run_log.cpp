@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "app/output_memory.h"
 #include "engine/contact.h"
 #include "engine/seated_pose.h"
 
@@ -61,6 +62,9 @@ std::string run_log(const std::string& scene_path, const std::vector<std::string
       << 1e6 * wall_s /
              static_cast<double>(std::max(1L, run.statistics.steps + run.statistics.settle_steps))
       << " us per step, settling included)\n";
+  log << "outputs in memory: about "
+      << bytes_text(estimate_outputs(a, scene.output.crash).bytes) << " (estimated before the run, "
+      << "against " << bytes_text(memory_limit_bytes()) << " this process may use)\n";
   if (contacts)
     for (const engine::Contacts::StartPenetration& p : contacts->start_penetrations())
       log << "warning: " << body::name_of(a.articulation.links[p.link].segment) << " started "

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/interrupt.h"
+#include "io/output_file.h"
 #include "render/mesh_file.h"
 #include "render/png_writer.h"
 #include "scenes/assembly.h"
@@ -184,7 +185,7 @@ int render_frames(const scenes::Scene& scene, const std::vector<render::Mesh>& m
                   const std::vector<engine::PoseFrame>& poses, const std::string& dir, int width,
                   int height, const std::string& camera) {
   if (poses.empty()) return 0;
-  std::filesystem::create_directories(dir);
+  io::create_folders(dir);
   RunPainter painter(scene, mesh_assets, model, a, poses.front(), width, height, camera);
   render::PngWriter writer;
   for (std::size_t i = 0; i < poses.size(); ++i) {

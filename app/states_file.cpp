@@ -1,12 +1,18 @@
 #include "app/states_file.h"
 
 #include <charconv>
+#include <cmath>
 #include <sstream>
 
 #include "scenes/input_error.h"
+#include "scenes/toml_reader.h"
 
 namespace occsim::app {
 namespace {
+
+// occsim writes shortest round-trip doubles, so a written orientation has norm 1 to about 1e-15;
+// 1e-3 also admits one edited by hand to 4 digits, and refuses a zero or unnormalized one.
+constexpr double kQuaternionNormTolerance = 1e-3;
 
 constexpr const char* kPoseColumns[] = {"px_m", "py_m", "pz_m", "qw", "qx", "qy", "qz"};
 
@@ -77,6 +83,13 @@ std::vector<engine::PoseFrame> read_states_csv(const std::string& text, const st
     if (v.size() != 1 + 7 * order.size())
       fail(std::to_string(v.size()) + " values (allowed: " + std::to_string(1 + 7 * order.size()) +
            ")");
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i]))
+        fail("value " + std::to_string(i + 1) + " is " + scenes::number_text(v[i]) +
+             " (allowed: finite numbers, as occsim run writes)");
+    if (!poses.empty() && !(v[0] > poses.back().time_s))
+      fail("time " + scenes::number_text(v[0]) + " s does not follow " +
+           scenes::number_text(poses.back().time_s) + " s (allowed: increasing times)");
     engine::PoseFrame f;
     f.time_s = v[0];
     f.p_WScm_m.resize(a.links.size());
@@ -84,7 +97,11 @@ std::vector<engine::PoseFrame> read_states_csv(const std::string& text, const st
     for (std::size_t i = 0; i < order.size(); ++i) {
       const double* s = &v[1 + 7 * i];
       f.p_WScm_m[order[i]] = Eigen::Vector3d(s[0], s[1], s[2]);
-      f.q_WS[order[i]] = Eigen::Quaterniond(s[3], s[4], s[5], s[6]).normalized();
+      const Eigen::Quaterniond q(s[3], s[4], s[5], s[6]);
+      if (std::abs(q.norm() - 1) > kQuaternionNormTolerance)
+        fail(std::string(body::name_of(a.links[order[i]].segment)) + " orientation has norm " +
+             scenes::number_text(q.norm()) + " (allowed: a unit quaternion)");
+      f.q_WS[order[i]] = q.normalized();
     }
     poses.push_back(std::move(f));
   }

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -20,24 +19,19 @@
 #include "app/plot.h"
 #include "app/sweep_mpi.h"
 #include "app/sweep_plan.h"
+#include "io/input_file.h"
+#include "io/output_error.h"
+#include "io/output_file.h"
 #include "scenes/input_error.h"
 #include "scenes/scene_file.h"
-#include "scenes/text_file.h"
 
 namespace occsim::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_file(const fs::path& p) { return scenes::read_text_file(p.string()).value_or(""); }
-
-// Writes a file through a temporary name, so that it is either absent or complete.
-void write_atomically(const fs::path& p, const std::string& text) {
-  fs::path partial = p;
-  partial += ".partial-" + std::to_string(::getpid());
-  std::ofstream(partial, std::ios::binary) << text;
-  fs::rename(partial, p);
-}
+// Returns the contents of a file the sweep or its cases wrote (empty if there is none).
+std::string read_file(const fs::path& p) { return io::read_own_file(p.string()).value_or(""); }
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -139,21 +133,29 @@ pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir,
     args.push_back("--set");
     args.push_back(s);
   }
-  const pid_t pid =
-      start_program(std::move(args), "/dev/null", (dir / "cases" / (c.id + ".log")).string());
-  if (pid < 0) throw std::runtime_error("cannot start occsim run for case " + c.id);
+  const std::string log = (dir / "cases" / (c.id + ".log")).string();
+  const pid_t pid = start_program(std::move(args), "/dev/null", log);
+  // The program is this one (/proc/self/exe): what fails is opening the case's log.
+  if (pid < 0) throw io::OutputError(log, "start the case with this log", io::last_os_error());
   return pid;
 }
 
+// How a case ended.
+enum class CaseOutcome {
+  kComplete,      // ran to its end (exit 0)
+  kFailed,        // unstable (its folder is written), bad input for that value, or killed
+  kOutputFailed,  // could not write its outputs (exit kExitOutputFailed): nor will the next cases
+};
+
 // Records the outcome of a finished child (a failure note for cases that wrote no run folder);
-// returns true if the case ran to its end (an unstable one wrote its folder but failed).
-bool record(const SweepCase& c, const fs::path& dir, int status) {
+// returns how it ended.
+CaseOutcome record(const SweepCase& c, const fs::path& dir, int status) {
   const fs::path failed = dir / "cases" / (c.id + ".failed");
   const fs::path log = dir / "cases" / (c.id + ".log");
   if (WIFEXITED(status) &&
       (WEXITSTATUS(status) == kExitOk || WEXITSTATUS(status) == kExitUnstable)) {
     fs::remove(failed);
-    return WEXITSTATUS(status) == kExitOk;
+    return WEXITSTATUS(status) == kExitOk ? CaseOutcome::kComplete : CaseOutcome::kFailed;
   }
   std::string reason;
   if (WIFSIGNALED(status)) {
@@ -163,29 +165,55 @@ bool record(const SweepCase& c, const fs::path& dir, int status) {
     std::getline(in, reason);
     if (reason.empty()) reason = "occsim run exited with " + std::to_string(WEXITSTATUS(status));
   }
-  write_atomically(failed, reason);
-  return false;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutputFailed) return CaseOutcome::kOutputFailed;
+  io::write_file(failed, reason);
+  return CaseOutcome::kFailed;
 }
 
-// Stops the running cases (SIGTERM: each removes its unfinished folder) and waits for them, then
-// throws Interrupted; the cases complete so far stay, and rerunning the sweep finishes it.
-[[noreturn]] void stop_cases(const std::vector<Child>& running, std::ostream& err) {
+// Returns the first line a case's run wrote to its log.
+std::string first_log_line(const SweepCase& c, const fs::path& dir) {
+  std::istringstream in(read_file(dir / "cases" / (c.id + ".log")));
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// Stops the running cases (SIGTERM: each removes its unfinished folder) and waits for them.
+void end_cases(const std::vector<Child>& running) {
   for (const Child& c : running) ::kill(c.pid, SIGTERM);
   for (const Child& c : running) ::waitpid(c.pid, nullptr, 0);
+}
+
+// Stops the running cases and throws Interrupted; the cases complete so far stay, and rerunning
+// the sweep finishes it.
+[[noreturn]] void stop_cases(const std::vector<Child>& running, std::ostream& err) {
+  end_cases(running);
   err << "\noccsim sweep: stopped " << running.size()
       << " running cases; rerun the same command to finish the sweep\n";
   throw Interrupted(interrupt_signal());
 }
 
+// Reports, in one line, a case that could not write its outputs (the sweep stops: the cases
+// after it would fail alike); returns kExitOutputFailed.
+int output_failed(const SweepCase& c, const fs::path& dir, std::ostream& err) {
+  std::string reason = first_log_line(c, dir);  // "occsim: PATH: cannot ...; unfinished ..."
+  if (reason.rfind("occsim: ", 0) == 0) reason.erase(0, 8);
+  reason = reason.substr(0, reason.find("; "));
+  err << "occsim sweep: case " << c.id << ": " << reason
+      << "; sweep stopped, complete cases kept (rerun the same command to finish it)\n";
+  return kExitOutputFailed;
+}
+
 // Runs one case to completion in a child process and records its outcome; on SIGINT or
 // SIGTERM stops it and throws Interrupted.
-void run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
-              std::ostream& err) {
+// Returns how it ended.
+CaseOutcome run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
+                     std::ostream& err) {
   const std::vector<Child> child = {{spawn_case(plan, c, dir, render), 0}};
   int status = 0;
   while (::waitpid(child.front().pid, &status, 0) < 0)
     if (interrupt_requested()) stop_cases(child, err);
-  record(c, dir, status);
+  return record(c, dir, status);
 }
 
 std::string duration(double s) {
@@ -200,7 +228,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   if (!o.merge_dir.empty()) {
     const fs::path dir(o.merge_dir);
     const SweepPlan plan = parse_plan(read_file(dir / "sweep.plan"), (dir / "sweep.plan").string());
-    write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
+    io::write_file(dir / "sweep.csv", sweep_table(plan, dir));
     if (o.plot && plotting_available()) make_plots("sweep", dir.string(), err);
     out << (dir / "sweep.csv").string() << ": " << plan.cases().size() << " cases\n";
     return kExitOk;
@@ -214,18 +242,19 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   SweepPlan plan;
   plan.scene_path = fs::absolute(o.scene_path).string();
   for (const std::string& p : o.params) plan.params.push_back(parse_param(p));
+  check_case_count(plan);
   // A bad scene, or a parameter none of whose values it takes (an unknown key, a wrong kind),
   // stops the sweep before it starts; a single impossible value fails its cases alone.
   scenes::read_scene_file(plan.scene_path, {});
   for (const SweepParam& p : plan.params) check_some_value_accepted(plan.scene_path, p);
   const fs::path dir(o.out_dir);
-  fs::create_directories(dir / "cases");
+  io::create_folders(dir / "cases");
   const fs::path plan_file = dir / "sweep.plan";
   if (fs::exists(plan_file) && read_file(plan_file) != plan_text(plan))
     throw scenes::InputError({{plan_file.string(), 0, "plan",
                                "holds a different sweep (allowed: the same command to resume, or "
                                "a new --out folder)"}});
-  if (!fs::exists(plan_file)) write_atomically(plan_file, plan_text(plan));
+  if (!fs::exists(plan_file)) io::write_file(plan_file, plan_text(plan));
 
   const std::vector<SweepCase> cases = plan.cases();
   std::vector<std::size_t> todo;
@@ -242,9 +271,11 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   if (mpi_launched()) {
     // Ranks above 0 run cases; rank 0 hands them out one at a time and writes sweep.csv.
     const int rank = mpi_sweep(todo, [&](std::size_t i) {
-      run_case(plan, cases[i], dir, o.render == "all" || (o.render == "first" && i == 0), err);
+      const bool render = o.render == "all" || (o.render == "first" && i == 0);
+      if (run_case(plan, cases[i], dir, render, err) == CaseOutcome::kOutputFailed)
+        mpi_abort(output_failed(cases[i], dir, err));
     });
-    if (rank == 0 && shard.count == 1) write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
+    if (rank == 0 && shard.count == 1) io::write_file(dir / "sweep.csv", sweep_table(plan, dir));
     if (rank == 0) out << (dir / "sweep.csv").string() << ": " << mine << " cases (MPI)\n";
     return kExitOk;
   }
@@ -279,15 +310,21 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
     const pid_t pid = ::waitpid(-1, &status, 0);  // returns early (EINTR) on SIGINT or SIGTERM
     for (std::size_t k = 0; k < running.size(); ++k) {
       if (running[k].pid != pid) continue;
-      if (!record(cases[running[k].index], dir, status)) ++failures;
+      const SweepCase& c = cases[running[k].index];
+      const CaseOutcome outcome = record(c, dir, status);
       running.erase(running.begin() + static_cast<long>(k));
+      if (outcome == CaseOutcome::kOutputFailed) {
+        end_cases(running);
+        return output_failed(c, dir, err);
+      }
+      if (outcome != CaseOutcome::kComplete) ++failures;
       ++done;
       progress();
       break;
     }
   }
   if (terminal) err << "\n";
-  if (shard.count == 1) write_atomically(dir / "sweep.csv", sweep_table(plan, dir));
+  if (shard.count == 1) io::write_file(dir / "sweep.csv", sweep_table(plan, dir));
   if (shard.count == 1 && o.plot && plotting_available()) make_plots("sweep", dir.string(), err);
   out << (shard.count == 1 ? (dir / "sweep.csv").string() : dir.string()) << ": " << mine
       << " cases, " << failures << " failed\n";

@@ -54,4 +54,9 @@ int mpi_sweep(const std::vector<std::size_t>& todo,
   return rank;
 }
 
+void mpi_abort(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::_Exit(code);  // MPI_Abort does not return; this satisfies [[noreturn]]
+}
+
 }  // namespace occsim::app

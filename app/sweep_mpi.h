@@ -15,4 +15,8 @@ bool mpi_launched();
 int mpi_sweep(const std::vector<std::size_t>& todo,
               const std::function<void(std::size_t)>& run_case);
 
+// Ends every rank of the sweep at once with exit code `code` (MPI_Abort), for a failure that
+// stops the whole sweep (a case could not write its outputs).
+[[noreturn]] void mpi_abort(int code);
+
 }  // namespace occsim::app

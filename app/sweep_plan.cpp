@@ -44,8 +44,12 @@ SweepParam parse_param(const std::string& text) {
                 "is not a range (allowed: start:stop:step with numbers, step > 0, stop >= "
                 "start)");
     // The stop is included when it lies on the grid (to a millionth of a step).
-    const long n = static_cast<long>(std::floor((b - a) / step + 1e-6));
-    if (n > 100000) bad_param(text, "makes more than 100000 values (allowed: up to 100000)");
+    // (Compared as a double: a range of 1e74 steps must be refused, not cast to long.)
+    const double last = std::floor((b - a) / step + 1e-6);
+    if (!(last < kMaxRangeValues))
+      bad_param(text, "makes more than " + std::to_string(kMaxRangeValues) +
+                          " values (allowed: up to " + std::to_string(kMaxRangeValues) + ")");
+    const long n = static_cast<long>(last);
     for (long i = 0; i <= n; ++i)
       p.values.push_back(scenes::number_text(a + static_cast<double>(i) * step));
   } else if (range.size() == 1) {
@@ -73,6 +77,23 @@ std::vector<SweepCase> SweepPlan::cases() const {
     all = std::move(next);
   }
   return all;
+}
+
+double SweepPlan::case_count() const {
+  double n = 1;
+  for (const SweepParam& p : params) n *= static_cast<double>(p.values.size());
+  return n;
+}
+
+void check_case_count(const SweepPlan& plan) {
+  if (plan.case_count() <= kMaxSweepCases) return;
+  std::string counts;
+  for (const SweepParam& p : plan.params)
+    counts += (counts.empty() ? "" : " x ") + std::to_string(p.values.size());
+  throw scenes::InputError(
+      {{"command line", 0, "--param",
+        "the parameters make " + scenes::number_text(plan.case_count()) + " cases (" + counts +
+            " values; allowed: up to " + scenes::number_text(kMaxSweepCases) + " cases)"}});
 }
 
 std::string plan_text(const SweepPlan& plan) {
@@ -105,6 +126,11 @@ SweepPlan parse_plan(const std::string& text, const std::string& source) {
   if (plan.scene_path.empty())
     throw scenes::InputError(
         {{source, 0, "scene", "missing (allowed: a sweep.plan written by occsim sweep)"}});
+  if (plan.case_count() > kMaxSweepCases)
+    throw scenes::InputError({{source, 0, "plan",
+                               "makes " + scenes::number_text(plan.case_count()) +
+                                   " cases (allowed: up to " +
+                                   scenes::number_text(kMaxSweepCases) + ")"}});
   return plan;
 }
 

@@ -18,11 +18,19 @@ struct SweepCase {
   std::vector<std::string> sets;    // "key=value" for occsim run --set
 };
 
+// The most cases a sweep may have (the product of its parameters' value counts): more would not
+// run in any sensible time, and their list alone would exhaust memory.
+inline constexpr double kMaxSweepCases = 100000;
+// The most values one range parameter may make.
+inline constexpr long kMaxRangeValues = 100000;
+
 struct SweepPlan {
   std::string scene_path;  // absolute
   std::vector<SweepParam> params;
   // Returns every case, in a fixed order.
   std::vector<SweepCase> cases() const;
+  // Returns the number of cases (as a double: the product may overflow an integer).
+  double case_count() const;
 };
 
 // Returns a parameter from "key=start:stop:step" (inclusive stop) or "key=a,b,c"; throws
@@ -31,6 +39,9 @@ SweepParam parse_param(const std::string& text);
 
 // Returns the plan file text (sweep.plan: the scene and one "key=value,value" line per param).
 std::string plan_text(const SweepPlan& plan);
+
+// Throws scenes::InputError naming --param if the plan has more than kMaxSweepCases cases.
+void check_case_count(const SweepPlan& plan);
 
 // Returns the plan in a sweep.plan file's text; throws scenes::InputError naming `source`.
 SweepPlan parse_plan(const std::string& text, const std::string& source);

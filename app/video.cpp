@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/child_process.h"
+#include "io/output_file.h"
 
 namespace occsim::app {
 
@@ -27,10 +28,11 @@ bool write_video(const std::string& run_dir, std::ostream& err) {
                                    partial};
   if (run_program(std::move(args)) != 0) {
     err << "occsim: no animation.mp4: ffmpeg failed on " << frames << '\n';
-    std::filesystem::remove(partial);
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
     return false;
   }
-  std::filesystem::rename(partial, std::filesystem::path(run_dir) / "animation.mp4");
+  io::rename_path(partial, std::filesystem::path(run_dir) / "animation.mp4");
   return true;
 }
 

@@ -3,6 +3,20 @@
 #include "engine/joint_angles.h"
 
 namespace occsim::engine {
+namespace {
+
+// Sets link k's pose in W from its parent's (already set) and its joint rotation R_PC, at rest.
+void pose_link(const Articulation& a, std::size_t k, const Eigen::Matrix3d& R_PC, BodyState& s) {
+  const Link& link = a.links[k];
+  const LinkState& parent = s.links[link.parent];
+  LinkState& l = s.links[k];
+  l.R_WS = parent.R_WS * R_PC;
+  l.p_WScm_m =
+      parent.p_WScm_m + parent.R_WS * link.pivot_in_parent_m - l.R_WS * link.pivot_in_child_m;
+  s.joints[k].R_PC = R_PC;
+}
+
+}  // namespace
 
 InitialPose initial_pose_from_angles(const Articulation& a,
                                      const std::array<Eigen::Vector3d, body::kJointCount>& angles,
@@ -32,16 +46,20 @@ BodyState posed_state(const Articulation& a, const InitialPose& pose) {
       l.p_WScm_m = pose.p_W_base_m;
       continue;
     }
-    const Link& link = a.links[k];
-    const LinkState& parent = s.links[link.parent];
-    l.R_WS = parent.R_WS * pose.R_PC[k];
-    l.p_WScm_m =
-        parent.p_WScm_m + parent.R_WS * link.pivot_in_parent_m - l.R_WS * link.pivot_in_child_m;
-    s.joints[k].R_PC = pose.R_PC[k];
+    pose_link(a, k, pose.R_PC[k], s);
     s.joints[k].q_rad.setZero();
     s.joints[k].w_PC_in_child_rad_s.setZero();
   }
   return s;
+}
+
+void repose_links(const Articulation& a,
+                  const std::array<Eigen::Vector3d, body::kJointCount>& angles,
+                  std::initializer_list<int> links, BodyState& s) {
+  for (const int k : links) {
+    const body::Joint j = *a.links[k].joint;
+    pose_link(a, k, relative_rotation(j, angles[body::index_of(j)]), s);
+  }
 }
 
 }  // namespace occsim::engine

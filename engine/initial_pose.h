@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <initializer_list>
 #include <vector>
 
 #include "body/segment.h"
@@ -30,5 +31,12 @@ InitialPose initial_pose_from_angles(const Articulation& a,
 // Returns the state of the articulation at rest in the pose: link poses in W, zero velocities
 // (joint coordinates are left at zero: placement needs only where the links are).
 BodyState posed_state(const Articulation& a, const InitialPose& pose);
+
+// Re-poses, in the given order (parents before children), the listed links of a state made by
+// posed_state for these joint angles (rad), leaving every other link as it was: the cheap update
+// when only the joints above those links changed.
+void repose_links(const Articulation& a,
+                  const std::array<Eigen::Vector3d, body::kJointCount>& angles,
+                  std::initializer_list<int> links, BodyState& s);
 
 }  // namespace occsim::engine

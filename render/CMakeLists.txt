@@ -10,6 +10,6 @@ add_library(occsim_render
   renderer.cpp
 )
 target_include_directories(occsim_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(occsim_render PUBLIC occsim_body Eigen3::Eigen
+target_link_libraries(occsim_render PUBLIC occsim_body occsim_io Eigen3::Eigen
                       PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG Threads::Threads assimp::assimp
                       occsim_warnings)

@@ -4,8 +4,10 @@
 
 #include <assimp/Exporter.hpp>
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
+#include <string_view>
+
+#include "io/output_file.h"
 
 namespace occsim::render {
 namespace {
@@ -82,15 +84,14 @@ void export_glb(const std::string& path, const std::vector<AnimatedPart>& parts,
   }
   scene->mNumAnimations = 1;
   scene->mAnimations = new aiAnimation* [1] { animation };
-  const std::string partial = path + ".partial";
+  // Encoded in memory, then written by io::write_file: a failure to write reports the path and
+  // the OS's reason, and no partial file stays.
   Assimp::Exporter exporter;
-  const aiReturn r = exporter.Export(scene, "glb2", partial);
+  const aiExportDataBlob* blob = exporter.ExportToBlob(scene, "glb2");
   delete scene;
-  if (r != aiReturn_SUCCESS) {
-    std::filesystem::remove(partial);
+  if (blob == nullptr)
     throw std::runtime_error(std::string("glTF export failed: ") + exporter.GetErrorString());
-  }
-  std::filesystem::rename(partial, path);
+  io::write_file(path, std::string_view(static_cast<const char*>(blob->data), blob->size));
 }
 
 }  // namespace occsim::render

@@ -20,8 +20,8 @@ struct AnimatedPart {
   std::vector<Eigen::Quaterniond> rotation;  // per key, part frame to W
 };
 
-// Writes the parts animated over `times_s` to path; throws std::runtime_error with assimp's
-// reason on failure. The file is written to a temporary name and renamed when complete.
+// Writes the parts animated over `times_s` to path (atomically, io::write_file); throws
+// std::runtime_error with assimp's reason if it cannot encode, io::OutputError if it cannot write.
 void export_glb(const std::string& path, const std::vector<AnimatedPart>& parts,
                 const std::vector<double>& times_s);
 

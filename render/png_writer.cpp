@@ -2,9 +2,9 @@
 
 #include <png.h>
 
-#include <cstdio>
-#include <filesystem>
 #include <stdexcept>
+
+#include "io/output_file.h"
 
 namespace occsim::render {
 namespace {
@@ -14,20 +14,27 @@ constexpr std::size_t kMaxQueued = 4;
 
 }  // namespace
 
-void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width,
-               int height) {
-  const std::string temporary = path + ".partial";
-  FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr) throw std::runtime_error(temporary + ": cannot be written");
+namespace {
+
+// libpng's write callback: appends to the std::string behind the io pointer.
+void append_bytes(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data),
+                                                          length);
+}
+
+void no_flush(png_structp) {}
+
+}  // namespace
+
+std::string encode_png(const std::vector<std::uint8_t>& rgba, int width, int height) {
+  std::string bytes;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(file);
-    std::filesystem::remove(temporary);
-    throw std::runtime_error(path + ": PNG encoding failed");
+    throw std::runtime_error("PNG encoding failed");
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, &bytes, append_bytes, no_flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
@@ -43,8 +50,12 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, i
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(file) != 0) throw std::runtime_error(temporary + ": cannot be written");
-  std::filesystem::rename(temporary, path);
+  return bytes;
+}
+
+void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width,
+               int height) {
+  io::write_file(path, encode_png(rgba, width, height));
 }
 
 PngWriter::PngWriter() : thread_([this] { run(); }) {}
@@ -61,6 +72,7 @@ PngWriter::~PngWriter() {
 void PngWriter::write(std::string path, std::vector<std::uint8_t> rgba, int width, int height) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [this] { return jobs_.size() < kMaxQueued; });
+  if (error_) std::rethrow_exception(error_);
   jobs_.push_back({std::move(path), std::move(rgba), width, height});
   changed_.notify_all();
 }
@@ -68,7 +80,7 @@ void PngWriter::write(std::string path, std::vector<std::uint8_t> rgba, int widt
 void PngWriter::finish() {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [this] { return jobs_.empty() && !busy_; });
-  if (!error_.empty()) throw std::runtime_error(error_);
+  if (error_) std::rethrow_exception(error_);
 }
 
 void PngWriter::run() {
@@ -83,16 +95,18 @@ void PngWriter::run() {
       busy_ = true;
     }
     changed_.notify_all();
-    std::string error;
+    std::exception_ptr error;
     try {
-      write_png(job.path, job.rgba, job.width, job.height);
-    } catch (const std::exception& e) {
-      error = e.what();
+      // After a failure the remaining frames are dropped: finish() reports the first.
+      if (!failed_) write_png(job.path, job.rgba, job.width, job.height);
+    } catch (...) {
+      error = std::current_exception();
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
       busy_ = false;
-      if (error_.empty()) error_ = error;
+      if (error && !error_) error_ = error;
+      failed_ = error_ != nullptr;
     }
     changed_.notify_all();
   }

@@ -1,11 +1,13 @@
 // PNG frames written with libpng at settings chosen for speed (zlib level 1, the Sub filter,
 // RGB without alpha: about 10 ms for 1280x720), on a second thread so that encoding overlaps
-// rendering. Each file is written to a temporary name and renamed when complete.
+// rendering. Each file is encoded in memory and written by io::write_file (a temporary name
+// renamed when complete; io::OutputError with the OS's reason when it cannot be written).
 #pragma once
 
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <exception>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -13,7 +15,10 @@
 
 namespace occsim::render {
 
-// Writes an RGBA8 image (top row first) to path as an RGB PNG; throws std::runtime_error.
+// Returns an RGBA8 image (top row first) encoded as an RGB PNG file's bytes.
+std::string encode_png(const std::vector<std::uint8_t>& rgba, int width, int height);
+
+// Writes an RGBA8 image (top row first) to path as an RGB PNG; throws io::OutputError.
 void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width,
                int height);
 
@@ -25,9 +30,11 @@ class PngWriter {
   ~PngWriter();
   PngWriter(const PngWriter&) = delete;
   PngWriter& operator=(const PngWriter&) = delete;
-  // Queues a frame (at most a few are held; the caller waits if the writer falls behind).
+  // Queues a frame (at most a few are held; the caller waits if the writer falls behind);
+  // rethrows the first write error as soon as there is one.
   void write(std::string path, std::vector<std::uint8_t> rgba, int width, int height);
-  // Waits until every queued frame is on disk; rethrows the first write error.
+  // Waits until every queued frame is on disk; rethrows the first write error (the frames
+  // queued after it are dropped).
   void finish();
 
  private:
@@ -42,7 +49,8 @@ class PngWriter {
   std::deque<Job> jobs_;
   bool stopping_ = false;
   bool busy_ = false;
-  std::string error_;
+  std::exception_ptr error_;
+  bool failed_ = false;  // used by the writer thread only
   std::thread thread_;
 };
 

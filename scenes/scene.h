@@ -62,6 +62,9 @@ struct SimSpec {
   double sample_rate_hz = 1000;
   bool colliders = true;  // one Bullet collider per segment
   engine::RunawayLimits limits;
+  // Where sim.duration_s is set, for problems found once the world is assembled (the memory the
+  // outputs would take, app/output_memory.h).
+  Diagnostic duration_given_at;
 };
 
 struct DragSpec {

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <tuple>
 
@@ -10,6 +9,7 @@
 #include "body/named_postures.h"
 #include "engine/joint_angles.h"
 #include "engine/joint_axis_inertia.h"
+#include "io/input_file.h"
 #include "scenes/assembly.h"
 #include "scenes/embedded_assets.h"
 #include "scenes/scene_overrides.h"
@@ -212,6 +212,7 @@ class SceneReader {
     s.gravity_mps2 = in_.vector3(t, k, "gravity_mps2", s.gravity_mps2, kGravity);
     s.time_step_s = in_.number(t, k, "time_step_s", s.time_step_s, kTimeStep);
     s.duration_s = in_.number(t, k, "duration_s", s.duration_s, kDuration);
+    s.duration_given_at = in_.locate(t.get("duration_s"), "sim.duration_s", "");
     s.sample_rate_hz = in_.number(t, k, "sample_rate_hz", s.sample_rate_hz, kSampleRate);
     s.colliders = in_.boolean(t, k, "colliders", s.colliders);
     s.limits.max_speed_mps = in_.number(t, k, "max_speed_mps", s.limits.max_speed_mps, kSpeedLimit);
@@ -351,10 +352,12 @@ class SceneReader {
   void check_with_body(const toml::table& root, const Scene& s) {
     const toml::table* occupant_table = root["occupant"].as_table();
     const toml::table& occ = occupant_table ? *occupant_table : root;
-    if (!s.occupant.anthropometry.empty() &&
-        !std::ifstream(s.occupant.anthropometry_path, std::ios::binary)) {
+    const std::optional<std::string> unreadable =
+        s.occupant.anthropometry.empty() ? std::nullopt
+                                         : io::input_file_problem(s.occupant.anthropometry_path);
+    if (unreadable) {
       in_.error(occ.get("anthropometry"), "occupant.anthropometry",
-                "\"" + s.occupant.anthropometry + "\" cannot be read (looked for " +
+                "\"" + s.occupant.anthropometry + "\" " + *unreadable + " (looked for " +
                     s.occupant.anthropometry_path +
                     "; allowed: an anthropometry TOML file, relative to the scene's folder)");
       return;
@@ -539,11 +542,12 @@ toml::table with_bases(toml::table root, const std::string& source, int depth,
   const std::filesystem::path p(*name);
   const std::string path =
       p.is_absolute() ? p.string() : (std::filesystem::path(source).parent_path() / p).string();
-  const std::optional<std::string> text = read_text_file(path);
-  if (!text)
-    fail("\"" + *name + "\" cannot be read (looked for " + path + "; allowed: a scene file)");
+  const io::InputFile text = io::read_input_file(path);
+  if (!text.bytes)
+    fail("\"" + *name + "\" " + text.problem + " (looked for " + path +
+         "; allowed: a scene file)");
   base_files.push_back(path);
-  toml::table base_root = with_bases(parse_toml(*text, path), path, depth - 1, base_files);
+  toml::table base_root = with_bases(parse_toml(*text.bytes, path), path, depth - 1, base_files);
   // The scene keeps its own identity: its name defaults to its own file stem.
   if (toml::table* meta = base_root["scene"].as_table())
     for (const char* own : {"base", "name", "description"}) meta->erase(own);

@@ -48,7 +48,26 @@ double rim_clearance_m(const body::BodyModel& model, const engine::Articulation&
 }
 
 constexpr double kScanStepRad = M_PI / 180;
+constexpr int kCoarseSteps = 5;  // the knee's lowest swing is sought on a 5 degree grid first
 constexpr int kBisections = 40;  // 1 degree / 2^40: far below a micrometre at the heel
+
+// Returns the angle (rad) on the grid lo + k * kScanStepRad within [lo, hi] where g is smallest,
+// and g there: a scan at kCoarseSteps grid steps, then every grid point within kCoarseSteps of
+// the coarse minimum (g is one smooth swing here, so this is the whole grid's minimum).
+template <class G>
+std::pair<double, double> grid_minimum(G g, double lo, double hi) {
+  const int last = static_cast<int>(std::floor((hi - lo) / kScanStepRad + 1e-9));
+  auto at = [&](int k) { return g(lo + k * kScanStepRad); };
+  int best = 0;
+  double best_g = INFINITY;
+  for (int k = 0; k <= last; k += kCoarseSteps)
+    if (const double v = at(k); v < best_g) best = k, best_g = v;
+  const int centre = best;
+  for (int k = std::max(0, centre - kCoarseSteps + 1);
+       k <= std::min(last, centre + kCoarseSteps - 1); ++k)
+    if (const double v = at(k); v < best_g || (v == best_g && k < best)) best = k, best_g = v;
+  return {lo + best * kScanStepRad, best_g};
+}
 
 // Returns the root of g on [lo, hi] (g(lo), g(hi) of opposite signs) by bisection.
 template <class G>
@@ -95,10 +114,6 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
     std::array<Eigen::Vector3d, body::kJointCount> angles, const Eigen::Matrix3d& R_W_base,
     const Eigen::Vector3d& p_W_base_m,
     const std::array<engine::JointResistance, body::kJointCount>& ranges, const FootRests& rests) {
-  auto state = [&] {
-    return engine::posed_state(a,
-                               engine::initial_pose_from_angles(a, angles, R_W_base, p_W_base_m));
-  };
   std::vector<engine::ContactFace> faces;
   if (rests.heel) faces.push_back(*rests.heel);
   if (rests.sole) faces.push_back(*rests.sole);
@@ -106,6 +121,13 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
                                           {Joint::l_knee, Joint::l_ankle}};
   for (const auto& [knee, ankle] : legs) {
     const Segment foot = body::child_of(ankle);
+    // Only the shank and the foot move while this leg's knee and ankle are searched.
+    engine::BodyState leg_state =
+        engine::posed_state(a, engine::initial_pose_from_angles(a, angles, R_W_base, p_W_base_m));
+    auto state = [&, shank = a.link_of(knee), foot_link = a.link_of(ankle)]() -> const auto& {
+      engine::repose_links(a, angles, {shank, foot_link}, leg_state);
+      return leg_state;
+    };
     double& knee_flexion = angles[body::index_of(knee)][engine::kFlexion];
     double& ankle_flexion = angles[body::index_of(ankle)][engine::kFlexion];
     const engine::AxisResistance& kr = ranges[body::index_of(knee)].axes[engine::kFlexion];
@@ -113,7 +135,7 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
     // The foot's gap to whichever rest it is nearer (a long leg's heel lands on the toe pan).
     auto foot_gap = [&] {
       double gap = INFINITY;
-      const engine::BodyState s = state();
+      const engine::BodyState& s = state();
       for (const engine::ContactFace& f : faces)
         gap = std::min(gap, clearance_m(model, a, s, f, {foot}));
       return gap - rests.gap_m;
@@ -126,9 +148,7 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
         knee_flexion = flexion;
         return foot_gap();
       };
-      double lowest = kr.min_rad, lowest_gap = INFINITY;
-      for (double f = kr.min_rad; f <= kr.max_rad; f += kScanStepRad)
-        if (const double g = gap_at(f); g < lowest_gap) lowest = f, lowest_gap = g;
+      const auto [lowest, lowest_gap] = grid_minimum(gap_at, kr.min_rad, kr.max_rad);
       double flexion = lowest;
       if (lowest_gap < 0 && gap_at(kr.min_rad) > 0)
         flexion = bisect(gap_at, kr.min_rad, lowest);

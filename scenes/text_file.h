@@ -1,16 +1,13 @@
-// Whole input files read into memory.
+// Whole input files read into memory as bad input when they cannot serve (io/input_file.h: a
+// folder, a device, an empty file, a missing or unreadable one).
 #pragma once
 
-#include <optional>
 #include <string>
 
 namespace occsim::scenes {
 
-// Returns the contents of the file at path, or nothing if it cannot be opened.
-std::optional<std::string> read_text_file(const std::string& path);
-
 // Returns the contents of the input file at path; throws InputError
-// "PATH: file: cannot be read (allowed: ALLOWED)" if it cannot be opened.
+// "PATH: file: PROBLEM (allowed: ALLOWED)" if it cannot serve as one.
 std::string read_input_file(const std::string& path, const std::string& allowed);
 
 }  // namespace occsim::scenes

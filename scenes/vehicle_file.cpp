@@ -4,11 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "io/input_file.h"
 #include "scenes/belt_landmarks.h"
-#include "scenes/text_file.h"
 
 namespace occsim::scenes {
 namespace {
@@ -154,15 +153,15 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
     // A table named on the command line is relative to the working folder, one in a file to
     // the file's folder.
     out.table_path = in.override_of("pulse.table") ? out.table : resolve(scene_file, out.table);
-    const std::optional<std::string> text = read_text_file(out.table_path);
-    if (!text) {
+    const io::InputFile text = io::read_input_file(out.table_path);
+    if (!text.bytes) {
       in.error(t.get("table"), "pulse.table",
-               "\"" + out.table + "\" cannot be read (looked for " + out.table_path +
+               "\"" + out.table + "\" " + text.problem + " (looked for " + out.table_path +
                    "; allowed: a CSV file time_s,accel_g relative to the scene's folder)");
       return;
     }
     try {
-      const engine::PulseSpec table = engine::read_pulse_table(*text, out.table);
+      const engine::PulseSpec table = engine::read_pulse_table(*text.bytes, out.table);
       p.table_time_s = table.table_time_s;
       p.table_accel_g = table.table_accel_g;
     } catch (const std::runtime_error& e) {
@@ -272,9 +271,11 @@ void read_meshes(TomlReader& in, const toml::node* node, const std::string& scen
     m.file = in.text(t, k, "file", "");
     m.file_path = in.override_of(k + ".file") ? m.file : resolve(scene_file, m.file);
     m.file_given_at = in.locate(t.get("file"), k + ".file", "");
-    if (m.file.empty() || !std::ifstream(m.file_path, std::ios::binary))
+    const std::optional<std::string> unreadable =
+        m.file.empty() ? std::optional<std::string>("is not given") : io::input_file_problem(m.file_path);
+    if (unreadable)
       in.error(t.get("file") ? t.get("file") : array->get(i), k + ".file",
-               "\"" + m.file + "\" cannot be read (looked for " + m.file_path +
+               "\"" + m.file + "\" " + *unreadable + " (looked for " + m.file_path +
                    "; allowed: a mesh file assimp reads, such as OBJ or glTF, relative to the "
                    "scene's folder)");
     m.on = in.text(t, k, "on", m.on);

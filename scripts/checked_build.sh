@@ -7,6 +7,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh --checked
 cmake -S . -B build-checked -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only" -DOCCSIM_SANITIZE=ON \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DEIGEN_NO_DEBUG" -DOCCSIM_SANITIZE=ON \
   -DOCCSIM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-checked -j"$(nproc)"

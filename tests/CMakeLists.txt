@@ -24,16 +24,29 @@ occsim_test_suite(scenes_tests
   scenes/bad_input_test.cpp
   scenes/crash_test.cpp
   scenes/free_floating_test.cpp
-  scenes/kinematic_sanity_test.cpp
   scenes/scene_file_test.cpp
   scenes/swimming_test.cpp
 )
 target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 
+# The kinematic sanity checks share one set of 18 crash runs (computed on every core at once):
+# one program, registered as one ctest test, so that the runs are made once and not per case.
+add_executable(kinematic_sanity_tests test_main.cpp scenes/kinematic_sanity_test.cpp)
+target_link_libraries(kinematic_sanity_tests PRIVATE doctest::doctest occsim_warnings
+                      occsim_scenes Threads::Threads)
+target_include_directories(kinematic_sanity_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(kinematic_sanity_tests PRIVATE
+                           OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set(kinematic_sanity "kinematic sanity of every shipped crash scene and the belted 20-64 km/h sweep")
+add_test(NAME ${kinematic_sanity} COMMAND kinematic_sanity_tests)
+set_tests_properties(${kinematic_sanity} PROPERTIES PROCESSORS 2)
+
 occsim_test_suite(app_tests
   app/cli_test.cpp
   app/run_command_test.cpp
   app/interrupt_test.cpp
+  app/output_failure_test.cpp
+  app/states_file_test.cpp
   app/sweep_test.cpp
 )
 target_link_libraries(app_tests PRIVATE occsim_app nlohmann_json::nlohmann_json assimp::assimp)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "app/cli.h"
-#include "scenes/text_file.h"
+#include "io/input_file.h"
 
 namespace occsim::test {
 
@@ -30,7 +30,12 @@ inline Result occsim_cli(std::vector<std::string> args) {
 
 // Returns the contents of a file (empty if it cannot be read).
 inline std::string read_text(const std::filesystem::path& p) {
-  return scenes::read_text_file(p.string()).value_or("");
+  return io::read_own_file(p.string()).value_or("");
+}
+
+// Writes a file (for test inputs).
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
 }
 
 // Returns an empty folder for one test's outputs, below the temporary folder.

@@ -156,7 +156,7 @@ TEST_CASE(
   };
   const std::vector<Case> cases = {
       {{"run", missing + ".toml"},
-       missing + ".toml: file: cannot be read (allowed: a readable TOML file)\n"},
+       missing + ".toml: file: does not exist (allowed: a readable TOML file)\n"},
       {{"run", scene, "--set", "sim.duration_s"},
        "command line: --set sim.duration_s: is not an override (allowed: dotted.key=value, e.g. "
        "sim.duration_s=0.5)\n"},
@@ -193,6 +193,14 @@ TEST_CASE(
       {{"sweep", scene, "--param", "pulse.speed_kmh=x,y", "--out", out},
        "command line: --param pulse.speed_kmh: \"x\" is not a number (allowed: 0 to 200 km/h); no "
        "value of the sweep is accepted\n"},
+      // Refused before anything runs (a case would start this test program, not occsim).
+      {{"sweep", scene, "--param", "pulse.speed_kmh=20:4e74:4", "--out", out},
+       "command line: --param pulse.speed_kmh=20:4e74:4: makes more than 100000 values "
+       "(allowed: up to 100000)\n"},
+      {{"sweep", scene, "--param", "pulse.speed_kmh=0:999:1", "--param",
+        "sim.sample_rate_hz=1:1000:1", "--param", "occupant.subject=p5,p50,p95", "--out", out},
+       "command line: --param: the parameters make 3000000 cases (1000 x 1000 x 3 values; "
+       "allowed: up to 100000 cases)\n"},
       {{"sweep", scene, "--param", "pulse.speed_kmh=20", "--jobs", "0", "--out", out},
        "occsim: command line: --jobs: Value 0 not in range 1 to 1024 (see occsim --help)\n"},
       {{"sweep", scene, "--param", "pulse.speed_kmh=20", "--render", "maybe", "--out", out},

@@ -65,8 +65,13 @@ TEST_CASE("SIGINT during the simulation exits with 130 and writes nothing") {
                                         "--no-plot", "--set", "sim.duration_s=20"},
                                        log.string());
   REQUIRE(pid > 0);
+  // The unfinished run folder exists while it simulates (made first, so that an unwritable one
+  // fails before the simulation); the signal must remove it. Once it is there (after parsing
+  // and assembly: longer in the sanitizer build), 1 s more puts the run mid-simulation.
+  const bool simulating = test::wait_until([&] { return partial_folders(dir).size() == 1; }, 60);
+  if (!simulating) ::kill(pid, SIGKILL);
+  REQUIRE(simulating);
   std::this_thread::sleep_for(std::chrono::seconds(1));
-  REQUIRE(partial_folders(dir).empty());
   ::kill(pid, SIGINT);
   const auto sent = std::chrono::steady_clock::now();
   const int status = test::wait_for_exit(pid);

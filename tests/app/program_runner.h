@@ -5,13 +5,18 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <functional>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 extern char** environ;
@@ -57,6 +62,58 @@ inline bool wait_until(const std::function<bool()>& condition, double timeout_s)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return true;
+}
+
+// How a program run by run_occsim is started.
+struct ProgramSetup {
+  std::optional<rlim_t> file_size_limit_bytes;  // RLIMIT_FSIZE (ulimit -f): a full disk
+  std::vector<std::string> environment;         // NAME=VALUE added to the test's environment
+  std::string stdout_path = "/dev/null";
+};
+
+// What a program run by run_occsim did.
+struct ProgramResult {
+  int exit_code = -1;  // -1 if a signal ended it
+  int signal = 0;      // the signal that ended it, if one did
+  std::string err;     // its standard error
+};
+
+// Runs `occsim ARGS...` to its end with `setup`; returns its exit code and standard error.
+inline ProgramResult run_occsim(std::vector<std::string> args, const ProgramSetup& setup,
+                                const std::string& stderr_path) {
+  args.insert(args.begin(), OCCSIM_BINARY);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  // Everything the child needs is built before fork(): after it only async-signal-safe calls.
+  std::vector<std::string> env_text(setup.environment);
+  for (char** e = environ; *e != nullptr; ++e) env_text.emplace_back(*e);
+  std::vector<char*> envp;
+  for (std::string& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int out = ::open(setup.stdout_path.c_str(), O_WRONLY);
+    const int err = ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0 || ::dup2(out, STDOUT_FILENO) < 0 || ::dup2(err, STDERR_FILENO) < 0)
+      ::_exit(126);
+    if (setup.file_size_limit_bytes) {
+      const struct rlimit limit = {*setup.file_size_limit_bytes, *setup.file_size_limit_bytes};
+      if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(126);
+    }
+    ::execve(argv[0], argv.data(), envp.data());
+    ::_exit(127);
+  }
+  ProgramResult r;
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  std::ifstream in(stderr_path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  r.err = text.str();
+  return r;
 }
 
 }  // namespace occsim::test

@@ -89,7 +89,7 @@ TEST_CASE("Bad scene files and --set overrides are rejected with their pinned me
 
 TEST_CASE("An unreadable anthropometry file is an input error") {
   CHECK_THROWS_WITH_AS(scenes::read_anthropometry_file("/nonexistent/subject.toml"),
-                       "/nonexistent/subject.toml: file: cannot be read (allowed: a readable TOML "
+                       "/nonexistent/subject.toml: file: does not exist (allowed: a readable TOML "
                        "file)",
                        scenes::InputError);
 }

@@ -15,8 +15,10 @@ namespace occsim {
 namespace {
 
 // FNV-1a of frontal_belted's channels.csv in the Release build with g++ 12 (see the test); other
-// configurations (clang, sanitizers, no optimization) only print theirs.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xea04de3cf39dabfbull;
+// configurations (clang, sanitizers, no optimization) only print theirs. Last moved when the
+// seating search put its knee grid at lo + k degrees instead of summing 1 degree steps: the
+// settled pose moved by round-off, every summary value agrees to 11 digits.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x883353d9ac81abf4ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(

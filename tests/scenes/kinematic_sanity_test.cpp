@@ -5,11 +5,13 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "engine/cfc_filter.h"
 #include "engine/contact.h"
@@ -54,24 +56,59 @@ std::unique_ptr<Case> run_case(const std::string& file, const std::vector<std::s
 const char* const kSceneFiles[] = {"scenes/frontal_belted.toml", "scenes/frontal_unbelted.toml",
                                    "scenes/sled_rigid_seat_belted.toml"};
 
-// Every shipped crash scene and the belted speed sweep, each run once for all the checks. The
-// subjects sit where frontal_belted.toml's comment seats them on the seat track (as test
-// procedures do: a p5 forward, a p95 rearward).
+// Runs the cases described by (file, sets) on every core at once; returns them in order. The
+// runs share nothing but immutable data (Bullet is built without its global profiler).
+std::vector<std::unique_ptr<Case>> run_cases(
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& runs) {
+  std::vector<std::unique_ptr<Case>> out(runs.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> workers;
+  for (unsigned w = 0; w < std::max(1u, std::thread::hardware_concurrency()); ++w)
+    workers.emplace_back([&] {
+      for (std::size_t i; (i = next++) < runs.size();)
+        out[i] = run_case(runs[i].first, runs[i].second);
+    });
+  for (std::thread& t : workers) t.join();
+  return out;
+}
+
+// Every shipped crash scene and the belted speed sweep, each run once for all the checks (this
+// file is one test program, so the runs are shared by its test cases). The subjects sit where
+// frontal_belted.toml's comment seats them on the seat track (as test procedures do: a p5
+// forward, a p95 rearward).
 const std::vector<std::unique_ptr<Case>>& all_cases() {
   static const std::vector<std::unique_ptr<Case>> cases = [] {
-    std::vector<std::unique_ptr<Case>> out;
-    for (const char* f : kSceneFiles) out.push_back(run_case(f, {}));
+    std::vector<std::pair<std::string, std::vector<std::string>>> runs;
+    for (const char* f : kSceneFiles) runs.push_back({f, {}});
     const std::pair<const char*, const char*> subjects[] = {
         {"p5", "0.06"}, {"p50", "0.0"}, {"p95", "-0.04"}};
     for (const char* speed : {"20", "40", "56", "64"})
       for (const auto& [subject, track] : subjects)
-        out.push_back(run_case(
-            "scenes/frontal_belted.toml",
-            {std::string("pulse.speed_kmh=") + speed, std::string("occupant.subject=") + subject,
-             std::string("occupant.seat_track_m=") + track}));
-    return out;
+        runs.push_back({"scenes/frontal_belted.toml",
+                        {std::string("pulse.speed_kmh=") + speed,
+                         std::string("occupant.subject=") + subject,
+                         std::string("occupant.seat_track_m=") + track}});
+    // The shipped scenes again at half the time step, for the time-step check.
+    for (const char* f : kSceneFiles)
+      runs.push_back({f, {"sim.time_step_s=5e-5", "sim.sample_rate_hz=20000"}});
+    return run_cases(runs);
   }();
   return cases;
+}
+
+// Returns the shipped scene `i` (0, 1, 2 as kSceneFiles) at the scene's own time step.
+const Case& shipped(std::size_t i) { return *all_cases()[i]; }
+
+// Returns the shipped scene `i` at half its time step.
+const Case& shipped_at_half_step(std::size_t i) {
+  return *all_cases()[all_cases().size() - 3 + i];
+}
+
+// Returns the cases every kinematic check applies to: the shipped scenes and the sweep.
+std::vector<const Case*> checked_cases() {
+  std::vector<const Case*> out;
+  for (std::size_t i = 0; i + 3 < all_cases().size(); ++i) out.push_back(all_cases()[i].get());
+  return out;
 }
 
 bool belted(const Case& c) { return !c.scene.belts.empty(); }
@@ -103,7 +140,7 @@ double nbdl_largest_neck_flexion_deg() {
 }
 
 TEST_CASE("no contact force rises by more than 2 kN within one step") {
-  for (const auto& c : all_cases()) {
+  for (const Case* c : checked_cases()) {
     CAPTURE(c->label);
     // Sampled at 10 kHz with a 1e-4 s step: consecutive samples are consecutive steps.
     REQUIRE(c->scene.sim.sample_rate_hz * c->scene.sim.time_step_s == doctest::Approx(1));
@@ -127,7 +164,7 @@ TEST_CASE("every joint stays within its range of motion plus 15 degrees") {
   // only 15 g (2 of the 7 beyond 60 + 15); the neck's flexion is held to that instead.
   const double neck_flexion_bound_deg = nbdl_largest_neck_flexion_deg();
   CHECK(neck_flexion_bound_deg == doctest::Approx(83).epsilon(0.01));
-  for (const auto& c : all_cases()) {
+  for (const Case* c : checked_cases()) {
     CAPTURE(c->label);
     for (body::Joint j : body::all_joints()) {
       const engine::JointResistance& r = c->scene.joints[body::index_of(j)];
@@ -148,7 +185,7 @@ TEST_CASE("every joint stays within its range of motion plus 15 degrees") {
 }
 
 TEST_CASE("no knee ends more than 50 mm rearward of where it started: the legs stay in front") {
-  for (const auto& c : all_cases()) {
+  for (const Case* c : checked_cases()) {
     CAPTURE(c->label);
     for (const char* knee : {"r_knee", "l_knee"}) {
       CAPTURE(knee);
@@ -186,7 +223,7 @@ TEST_CASE("no knee ends more than 50 mm rearward of where it started: the legs s
 
 TEST_CASE(
     "the pelvis shows no contact chatter: its CFC 1000 peak is at most 1.5 times its CFC 180") {
-  for (const auto& c : all_cases()) {
+  for (const Case* c : checked_cases()) {
     CAPTURE(c->label);
     const double T = c->scene.sim.time_step_s;
     std::vector<double> axes[3];
@@ -207,7 +244,7 @@ TEST_CASE(
 }
 
 TEST_CASE("every contact starts at the face it meets, from its front") {
-  for (const auto& c : all_cases()) {
+  for (const Case* c : checked_cases()) {
     CAPTURE(c->label);
     REQUIRE(c->contacts != nullptr);
     // Nothing starts inside a surface (a segment there is behind its faces, not in contact).
@@ -236,18 +273,17 @@ TEST_CASE("every contact starts at the face it meets, from its front") {
 TEST_CASE("halving the time step changes the criteria by less than 5 %") {
   // 1e-4 s is the step the crash scenes need: at 5e-5 s every criterion below moves by less
   // than the issue's 5 % (by 1.5 % at most when this was written).
-  for (const char* file : kSceneFiles) {
-    const std::unique_ptr<Case> coarse = run_case(file, {});
-    const std::unique_ptr<Case> fine =
-        run_case(file, {"sim.time_step_s=5e-5", "sim.sample_rate_hz=20000"});
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Case& coarse = shipped(i);
+    const Case& fine = shipped_at_half_step(i);
     for (const char* k :
          {"hic15", "chest_3ms_g", "head_excursion_x_mm", "shoulder_belt_upper_peak_kN",
           "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN", "lap_belt_inboard_peak_kN"}) {
-      if (!coarse->summary.count(k)) continue;
+      if (!coarse.summary.count(k)) continue;
       const std::string key(k);
-      CAPTURE(file);
+      CAPTURE(coarse.label);
       CAPTURE(key);
-      CHECK(fine->summary.at(k) == doctest::Approx(coarse->summary.at(k)).epsilon(0.05));
+      CHECK(fine.summary.at(k) == doctest::Approx(coarse.summary.at(k)).epsilon(0.05));
     }
   }
 }
@@ -265,7 +301,7 @@ double gap_mm(const engine::SeatedPose& p, const std::string& surface) {
 }
 
 TEST_CASE("the settled passenger sits as the scene describes it: heels down, feet on the toe pan") {
-  const Case& belted = *all_cases().front();
+  const Case& belted = shipped(0);
   const engine::SeatedPose p = seated(belted);
   // Resting on them: within a few millimetres of the floor and the toe pan (pressed in by the
   // legs' weight on 100-200 kN/m carpet, or just touching).
@@ -276,7 +312,7 @@ TEST_CASE("the settled passenger sits as the scene describes it: heels down, fee
   // for the knees to meet it.
   CHECK(gap_mm(p, "knee_bolster") > 40);
   CHECK(gap_mm(p, "knee_bolster") < 80);
-  const Case& sled = *all_cases()[2];
+  const Case& sled = shipped(2);
   // The sled's comment: knee supports 60 mm ahead of the knees.
   CHECK(gap_mm(seated(sled), "knee_support") == doctest::Approx(60).epsilon(0.15));
 }

@@ -1,0 +1,80 @@
+#include "io/output_file.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+
+#include "io/output_error.h"
+
+namespace occsim::io {
+namespace {
+
+// Throws the injected failure (see output_file.h) if `path` lies below a folder of the name.
+void fail_if_injected(const std::filesystem::path& path, const std::string& action) {
+  const char* name = std::getenv("OCCSIM_FAIL_WRITE");
+  if (name == nullptr || *name == '\0') return;
+  const std::filesystem::path folder = path.parent_path();
+  for (const std::filesystem::path& component : folder)
+    if (component == name)
+      throw OutputError(path.string(), action + " (failure injected by OCCSIM_FAIL_WRITE)",
+                        std::make_error_code(std::errc::permission_denied));
+}
+
+// Writes all of `bytes` to the open descriptor; returns false with errno set on failure.
+bool write_all(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+}  // namespace
+
+void write_file(const std::filesystem::path& path, std::string_view bytes) {
+  fail_if_injected(path, "write");
+  std::filesystem::path partial = path;
+  partial += ".partial-" + std::to_string(::getpid());
+  const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw OutputError(path.string(), "write", last_os_error());
+  const bool written = write_all(fd, bytes);
+  const std::error_code write_error = written ? std::error_code() : last_os_error();
+  const bool closed = ::close(fd) == 0;
+  const std::error_code reason = !written ? write_error : closed ? std::error_code() : last_os_error();
+  if (reason) {
+    ::unlink(partial.c_str());
+    throw OutputError(path.string(), "write", reason);
+  }
+  if (::rename(partial.c_str(), path.c_str()) != 0) {
+    const std::error_code rename_error = last_os_error();
+    ::unlink(partial.c_str());
+    throw OutputError(path.string(), "write", rename_error);
+  }
+}
+
+void create_folders(const std::filesystem::path& path) {
+  fail_if_injected(path, "create the folder");
+  std::error_code reason;
+  std::filesystem::create_directories(path, reason);
+  if (reason) throw OutputError(path.string(), "create the folder", reason);
+}
+
+void fail_writes_past_file_size_limit() { ::signal(SIGXFSZ, SIG_IGN); }
+
+void rename_path(const std::filesystem::path& from, const std::filesystem::path& to) {
+  fail_if_injected(from, "rename it to " + to.string());
+  fail_if_injected(to, "rename it to " + to.string());
+  if (::rename(from.c_str(), to.c_str()) != 0)
+    throw OutputError(from.string(), "rename it to " + to.string(), last_os_error());
+}
+
+}  // namespace occsim::io
