@@ -19,6 +19,11 @@ add_library(occsim_app
   run_directory.cpp
   run_log.cpp
   run_painter.cpp
+  settle_cache.cpp
+  settle_key.cpp
+  settle_command.cpp
+  settle_groups.cpp
+  settled_start.cpp
   states_file.cpp
   sweep.cpp
   sweep_plan.cpp

@@ -9,6 +9,7 @@
 #include "app/guide_report.h"
 #include "app/plot.h"
 #include "app/run_command.h"
+#include "app/settle_command.h"
 #include "app/subject_loader.h"
 #include "app/sweep.h"
 #include "body/hanavan_design.h"
@@ -139,6 +140,17 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   bool no_plot = false;
   run_cmd->add_flag("--no-plot", no_plot, "Do not draw plots/ (made when matplotlib is installed)");
 
+  SettleOptions settle_options;
+  CLI::App* settle_cmd = app.add_subcommand(
+      "settle", "Settle a scene's occupant and write the state runs start from "
+                "(occupant.initial_state)");
+  settle_cmd->add_option("scene", settle_options.scene_path, "Scene file")->required();
+  settle_cmd->add_option("--out", settle_options.out_path,
+                         "Settled-state file (default <scene name>.settled.toml)");
+  settle_cmd->add_option("--set", settle_options.sets, "Override a scene key (repeatable)")
+      ->take_last()
+      ->allow_extra_args(false);
+
   RenderOptions render_options;
   CLI::App* render_cmd = app.add_subcommand(
       "render", "Re-render a finished run's frames from its states without simulating again");
@@ -201,6 +213,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       return run_scene(run_options, out, err);
     }
     if (export_cmd->parsed()) return export_run(export_options, out);
+    if (settle_cmd->parsed()) return settle_scene(settle_options, out, err);
     if (sweep_cmd->parsed()) {
       sweep_options.plot = !sweep_no_plot;
       return run_sweep(sweep_options, out, err);

@@ -14,6 +14,7 @@
 #include "app/run_directory.h"
 #include "app/run_log.h"
 #include "app/run_painter.h"
+#include "app/settled_start.h"
 #include "app/states_file.h"
 #include "app/video.h"
 #include "body/hanavan_design.h"
@@ -62,7 +63,8 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   RunDirectory dir(o.out_dir.empty() ? "runs/" + scene.name : o.out_dir);
   const auto start = std::chrono::steady_clock::now();
   a->settings.stop_requested = interrupt_requested;
-  engine::RunResult run = engine::simulate(*a->world, a->elements, a->settings);
+  std::string settled_from;
+  engine::RunResult run = simulate_settled(*a, scene, settled_from, err);
   throw_if_interrupted();
   std::vector<engine::SummaryValue> values = engine::run_summary(run, a->motion);
   if (scene.output.crash) {
@@ -86,7 +88,8 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("channels.csv", channels_csv(run.channels));
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
-  dir.write("run.log", run_log(o.scene_path, o.sets, scene, subject, *a, run, wall_s));
+  dir.write("run.log",
+            run_log(o.scene_path, o.sets, scene, subject, *a, run, wall_s, settled_from));
   if (o.plot && plotting_available()) make_plots("run", dir.temporary_path().string(), err);
   throw_if_interrupted();
   dir.commit();

@@ -44,7 +44,8 @@ void log_seated_pose(std::ostream& log, const scenes::Assembly& a, const engine:
 
 std::string run_log(const std::string& scene_path, const std::vector<std::string>& sets,
                     const scenes::Scene& scene, const scenes::AnthropometryFile& subject,
-                    const scenes::Assembly& a, const engine::RunResult& run, double wall_s) {
+                    const scenes::Assembly& a, const engine::RunResult& run, double wall_s,
+                    const std::string& settled_from) {
   std::ostringstream log;
   log << "occsim run " << scene_path;
   for (const std::string& s : sets) log << " --set " << s;
@@ -53,7 +54,8 @@ std::string run_log(const std::string& scene_path, const std::vector<std::string
   for (const scenes::Diagnostic& w : subject.warnings) log << "warning: " << w.to_string() << '\n';
   if (run.statistics.settle_steps > 0)
     log << "settled: " << run.statistics.settle_steps << " steps, kinetic energy "
-        << run.statistics.settle_end_kinetic_energy_J << " J at t = 0\n";
+        << run.statistics.settle_end_kinetic_energy_J << " J at t = 0"
+        << (settled_from.empty() ? "" : " (from " + settled_from + ")") << '\n';
   const engine::Contacts* contacts = contacts_of(a);
   if (contacts && !run.start_state.links.empty()) log_seated_pose(log, a, run, *contacts);
   log << "time step: " << scene.sim.time_step_s << " s, steps: " << run.statistics.steps

@@ -13,9 +13,11 @@
 
 namespace occsim::app {
 
-// Returns the text of run.log for a run of `scene_path` with `sets`.
+// Returns the text of run.log for a run of `scene_path` with `sets`; `settled_from` says where
+// its settled state came from ("" when it settled itself).
 std::string run_log(const std::string& scene_path, const std::vector<std::string>& sets,
                     const scenes::Scene& scene, const scenes::AnthropometryFile& subject,
-                    const scenes::Assembly& a, const engine::RunResult& run, double wall_s);
+                    const scenes::Assembly& a, const engine::RunResult& run, double wall_s,
+                    const std::string& settled_from);
 
 }  // namespace occsim::app

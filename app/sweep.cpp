@@ -4,9 +4,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <list>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,6 +19,7 @@
 #include "app/exit_codes.h"
 #include "app/interrupt.h"
 #include "app/plot.h"
+#include "app/settle_groups.h"
 #include "app/sweep_mpi.h"
 #include "app/sweep_plan.h"
 #include "io/input_file.h"
@@ -165,7 +168,8 @@ CaseOutcome record(const SweepCase& c, const fs::path& dir, int status) {
     std::getline(in, reason);
     if (reason.empty()) reason = "occsim run exited with " + std::to_string(WEXITSTATUS(status));
   }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutputFailed) return CaseOutcome::kOutputFailed;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutputFailed)
+    return CaseOutcome::kOutputFailed;
   io::write_file(failed, reason);
   return CaseOutcome::kFailed;
 }
@@ -298,12 +302,17 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   // A case killed with its sweep left CASE.partial-PID; the case's rerun removes it (RunDirectory
   // clears the abandoned folders beside the one it writes), here and under MPI alike.
   std::vector<Child> running;
-  std::size_t next = 0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && running.size() < jobs) {
-      const std::size_t i = todo[next++];
-      const bool render = o.render == "all" || (o.render == "first" && i == 0);
-      running.push_back({spawn_case(plan, cases[i], dir, render), i});
+  std::list<std::size_t> pending(todo.begin(), todo.end());
+  SettleGroups groups(plan.scene_path);
+  while (!pending.empty() || !running.empty()) {
+    while (running.size() < jobs) {
+      const auto i = std::find_if(pending.begin(), pending.end(), [&](std::size_t k) {
+        return groups.may_start(cases[k], k);
+      });
+      if (i == pending.end()) break;  // the rest wait for a case that is settling
+      const bool render = o.render == "all" || (o.render == "first" && *i == 0);
+      running.push_back({spawn_case(plan, cases[*i], dir, render), *i});
+      pending.erase(i);
     }
     if (interrupt_requested()) stop_cases(running, err);
     int status = 0;
@@ -312,6 +321,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
       if (running[k].pid != pid) continue;
       const SweepCase& c = cases[running[k].index];
       const CaseOutcome outcome = record(c, dir, status);
+      groups.finished(running[k].index);
       running.erase(running.begin() + static_cast<long>(k));
       if (outcome == CaseOutcome::kOutputFailed) {
         end_cases(running);

@@ -20,6 +20,7 @@ add_library(occsim_engine
   pulse.cpp
   recorder.cpp
   run_summary.cpp
+  settled_state.cpp
   simulation.cpp
   smith_kane.cpp
   seated_pose.cpp

@@ -369,4 +369,51 @@ void Contacts::channel_values(std::vector<double>& out) const {
   for (const Eigen::Vector3d& f : surface_force_) out.push_back(f.norm());
 }
 
+std::vector<double> Contacts::state_words() const {
+  std::vector<double> w{started_ ? 1.0 : 0.0, static_cast<double>(start_penetrations_.size())};
+  for (const StartPenetration& p : start_penetrations_)
+    w.insert(w.end(), {static_cast<double>(p.link), static_cast<double>(p.surface), p.depth_m});
+  w.insert(w.end(), {deepest_onset_.depth_m, deepest_onset_.time_s,
+                     static_cast<double>(deepest_onset_.link),
+                     static_cast<double>(deepest_onset_.surface)});
+  for (const Pair& p : pairs_) w.push_back(p.delta_m);
+  for (const Probe& p : probe_state_)
+    w.insert(w.end(), {static_cast<double>(p.state), p.delta_max_m});
+  return w;
+}
+
+bool Contacts::restore_state_words(const std::vector<double>& w) {
+  const auto whole = [](double x, double lo, double hi) {
+    return x >= lo && x <= hi && x == std::floor(x);
+  };
+  const double links = static_cast<double>(solids_.size());
+  const double surfaces = static_cast<double>(surfaces_.size());
+  if (w.size() < 2 || !whole(w[0], 0, 1) || !whole(w[1], 0, links * surfaces)) return false;
+  const std::size_t n_pen = static_cast<std::size_t>(w[1]);
+  const std::size_t expected = 2 + 3 * n_pen + 4 + pairs_.size() + 2 * probe_state_.size();
+  if (w.size() != expected) return false;
+  std::size_t i = 2;
+  std::vector<StartPenetration> penetrations;
+  for (std::size_t n = 0; n < n_pen; ++n, i += 3) {
+    if (!whole(w[i], 0, links - 1) || !whole(w[i + 1], 0, surfaces - 1)) return false;
+    penetrations.push_back({static_cast<int>(w[i]), static_cast<int>(w[i + 1]), w[i + 2]});
+  }
+  if (!whole(w[i + 2], -1, links - 1) || !whole(w[i + 3], -1, surfaces - 1)) return false;
+  const Onset onset{w[i], w[i + 1], static_cast<int>(w[i + 2]), static_cast<int>(w[i + 3])};
+  i += 4;
+  const std::size_t probes_at = i + pairs_.size();
+  for (std::size_t n = 0; n < probe_state_.size(); ++n)
+    if (!whole(w[probes_at + 2 * n], 0, static_cast<double>(ProbeState::slid_off))) return false;
+  started_ = w[0] == 1;
+  start_penetrations_ = std::move(penetrations);
+  deepest_onset_ = onset;
+  for (Pair& p : pairs_) p.delta_m = w[i++];
+  for (Probe& p : probe_state_) {
+    p.state = static_cast<ProbeState>(static_cast<int>(w[i]));
+    p.delta_max_m = w[i + 1];
+    i += 2;
+  }
+  return true;
+}
+
 }  // namespace occsim::engine

@@ -116,6 +116,11 @@ class Contacts : public ForceElement {
   // Channels: the resultant force each surface exerts, contact_<surface>_N.
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
+  // State: whether it started, the start penetrations, the deepest onset, every pair's
+  // deflection and every probe's contact state and deepest deflection.
+  std::string state_kind() const override { return "contacts"; }
+  std::vector<double> state_words() const override;
+  bool restore_state_words(const std::vector<double>& words) override;
   // Returns the total normal plus friction force each surface applied in the last add_loads, W.
   const std::vector<Eigen::Vector3d>& surface_forces_W_N() const { return surface_force_; }
   // Returns the surfaces.

@@ -18,6 +18,14 @@ class ForceElement {
   virtual std::vector<std::string> channel_names() const { return {}; }
   // Appends the values of those channels as of the last add_loads.
   virtual void channel_values(std::vector<double>& out) const { (void)out; }
+  // Returns the name of the state this element carries from step to step ("" if none: its loads
+  // depend on the body state and the time only). The settled state saves it (engine/settling.h).
+  virtual std::string state_kind() const { return ""; }
+  // Returns that state as numbers, exactly (integers and flags as whole numbers).
+  virtual std::vector<double> state_words() const { return {}; }
+  // Puts the element in a state state_words() returned for an element built alike; returns false
+  // (changing nothing) if the words cannot be one (wrong count or values).
+  virtual bool restore_state_words(const std::vector<double>& words) { return words.empty(); }
 };
 
 }  // namespace occsim::engine

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/whole_body_motion.h"
 
@@ -124,9 +125,17 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
   const double dt = world.time_step_s();
   RunResult result;
   double settle_energy = 0;
-  const long settle_steps = settings.settle_max_s > 0
-                                ? settle(world, elements, settings, settle_energy, result.stopped)
-                                : 0;
+  long settle_steps = 0;
+  if (settings.start_from != nullptr) {
+    const std::string misfit = restore_settled_state(*settings.start_from, world, elements);
+    if (!misfit.empty()) throw std::invalid_argument(misfit);
+    settle_steps = settings.start_from->settle_steps;
+    settle_energy = settings.start_from->kinetic_energy_J;
+  } else if (settings.settle_max_s > 0) {
+    settle_steps = settle(world, elements, settings, settle_energy, result.stopped);
+    if (!result.stopped)
+      result.settled = capture_settled_state(world, elements, settle_steps, settle_energy);
+  }
   const long steps = result.stopped ? 0 : std::lround(settings.duration_s / dt);
   result.start_state = world.state();
   const long check_every = steps_per_ms(world);

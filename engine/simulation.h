@@ -5,12 +5,14 @@
 #include <Eigen/Geometry>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/channels.h"
 #include "engine/force_element.h"
 #include "engine/recorder.h"
+#include "engine/settled_state.h"
 #include "engine/world.h"
 
 namespace occsim::engine {
@@ -30,6 +32,9 @@ struct SimulationSettings {
   // no belts yet) for up to settle_max_s, until its kinetic energy falls below settle_energy_J.
   double settle_max_s = 0;
   double settle_energy_J = 0.05;
+  // If given, the run starts from this settled state instead of settling (it must come from the
+  // same scene's settling: see SettledState).
+  const SettledState* start_from = nullptr;
   // Poses for drawing the run are kept every steps_per_pose steps from t = 0 (0: none).
   int steps_per_pose = 0;
   // Acceleration of W in inertial space at time t (the vehicle's), for accelerometer channels.
@@ -73,12 +78,15 @@ struct RunResult {
   RunStatistics statistics;
   BodyState start_state;         // at t = 0, after settling
   std::vector<PoseFrame> poses;  // every steps_per_pose steps
+  // The state settling reached at t = 0, when this run settled to the end (not stopped).
+  std::optional<SettledState> settled;
 };
 
 // Returns the pose frame of a state.
 PoseFrame pose_of(const BodyState& s);
 
-// Runs the world with the elements for settings.duration_s.
+// Runs the world with the elements for settings.duration_s, after settling (or from
+// settings.start_from). Throws std::invalid_argument if start_from does not fit the world.
 RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& elements,
                    const SimulationSettings& settings);
 

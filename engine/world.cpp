@@ -140,6 +140,52 @@ void World::set_time(double t_s) {
   state_.time_s = t_s;
 }
 
+WorldSnapshot World::snapshot() const {
+  const btMultiBody& mb = *bullet_->body;
+  WorldSnapshot w;
+  w.p_W_base_m = eig(mb.getBasePos());
+  const btQuaternion& q = mb.getWorldToBaseRot();
+  w.q_base_W_xyzw = {q.x(), q.y(), q.z(), q.w()};
+  w.w_W_base_rad_s = eig(mb.getBaseOmega());
+  w.v_W_base_mps = eig(mb.getBaseVel());
+  const std::size_t n = articulation_.links.size();
+  w.q_joint_xyzw.assign(n, Eigen::Vector4d(0, 0, 0, 1));
+  w.qdot_rad_s.assign(n, Eigen::Vector3d::Zero());
+  w.angles_rad.assign(n, Eigen::Vector3d::Zero());
+  for (std::size_t k = 1; k < n; ++k) {
+    const int i = static_cast<int>(k) - 1;
+    const double* pos = mb.getJointPosMultiDof(i);
+    const double* vel = mb.getJointVelMultiDof(i);
+    w.q_joint_xyzw[k] = {pos[0], pos[1], pos[2], pos[3]};
+    w.qdot_rad_s[k] = {vel[0], vel[1], vel[2]};
+    w.angles_rad[k] = state_.joints[k].q_rad;
+  }
+  return w;
+}
+
+void World::restore(const WorldSnapshot& w, double t_s) {
+  btMultiBody& mb = *bullet_->body;
+  mb.setBasePos(bt(w.p_W_base_m));
+  mb.setWorldToBaseRot(
+      btQuaternion(w.q_base_W_xyzw.x(), w.q_base_W_xyzw.y(), w.q_base_W_xyzw.z(),
+                   w.q_base_W_xyzw.w()));
+  mb.setBaseOmega(bt(w.w_W_base_rad_s));
+  mb.setBaseVel(bt(w.v_W_base_mps));
+  const std::size_t n = articulation_.links.size();
+  for (std::size_t k = 1; k < n; ++k) {
+    const int i = static_cast<int>(k) - 1;
+    const double pos[4] = {w.q_joint_xyzw[k].x(), w.q_joint_xyzw[k].y(), w.q_joint_xyzw[k].z(),
+                           w.q_joint_xyzw[k].w()};
+    const double vel[3] = {w.qdot_rad_s[k].x(), w.qdot_rad_s[k].y(), w.qdot_rad_s[k].z()};
+    mb.setJointPosMultiDof(i, pos);
+    mb.setJointVelMultiDof(i, vel);
+  }
+  set_time(t_s);
+  refresh_state();
+  // The branch of each joint angle is the one the snapshot's run had reached.
+  for (std::size_t k = 1; k < n; ++k) state_.joints[k].q_rad = w.angles_rad[k];
+}
+
 void World::refresh_state() {
   Bullet& b = *bullet_;
   b.body->forwardKinematics(b.world_to_local, b.local_origin);

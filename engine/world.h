@@ -17,6 +17,19 @@
 
 namespace occsim::engine {
 
+// The world's exact dynamic state, as Bullet holds it: the base's pose and velocity, every
+// joint's position (a quaternion, child to parent) and velocity, and the continuous joint
+// angles of BodyState (which remember their branch). Restoring it goes on bit for bit.
+struct WorldSnapshot {
+  Eigen::Vector3d p_W_base_m = Eigen::Vector3d::Zero();          // base centre of mass, W
+  Eigen::Vector4d q_base_W_xyzw{0, 0, 0, 1};                     // Bullet's world-to-base rotation
+  Eigen::Vector3d w_W_base_rad_s = Eigen::Vector3d::Zero();      // base angular velocity, W
+  Eigen::Vector3d v_W_base_mps = Eigen::Vector3d::Zero();        // base velocity, W
+  std::vector<Eigen::Vector4d> q_joint_xyzw;   // per link (entry 0 unused): Bullet joint position
+  std::vector<Eigen::Vector3d> qdot_rad_s;     // per link: Bullet joint velocity (child frame)
+  std::vector<Eigen::Vector3d> angles_rad;     // per link: JointState::q_rad
+};
+
 class World {
  public:
   // Builds the multibody of `a` with the model's solids as colliders (none if !with_colliders).
@@ -36,6 +49,10 @@ class World {
   void step(const Loads& loads);
   // Sets the clock (s): later steps count from it.
   void set_time(double t_s);
+  // Returns the exact dynamic state (see WorldSnapshot).
+  WorldSnapshot snapshot() const;
+  // Puts the world in a snapshot taken from a world of the same articulation, at time t_s.
+  void restore(const WorldSnapshot& s, double t_s);
 
  private:
   struct Bullet;

@@ -8,14 +8,12 @@
 #include <string>
 
 #include "app/states_file.h"
-#include "body/hanavan_design.h"
-#include "scenes/builtin_subjects.h"
+#include "fuzz/p50_articulation.h"
 #include "scenes/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace occsim;
-  static const engine::Articulation articulation = engine::full_body_articulation(
-      body::design_body(scenes::builtin_subject("p50")->anthropometry));
+  const engine::Articulation& articulation = fuzz::p50_articulation();
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const std::vector<engine::PoseFrame> poses =

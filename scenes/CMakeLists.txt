@@ -25,16 +25,19 @@ add_library(occsim_scenes
   scene_overrides.cpp
   scene_writer.cpp
   seating.cpp
+  settled_state_file.cpp
   text_file.cpp
   toml_reader.cpp
   vehicle_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets_data.cpp
 )
 target_include_directories(occsim_scenes PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(occsim_scenes PUBLIC occsim_body occsim_engine occsim_io tomlplusplus::tomlplusplus
+target_link_libraries(occsim_scenes PUBLIC occsim_body occsim_engine occsim_io
+                      tomlplusplus::tomlplusplus
                       PRIVATE occsim_warnings)
 # The readers the fuzz targets reach get libFuzzer coverage; the assembly and seating search do
 # not (instrumented, the seating search alone took most of a checked run's time).
 set_source_files_properties(anthropometry_file.cpp builtin_subjects.cpp input_error.cpp
-                            scene_file.cpp scene_overrides.cpp text_file.cpp toml_reader.cpp
-                            vehicle_file.cpp PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")
+                            scene_file.cpp scene_overrides.cpp settled_state_file.cpp
+                            text_file.cpp toml_reader.cpp vehicle_file.cpp
+                            PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")

@@ -118,14 +118,7 @@ class Parser {
 }  // namespace
 
 AnthropometryFile parse_anthropometry(std::string_view toml_text, const std::string& source) {
-  toml::table table;
-  try {
-    table = toml::parse(toml_text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError({{source, static_cast<int>(e.source().begin.line), "syntax",
-                       std::string(e.description()) + " (allowed: TOML 1.0)"}});
-  }
-  return Parser(source).parse(table);
+  return Parser(source).parse(parse_toml(toml_text, source));
 }
 
 AnthropometryFile read_anthropometry_file(const std::string& path) {

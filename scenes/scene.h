@@ -28,6 +28,11 @@ struct OccupantSpec {
   std::string anthropometry;        // anthropometry file, as written in the scene
   std::string anthropometry_path;   // the same, resolved against the scene file's folder
   std::string posture = "guide_1";  // named posture (occsim postures)
+  // A settled-state file (occsim settle) to start from instead of settling; as written in the
+  // scene, resolved against its folder, and where it was given (for messages).
+  std::string initial_state;
+  std::string initial_state_path;
+  Diagnostic initial_state_given_at;
   // Initial anatomical angles replacing the posture's, per joint (rad); unset joints keep it.
   std::array<std::optional<Eigen::Vector3d>, body::kJointCount> joint_angles_rad;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // lower torso centre of mass in W

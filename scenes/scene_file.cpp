@@ -170,7 +170,8 @@ class SceneReader {
     in_.check_keys(t, k,
                    {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
                     "orientation_deg", "placement", "seat_cushion", "seat_back", "seat_track_m",
-                    "seat_gap_m", "heel_rest", "foot_rest", "self_contact", "neutral"});
+                    "seat_gap_m", "heel_rest", "foot_rest", "self_contact", "neutral",
+                    "initial_state"});
     o.placement = in_.choice(t, k, "placement", o.placement, {"free", "cushion", "seat"});
     o.seat_cushion = in_.text(t, k, "seat_cushion", o.seat_cushion);
     o.seat_back = in_.text(t, k, "seat_back", o.seat_back);
@@ -186,6 +187,19 @@ class SceneReader {
       const std::filesystem::path p(o.anthropometry);
       o.anthropometry_path =
           p.is_absolute() ? p.string() : (std::filesystem::path(file_).parent_path() / p).string();
+    }
+    o.initial_state = in_.text(t, k, "initial_state", o.initial_state);
+    if (!o.initial_state.empty()) {
+      const std::filesystem::path p(o.initial_state);
+      o.initial_state_path =
+          p.is_absolute() ? p.string() : (std::filesystem::path(file_).parent_path() / p).string();
+      o.initial_state_given_at = in_.locate(t.get("initial_state"), "occupant.initial_state", "");
+      if (const auto problem = io::input_file_problem(o.initial_state_path))
+        in_.error(t.get("initial_state"), "occupant.initial_state",
+                  "\"" + o.initial_state + "\" " + *problem + " (looked for " +
+                      o.initial_state_path +
+                      "; allowed: a settled-state file from occsim settle, relative to the "
+                      "scene's folder)");
     }
     o.posture = in_.text(t, k, "posture", o.posture);
     o.position_m = in_.vector3(t, k, "position_m", o.position_m, kPositionM);
@@ -525,8 +539,6 @@ void merge_missing(toml::table& into, const toml::table& base) {
   }
 }
 
-toml::table parse_toml(std::string_view text, const std::string& source);
-
 // Returns the scene table of `source` with its base scenes (scene.base, a file relative to it)
 // merged in, at most `depth` levels deep; `base_files` receives the bases' paths.
 toml::table with_bases(toml::table root, const std::string& source, int depth,
@@ -553,15 +565,6 @@ toml::table with_bases(toml::table root, const std::string& source, int depth,
     for (const char* own : {"base", "name", "description"}) meta->erase(own);
   merge_missing(root, base_root);
   return root;
-}
-
-toml::table parse_toml(std::string_view text, const std::string& source) {
-  try {
-    return toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError({{source, static_cast<int>(e.source().begin.line), "syntax",
-                       std::string(e.description()) + " (allowed: TOML 1.0)"}});
-  }
 }
 
 }  // namespace

@@ -26,6 +26,9 @@ toml::table occupant_table(const OccupantSpec& o) {
                 {"anthropometry", o.anthropometry.empty()
                                       ? std::string()
                                       : std::filesystem::absolute(o.anthropometry_path).string()},
+                {"initial_state", o.initial_state.empty()
+                                      ? std::string()
+                                      : std::filesystem::absolute(o.initial_state_path).string()},
                 {"posture", o.posture},
                 {"position_m", array3(o.position_m)},
                 {"orientation_deg", array3(degrees(o.orientation_rad))},

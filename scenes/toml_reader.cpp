@@ -50,8 +50,18 @@ std::string dotted(const std::string& prefix, std::string_view key) {
   return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
 }
 
+toml::table parse_toml(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError({{source, static_cast<int>(e.source().begin.line), "syntax",
+                       std::string(e.description()) + " (allowed: TOML 1.0)"}});
+  }
+}
+
 std::string describe(const Range& r) {
-  return number_text(r.min) + " to " + number_text(r.max) + " " + std::string(r.unit);
+  return number_text(r.min) + " to " + number_text(r.max) +
+         (r.unit.empty() ? "" : " " + std::string(r.unit));
 }
 
 std::optional<std::string> TomlReader::override_of(const std::string& key) const {

@@ -92,6 +92,10 @@ class TomlReader {
   std::vector<Diagnostic> diagnostics_;
 };
 
+// Returns the TOML document in text (`source` names it); throws InputError
+// "SOURCE:LINE: syntax: PROBLEM (allowed: TOML 1.0)" if it is not one.
+toml::table parse_toml(std::string_view text, const std::string& source);
+
 // Returns the dotted key of `key` below `prefix`.
 std::string dotted(const std::string& prefix, std::string_view key);
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of the checked build (clang, address and undefined-behaviour
 # sanitizers) for a fixed budget on a seed corpus from the shipped scenes, subjects, pulses and
-# bad-input fixtures, and a states.csv and sweep.plan as occsim writes them. Fails on any crash,
-# hang, leak or sanitizer report; prints each target's executions. Targets run side by side,
-# one per core.
+# bad-input fixtures, and a states.csv, sweep.plan and settled state as occsim writes them.
+# Fails on any crash, hang, leak or sanitizer report; prints each target's executions. Targets
+# run side by side, one per core.
 #   bash scripts/fuzz.sh [seconds per target, default 30]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,6 +23,9 @@ pulses=$(seed pulse_table assets/pulses/*.csv)
 ./build-checked/occsim run scenes/frontal_belted.toml --out build-checked/corpus/run --no-render \
   --no-plot --set sim.duration_s=0.002 > /dev/null
 states=$(seed states build-checked/corpus/run/states.csv)
+OCCSIM_SETTLE_CACHE=off ./build-checked/occsim settle scenes/frontal_belted.toml \
+  --out build-checked/corpus/frontal.settled.toml > /dev/null
+settled=$(seed settled_state build-checked/corpus/frontal.settled.toml)
 printf 'scene=/abs/scene.toml\nparam=pulse.speed_kmh=20,30,40\nparam=occupant.subject=p5,p95\n' \
   > build-checked/corpus/sweep.plan
 plans=$(seed sweep_plan build-checked/corpus/sweep.plan)
@@ -40,8 +43,10 @@ fuzz_one() {
 export -f fuzz_one
 export seconds
 targets=(scene_fuzzer "$scenes" set_fuzzer "$overrides" anthropometry_fuzzer "$subjects"
-         pulse_table_fuzzer "$pulses" states_fuzzer "$states" sweep_plan_fuzzer "$plans")
+         pulse_table_fuzzer "$pulses" states_fuzzer "$states" sweep_plan_fuzzer "$plans"
+         settled_state_fuzzer "$settled")
 printf '%s\0' "${targets[@]}" | xargs -0 -n 2 -P "$(nproc)" bash -c 'fuzz_one "$@"' _
 for ((i = 0; i < ${#targets[@]}; i += 2)); do
-  echo "${targets[i]}: $(grep -E "stat::number_of_executed_units" "build-checked/${targets[i]}.log")" >&2
+  executed=$(grep -E "stat::number_of_executed_units" "build-checked/${targets[i]}.log")
+  echo "${targets[i]}: $executed" >&2
 done

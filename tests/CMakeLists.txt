@@ -6,7 +6,9 @@ function(occsim_test_suite name)
   target_link_libraries(${name} PRIVATE doctest::doctest occsim_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  doctest_discover_tests(${name})
+  # The programs the tests start settle into a cache of the build tree, not the user's.
+  doctest_discover_tests(${name} PROPERTIES ENVIRONMENT
+                         OCCSIM_SETTLE_CACHE=${PROJECT_BINARY_DIR}/test-settle-cache)
 endfunction()
 
 occsim_test_suite(body_tests
@@ -25,6 +27,7 @@ occsim_test_suite(scenes_tests
   scenes/crash_test.cpp
   scenes/free_floating_test.cpp
   scenes/scene_file_test.cpp
+  scenes/settled_state_file_test.cpp
   scenes/swimming_test.cpp
 )
 target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
@@ -44,6 +47,7 @@ set_tests_properties(${kinematic_sanity} PROPERTIES PROCESSORS 2)
 occsim_test_suite(app_tests
   app/cli_test.cpp
   app/run_command_test.cpp
+  app/settle_test.cpp
   app/interrupt_test.cpp
   app/output_failure_test.cpp
   app/states_file_test.cpp

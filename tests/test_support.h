@@ -6,6 +6,7 @@
 #include <string>
 
 #include "body/hanavan_design.h"
+#include "engine/articulation.h"
 #include "scenes/builtin_subjects.h"
 
 namespace occsim::test {
@@ -13,6 +14,12 @@ namespace occsim::test {
 // Returns the body model of a built-in composite subject ("p5" ... "p95").
 inline body::BodyModel composite_model(const std::string& name) {
   return body::design_body(scenes::builtin_subject(name)->anthropometry);
+}
+
+// Returns the articulation of the p50 subject's body (built once).
+inline const engine::Articulation& p50_articulation() {
+  static const engine::Articulation a = engine::full_body_articulation(composite_model("p50"));
+  return a;
 }
 
 // Returns the text of a file below the source tree.

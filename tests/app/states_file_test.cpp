@@ -9,15 +9,12 @@
 #include "body/hanavan_design.h"
 #include "scenes/builtin_subjects.h"
 #include "scenes/input_error.h"
+#include "tests/test_support.h"
 
 namespace occsim {
 namespace {
 
-const engine::Articulation& p50() {
-  static const engine::Articulation a = engine::full_body_articulation(
-      body::design_body(scenes::builtin_subject("p50")->anthropometry));
-  return a;
-}
+const engine::Articulation& p50() { return test::p50_articulation(); }
 
 // Returns a states.csv of two poses: every segment at rest at the origin, at t = 0 and 0.001 s.
 std::string two_poses() {

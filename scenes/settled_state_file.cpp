@@ -1,0 +1,199 @@
+#include "scenes/settled_state_file.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "scenes/text_file.h"
+#include "scenes/toml_reader.h"
+
+namespace occsim::scenes {
+namespace {
+
+constexpr std::string_view kFormat = "occsim settled state 1";
+// A stored quaternion is one Bullet normalized: its norm is 1 to round-off.
+constexpr double kUnitTolerance = 1e-9;
+const Range kAnyNumber{-1e300, 1e300, ""};
+
+// Returns x in the fewest digits that read back as the same double.
+std::string exact(double x) {
+  std::array<char, 32> buffer{};
+  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x).ptr;
+  return std::string(buffer.data(), end);
+}
+
+template <class V>
+std::string array_text(const V& v) {
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) text += (i ? ", " : "") + exact(v[i]);
+  return text + "]";
+}
+
+std::string words_text(const std::vector<double>& words) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < words.size(); ++i)
+    text += (i == 0 ? "" : i % 8 == 0 ? ",\n  " : ", ") + exact(words[i]);
+  return text + "]";
+}
+
+bool hex_key(const std::string& k) {
+  return k.size() == 16 && k.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+class Parser {
+ public:
+  Parser(std::string source, const engine::Articulation& a) : in_(std::move(source)), a_(a) {}
+
+  SettledStateFile parse(const toml::table& root) {
+    in_.check_keys(root, "",
+                   {"format", "scene", "settle_key", "settle_steps", "kinetic_energy_J", "base",
+                    "joints", "elements"});
+    if (const std::string format = in_.text(root, "", "format", ""); format != kFormat)
+      in_.error(root.get("format"), "format",
+                "\"" + format + "\" is not a settled-state file (allowed: \"" +
+                    std::string(kFormat) + "\")");
+    SettledStateFile f;
+    f.scene = in_.text(root, "", "scene", "");
+    f.settle_key = in_.text(root, "", "settle_key", "");
+    if (!hex_key(f.settle_key))
+      in_.error(root.get("settle_key"), "settle_key",
+                "\"" + f.settle_key + "\" is not a settle key (allowed: 16 hex digits)");
+    engine::SettledState& s = f.state;
+    s.settle_steps = in_.integer(root, "", "settle_steps", 0, {0, 1e9, "steps"});
+    s.kinetic_energy_J = in_.number(root, "", "kinetic_energy_J", 0, {0, 1e12, "J"});
+    const toml::table& base = in_.table(root, "", "base");
+    in_.check_keys(base, "base", {"p_W_m", "q_base_W_xyzw", "w_W_rad_s", "v_W_mps"});
+    s.world.p_W_base_m = vector<3>(base, "base", "p_W_m");
+    s.world.q_base_W_xyzw = quaternion(base, "base", "q_base_W_xyzw");
+    s.world.w_W_base_rad_s = vector<3>(base, "base", "w_W_rad_s");
+    s.world.v_W_base_mps = vector<3>(base, "base", "v_W_mps");
+    read_joints(in_.table(root, "", "joints"), s.world);
+    read_elements(root, s);
+    in_.throw_if_any();
+    return f;
+  }
+
+ private:
+  // Returns the array of N numbers at key (required).
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const toml::table& t, const std::string& prefix,
+                                     std::string_view key) {
+    Eigen::Matrix<double, N, 1> v = Eigen::Matrix<double, N, 1>::Zero();
+    const std::string k = dotted(prefix, key);
+    if (t.get(key) == nullptr) {
+      in_.error(&t, k, "is missing (allowed: " + std::to_string(N) + " numbers)");
+      return v;
+    }
+    const std::vector<double> x = in_.numbers(t, prefix, key, {}, kAnyNumber);
+    if (x.size() != static_cast<std::size_t>(N)) {
+      if (in_.diagnostics().empty() || in_.diagnostics().back().key != k)
+        in_.error(t.get(key), k,
+                  "has " + std::to_string(x.size()) + " numbers (allowed: " + std::to_string(N) +
+                      ")");
+      return v;
+    }
+    for (int i = 0; i < N; ++i) v[i] = x[i];
+    return v;
+  }
+
+  Eigen::Vector4d quaternion(const toml::table& t, const std::string& prefix,
+                             std::string_view key) {
+    Eigen::Vector4d q = vector<4>(t, prefix, key);
+    if (t.get(key) != nullptr && std::abs(q.norm() - 1) > kUnitTolerance) {
+      in_.error(t.get(key), dotted(prefix, key),
+                "has norm " + number_text(q.norm()) +
+                    " (allowed: a unit quaternion x, y, z, w, norm 1 within 1e-9)");
+      q = {0, 0, 0, 1};
+    }
+    return q;
+  }
+
+  void read_joints(const toml::table& joints, engine::WorldSnapshot& w) {
+    const std::size_t n = a_.links.size();
+    w.q_joint_xyzw.assign(n, Eigen::Vector4d(0, 0, 0, 1));
+    w.qdot_rad_s.assign(n, Eigen::Vector3d::Zero());
+    w.angles_rad.assign(n, Eigen::Vector3d::Zero());
+    for (const auto& [name, node] : joints) {
+      const std::string key = "joints." + std::string(name.str());
+      const std::optional<body::Joint> j = body::joint_named(name.str());
+      const int k = j ? a_.link_of(*j) : -1;
+      if (k < 0) {
+        in_.error(&node, key, "unknown joint (allowed: the body's joints, e.g. lumbar, neck)");
+        continue;
+      }
+      const toml::table* t = node.as_table();
+      if (t == nullptr) {
+        in_.error(&node, key, "is not a table (allowed: [joints.NAME] with q_xyzw, ...)");
+        continue;
+      }
+      in_.check_keys(*t, key, {"q_xyzw", "qdot_rad_s", "angles_rad"});
+      w.q_joint_xyzw[k] = quaternion(*t, key, "q_xyzw");
+      w.qdot_rad_s[k] = vector<3>(*t, key, "qdot_rad_s");
+      w.angles_rad[k] = vector<3>(*t, key, "angles_rad");
+    }
+    for (std::size_t k = 1; k < n; ++k) {
+      const std::string name(body::name_of(*a_.links[k].joint));
+      if (joints.get(name) == nullptr)
+        in_.error(&joints, "joints." + name, "is missing (allowed: every joint of the body)");
+    }
+  }
+
+  void read_elements(const toml::table& root, engine::SettledState& s) {
+    const toml::array* elements = in_.tables(root.get("elements"), "elements");
+    if (elements == nullptr) return;
+    for (std::size_t i = 0; i < elements->size(); ++i) {
+      const toml::table& t = *elements->get(i)->as_table();
+      const std::string prefix = "elements." + std::to_string(i + 1);
+      in_.check_keys(t, prefix, {"kind", "words"});
+      engine::ElementState e;
+      e.kind = in_.text(t, prefix, "kind", "");
+      if (e.kind.empty())
+        in_.error(&t, prefix + ".kind", "is missing (allowed: e.g. \"contacts\")");
+      e.words = in_.numbers(t, prefix, "words", {}, kAnyNumber);
+      s.elements.push_back(std::move(e));
+    }
+  }
+
+  TomlReader in_;
+  const engine::Articulation& a_;
+};
+
+}  // namespace
+
+std::string settled_state_toml(const SettledStateFile& f, const engine::Articulation& a) {
+  const engine::SettledState& s = f.state;
+  std::ostringstream out;
+  out << "# The occupant of scene \"" << f.scene << "\" as settling left it at t = 0, exactly\n"
+      << "# (occsim settle). A run starts from it with occupant.initial_state = \"FILE\".\n"
+      << "format = \"" << kFormat << "\"\n"
+      << "scene = \"" << f.scene << "\"\n"
+      << "settle_key = \"" << f.settle_key << "\"\n"
+      << "settle_steps = " << s.settle_steps << '\n'
+      << "kinetic_energy_J = " << exact(s.kinetic_energy_J) << "\n\n"
+      << "[base]  # " << body::name_of(a.links[0].segment) << "\n"
+      << "p_W_m = " << array_text(s.world.p_W_base_m) << '\n'
+      << "q_base_W_xyzw = " << array_text(s.world.q_base_W_xyzw) << '\n'
+      << "w_W_rad_s = " << array_text(s.world.w_W_base_rad_s) << '\n'
+      << "v_W_mps = " << array_text(s.world.v_W_base_mps) << '\n';
+  for (std::size_t k = 1; k < a.links.size(); ++k)
+    out << "\n[joints." << body::name_of(*a.links[k].joint) << "]\n"
+        << "q_xyzw = " << array_text(s.world.q_joint_xyzw[k]) << '\n'
+        << "qdot_rad_s = " << array_text(s.world.qdot_rad_s[k]) << '\n'
+        << "angles_rad = " << array_text(s.world.angles_rad[k]) << '\n';
+  for (const engine::ElementState& e : s.elements)
+    out << "\n[[elements]]\nkind = \"" << e.kind << "\"\nwords = " << words_text(e.words) << '\n';
+  return out.str();
+}
+
+SettledStateFile parse_settled_state(std::string_view toml_text, const std::string& source,
+                                     const engine::Articulation& a) {
+  return Parser(source, a).parse(parse_toml(toml_text, source));
+}
+
+SettledStateFile read_settled_state_file(const std::string& path, const engine::Articulation& a) {
+  return parse_settled_state(read_input_file(path, "a settled-state file (occsim settle)"), path,
+                             a);
+}
+
+}  // namespace occsim::scenes

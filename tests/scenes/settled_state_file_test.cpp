@@ -1,0 +1,135 @@
+// The settled-state file: every number reads back as the same double, and a file that is not a
+// settled state of this body is refused with file, line, key and what is allowed.
+#include "scenes/settled_state_file.h"
+
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <random>
+
+#include "body/hanavan_design.h"
+#include "scenes/builtin_subjects.h"
+#include "scenes/input_error.h"
+#include "tests/test_support.h"
+
+namespace occsim {
+namespace {
+
+const engine::Articulation& p50() { return test::p50_articulation(); }
+
+// Returns a settled state of p50 whose numbers use all 53 bits of their mantissas.
+scenes::SettledStateFile random_state() {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-3, 3);
+  scenes::SettledStateFile f;
+  f.scene = "frontal_belted";
+  f.settle_key = "0123456789abcdef";
+  engine::SettledState& s = f.state;
+  s.settle_steps = 6000;
+  s.kinetic_energy_J = 0.084888123456789;
+  auto unit = [&] { return Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized().eval(); };
+  auto v3 = [&] { return Eigen::Vector3d(u(rng), u(rng), 1e-7 * u(rng)); };
+  s.world.p_W_base_m = v3();
+  s.world.q_base_W_xyzw = unit();
+  s.world.w_W_base_rad_s = v3();
+  s.world.v_W_base_mps = v3();
+  const std::size_t n = p50().links.size();
+  s.world.q_joint_xyzw.assign(n, Eigen::Vector4d(0, 0, 0, 1));
+  s.world.qdot_rad_s.assign(n, Eigen::Vector3d::Zero());
+  s.world.angles_rad.assign(n, Eigen::Vector3d::Zero());
+  for (std::size_t k = 1; k < n; ++k) {
+    s.world.q_joint_xyzw[k] = unit();
+    s.world.qdot_rad_s[k] = v3();
+    s.world.angles_rad[k] = v3();
+  }
+  s.elements.push_back({"contacts", {1, 0, 0.001, -0.05, 3, 4, 1.0 / 3, 2, 1e-300}});
+  return f;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+TEST_CASE("a settled state written and read back has every number bit for bit") {
+  const scenes::SettledStateFile f = random_state();
+  const std::string text = scenes::settled_state_toml(f, p50());
+  const scenes::SettledStateFile g = scenes::parse_settled_state(text, "state.toml", p50());
+  CHECK(g.scene == f.scene);
+  CHECK(g.settle_key == f.settle_key);
+  CHECK(g.state.settle_steps == 6000);
+  CHECK(same_bits(g.state.kinetic_energy_J, f.state.kinetic_energy_J));
+  for (int i = 0; i < 4; ++i)
+    CHECK(same_bits(g.state.world.q_base_W_xyzw[i], f.state.world.q_base_W_xyzw[i]));
+  for (std::size_t k = 1; k < p50().links.size(); ++k)
+    for (int i = 0; i < 3; ++i) {
+      CHECK(same_bits(g.state.world.qdot_rad_s[k][i], f.state.world.qdot_rad_s[k][i]));
+      CHECK(same_bits(g.state.world.angles_rad[k][i], f.state.world.angles_rad[k][i]));
+    }
+  REQUIRE(g.state.elements.size() == 1);
+  CHECK(g.state.elements[0].kind == "contacts");
+  REQUIRE(g.state.elements[0].words.size() == f.state.elements[0].words.size());
+  for (std::size_t i = 0; i < f.state.elements[0].words.size(); ++i)
+    CHECK(same_bits(g.state.elements[0].words[i], f.state.elements[0].words[i]));
+  // Written again, the same text: the file is a fixed point.
+  CHECK(scenes::settled_state_toml(g, p50()) == text);
+}
+
+TEST_CASE("a settled-state file that is not one of this body is refused with its line") {
+  const std::string good = scenes::settled_state_toml(random_state(), p50());
+  struct Bad {
+    std::string text;
+    std::string message;
+  };
+  const std::string q_line = good.substr(good.find("q_base_W_xyzw"));
+  const std::vector<Bad> bad = {
+      {replaced(good, "occsim settled state 1", "occsim settled state 0"),
+       "s.toml:3: format: \"occsim settled state 0\" is not a settled-state file (allowed: "
+       "\"occsim settled state 1\")"},
+      {replaced(good, "0123456789abcdef", "0123"),
+       "s.toml:5: settle_key: \"0123\" is not a settle key (allowed: 16 hex digits)"},
+      {replaced(good, q_line.substr(0, q_line.find('\n')), "q_base_W_xyzw = [0, 0, 0, 2]"),
+       "s.toml:11: base.q_base_W_xyzw: has norm 2 (allowed: a unit quaternion x, y, z, w, norm "
+       "1 within 1e-9)"},
+      {replaced(good, "[joints.neck]", "[joints.nape]"),
+       "s.toml:15: joints.neck: is missing (allowed: every joint of the body)\n"
+       "s.toml:20: joints.nape: unknown joint (allowed: the body's joints, e.g. lumbar, neck)"},
+      {replaced(good, "settle_steps = 6000", "settle_steps = -1"),
+       "s.toml:6: settle_steps: -1 is not an integer in the allowed range (allowed: 0 to "
+       "1000000000 steps)"},
+      {replaced(good, "words = [1,", "words = [nan,"),
+       "s.toml:87: elements.1.words: element 1 = nan is not a number in the allowed range "
+       "(allowed: -1e+300 to 1e+300)"},
+      {replaced(good, "kind = \"contacts\"", "kin = \"contacts\""),
+       "s.toml:85: elements.1.kind: is missing (allowed: e.g. \"contacts\")\n"
+       "s.toml:86: elements.1.kin: unknown key (allowed: kind, words; did you mean kind?)"},
+      {"format = \"occsim settled state 1\"\n[base\n",
+       "s.toml:2: syntax: Error while parsing table header: expected ']', saw '\\n' (allowed: "
+       "TOML 1.0)"},
+  };
+  for (const Bad& b : bad) {
+    CAPTURE(b.message);
+    CHECK_THROWS_WITH_AS(scenes::parse_settled_state(b.text, "s.toml", p50()), b.message.c_str(),
+                         scenes::InputError);
+  }
+}
+
+TEST_CASE("a folder or an empty file is not a settled-state file") {
+  const std::string dir = std::string(OCCSIM_SOURCE_DIR) + "/tests/bad_input/files/";
+  CHECK_THROWS_WITH_AS(scenes::read_settled_state_file(dir + "a_folder", p50()),
+                       (dir + "a_folder: file: is a folder (allowed: a settled-state file "
+                              "(occsim settle))")
+                           .c_str(),
+                       scenes::InputError);
+  CHECK_THROWS_WITH_AS(scenes::read_settled_state_file(dir + "empty.toml", p50()),
+                       (dir + "empty.toml: file: is empty (allowed: a settled-state file "
+                              "(occsim settle))")
+                           .c_str(),
+                       scenes::InputError);
+}
+
+}  // namespace
+}  // namespace occsim
