@@ -60,10 +60,13 @@ std::string run_log(const std::string& scene_path, const std::vector<std::string
   if (contacts && !run.start_state.links.empty()) log_seated_pose(log, a, run, *contacts);
   log << "time step: " << scene.sim.time_step_s << " s, steps: " << run.statistics.steps
       << ", samples: " << run.channels.rows() << " x " << run.channels.names.size() << " channels\n"
-      << "wall time: " << wall_s << " s ("
-      << 1e6 * wall_s /
-             static_cast<double>(std::max(1L, run.statistics.steps + run.statistics.settle_steps))
-      << " us per step, settling included)\n";
+      << "wall time: " << wall_s << " s (";
+  // A run that started from a settled state stepped only from t = 0.
+  const long stepped =
+      run.statistics.steps + (settled_from.empty() ? run.statistics.settle_steps : 0);
+  log << 1e6 * wall_s / static_cast<double>(std::max(1L, stepped)) << " us per step, "
+      << (settled_from.empty() ? "settling included" : "settled state read, not settled")
+      << ")\n";
   log << "outputs in memory: about "
       << bytes_text(estimate_outputs(a, scene.output.crash).bytes) << " (estimated before the run, "
       << "against " << bytes_text(memory_limit_bytes()) << " this process may use)\n";
