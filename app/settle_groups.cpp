@@ -24,20 +24,16 @@ const std::string& SettleGroups::key_of(const SweepCase& c, std::size_t index) {
 bool SettleGroups::may_start(const SweepCase& c, std::size_t index) {
   const std::string& key = key_of(c, index);
   if (key.empty()) return true;
-  if (settling_.count(key) != 0) return false;
+  for (const auto& [running, settling] : settling_)
+    if (settling == key) return false;
   std::error_code ec;
-  if (!std::filesystem::exists(settle_cache_entry(*settle_cache_folder(), key), ec)) {
-    settling_.insert(key);
-    settling_case_key_[index] = key;
-  }
+  if (!std::filesystem::exists(settle_cache_entry(*settle_cache_folder(), key), ec))
+    settling_[index] = key;
   return true;
 }
 
 void SettleGroups::finished(std::size_t index) {
-  if (const auto found = settling_case_key_.find(index); found != settling_case_key_.end()) {
-    settling_.erase(found->second);
-    settling_case_key_.erase(found);
-  }
+  settling_.erase(index);
   keys_.erase(index);
 }
 

@@ -6,7 +6,6 @@
 
 #include <cstddef>
 #include <map>
-#include <set>
 #include <string>
 
 #include "app/sweep_plan.h"
@@ -29,8 +28,7 @@ class SettleGroups {
 
   std::string scene_path_;
   std::map<std::size_t, std::string> keys_;
-  std::map<std::size_t, std::string> settling_case_key_;
-  std::set<std::string> settling_;
+  std::map<std::size_t, std::string> settling_;  // running case -> the key it is settling
 };
 
 }  // namespace occsim::app

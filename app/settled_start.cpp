@@ -9,6 +9,18 @@
 
 namespace occsim::app {
 
+namespace {
+
+// Returns the run of the assembled scene started from the settled state s; throws
+// std::invalid_argument if s does not fit it (the assembly's settings are not changed).
+engine::RunResult simulate_from(scenes::Assembly& a, const engine::SettledState& s) {
+  engine::SimulationSettings settings = a.settings;
+  settings.start_from = &s;
+  return engine::simulate(*a.world, a.elements, settings);
+}
+
+}  // namespace
+
 engine::RunResult simulate_settled(scenes::Assembly& a, const scenes::Scene& scene,
                                    std::string& source, std::ostream& err) {
   source.clear();
@@ -16,11 +28,8 @@ engine::RunResult simulate_settled(scenes::Assembly& a, const scenes::Scene& sce
   if (!o.initial_state.empty()) {
     const scenes::SettledStateFile f =
         scenes::read_settled_state_file(o.initial_state_path, a.articulation);
-    a.settings.start_from = &f.state;
     try {
-      engine::RunResult run = engine::simulate(*a.world, a.elements, a.settings);
-      a.settings.start_from = nullptr;
-      run.settled = f.state;
+      engine::RunResult run = simulate_from(a, f.state);
       source = "occupant.initial_state " + o.initial_state_path;
       return run;
     } catch (const std::invalid_argument& e) {
@@ -33,16 +42,12 @@ engine::RunResult simulate_settled(scenes::Assembly& a, const scenes::Scene& sce
   if (a.settings.settle_max_s <= 0) return engine::simulate(*a.world, a.elements, a.settings);
   const std::string key = settle_key(scene);
   if (const auto cached = cached_settled_state(key, a.articulation)) {
-    a.settings.start_from = &cached->state;
     try {
-      engine::RunResult run = engine::simulate(*a.world, a.elements, a.settings);
-      a.settings.start_from = nullptr;
-      run.settled = cached->state;
-      source = "the settle cache, " +
-               settle_cache_entry(*settle_cache_folder(), key).string();
+      engine::RunResult run = simulate_from(a, cached->state);
+      source = "the settle cache, " + settle_cache_entry(*settle_cache_folder(), key).string();
       return run;
     } catch (const std::invalid_argument&) {
-      a.settings.start_from = nullptr;  // does not fit after all: settle and replace it
+      // Does not fit after all: settle, and replace it.
     }
   }
   engine::RunResult run = engine::simulate(*a.world, a.elements, a.settings);

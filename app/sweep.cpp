@@ -220,6 +220,11 @@ CaseOutcome run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& 
   return record(c, dir, status);
 }
 
+// Returns whether case i draws frames (--render all, or first for case 0).
+bool renders(const SweepOptions& o, std::size_t i) {
+  return o.render == "all" || (o.render == "first" && i == 0);
+}
+
 std::string duration(double s) {
   char text[32];
   std::snprintf(text, sizeof text, "%d:%02d", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
@@ -275,8 +280,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   if (mpi_launched()) {
     // Ranks above 0 run cases; rank 0 hands them out one at a time and writes sweep.csv.
     const int rank = mpi_sweep(todo, [&](std::size_t i) {
-      const bool render = o.render == "all" || (o.render == "first" && i == 0);
-      if (run_case(plan, cases[i], dir, render, err) == CaseOutcome::kOutputFailed)
+      if (run_case(plan, cases[i], dir, renders(o, i), err) == CaseOutcome::kOutputFailed)
         mpi_abort(output_failed(cases[i], dir, err));
     });
     if (rank == 0 && shard.count == 1) io::write_file(dir / "sweep.csv", sweep_table(plan, dir));
@@ -310,8 +314,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
         return groups.may_start(cases[k], k);
       });
       if (i == pending.end()) break;  // the rest wait for a case that is settling
-      const bool render = o.render == "all" || (o.render == "first" && *i == 0);
-      running.push_back({spawn_case(plan, cases[*i], dir, render), *i});
+      running.push_back({spawn_case(plan, cases[*i], dir, renders(o, *i)), *i});
       pending.erase(i);
     }
     if (interrupt_requested()) stop_cases(running, err);

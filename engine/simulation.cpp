@@ -131,6 +131,7 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
     if (!misfit.empty()) throw std::invalid_argument(misfit);
     settle_steps = settings.start_from->settle_steps;
     settle_energy = settings.start_from->kinetic_energy_J;
+    result.settled = *settings.start_from;
   } else if (settings.settle_max_s > 0) {
     settle_steps = settle(world, elements, settings, settle_energy, result.stopped);
     if (!result.stopped)

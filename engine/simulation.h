@@ -78,7 +78,8 @@ struct RunResult {
   RunStatistics statistics;
   BodyState start_state;         // at t = 0, after settling
   std::vector<PoseFrame> poses;  // every steps_per_pose steps
-  // The state settling reached at t = 0, when this run settled to the end (not stopped).
+  // The state at t = 0: the one settling reached (when it ran to its end, not stopped), or the
+  // one the run started from.
   std::optional<SettledState> settled;
 };
 

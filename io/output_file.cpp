@@ -49,7 +49,8 @@ void write_file(const std::filesystem::path& path, std::string_view bytes) {
   const bool written = write_all(fd, bytes);
   const std::error_code write_error = written ? std::error_code() : last_os_error();
   const bool closed = ::close(fd) == 0;
-  const std::error_code reason = !written ? write_error : closed ? std::error_code() : last_os_error();
+  const std::error_code reason =
+      !written ? write_error : closed ? std::error_code() : last_os_error();
   if (reason) {
     ::unlink(partial.c_str());
     throw OutputError(path.string(), "write", reason);
