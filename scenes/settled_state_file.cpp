@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "scenes/text_file.h"
@@ -16,11 +17,33 @@ constexpr std::string_view kFormat = "occsim settled state 1";
 constexpr double kUnitTolerance = 1e-9;
 const Range kAnyNumber{-1e300, 1e300, ""};
 
-// Returns x in the fewest digits that read back as the same double.
+// Returns x in the fewest digits that read back as the same double, always as a TOML float:
+// "-0" would read back as the integer 0 and lose the sign of -0.0.
 std::string exact(double x) {
   std::array<char, 32> buffer{};
   const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x).ptr;
-  return std::string(buffer.data(), end);
+  std::string text(buffer.data(), end);
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text;
+}
+
+// Returns s as a TOML basic string: in double quotes, with quotes, backslashes and control
+// characters escaped.
+std::string quoted(const std::string& s) {
+  std::string text = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      text += '\\';
+      text += c;
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned char>(c));
+      text += escape;
+    } else {
+      text += c;
+    }
+  }
+  return text + "\"";
 }
 
 template <class V>
@@ -164,11 +187,11 @@ class Parser {
 std::string settled_state_toml(const SettledStateFile& f, const engine::Articulation& a) {
   const engine::SettledState& s = f.state;
   std::ostringstream out;
-  out << "# The occupant of scene \"" << f.scene << "\" as settling left it at t = 0, exactly\n"
+  out << "# The occupant of scene " << quoted(f.scene) << " as settling left it at t = 0, exactly\n"
       << "# (occsim settle). A run starts from it with occupant.initial_state = \"FILE\".\n"
       << "format = \"" << kFormat << "\"\n"
-      << "scene = \"" << f.scene << "\"\n"
-      << "settle_key = \"" << f.settle_key << "\"\n"
+      << "scene = " << quoted(f.scene) << '\n'
+      << "settle_key = " << quoted(f.settle_key) << '\n'
       << "settle_steps = " << s.settle_steps << '\n'
       << "kinetic_energy_J = " << exact(s.kinetic_energy_J) << "\n\n"
       << "[base]  # " << body::name_of(a.links[0].segment) << "\n"
@@ -182,7 +205,8 @@ std::string settled_state_toml(const SettledStateFile& f, const engine::Articula
         << "qdot_rad_s = " << array_text(s.world.qdot_rad_s[k]) << '\n'
         << "angles_rad = " << array_text(s.world.angles_rad[k]) << '\n';
   for (const engine::ElementState& e : s.elements)
-    out << "\n[[elements]]\nkind = \"" << e.kind << "\"\nwords = " << words_text(e.words) << '\n';
+    out << "\n[[elements]]\nkind = " << quoted(e.kind) << "\nwords = " << words_text(e.words)
+        << '\n';
   return out.str();
 }
 

@@ -42,7 +42,9 @@ scenes::SettledStateFile random_state() {
     s.world.qdot_rad_s[k] = v3();
     s.world.angles_rad[k] = v3();
   }
-  s.elements.push_back({"contacts", {1, 0, 0.001, -0.05, 3, 4, 1.0 / 3, 2, 1e-300}});
+  // -0.0 too: it must come back with its sign (written as "-0", it would read as the integer 0).
+  s.elements.push_back({"contacts", {1, 0, 0.001, -0.05, 3, 4, 1.0 / 3, 2, 1e-300, -0.0}});
+  f.scene = "frontal \"belted\" \\ v2";  // quotes and a backslash must be escaped
   return f;
 }
 
@@ -100,7 +102,7 @@ TEST_CASE("a settled-state file that is not one of this body is refused with its
       {replaced(good, "settle_steps = 6000", "settle_steps = -1"),
        "s.toml:6: settle_steps: -1 is not an integer in the allowed range (allowed: 0 to "
        "1000000000 steps)"},
-      {replaced(good, "words = [1,", "words = [nan,"),
+      {replaced(good, "words = [1.0,", "words = [nan,"),
        "s.toml:87: elements.1.words: element 1 = nan is not a number in the allowed range "
        "(allowed: -1e+300 to 1e+300)"},
       {replaced(good, "kind = \"contacts\"", "kin = \"contacts\""),
