@@ -1,13 +1,35 @@
-// channels.csv: one row per sample, one column per channel, header of channel names with units.
+// channels.csv: one row per sample, one column per channel, header of channel names with units;
+// numbers in shortest round-trip form (std::to_chars), never "-0".
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "engine/channels.h"
 
 namespace occsim::app {
 
-// Returns the channels as CSV text, numbers in shortest round-trip form.
+// The text a piece at a time (the header, then about 256 kB of rows each), for writing a run's
+// 15 MB without holding them in memory.
+class ChannelsCsvPieces {
+ public:
+  // Keeps a reference to `channels`, which must outlive it.
+  explicit ChannelsCsvPieces(const engine::Channels& channels);
+  // Returns the next piece, empty after the last; valid until the next call.
+  std::string_view next();
+
+ private:
+  std::size_t columns() const { return channels_.names.size(); }
+
+  const engine::Channels& channels_;
+  std::size_t rows_per_piece_;
+  std::size_t next_row_ = 0;
+  bool header_given_ = false;
+  std::string header_;
+  std::string buffer_;  // room for rows_per_piece_ rows of the longest numbers
+};
+
+// Returns the whole text.
 std::string channels_csv(const engine::Channels& channels);
 
 }  // namespace occsim::app

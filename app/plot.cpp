@@ -3,12 +3,13 @@
 #include "app/child_process.h"
 #include "app/exit_codes.h"
 #include "app/plot_script.h"
+#include "io/content_hash.h"
 #include "io/input_file.h"
 #include "io/output_file.h"
 #include "scenes/input_error.h"
 
-#include <unistd.h>
-
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -16,47 +17,98 @@
 namespace occsim::app {
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr const char* kPython = "/usr/bin/python3";
+// occsim_plot.py's exit status when matplotlib cannot be imported (NO_MATPLOTLIB_EXIT there).
+constexpr int kScriptNoMatplotlib = 3;
+constexpr const char* kStampName = ".made_from";
+
+// Returns the stamp's first line: a hash of the script, the kind and the source files' bytes.
+std::string source_hash(const std::string& kind, const fs::path& dir) {
+  io::ContentHash h;
+  h.add_field(kPlotScript).add_field(kind);
+  const std::vector<const char*> sources =
+      kind == "run" ? std::vector<const char*>{"channels.csv", "summary.json"}
+                    : std::vector<const char*>{"sweep.csv"};
+  for (const char* name : sources)
+    h.add_field(io::read_own_file((dir / name).string()).value_or(""));
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h.value()));
+  return hex;
+}
+
+// Returns true if DIR/plots/.made_from names `hash` and every plot it lists still exists.
+bool up_to_date(const fs::path& plots, const std::string& hash) {
+  std::istringstream in(io::read_own_file((plots / kStampName).string()).value_or(""));
+  std::string line;
+  if (!std::getline(in, line) || line != hash) return false;
+  while (std::getline(in, line))
+    if (!fs::exists(plots / line)) return false;
+  return true;
+}
+
+// Writes DIR/plots/.made_from: the hash, then the PNG files in plots/, one per line.
+void write_stamp(const fs::path& plots, const std::string& hash) {
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(plots))
+    if (e.path().extension() == ".png") names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::string text = hash + "\n";
+  for (const std::string& n : names) text += n + "\n";
+  io::write_file(plots / kStampName, text);
+}
 
 }  // namespace
 
-bool plotting_available() {
-  return ::access(kPython, X_OK) == 0 &&
-         run_program({kPython, "-c", "import matplotlib"}, "/dev/null", "/dev/null") == 0;
-}
-
-bool make_plots(const std::string& kind, const std::string& dir, std::ostream& err) {
-  const std::filesystem::path script = std::filesystem::path(dir) / ".occsim_plot.py";
-  const std::filesystem::path log = std::filesystem::path(dir) / ".occsim_plot.log";
+PlotOutcome make_plots(const std::string& kind, const std::string& dir, std::ostream& err) {
+  const fs::path plots = fs::path(dir) / "plots";
+  const std::string hash = source_hash(kind, dir);
+  if (up_to_date(plots, hash)) return PlotOutcome::up_to_date;
+  const fs::path script = fs::path(dir) / ".occsim_plot.py";
+  const fs::path log = fs::path(dir) / ".occsim_plot.log";
   io::write_file(script, kPlotScript);
   const int code = run_program({kPython, script.string(), kind, dir}, "/dev/null", log.string());
   std::error_code ignored;
-  std::filesystem::remove(script, ignored);
-  if (code != 0) {
+  fs::remove(script, ignored);
+  PlotOutcome outcome = PlotOutcome::made;
+  if (code == kScriptNoMatplotlib || code == -1) {  // -1: no /usr/bin/python3 to start
+    outcome = PlotOutcome::no_matplotlib;
+  } else if (code != 0) {
+    outcome = PlotOutcome::failed;
     std::istringstream in(io::read_own_file(log.string()).value_or(""));
     std::string last, line;
     while (std::getline(in, line)) last = line;
     err << "occsim: plots failed: " << last << '\n';
+  } else {
+    write_stamp(plots, hash);
   }
-  std::filesystem::remove(log, ignored);
-  return code == 0;
+  fs::remove(log, ignored);
+  return outcome;
 }
 
 int plot_directory(const std::string& dir, std::ostream& out, std::ostream& err) {
-  const std::filesystem::path d(dir);
-  const char* kind = std::filesystem::exists(d / "sweep.csv")      ? "sweep"
-                     : std::filesystem::exists(d / "channels.csv") ? "run"
-                                                                   : nullptr;
+  const fs::path d(dir);
+  const char* kind = fs::exists(d / "sweep.csv")      ? "sweep"
+                     : fs::exists(d / "channels.csv") ? "run"
+                                                      : nullptr;
   if (kind == nullptr)
     throw scenes::InputError({{dir, 0, "dir",
                                "holds neither channels.csv nor sweep.csv (allowed: "
                                "a run or sweep directory)"}});
-  if (!plotting_available()) {
-    err << "occsim: no plots: " << kPython
-        << " cannot import matplotlib (apt-get install python3-matplotlib)\n";
-    return kExitNoPlots;
+  switch (make_plots(kind, dir, err)) {
+    case PlotOutcome::no_matplotlib:
+      err << "occsim: no plots: " << kPython
+          << " cannot import matplotlib (apt-get install python3-matplotlib)\n";
+      return kExitNoPlots;
+    case PlotOutcome::failed:
+      return kExitNoPlots;
+    case PlotOutcome::up_to_date:
+      out << (d / "plots").string() << ": " << kind << " plots, up to date\n";
+      return kExitOk;
+    case PlotOutcome::made:
+      break;
   }
-  if (!make_plots(kind, dir, err)) return kExitNoPlots;
   out << (d / "plots").string() << ": " << kind << " plots\n";
   return kExitOk;
 }

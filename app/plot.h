@@ -1,5 +1,7 @@
 // Plots of runs and sweeps through matplotlib and Debian's Python (/usr/bin/python3; the first
 // python3 on PATH may lack matplotlib), driven by occsim: app/plot/occsim_plot.py, compiled in.
+// Plots are made once per change: DIR/plots/.made_from holds a hash of the script and of the
+// files they are drawn from, and the plots made; while both match, nothing is redrawn.
 #pragma once
 
 #include <ostream>
@@ -7,13 +9,16 @@
 
 namespace occsim::app {
 
-// Returns true if /usr/bin/python3 can import matplotlib.
-bool plotting_available();
+enum class PlotOutcome {
+  made,           // DIR/plots/*.png drawn
+  up_to_date,     // drawn before from the same files by the same script, all still there
+  no_matplotlib,  // /usr/bin/python3 is missing or cannot import matplotlib: nothing drawn
+  failed,         // the script failed; its last line went to `err`
+};
 
-// Writes DIR/plots/*.png for a run directory (kind "run") or a sweep directory (kind "sweep"),
-// with the plotting tool available (plotting_available()); returns false and says why on `err`
-// if the plot script fails.
-bool make_plots(const std::string& kind, const std::string& dir, std::ostream& err);
+// Writes DIR/plots/*.png for a run directory (kind "run": channels.csv and summary.json) or a
+// sweep directory (kind "sweep": sweep.csv) unless they are up to date; returns what happened.
+PlotOutcome make_plots(const std::string& kind, const std::string& dir, std::ostream& err);
 
 // occsim plot DIR: plots a sweep (DIR/sweep.csv) or a run (DIR/channels.csv); returns the exit
 // code (1 when the plotting tool is missing). Throws scenes::InputError for another folder.

@@ -19,7 +19,7 @@
 #include "app/video.h"
 #include "body/hanavan_design.h"
 #include "engine/crash_report.h"
-#include "engine/run_summary.h"
+#include "engine/maneuver_summary.h"
 #include "io/output_error.h"
 #include "render/gltf_export.h"
 #include "scenes/assembly.h"
@@ -66,11 +66,10 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::string settled_from;
   engine::RunResult run = simulate_settled(*a, scene, settled_from, err);
   throw_if_interrupted();
-  std::vector<engine::SummaryValue> values = engine::run_summary(run, a->motion);
-  if (scene.output.crash) {
-    const std::vector<engine::SummaryValue> crash = engine::add_crash_channels(run.channels);
-    values.insert(values.end(), crash.begin(), crash.end());
-  }
+  // A crash run reports its criteria; any other run its whole-body maneuver (docs/scenes.md).
+  const std::vector<engine::SummaryValue> values =
+      scene.output.crash ? engine::add_crash_channels(run.channels)
+                         : engine::maneuver_summary(run, a->motion);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -85,12 +84,13 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       throw dir.shown_as_final(e);
     }
   }
-  dir.write("channels.csv", channels_csv(run.channels));
+  ChannelsCsvPieces channels_text(run.channels);
+  dir.write("channels.csv", [&] { return channels_text.next(); });
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log",
             run_log(o.scene_path, o.sets, scene, subject, *a, run, wall_s, settled_from));
-  if (o.plot && plotting_available()) make_plots("run", dir.temporary_path().string(), err);
+  if (o.plot) make_plots("run", dir.temporary_path().string(), err);
   throw_if_interrupted();
   dir.commit();
   if (o.video && frames > 0) write_video(dir.final_path().string(), err);

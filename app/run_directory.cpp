@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <utility>
 
 #include "io/output_file.h"
 
@@ -54,8 +55,15 @@ RunDirectory::~RunDirectory() {
 }
 
 void RunDirectory::write(const std::string& name, const std::string& contents) {
+  write(name, [&, given = false]() mutable {
+    return std::exchange(given, true) ? std::string_view() : std::string_view(contents);
+  });
+}
+
+void RunDirectory::write(const std::string& name,
+                         const std::function<std::string_view()>& next_piece) {
   try {
-    io::write_file(temporary_ / name, contents);
+    io::write_file(temporary_ / name, next_piece);
   } catch (const io::OutputError& e) {
     throw shown_as_final(e);
   }

@@ -8,7 +8,9 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "io/output_error.h"
 
@@ -26,6 +28,9 @@ class RunDirectory {
 
   // Writes a file into the temporary folder; throws io::OutputError.
   void write(const std::string& name, const std::string& contents);
+  // Writes a file of the pieces `next_piece` returns (see io::write_file); throws
+  // io::OutputError.
+  void write(const std::string& name, const std::function<std::string_view()>& next_piece);
   // Returns `e` (thrown for a path in the temporary folder) naming the path in the final folder.
   io::OutputError shown_as_final(const io::OutputError& e) const;
   // Replaces final_path (an earlier run's folder, if any) with the temporary folder.

@@ -7,21 +7,12 @@
 #include <cstdio>
 #include <string_view>
 
+#include "io/content_hash.h"
 #include "io/input_file.h"
 #include "scenes/scene_writer.h"
 
 namespace occsim::app {
 namespace {
-
-// Returns the 64-bit FNV-1a hash of the texts, in order, each followed by a zero byte.
-std::uint64_t fnv1a(std::initializer_list<std::string_view> texts) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (std::string_view t : texts) {
-    for (unsigned char c : t) h = (h ^ c) * 1099511628211ull;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 // Appends the build ID note of the main program (the first object dl_iterate_phdr reports).
 int find_build_id(dl_phdr_info* info, std::size_t, void* out) {
@@ -76,8 +67,12 @@ std::string settle_key(const scenes::Scene& scene) {
   std::string subject;
   if (!scene.occupant.anthropometry.empty())
     subject = io::read_input_file(scene.occupant.anthropometry_path).bytes.value_or("");
-  const std::uint64_t h = fnv1a({build_id(), scenes::resolved_scene_toml(s),
-                                 has_pulse ? "pulse" : "no pulse", subject});
+  const std::uint64_t h = io::ContentHash()
+                              .add_field(build_id())
+                              .add_field(scenes::resolved_scene_toml(s))
+                              .add_field(has_pulse ? "pulse" : "no pulse")
+                              .add_field(subject)
+                              .value();
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;

@@ -238,7 +238,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
     const fs::path dir(o.merge_dir);
     const SweepPlan plan = parse_plan(read_file(dir / "sweep.plan"), (dir / "sweep.plan").string());
     io::write_file(dir / "sweep.csv", sweep_table(plan, dir));
-    if (o.plot && plotting_available()) make_plots("sweep", dir.string(), err);
+    if (o.plot) make_plots("sweep", dir.string(), err);
     out << (dir / "sweep.csv").string() << ": " << plan.cases().size() << " cases\n";
     return kExitOk;
   }
@@ -338,7 +338,7 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (terminal) err << "\n";
   if (shard.count == 1) io::write_file(dir / "sweep.csv", sweep_table(plan, dir));
-  if (shard.count == 1 && o.plot && plotting_available()) make_plots("sweep", dir.string(), err);
+  if (shard.count == 1 && o.plot) make_plots("sweep", dir.string(), err);
   out << (shard.count == 1 ? (dir / "sweep.csv").string() : dir.string()) << ": " << mine
       << " cases, " << failures << " failed\n";
   return kExitOk;

@@ -1,6 +1,6 @@
-// Frames of frontal_belted at 1280x720: drawing (OSMesa llvmpipe, 4x MSAA, caption) and PNG
+// Frames of frontal_belted at 1280x720: drawing (OSMesa llvmpipe, FXAA, caption) and PNG
 // encoding separately, and end to end with encoding on the second thread as occsim run does.
-// Target: at least 30 frames per second end to end.
+// Target (issue 16): at least 60 frames per second end to end on 2 cores.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

@@ -19,7 +19,7 @@ add_library(occsim_engine
   passive_joints.cpp
   pulse.cpp
   recorder.cpp
-  run_summary.cpp
+  maneuver_summary.cpp
   settled_state.cpp
   simulation.cpp
   smith_kane.cpp

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "engine/channels.h"
-#include "engine/run_summary.h"
+#include "engine/summary_value.h"
 
 namespace occsim::engine {
 

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 #include "io/output_error.h"
 
@@ -41,12 +42,27 @@ bool write_all(int fd, std::string_view bytes) {
 }  // namespace
 
 void write_file(const std::filesystem::path& path, std::string_view bytes) {
+  write_file(path, [&, given = false]() mutable {
+    return std::exchange(given, true) ? std::string_view() : bytes;
+  });
+}
+
+void write_file(const std::filesystem::path& path,
+                const std::function<std::string_view()>& next_piece) {
   fail_if_injected(path, "write");
   std::filesystem::path partial = path;
   partial += ".partial-" + std::to_string(::getpid());
   const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw OutputError(path.string(), "write", last_os_error());
-  const bool written = write_all(fd, bytes);
+  bool written = true;
+  try {
+    for (std::string_view piece = next_piece(); written && !piece.empty(); piece = next_piece())
+      written = write_all(fd, piece);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(partial.c_str());
+    throw;
+  }
   const std::error_code write_error = written ? std::error_code() : last_os_error();
   const bool closed = ::close(fd) == 0;
   const std::error_code reason =

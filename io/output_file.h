@@ -10,12 +10,19 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string_view>
 
 namespace occsim::io {
 
 // Writes `bytes` to `path` atomically (see above); throws OutputError.
 void write_file(const std::filesystem::path& path, std::string_view bytes);
+
+// Writes the pieces `next_piece` returns, in order, until it returns an empty one, to `path`
+// atomically (see above), so that a large file needs no copy of itself in memory; throws
+// OutputError. A piece stays valid until the next call.
+void write_file(const std::filesystem::path& path,
+                const std::function<std::string_view()>& next_piece);
 
 // Creates `path` and any missing parents (nothing if it is a folder already); throws OutputError.
 void create_folders(const std::filesystem::path& path);

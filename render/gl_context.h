@@ -1,5 +1,6 @@
 // An off-screen OpenGL 4.5 core context (OSMesa, llvmpipe): no display, no X server. Frames are
-// drawn into a 4x multisampled framebuffer and read back top row first as RGBA8.
+// drawn into a framebuffer, read back top row first as RGBA8 and anti-aliased by FXAA
+// (render/fxaa.h).
 #pragma once
 
 #include <cstdint>
@@ -18,9 +19,9 @@ class GlContext {
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
 
-  // Binds the multisampled framebuffer and clears it to the colour (linear RGB 0..1).
+  // Binds the framebuffer (colour and depth) and clears it to the colour (RGB 0..1).
   void begin_frame(float r, float g, float b);
-  // Resolves the multisampling and returns the frame, rows top to bottom, RGBA8.
+  // Returns the frame drawn since begin_frame, anti-aliased, rows top to bottom, RGBA8.
   std::vector<std::uint8_t> end_frame();
   int width() const { return width_; }
   int height() const { return height_; }

@@ -1,10 +1,4 @@
-#define GL_GLEXT_PROTOTYPES 1
 #include "render/renderer.h"
-
-// clang-format off
-#include <GL/gl.h>
-#include <GL/glext.h>
-// clang-format on
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -12,6 +6,7 @@
 #include <string>
 
 #include "render/gl_context.h"
+#include "render/gl_api.h"
 
 namespace occsim::render {
 namespace {
@@ -57,14 +52,14 @@ void main() {
 )";
 
 GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
+  const GLuint shader = gl::CreateShader(type);
+  gl::ShaderSource(shader, 1, &source, nullptr);
+  gl::CompileShader(shader);
   GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  gl::GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
     char log[1024];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    gl::GetShaderInfoLog(shader, sizeof log, nullptr, log);
     throw std::runtime_error(std::string("shader does not compile: ") + log);
   }
   return shader;
@@ -81,18 +76,18 @@ void fill(GpuMesh& g, const Mesh& m) {
   for (std::size_t i = 0; i < m.positions.size(); ++i)
     data.insert(data.end(), {m.positions[i].x(), m.positions[i].y(), m.positions[i].z(),
                              m.normals[i].x(), m.normals[i].y(), m.normals[i].z()});
-  glBindVertexArray(g.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+  gl::BindVertexArray(g.vao);
+  gl::BindBuffer(GL_ARRAY_BUFFER, g.vbo);
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
                GL_DYNAMIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+  gl::BufferData(GL_ELEMENT_ARRAY_BUFFER,
                static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(),
                GL_DYNAMIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+  gl::EnableVertexAttribArray(0);
+  gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  gl::EnableVertexAttribArray(1);
+  gl::VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                         reinterpret_cast<void*>(3 * sizeof(float)));
   g.count = static_cast<GLsizei>(m.indices.size());
 }
@@ -134,12 +129,12 @@ struct Renderer::Impl {
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>(width, height)) {
   const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
   const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  impl_->program = glCreateProgram();
-  glAttachShader(impl_->program, vs);
-  glAttachShader(impl_->program, fs);
-  glLinkProgram(impl_->program);
+  impl_->program = gl::CreateProgram();
+  gl::AttachShader(impl_->program, vs);
+  gl::AttachShader(impl_->program, fs);
+  gl::LinkProgram(impl_->program);
   GLint ok = 0;
-  glGetProgramiv(impl_->program, GL_LINK_STATUS, &ok);
+  gl::GetProgramiv(impl_->program, GL_LINK_STATUS, &ok);
   if (!ok) throw std::runtime_error("shader program does not link");
 }
 
@@ -150,9 +145,9 @@ int Renderer::height() const { return impl_->context.height(); }
 
 int Renderer::upload(const Mesh& mesh) {
   GpuMesh g;
-  glGenVertexArrays(1, &g.vao);
-  glGenBuffers(1, &g.vbo);
-  glGenBuffers(1, &g.ibo);
+  gl::GenVertexArrays(1, &g.vao);
+  gl::GenBuffers(1, &g.vbo);
+  gl::GenBuffers(1, &g.ibo);
   fill(g, mesh);
   impl_->meshes.push_back(g);
   return static_cast<int>(impl_->meshes.size()) - 1;
@@ -169,25 +164,25 @@ std::vector<std::uint8_t> Renderer::draw(const std::vector<Instance>& instances,
                                          const Camera& camera) {
   impl_->context.begin_frame(kBackground[0], kBackground[1], kBackground[2]);
   const GLuint p = impl_->program;
-  glUseProgram(p);
+  gl::UseProgram(p);
   const Eigen::Matrix4f vp = view_projection(camera);
-  glUniformMatrix4fv(glGetUniformLocation(p, "view_projection"), 1, GL_FALSE, vp.data());
-  glUniform3fv(glGetUniformLocation(p, "eye"), 1, camera.eye_W.data());
+  gl::UniformMatrix4fv(gl::GetUniformLocation(p, "view_projection"), 1, GL_FALSE, vp.data());
+  gl::Uniform3fv(gl::GetUniformLocation(p, "eye"), 1, camera.eye_W.data());
   // Key light from above, ahead of and beside the camera; fill from the opposite side.
   const Eigen::Vector3f view = (camera.target_W - camera.eye_W).normalized();
   const Eigen::Vector3f side = view.cross(camera.up_W).normalized();
   const Eigen::Vector3f key = (view - camera.up_W + 0.6f * side).normalized();
   const Eigen::Vector3f fill = (view - 0.3f * camera.up_W - 0.8f * side).normalized();
-  glUniform3fv(glGetUniformLocation(p, "key_direction"), 1, key.data());
-  glUniform3fv(glGetUniformLocation(p, "fill_direction"), 1, fill.data());
-  const GLint model = glGetUniformLocation(p, "model");
-  const GLint colour = glGetUniformLocation(p, "colour");
+  gl::Uniform3fv(gl::GetUniformLocation(p, "key_direction"), 1, key.data());
+  gl::Uniform3fv(gl::GetUniformLocation(p, "fill_direction"), 1, fill.data());
+  const GLint model = gl::GetUniformLocation(p, "model");
+  const GLint colour = gl::GetUniformLocation(p, "colour");
   for (const Instance& i : instances) {
     const GpuMesh& g = impl_->meshes[i.mesh];
-    glUniformMatrix4fv(model, 1, GL_FALSE, i.model_W.data());
-    glUniform3fv(colour, 1, i.colour.data());
-    glBindVertexArray(g.vao);
-    glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+    gl::UniformMatrix4fv(model, 1, GL_FALSE, i.model_W.data());
+    gl::Uniform3fv(colour, 1, i.colour.data());
+    gl::BindVertexArray(g.vao);
+    gl::DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
   }
   return impl_->context.end_frame();
 }

@@ -1,5 +1,5 @@
 // Draws meshes off-screen with Blinn-Phong shading (a key and a fill light, a little ambient)
-// on a light background, 4x multisampled, and returns the frame as RGBA8.
+// on a light background, anti-aliased by FXAA, and returns the frame as RGBA8.
 #pragma once
 
 #include <Eigen/Core>

@@ -78,6 +78,7 @@ occsim_test_suite(engine_tests
 target_link_libraries(engine_tests PRIVATE occsim_engine occsim_scenes)
 
 occsim_test_suite(render_tests
+  render/fxaa_test.cpp
   render/render_test.cpp
 )
 target_link_libraries(render_tests PRIVATE occsim_app occsim_render occsim_scenes PNG::PNG)

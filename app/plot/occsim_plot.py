@@ -11,14 +11,22 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+# The exit status that tells occsim matplotlib is missing (kScriptNoMatplotlib in app/plot.cpp).
+NO_MATPLOTLIB_EXIT = 3
+try:
+    # The figure and the Agg canvas only: pyplot's machinery would add a tenth of a second.
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+except ImportError:
+    sys.exit(NO_MATPLOTLIB_EXIT)
 
 # FMVSS 208 limits for the Hybrid III 50th male, marked on the plots for orientation.
 CHEST_3MS_LIMIT_G = 60.0
 NECK_TENSION_LIMIT_N = 4170.0
+# Behind the criteria's text on a plot, so that curves and limit lines do not cross it.
+TEXT_BOX = {"facecolor": "white", "edgecolor": "none", "alpha": 0.85}
+# Summary keys that describe the run, not the occupant: not plotted against the swept value.
+RUN_FACTS = ("sim_time_s", "steps", "settle_steps")
 
 
 def read_columns(path):
@@ -38,11 +46,17 @@ def read_columns(path):
 def save(fig, out, name):
     fig.tight_layout()
     fig.savefig(os.path.join(out, name), dpi=110)
-    plt.close(fig)
+
+
+def new_figure(width_in, height_in):
+    """Returns a figure drawn by Agg and its one axes."""
+    fig = Figure(figsize=(width_in, height_in))
+    FigureCanvasAgg(fig)
+    return fig, fig.add_subplot()
 
 
 def figure(title, ylabel):
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, ax = new_figure(8, 4.5)
     ax.set_title(title)
     ax.set_xlabel("time (ms)")
     ax.set_ylabel(ylabel)
@@ -58,14 +72,16 @@ def run_plots(directory):
     t = [1000.0 * x for x in c["time_s"]]
     made = []
     if "head_ar_g" in c:
-        fig, ax = figure("Resultant accelerations (SAE J211: head, pelvis CFC 1000; chest CFC 180)", "g")
-        for name, label in (("head_ar_g", "head"), ("chest_ar_g", "chest"), ("pelvis_ar_g", "pelvis")):
+        fig, ax = figure(
+            "Resultant accelerations (SAE J211: head, pelvis CFC 1000; chest CFC 180)", "g")
+        for name, label in (("head_ar_g", "head"), ("chest_ar_g", "chest"),
+                            ("pelvis_ar_g", "pelvis")):
             if name in c:
                 ax.plot(t, c[name], label=label)
         ax.axhline(CHEST_3MS_LIMIT_G, color="k", ls="--", lw=0.8, label="chest 3 ms limit 60 g")
         ax.text(0.01, 0.97, "HIC15 %.0f   HIC36 %.0f   head 3 ms %.1f g   chest 3 ms %.1f g" % (
             summary.get("hic15") or 0, summary.get("hic36") or 0, summary.get("head_3ms_g") or 0,
-            summary.get("chest_3ms_g") or 0), transform=ax.transAxes, va="top")
+            summary.get("chest_3ms_g") or 0), transform=ax.transAxes, va="top", bbox=TEXT_BOX)
         ax.legend(loc="upper right")
         save(fig, out, "accelerations.png")
         made.append("accelerations.png")
@@ -93,7 +109,7 @@ def run_plots(directory):
         ax2.plot(t, c["neck_my_Nm"], label="My", color="C3")
         ax2.set_ylabel("My (N m), flexion > 0")
         ax.text(0.01, 0.97, "Nij %.2f (Hybrid III 50th intercepts)" % (summary.get("nij") or 0),
-                transform=ax.transAxes, va="top")
+                transform=ax.transAxes, va="top", bbox=TEXT_BOX)
         ax.legend(loc="upper right")
         save(fig, out, "neck.png")
         made.append("neck.png")
@@ -110,15 +126,61 @@ def run_plots(directory):
     return made
 
 
+def sweep_figures(names, c, groups, params, out):
+    """Draws one PNG per criterion in `names` on one figure whose lines get new data."""
+    x_name = params[0]
+    fig, ax = new_figure(7, 4.2)
+    # Fixed margins, wide enough for six-digit tick labels: tight_layout would draw each
+    # figure twice, and clearing the axes rebuilds them.
+    fig.subplots_adjust(left=0.14, right=0.97, bottom=0.12, top=0.92)
+    ax.set_xlabel(x_name)
+    ax.grid(True, alpha=0.3)
+    lines = [(rows, ax.plot([], [], marker="o",
+                            label=None if key is None else "%s = %s" % (params[1], key))[0])
+             for key, rows in groups.items()]
+    if len(groups) > 1:
+        ax.legend()
+    for name in names:
+        for rows, line in lines:
+            line.set_data([c[x_name][i] for i in rows],
+                          [math.nan if c[name][i] == "" else c[name][i] for i in rows])
+        ax.relim()
+        ax.autoscale_view()
+        ax.set_ylabel(name)
+        ax.set_title("%s against %s" % (name, x_name))
+        fig.savefig(os.path.join(out, name + ".png"), dpi=110, pil_kwargs={"compress_level": 1})
+
+
+def in_parallel(work, items):
+    """Runs work(share) over shares of `items` in forked processes, one per core (at most 4)."""
+    count = max(1, min(os.cpu_count() or 1, 4, len(items)))
+    children = []
+    for k in range(1, count):
+        pid = os.fork()
+        if pid == 0:
+            try:
+                work(items[k::count])
+                os._exit(0)
+            except BaseException:  # noqa: B036 - a child must never return into the caller
+                import traceback
+                traceback.print_exc()
+                os._exit(1)
+        children.append(pid)
+    work(items[0::count])
+    if any(os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) != 0 for pid in children):
+        raise RuntimeError("a plotting process failed")
+
+
 def sweep_plots(directory):
     header, c = read_columns(os.path.join(directory, "sweep.csv"))
     status = header.index("status")
     params = header[1:status]
-    criteria = [n for n in header[status + 1:] if all(isinstance(v, float) or v == "" for v in c[n])]
+    # Every numeric column after the status but the run's bookkeeping.
+    criteria = [n for n in header[status + 1:] if n not in RUN_FACTS and
+                all(isinstance(v, float) or v == "" for v in c[n])]
     ok = [i for i, s in enumerate(c["status"]) if s == "ok"]
     out = os.path.join(directory, "plots")
     os.makedirs(out, exist_ok=True)
-    x_name = params[0]
     groups = {}
     for i in ok:
         key = c[params[1]][i] if len(params) > 1 else None
@@ -126,26 +188,16 @@ def sweep_plots(directory):
     made = []
     for name in criteria:
         values = [c[name][i] for i in ok]
-        if not values or all(v == "" or (isinstance(v, float) and math.isnan(v)) for v in values):
-            continue
-        fig, ax = plt.subplots(figsize=(7, 4.2))
-        for key, rows in groups.items():
-            xs = [c[x_name][i] for i in rows]
-            ys = [c[name][i] for i in rows]
-            label = None if key is None else "%s = %s" % (params[1], key)
-            ax.plot(xs, ys, marker="o", label=label)
-        ax.set_xlabel(x_name)
-        ax.set_ylabel(name)
-        ax.set_title("%s against %s" % (name, x_name))
-        ax.grid(True, alpha=0.3)
-        if len(groups) > 1:
-            ax.legend()
-        save(fig, out, name + ".png")
-        made.append(name + ".png")
-    return made
+        if values and not all(v == "" or (isinstance(v, float) and math.isnan(v)) for v in values):
+            made.append(name)
+    in_parallel(lambda share: sweep_figures(share, c, groups, params, out), made)
+    return [name + ".png" for name in made]
 
 
 if __name__ == "__main__":
     kind, directory = sys.argv[1], sys.argv[2]
     made = run_plots(directory) if kind == "run" else sweep_plots(directory)
     print("%s: %d plots" % (os.path.join(directory, "plots"), len(made)))
+    # Every file is closed: skip the interpreter's teardown of matplotlib (a quarter second).
+    sys.stdout.flush()
+    os._exit(0)

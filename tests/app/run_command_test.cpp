@@ -54,7 +54,26 @@ TEST_CASE("occsim run writes channels, summary, the resolved scene and a log") {
   for (const char* key :
        {"yaw_deg", "pitch_deg", "roll_deg", "angular_momentum_drift_ratio", "torso_speed_mps"})
     CHECK(summary.contains(key));
+  // A maneuver in free space has no injury criteria.
+  CHECK_FALSE(summary.contains("hic15"));
   CHECK(read(out / "scene.resolved.toml").find("duration_s = 0.2") != std::string::npos);
+}
+
+TEST_CASE("a crash run's summary lists its criteria and run facts, not maneuver keys") {
+  const fs::path out = scratch("crash_summary") / "frontal";
+  REQUIRE(test::occsim_cli({"run", std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml",
+                            "--out", out.string(), "--no-render", "--no-plot", "--set",
+                            "sim.duration_s=0.03"})
+              .code == app::kExitOk);
+  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+  for (const char* key : {"sim_time_s", "steps", "settle_steps", "hic15", "chest_3ms_g", "nij",
+                          "head_excursion_x_mm", "lap_belt_peak_kN"})
+    CHECK(summary.contains(key));
+  // A seated occupant's net reorientation and momentum drift say nothing about a crash.
+  for (const char* key : {"yaw_deg", "pitch_deg", "roll_deg", "angular_momentum_drift_ratio",
+                          "angular_momentum_max_Nms", "linear_momentum_max_Ns",
+                          "com_displacement_max_m", "torso_speed_mps"})
+    CHECK_FALSE(summary.contains(key));
 }
 
 TEST_CASE("--set overrides a key of an array of tables by index") {

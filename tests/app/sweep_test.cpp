@@ -183,11 +183,46 @@ TEST_CASE("runs and sweeps are plotted through matplotlib when it is installed")
     CHECK(fs::file_size(run / "plots" / p) > 10000);
   for (const char* p : {"hic15.png", "chest_3ms_g.png", "head_excursion_x_mm.png"})
     CHECK(fs::file_size(dir / "sweep" / "plots" / p) > 10000);
+  // Only criteria are plotted, not the run's bookkeeping.
+  CHECK_FALSE(fs::exists(dir / "sweep" / "plots" / "steps.png"));
   // Sweep cases plot nothing of their own; occsim plot redraws on request.
   CHECK_FALSE(fs::exists(dir / "sweep" / "cases" / "pulse.speed_kmh=30" / "plots"));
   fs::remove_all(run / "plots");
   CHECK(sh(kOccsim + " plot " + run.string()) == 0);
   CHECK(fs::exists(run / "plots" / "neck.png"));
+}
+
+TEST_CASE("sweep plots are drawn once per change of the sweep's table") {
+  const fs::path dir = scratch("plots_once");
+  const std::string sweep_command =
+      kOccsim + " sweep " + kScene + " --out " + dir.string() + " --param pulse.speed_kmh=30,50";
+  REQUIRE(sh(sweep_command) == 0);
+  if (sh("/usr/bin/python3 -c 'import matplotlib'") != 0) {
+    MESSAGE("matplotlib is not installed: occsim makes no plots");
+    return;
+  }
+  const fs::path hic = dir / "plots" / "hic15.png";
+  REQUIRE(fs::exists(hic));
+  const auto drawn = fs::last_write_time(hic);
+  // Rerun with nothing to do, and occsim plot: the same table, so the same plots.
+  REQUIRE(sh(sweep_command) == 0);
+  const fs::path said = dir / "plot.out";
+  CHECK(std::system((kOccsim + " plot " + dir.string() + " > " + said.string()).c_str()) == 0);
+  CHECK(read(said).find("up to date") != std::string::npos);
+  CHECK(fs::last_write_time(hic) == drawn);
+  // A plot removed by hand is drawn again.
+  fs::remove(hic);
+  CHECK(sh(kOccsim + " plot " + dir.string()) == 0);
+  CHECK(fs::exists(hic));
+  // A changed table (here one case fewer, as a sweep resumed or merged from shards may give)
+  // redraws every plot.
+  const auto redrawn = fs::last_write_time(hic);
+  std::string table = read(dir / "sweep.csv");
+  table.erase(table.rfind('\n', table.size() - 2) + 1);
+  test::write_text(dir / "sweep.csv", table);
+  CHECK(std::system((kOccsim + " plot " + dir.string() + " > " + said.string()).c_str()) == 0);
+  CHECK(read(said).find("up to date") == std::string::npos);
+  CHECK(fs::last_write_time(hic) != redrawn);
 }
 
 TEST_CASE("over 20-64 km/h the belted passenger's excursion, chest 3 ms and belt loads grow") {

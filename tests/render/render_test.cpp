@@ -90,7 +90,7 @@ TEST_CASE("a rendered frame has the requested size and shows the body where its 
     const PixelBox expected = projected_box(s, painter);
     // Not blank: a standing adult seen whole covers a few percent of the frame.
     CHECK(drawn.count > kWidth * kHeight / 100);
-    // Inside the projection of the body's mesh, within 2 pixels of multisampled edges.
+    // Inside the projection of the body's mesh, within 2 pixels of anti-aliased edges.
     CHECK(drawn.x0 >= expected.x0 - 2);
     CHECK(drawn.x1 <= expected.x1 + 2);
     CHECK(drawn.y0 >= expected.y0 - 2);

@@ -8,6 +8,7 @@
 #include "app/channels_csv.h"
 #include "engine/contact.h"
 #include "engine/crash_report.h"
+#include "io/content_hash.h"
 #include "tests/scene_runner.h"
 #include "tests/test_support.h"
 
@@ -191,25 +192,19 @@ TEST_CASE("two runs of the same scene give byte-identical channels") {
   CHECK(app::channels_csv(a.result.channels) == app::channels_csv(b.result.channels));
 }
 
-// Returns the 64-bit FNV-1a hash of a text.
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
 TEST_CASE("frontal_belted's channels hash to the value pinned for this build configuration") {
   // Bullet and occsim are bitwise repeatable with the same binary (Release, g++ 12, Debian's
   // Bullet 3.24 float64); a change of physics, order of operations or compiler moves the hash.
   // Update the pinned value deliberately, with the reason, when such a change is intended.
   const test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml");
   const std::string csv = app::channels_csv(run.result.channels);
-  MESSAGE("frontal_belted channels.csv: " << csv.size() << " bytes, FNV-1a " << fnv1a(csv));
+  const std::uint64_t hash = io::ContentHash().add(csv).value();
+  MESSAGE("frontal_belted channels.csv: " << csv.size() << " bytes, FNV-1a " << hash);
 #if defined(__OPTIMIZE__) && !defined(__clang__) && !defined(OCCSIM_SANITIZED)
   // glibc's libm picks FMA code paths at run time: the pinned value is for x86-64 CPUs with FMA
   // and AVX2 (all current ones), where sin, cos and atan2 take the same path.
   if (__builtin_cpu_supports("fma") && __builtin_cpu_supports("avx2"))
-    CHECK(fnv1a(csv) == kPinnedFrontalBeltedHash);
+    CHECK(hash == kPinnedFrontalBeltedHash);
 #endif
 }
 

@@ -1,4 +1,4 @@
-#include "engine/run_summary.h"
+#include "engine/maneuver_summary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +40,8 @@ std::optional<double> mean_speed_over_last_cycles(const RunStatistics& s,
   return travel.dot(direction_W) / (t_end - t_start);
 }
 
-std::vector<SummaryValue> run_summary(const RunResult& run, const PrescribedMotion& motion) {
+std::vector<SummaryValue> maneuver_summary(const RunResult& run,
+                                           const PrescribedMotion& motion) {
   const RunStatistics& s = run.statistics;
   const Eigen::Vector3d turn =
       kDegPerRad * rotation_vector(s.R_W_base_start.transpose() * s.R_W_base_end);
@@ -50,7 +51,6 @@ std::vector<SummaryValue> run_summary(const RunResult& run, const PrescribedMoti
   // The head lies toward -z of the starting body frame: a swimmer's forward direction.
   const Eigen::Vector3d head_direction_W = -s.R_W_base_start.col(2);
   return {
-
       {"yaw_deg", turn.x()},
       {"pitch_deg", turn.y()},
       {"roll_deg", turn.z()},

@@ -1,5 +1,6 @@
-// The scalar results of a run for summary.json: whole-body reorientation, momentum drift,
-// centre-of-mass travel and swimming speed.
+// The scalar results of a free-space run (a maneuver, swimming) for summary.json: whole-body
+// reorientation, momentum drift, centre-of-mass travel and swimming speed. Crash runs report
+// their criteria instead (engine/crash_report.h).
 //
 // Reorientation is the base (lower torso) rotation from start to end, R = R0^T R1 in the
 // starting base frame, as a rotation vector: yaw about the forward axis x, pitch about the
@@ -9,21 +10,16 @@
 #pragma once
 
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "engine/maneuver.h"
 #include "engine/simulation.h"
+#include "engine/summary_value.h"
 
 namespace occsim::engine {
 
-struct SummaryValue {
-  std::string name;             // with its unit, e.g. "yaw_deg"
-  std::optional<double> value;  // none when the run does not define it
-};
-
-// Returns the summary values of a run with prescribed motion `motion`.
-std::vector<SummaryValue> run_summary(const RunResult& run, const PrescribedMotion& motion);
+// Returns the maneuver's summary values of a run with prescribed motion `motion`.
+std::vector<SummaryValue> maneuver_summary(const RunResult& run, const PrescribedMotion& motion);
 
 // Returns the mean speed (m/s) of the base along `direction_W` over the last full cycles of the
 // motion (the later half of the completed cycles, at least one), or nothing if no cycle
