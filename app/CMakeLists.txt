@@ -11,6 +11,8 @@ add_library(occsim_app
   failure_report.cpp
   guide_report.cpp
   interrupt.cpp
+  isomme_export.cpp
+  isomme_writer.cpp
   number_format.cpp
   output_memory.cpp
   plot.cpp
@@ -34,9 +36,10 @@ target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_app PUBLIC occsim_io occsim_scenes occsim_body occsim_render
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json occsim_warnings)
 
-# The readers of states.csv and sweep.plan are parsers the fuzz targets reach.
-set_source_files_properties(states_file.cpp sweep_plan.cpp PROPERTIES COMPILE_OPTIONS
-                            "${OCCSIM_FUZZ_COVERAGE}")
+# The readers of states.csv, sweep.plan and channels.csv, and the ISO-MME writer, are code the
+# fuzz targets reach.
+set_source_files_properties(states_file.cpp sweep_plan.cpp channels_csv.cpp isomme_writer.cpp
+                            PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")
 
 add_executable(occsim main.cpp)
 target_link_libraries(occsim PRIVATE occsim_app occsim_warnings)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 
+#include "scenes/input_error.h"
+
 namespace occsim::app {
 namespace {
 
@@ -45,6 +47,48 @@ std::string channels_csv(const engine::Channels& channels) {
   for (std::string_view piece = pieces.next(); !piece.empty(); piece = pieces.next())
     text += piece;
   return text;
+}
+
+engine::Channels read_channels_csv(const std::string& text, const std::string& source) {
+  engine::Channels c;
+  std::size_t start = 0;
+  int line = 0;
+  const auto fail = [&](const std::string& key, const std::string& problem) {
+    throw scenes::InputError({{source, line, key, problem}});
+  };
+  while (start < text.size()) {
+    ++line;
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view row(text.data() + start, end - start);
+    start = end + 1;
+    std::size_t column = 0, from = 0;
+    for (;;) {
+      const std::size_t comma = std::min(row.find(',', from), row.size());
+      const std::string_view cell = row.substr(from, comma - from);
+      if (line == 1) {
+        if (cell.empty()) fail("header", "an empty channel name (allowed: name,name,...)");
+        c.names.emplace_back(cell);
+      } else {
+        if (column >= c.names.size())
+          fail("row", "more values than the " + std::to_string(c.names.size()) +
+                          " channels (allowed: one per channel)");
+        double v = 0;
+        const auto [ptr, error] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+        if (error != std::errc() || ptr != cell.data() + cell.size() || cell.empty())
+          fail(c.names[column], "\"" + std::string(cell.substr(0, 30)) +
+                                    "\" is not a number (allowed: numbers as occsim run writes)");
+        c.values.push_back(v);
+      }
+      ++column;
+      if (comma >= row.size()) break;
+      from = comma + 1;
+    }
+    if (line > 1 && column != c.names.size())
+      fail("row", std::to_string(column) + " values for " + std::to_string(c.names.size()) +
+                      " channels (allowed: one per channel)");
+  }
+  if (c.names.empty()) fail("header", "missing (allowed: a channels.csv of occsim run)");
+  return c;
 }
 
 }  // namespace occsim::app

@@ -32,4 +32,9 @@ class ChannelsCsvPieces {
 // Returns the whole text.
 std::string channels_csv(const engine::Channels& channels);
 
+// Returns the channels of a channels.csv text (as occsim run writes it: a header of names, then
+// rows of numbers, all of one width); `source` names it in errors. Throws scenes::InputError
+// "SOURCE:LINE: column: problem" for anything else.
+engine::Channels read_channels_csv(const std::string& text, const std::string& source);
+
 }  // namespace occsim::app

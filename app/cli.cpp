@@ -168,10 +168,13 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 
   ExportOptions export_options;
   CLI::App* export_cmd =
-      app.add_subcommand("export", "Write a finished run as an animated glTF binary (run.glb)");
+      app.add_subcommand("export", "Write a finished run as an animated glTF binary (run.glb) "
+                                   "or an ISO-MME data set");
   export_cmd->add_option("run_dir", export_options.run_dir, "Run directory of occsim run")
       ->required();
-  export_cmd->add_option("--format", export_options.format, "glb (the only format)");
+  export_cmd->add_option("--format", export_options.format, "glb (default) or isomme");
+  export_cmd->add_option("--out", export_options.out_dir,
+                         "isomme: the data set's folder (default RUN_DIR/isomme)");
 
   SweepOptions sweep_options;
   CLI::App* sweep_cmd = app.add_subcommand(

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "app/channels_csv.h"
+#include "app/isomme_export.h"
+#include "app/isomme_writer.h"
 #include "app/exit_codes.h"
 #include "app/interrupt.h"
 #include "app/output_memory.h"
@@ -90,6 +92,13 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log",
             run_log(o.scene_path, o.sets, scene, subject, *a, run, wall_s, settled_from));
+  if (scene.isomme) {
+    try {
+      write_isomme(isomme_data_set(scene, run.channels, values), dir.temporary_path() / "isomme");
+    } catch (const io::OutputError& e) {
+      throw dir.shown_as_final(e);
+    }
+  }
   if (o.plot) make_plots("run", dir.temporary_path().string(), err);
   throw_if_interrupted();
   dir.commit();
@@ -135,10 +144,39 @@ FinishedRun read_finished_run(const std::filesystem::path& dir) {
 
 }  // namespace
 
+// occsim export --format isomme: the run's channels.csv and summary.json as a data set.
+int export_isomme(const ExportOptions& o, std::ostream& out) {
+  const std::filesystem::path dir(o.run_dir);
+  const std::string scene_path = (dir / "scene.resolved.toml").string();
+  const std::string channels_path = (dir / "channels.csv").string();
+  const std::string summary_path = (dir / "summary.json").string();
+  const scenes::Scene scene = scenes::read_scene_file(scene_path, {});
+  const engine::Channels channels = read_channels_csv(
+      scenes::read_input_file(channels_path, "a channels.csv written by occsim run"),
+      channels_path);
+  std::vector<engine::SummaryValue> summary;
+  const nlohmann::json json = nlohmann::json::parse(
+      scenes::read_input_file(summary_path, "a summary.json written by occsim run"), nullptr,
+      false);
+  if (!json.is_object())
+    throw scenes::InputError({{summary_path, 0, "summary", "is not a JSON object (allowed: a "
+                                                             "summary.json of occsim run)"}});
+  for (const auto& [key, value] : json.items())
+    if (value.is_number()) summary.push_back({key, value.get<double>()});
+  const scenes::isomme::DataSet set = isomme_data_set(scene, channels, summary);
+  const std::filesystem::path folder =
+      o.out_dir.empty() ? dir / "isomme" : std::filesystem::path(o.out_dir);
+  write_isomme(set, folder);
+  out << (folder / (set.test_number + ".mme")).string() << ": " << set.channels.size()
+      << " channels\n";
+  return kExitOk;
+}
+
 int export_run(const ExportOptions& o, std::ostream& out) {
+  if (o.format == "isomme") return export_isomme(o, out);
   if (o.format != "glb")
-    throw scenes::InputError(
-        {{"command line", 0, "--format", "\"" + o.format + "\" is not allowed (allowed: glb)"}});
+    throw scenes::InputError({{"command line", 0, "--format",
+                               "\"" + o.format + "\" is not allowed (allowed: glb, isomme)"}});
   const FinishedRun r = read_finished_run(o.run_dir);
   std::vector<render::AnimatedPart> parts;
   std::vector<double> times;

@@ -32,11 +32,13 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 struct ExportOptions {
   std::string run_dir;
-  std::string format = "glb";
+  std::string format = "glb";  // or "isomme"
+  std::string out_dir;         // isomme: the data set's folder (default RUN_DIR/isomme)
 };
 
-// Writes RUN_DIR/run.glb: the body's segment meshes with one animation track per segment, from
-// the run's states. Throws scenes::InputError for a missing or bad run directory.
+// Writes RUN_DIR/run.glb (format glb): the body's segment meshes with one animation track per
+// segment, from the run's states; or the run as an ISO-MME data set (format isomme,
+// app/isomme_export.h). Throws scenes::InputError for a missing or bad run directory.
 int export_run(const ExportOptions& options, std::ostream& out);
 
 // Re-renders a finished run's frames from its scene.resolved.toml and states.csv, replacing

@@ -60,6 +60,8 @@ std::string settle_key(const scenes::Scene& scene) {
   s.sim.duration_s = defaults.sim.duration_s;
   s.sim.sample_rate_hz = defaults.sim.sample_rate_hz;
   s.output = defaults.output;
+  s.isomme = defaults.isomme;
+  s.occupant.seat_position = defaults.occupant.seat_position;
   s.render = defaults.render;
   s.meshes.clear();
   s.occupant.initial_state.clear();

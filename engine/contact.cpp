@@ -14,10 +14,16 @@ constexpr double kFrictionSmoothingMps = 1e-3;
 // deflection plus this: the same indentation continued, not a segment come round the edge.
 constexpr double kJoinToleranceM = 1e-3;
 
+// In-plane coordinates of a point relative to a face's centre, along u and v_W = normal x u.
+Eigen::Vector2d in_plane(const ContactFace& f, const Eigen::Vector3d& v_W,
+                         const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d d = p_W - f.point_W_m;
+  return {d.dot(f.u_W), d.dot(v_W)};
+}
+
 // In-plane coordinates of a point relative to a face's centre.
 Eigen::Vector2d in_plane(const ContactFace& f, const Eigen::Vector3d& p_W) {
-  const Eigen::Vector3d d = p_W - f.point_W_m;
-  return {d.dot(f.u_W), d.dot(f.normal_W.cross(f.u_W))};
+  return in_plane(f, f.normal_W.cross(f.u_W), p_W);
 }
 
 bool bounded(const ContactFace& f) { return f.half_size_m.x() > 0; }
@@ -29,6 +35,12 @@ double edge_weight(const ContactFace& f, const Eigen::Vector2d& q) {
   const double inside =
       std::min(f.half_size_m.x() - std::abs(q.x()), f.half_size_m.y() - std::abs(q.y()));
   return std::min(1.0, inside / kEdgeBandM);
+}
+
+// Returns true where edge_weight is positive (within the face's bounds), without dividing.
+bool within_bounds(const ContactFace& f, const Eigen::Vector2d& q) {
+  return !bounded(f) || std::min(f.half_size_m.x() - std::abs(q.x()),
+                                 f.half_size_m.y() - std::abs(q.y())) > 0;
 }
 
 // Clips the segment a + t (b - a), t in [0, 1], to the rectangle |x| <= h.x, |y| <= h.y
@@ -152,18 +164,21 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   }
   const Eigen::Vector3d n_S = ls.R_WS.transpose() * n;
   const ContactCharacteristic& c = surfaces_[s].characteristic;
-  // Each probe's deepest point: its depth d and its place in the face's plane.
-  std::array<double, kContactSections> d{};
+  // Each probe's deepest point q_S (segment frame): its depth d and its place q in the face's
+  // plane; the edge weight w of those in contact.
+  std::array<Eigen::Vector3d, kContactSections> q_S;
+  std::array<double, kContactSections> d{}, w{};
   std::array<Eigen::Vector2d, kContactSections> q{};
+  const Eigen::Vector3d v_W = f.normal_W.cross(f.u_W);
   // How far the patch in contact was compressed: a probe that joins it shares that memory.
   double patch_memory = 0;
   for (std::size_t i = 0; i < probes.size(); ++i)
     if (probe[i].state == ProbeState::in_contact)
       patch_memory = std::max(patch_memory, probe[i].delta_max_m);
   for (std::size_t i = 0; i < probes.size(); ++i) {
-    const Eigen::Vector3d q_S = probe_support_m(solids_[k], probes[i], -n_S);
-    d[i] = depth_of_centre - n_S.dot(q_S);
-    q[i] = in_plane(f, ls.p_WScm_m + ls.R_WS * q_S);
+    q_S[i] = probe_support_m(solids_[k], probes[i], -n_S);
+    d[i] = depth_of_centre - n_S.dot(q_S[i]);
+    q[i] = in_plane(f, v_W, ls.p_WScm_m + ls.R_WS * q_S[i]);
     Probe& p = probe[i];
     const ProbeState before = p.state;
     if (d[i] <= 0) {
@@ -171,10 +186,10 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
       continue;
     }
     const bool joins = was_in_contact && d[i] <= pair.delta_m + kJoinToleranceM;
-    if (before == ProbeState::unknown) {
-      const bool inside = edge_weight(f, q[i]) > 0;
+    const bool inside = within_bounds(f, q[i]);
+    if (before == ProbeState::unknown)
       p.state = inside && d[i] <= kStartToleranceM ? ProbeState::in_contact : ProbeState::behind;
-    } else if (edge_weight(f, q[i]) <= 0)
+    else if (!inside)
       p.state = before == ProbeState::in_contact || before == ProbeState::slid_off
                     ? ProbeState::slid_off
                     : ProbeState::behind;
@@ -195,18 +210,19 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   double delta = 0, elastic = 0;
   // A probe pressed d deep with edge weight w carries w f(d), f on its own loading or unloading
   // branch (the material's memory is of how far it was compressed, d, not of w d).
-  auto consider = [&](double w, double d_i, double delta_max_i) {
-    if (d_i <= 0 || w <= 0) return;
-    delta = std::max(delta, w * d_i);
+  auto consider = [&](double w_i, double d_i, double delta_max_i) {
+    if (d_i <= 0 || w_i <= 0) return;
+    delta = std::max(delta, w_i * d_i);
     double f_i = loading_force_N(c, d_i);
     if (d_i < delta_max_i)
       f_i = std::min(f_i, std::max(0.0, loading_force_N(c, delta_max_i) -
                                             c.unloading_stiffness_N_per_m * (delta_max_i - d_i)));
-    elastic = std::max(elastic, w * f_i);
+    elastic = std::max(elastic, w_i * f_i);
   };
   for (std::size_t i = 0; i < probes.size(); ++i) {
     if (probe[i].state != ProbeState::in_contact) continue;
-    consider(edge_weight(f, q[i]), d[i], probe[i].delta_max_m);
+    w[i] = edge_weight(f, q[i]);
+    consider(w[i], d[i], probe[i].delta_max_m);
   }
   if (bounded(f))
     for (std::size_t i = 0; i + 1 < probes.size(); ++i) {
@@ -253,18 +269,18 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // The contact point: the w d-weighted centre of what penetrates, over the probes in contact.
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   double total = 0;
-  auto add = [&](const Eigen::Vector3d& q_S) {
-    const double depth = depth_of_centre - n_S.dot(q_S);
-    if (depth <= 0) return;
-    const double w = edge_weight(f, in_plane(f, ls.p_WScm_m + ls.R_WS * q_S));
-    if (w <= 0) return;
-    weighted += w * depth * q_S;
-    total += w * depth;
+  auto add = [&](const Eigen::Vector3d& p_S, double depth, double weight) {
+    if (depth <= 0 || weight <= 0) return;
+    weighted += weight * depth * p_S;
+    total += weight * depth;
   };
   for (std::size_t i = 0; i < probes.size(); ++i) {
     if (probe[i].state != ProbeState::in_contact) continue;
-    add(probe_support_m(solids_[k], probes[i], -n_S));
-    for (const Eigen::Vector3d& r : probes[i].rim_m) add(r);
+    add(q_S[i], d[i], w[i]);
+    for (const Eigen::Vector3d& r : probes[i].rim_m) {
+      const double depth = depth_of_centre - n_S.dot(r);
+      if (depth > 0) add(r, depth, edge_weight(f, in_plane(f, v_W, ls.p_WScm_m + ls.R_WS * r)));
+    }
   }
   const Eigen::Vector3d r_W = ls.R_WS * (weighted / total);
   Eigen::Vector3d v = ls.v_WScm_mps + ls.w_WS_rad_s.cross(r_W);

@@ -21,6 +21,8 @@ add_library(occsim_scenes
   builtin_subjects.cpp
   embedded_assets.cpp
   input_error.cpp
+  isomme_data_set.cpp
+  isomme_reader.cpp
   scene_file.cpp
   scene_overrides.cpp
   scene_writer.cpp
@@ -38,6 +40,7 @@ target_link_libraries(occsim_scenes PUBLIC occsim_body occsim_engine occsim_io
 # The readers the fuzz targets reach get libFuzzer coverage; the assembly and seating search do
 # not (instrumented, the seating search alone took most of a checked run's time).
 set_source_files_properties(anthropometry_file.cpp builtin_subjects.cpp input_error.cpp
-                            scene_file.cpp scene_overrides.cpp settled_state_file.cpp
+                            isomme_data_set.cpp isomme_reader.cpp scene_file.cpp
+                            scene_overrides.cpp settled_state_file.cpp
                             text_file.cpp toml_reader.cpp vehicle_file.cpp
                             PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")

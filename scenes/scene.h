@@ -53,6 +53,10 @@ struct OccupantSpec {
   std::string foot_rest;
   // The body's contact with itself (engine/self_contact.h: the thighs against the abdomen).
   bool self_contact = true;
+  // The occupant's seat in the vehicle, the second character of its ISO-MME channel codes:
+  // "front_left" (1), "front_middle" (2), "front_right" (3), "rear_left" (4), "rear_middle"
+  // (5), "rear_right" (6) or "undefined" (0).
+  std::string seat_position = "undefined";
   // "anatomical": joint resistance is neutral in the standing posture (the file's neutral_deg);
   // "initial": every neutral angle is the initial posture's (a relaxed seated occupant).
   std::string neutral = "anatomical";
@@ -167,6 +171,7 @@ struct Scene {
   std::vector<MeshSpec> meshes;
   RenderSpec render;
   engine::ChannelGroups output;
+  bool isomme = false;  // output.isomme: also write the run as an ISO-MME data set (DIR/isomme)
 };
 
 }  // namespace occsim::scenes

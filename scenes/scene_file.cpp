@@ -109,7 +109,7 @@ class SceneReader {
     read_belts(in_, root.get("belt"), s.belts);
     read_meshes(in_, root.get("mesh"), file_, s.surfaces, s.meshes);
     render(in_.table(root, "", "render"), s.sim, s.render);
-    output(in_.table(root, "", "output"), s.sim, s.output);
+    output(in_.table(root, "", "output"), s.sim, s.output, s.isomme);
     in_.throw_if_any();
     check_with_body(root, s);
     in_.throw_if_any();
@@ -171,7 +171,7 @@ class SceneReader {
                    {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
                     "orientation_deg", "placement", "seat_cushion", "seat_back", "seat_track_m",
                     "seat_gap_m", "heel_rest", "foot_rest", "self_contact", "neutral",
-                    "initial_state"});
+                    "initial_state", "seat_position"});
     o.placement = in_.choice(t, k, "placement", o.placement, {"free", "cushion", "seat"});
     o.seat_cushion = in_.text(t, k, "seat_cushion", o.seat_cushion);
     o.seat_back = in_.text(t, k, "seat_back", o.seat_back);
@@ -181,6 +181,9 @@ class SceneReader {
     o.foot_rest = in_.text(t, k, "foot_rest", o.foot_rest);
     o.self_contact = in_.boolean(t, k, "self_contact", o.self_contact);
     o.neutral = in_.choice(t, k, "neutral", o.neutral, {"anatomical", "initial"});
+    o.seat_position = in_.choice(t, k, "seat_position", o.seat_position,
+                                 {"undefined", "front_left", "front_middle", "front_right",
+                                  "rear_left", "rear_middle", "rear_right"});
     o.subject = in_.text(t, k, "subject", o.subject);
     o.anthropometry = in_.text(t, k, "anthropometry", o.anthropometry);
     if (!o.anthropometry.empty()) {
@@ -336,8 +339,9 @@ class SceneReader {
     }
   }
 
-  void output(const toml::table& t, const SimSpec& sim, engine::ChannelGroups& g) {
-    in_.check_keys(t, "output", {"channels"});
+  void output(const toml::table& t, const SimSpec& sim, engine::ChannelGroups& g, bool& isomme) {
+    in_.check_keys(t, "output", {"channels", "isomme"});
+    isomme = in_.boolean(t, "output", "isomme", isomme);
     if (!t.contains("channels")) return;
     g = {false, false, false, false};
     for (const std::string& n : in_.strings(t, "output", "channels", {})) {

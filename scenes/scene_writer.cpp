@@ -40,7 +40,8 @@ toml::table occupant_table(const OccupantSpec& o) {
                 {"heel_rest", o.heel_rest},
                 {"foot_rest", o.foot_rest},
                 {"self_contact", o.self_contact},
-                {"neutral", o.neutral}};
+                {"neutral", o.neutral},
+                {"seat_position", o.seat_position}};
   toml::table angles;
   for (body::Joint j : body::all_joints())
     if (const auto& a = o.joint_angles_rad[body::index_of(j)])
@@ -236,13 +237,13 @@ toml::array meshes_array(const std::vector<MeshSpec>& meshes) {
   return a;
 }
 
-toml::table output_table(const engine::ChannelGroups& g) {
+toml::table output_table(const engine::ChannelGroups& g, bool isomme) {
   toml::array channels;
   if (g.segments) channels.push_back("segments");
   if (g.joints) channels.push_back("joints");
   if (g.whole_body) channels.push_back("whole_body");
   if (g.crash) channels.push_back("crash");
-  return toml::table{{"channels", std::move(channels)}};
+  return toml::table{{"channels", std::move(channels)}, {"isomme", isomme}};
 }
 
 }  // namespace
@@ -268,7 +269,7 @@ std::string resolved_scene_toml(const Scene& scene) {
                              {"camera_position_m", array3(scene.render.camera_position_m)},
                              {"camera_target_m", array3(scene.render.camera_target_m)},
                              {"fov_deg", scene.render.fov_deg}}},
-      {"output", output_table(scene.output)}};
+      {"output", output_table(scene.output, scene.isomme)}};
   std::ostringstream out;
   out << "# Resolved scene: every key of " << scene.file
       << " with the defaults filled in (docs/scenes.md).\n"

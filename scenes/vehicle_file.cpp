@@ -8,6 +8,7 @@
 
 #include "io/input_file.h"
 #include "scenes/belt_landmarks.h"
+#include "scenes/isomme_reader.h"
 
 namespace occsim::scenes {
 namespace {
@@ -92,6 +93,54 @@ std::vector<std::string> default_span_names(const std::string& belt, std::size_t
   return names;
 }
 
+// Returns true if a pulse file is an ISO-MME channel file: its first line is "name :value"
+// (a CSV table's is a # comment or time_s,accel_g).
+bool is_isomme_channel(const std::string& text) {
+  const std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  const std::string first = text.substr(start, text.find('\n', start) - start);
+  const std::size_t colon = first.find(':');
+  return colon != std::string::npos && first.rfind('#', 0) != 0 &&
+         first.substr(0, colon).find(',') == std::string::npos;
+}
+
+// Returns the vehicle pulse of an ISO-MME channel file (an x acceleration, in g or m/(s*s),
+// with implicit times): the samples from t = 0 on (what precedes the trigger is dropped).
+// Throws std::runtime_error "FILE:LINE: key: problem".
+engine::PulseSpec isomme_pulse(const std::string& text, const std::string& source) {
+  const isomme::Channel c = isomme::parse_channel(text, source);
+  const auto fail = [&](const std::string& key, const std::string& problem) {
+    throw InputError({{source, 0, key, problem}});
+  };
+  const std::string code = isomme::value_of(c.header, "Channel code").value_or("");
+  if (const auto parts = isomme::decode_channel_code(code);
+      parts && (parts->dimension != "AC" || parts->direction != 'X'))
+    fail("Channel code", "\"" + code + "\" is no x acceleration (allowed: a code with AC X in "
+                         "characters 13-15, e.g. 10VEHC0000000ACXD)");
+  const std::string unit = isomme::value_of(c.header, "Unit").value_or("g");
+  double to_g = 1;
+  if (unit == "m/(s*s)" || unit == "m/s^2" || unit == "m/s2" || unit == "m/s**2")
+    to_g = 1 / engine::kStandardGravity;
+  else if (unit != "g" && unit != "G")
+    fail("Unit", "\"" + unit + "\" (allowed: g or m/(s*s))");
+  isomme::DataSet one;
+  one.test_number = source;
+  one.channels = {c};
+  const std::vector<double> t = isomme::channel_times_s(one, 0);
+  engine::PulseSpec p;
+  p.shape = engine::PulseShape::table;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 0) continue;
+    if (std::isnan(c.samples[i]))
+      fail("sample", "NOVALUE at " + std::to_string(t[i]) + " s (allowed: a pulse without "
+                     "dropouts)");
+    p.table_time_s.push_back(t[i]);
+    p.table_accel_g.push_back(c.samples[i] * to_g);
+  }
+  if (p.table_time_s.size() < 2)
+    fail("Number of samples", "fewer than two samples from t = 0 on (allowed: at least two)");
+  return p;
+}
+
 }  // namespace
 
 const std::vector<std::string>& belt_landmark_names() {
@@ -157,11 +206,14 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
     if (!text.bytes) {
       in.error(t.get("table"), "pulse.table",
                "\"" + out.table + "\" " + text.problem + " (looked for " + out.table_path +
-                   "; allowed: a CSV file time_s,accel_g relative to the scene's folder)");
+                   "; allowed: a CSV file time_s,accel_g or an ISO-MME channel file, relative "
+                   "to the scene's folder)");
       return;
     }
     try {
-      const engine::PulseSpec table = engine::read_pulse_table(*text.bytes, out.table);
+      const engine::PulseSpec table = is_isomme_channel(*text.bytes)
+                                          ? isomme_pulse(*text.bytes, out.table)
+                                          : engine::read_pulse_table(*text.bytes, out.table);
       p.table_time_s = table.table_time_s;
       p.table_accel_g = table.table_accel_g;
     } catch (const std::runtime_error& e) {

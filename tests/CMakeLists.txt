@@ -26,6 +26,7 @@ occsim_test_suite(scenes_tests
   scenes/bad_input_test.cpp
   scenes/crash_test.cpp
   scenes/free_floating_test.cpp
+  scenes/isomme_reader_test.cpp
   scenes/scene_file_test.cpp
   scenes/settled_state_file_test.cpp
   scenes/swimming_test.cpp
@@ -49,6 +50,7 @@ occsim_test_suite(app_tests
   app/run_command_test.cpp
   app/settle_test.cpp
   app/interrupt_test.cpp
+  app/isomme_export_test.cpp
   app/output_failure_test.cpp
   app/states_file_test.cpp
   app/sweep_test.cpp

@@ -177,7 +177,7 @@ TEST_CASE(
        "command line: --camera: \"fisheye\" is not allowed (allowed: side, front, top, iso, "
        "follow, custom)\n"},
       {{"export", run, "--format", "obj"},
-       "command line: --format: \"obj\" is not allowed (allowed: glb)\n"},
+       "command line: --format: \"obj\" is not allowed (allowed: glb, isomme)\n"},
       {{"sweep", scene, "--param", "pulse.speed_kmh=20"},
        "command line: --out: missing (allowed: a sweep folder)\n"},
       {{"sweep", scene, "--param", "speed", "--out", out},
