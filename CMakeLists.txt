@@ -50,6 +50,18 @@ find_package(PNG REQUIRED)
 find_package(assimp 5.2 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The Python module (python/) puts occsim's libraries into a shared object: they are compiled
+# position independent, and without semantic interposition, so hot code inlines as it does in
+# the program. Not in the checked build (a sanitized module needs its runtime preloaded).
+option(OCCSIM_PYTHON "Build the Python module (pybind11, Debian's /usr/bin/python3)" ON)
+if(OCCSIM_PYTHON AND NOT OCCSIM_SANITIZE)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE /usr/bin/python3)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()
+
 add_subdirectory(io)
 add_subdirectory(body)
 add_subdirectory(engine)
@@ -58,6 +70,9 @@ add_subdirectory(render)
 add_subdirectory(app)
 if(OCCSIM_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(OCCSIM_PYTHON AND NOT OCCSIM_SANITIZE)
+  add_subdirectory(python)
 endif()
 
 include(CTest)

@@ -26,6 +26,7 @@ add_library(occsim_app
   settle_command.cpp
   settle_groups.cpp
   settled_start.cpp
+  simulated_scene.cpp
   states_file.cpp
   sweep.cpp
   sweep_plan.cpp

@@ -11,17 +11,14 @@
 #include "app/isomme_writer.h"
 #include "app/exit_codes.h"
 #include "app/interrupt.h"
-#include "app/output_memory.h"
 #include "app/plot.h"
 #include "app/run_directory.h"
 #include "app/run_log.h"
 #include "app/run_painter.h"
-#include "app/settled_start.h"
+#include "app/simulated_scene.h"
 #include "app/states_file.h"
 #include "app/video.h"
 #include "body/hanavan_design.h"
-#include "engine/crash_report.h"
-#include "engine/maneuver_summary.h"
 #include "io/output_error.h"
 #include "render/gltf_export.h"
 #include "scenes/assembly.h"
@@ -51,29 +48,19 @@ std::string summary_json(const scenes::Scene& scene, const engine::RunResult& ru
 }  // namespace
 
 int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
-  const scenes::Scene scene = scenes::read_scene_file(o.scene_path, o.sets);
+  scenes::Scene read = scenes::read_scene_file(o.scene_path, o.sets);
   // Mesh files are read before simulating: one assimp cannot read is bad input up front.
-  const std::vector<render::Mesh> mesh_assets = load_scene_meshes(scene);
-  const scenes::AnthropometryFile subject =
-      scenes::occupant_anthropometry(scene.occupant, scene.file);
-  for (const scenes::Diagnostic& w : subject.warnings) err << w.to_string() << '\n';
-  std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
-  check_outputs_fit(scene, estimate_outputs(*a, scene.output.crash), memory_limit_bytes());
-
+  const std::vector<render::Mesh> mesh_assets = load_scene_meshes(read);
   // The run's folder is made before simulating, so that one that cannot be written fails now,
   // not after the simulation.
-  RunDirectory dir(o.out_dir.empty() ? "runs/" + scene.name : o.out_dir);
-  const auto start = std::chrono::steady_clock::now();
-  a->settings.stop_requested = interrupt_requested;
-  std::string settled_from;
-  engine::RunResult run = simulate_settled(*a, scene, settled_from, err);
+  RunDirectory dir(o.out_dir.empty() ? "runs/" + read.name : o.out_dir);
+  SimulatedScene simulated = simulate_scene(std::move(read), interrupt_requested, err);
   throw_if_interrupted();
-  // A crash run reports its criteria; any other run its whole-body maneuver (docs/scenes.md).
-  const std::vector<engine::SummaryValue> values =
-      scene.output.crash ? engine::add_crash_channels(run.channels)
-                         : engine::maneuver_summary(run, a->motion);
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const scenes::Scene& scene = simulated.scene;
+  const scenes::Assembly* a = simulated.assembly.get();
+  engine::RunResult& run = simulated.run;
+  const std::vector<engine::SummaryValue>& values = simulated.values;
+  const double wall_s = simulated.wall_s;
 
   dir.write("states.csv", states_csv(a->articulation, run.poses));
   int frames = 0;
@@ -91,7 +78,8 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log",
-            run_log(o.scene_path, o.sets, scene, subject, *a, run, wall_s, settled_from));
+            run_log(o.scene_path, o.sets, scene, simulated.subject, *a, run, wall_s,
+                    simulated.settled_from));
   if (scene.isomme) {
     try {
       write_isomme(isomme_data_set(scene, run.channels, values), dir.temporary_path() / "isomme");

@@ -14,9 +14,26 @@
 namespace occsim::app {
 namespace {
 
-// Appends the build ID note of the main program (the first object dl_iterate_phdr reports).
-int find_build_id(dl_phdr_info* info, std::size_t, void* out) {
-  std::string& id = *static_cast<std::string*>(out);
+// Returns true if the object dl_iterate_phdr reports holds the address in a loaded segment.
+bool holds(const dl_phdr_info* info, std::uintptr_t address) {
+  for (int i = 0; i < info->dlpi_phnum; ++i) {
+    const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+    const std::uintptr_t start = info->dlpi_addr + ph.p_vaddr;
+    if (ph.p_type == PT_LOAD && address >= start && address < start + ph.p_memsz) return true;
+  }
+  return false;
+}
+
+struct BuildIdSearch {
+  std::uintptr_t code_address;  // an address of occsim's own code
+  std::string id;
+};
+
+// Sets the build ID of the object that holds occsim's code (the occsim program, or the Python
+// module loaded into another program) and stops the iteration there.
+int find_build_id(dl_phdr_info* info, std::size_t, void* data) {
+  BuildIdSearch& search = *static_cast<BuildIdSearch*>(data);
+  if (!holds(info, search.code_address)) return 0;
   for (int i = 0; i < info->dlpi_phnum; ++i) {
     const ElfW(Phdr)& ph = info->dlpi_phdr[i];
     if (ph.p_type != PT_NOTE) continue;
@@ -31,22 +48,22 @@ int find_build_id(dl_phdr_info* info, std::size_t, void* out) {
         char hex[3];
         for (unsigned j = 0; j < note->n_descsz; ++j) {
           std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned char>(desc[j]));
-          id += hex;
+          search.id += hex;
         }
         return 1;
       }
       p = desc + ((note->n_descsz + 3) & ~3u);
     }
   }
-  return 1;  // only the main program
+  return 1;
 }
 
 }  // namespace
 
 std::string build_id() {
-  std::string id;
-  dl_iterate_phdr(find_build_id, &id);
-  return id;
+  BuildIdSearch search{reinterpret_cast<std::uintptr_t>(&find_build_id), ""};
+  dl_iterate_phdr(find_build_id, &search);
+  return search.id;
 }
 
 std::string settle_key(const scenes::Scene& scene) {

@@ -16,7 +16,8 @@ namespace occsim::app {
 // Returns the scene's settle key as 16 hex digits.
 std::string settle_key(const scenes::Scene& scene);
 
-// Returns the running program's GNU build ID in hex ("" if it has none).
+// Returns the GNU build ID, in hex, of the object holding occsim's code: the occsim program, or
+// the Python module in a Python process ("" if it has none).
 std::string build_id();
 
 }  // namespace occsim::app

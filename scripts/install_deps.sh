@@ -19,6 +19,8 @@ packages=(
   libstb-dev fonts-dejavu-core       # render/: stb_truetype captions with the DejaVu font
   libopenmpi-dev openmpi-bin         # app/: sweeps over MPI ranks
   python3-matplotlib                 # app/: plots, drawn by Debian's /usr/bin/python3
+  pybind11-dev python3-pybind11      # python/: the occsim module
+  python3-dev python3-numpy python3-pytest  # python/: headers, arrays, tests
 )
 if [ "${1:-}" = "--checked" ]; then
   # scripts/checked_build.sh: clang, and the sanitizer and libFuzzer runtimes (only recommended

@@ -84,3 +84,20 @@ occsim_test_suite(render_tests
   render/render_test.cpp
 )
 target_link_libraries(render_tests PRIVATE occsim_app occsim_render occsim_scenes PNG::PNG)
+
+# The Python module with python3-pytest, and the README's example script.
+if(TARGET occsim_python)
+  add_test(NAME python_module
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_example_speed_sweep
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/speed_sweep.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/speed_sweep.png)
+  set(python_test_environment
+      PYTHONPATH=$<TARGET_FILE_DIR:occsim_python>
+      OCCSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+      OCCSIM_BINARY=$<TARGET_FILE:occsim>
+      OCCSIM_SETTLE_CACHE=${PROJECT_BINARY_DIR}/test-settle-cache)
+  set_tests_properties(python_module python_example_speed_sweep PROPERTIES
+                       ENVIRONMENT "${python_test_environment}")
+endif()

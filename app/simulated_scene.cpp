@@ -1,0 +1,31 @@
+#include "app/simulated_scene.h"
+
+#include <chrono>
+
+#include "app/output_memory.h"
+#include "app/settled_start.h"
+#include "engine/crash_report.h"
+#include "engine/maneuver_summary.h"
+
+namespace occsim::app {
+
+SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& stop_requested,
+                              std::ostream& err) {
+  SimulatedScene s;
+  s.scene = std::move(scene);
+  s.subject = scenes::occupant_anthropometry(s.scene.occupant, s.scene.file);
+  for (const scenes::Diagnostic& w : s.subject.warnings) err << w.to_string() << '\n';
+  s.assembly = scenes::assemble(s.scene);
+  check_outputs_fit(s.scene, estimate_outputs(*s.assembly, s.scene.output.crash),
+                    memory_limit_bytes());
+  const auto start = std::chrono::steady_clock::now();
+  s.assembly->settings.stop_requested = stop_requested;
+  s.run = simulate_settled(*s.assembly, s.scene, s.settled_from, err);
+  // A crash run reports its criteria; any other run its whole-body maneuver (docs/scenes.md).
+  s.values = s.scene.output.crash ? engine::add_crash_channels(s.run.channels)
+                                  : engine::maneuver_summary(s.run, s.assembly->motion);
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+}  // namespace occsim::app
