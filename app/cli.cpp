@@ -157,7 +157,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   render_cmd->add_option("run_dir", render_options.run_dir, "Run directory of occsim run")
       ->required();
   render_cmd->add_option("--camera", render_options.camera,
-                         "side, front, top, iso, follow or custom (default: the scene's)");
+                         "side, front, top, iso, follow, follow_side, follow_top or custom "
+                         "(default: the scene's)");
   render_cmd->add_option("--width", render_options.width, "Frame width in pixels")
       ->check(CLI::Range(16, 7680));
   render_cmd->add_option("--height", render_options.height, "Frame height in pixels")

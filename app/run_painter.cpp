@@ -107,6 +107,15 @@ render::Camera RunPainter::camera_for(const engine::PoseFrame& pose) const {
     const int head = articulation_.link_of(body::Segment::head);
     c.target_W = pose.p_WScm_m[head].cast<float>();
     c.eye_W = c.target_W + Eigen::Vector3f(0, 2.2f, -0.2f);
+  } else if (camera_ == "follow_side" || camera_ == "follow_top") {
+    // The segments' mean centre of mass at each frame, from the side or from above, as far as
+    // the side and top presets: a travelling swimmer whole, in its sagittal or frontal plane.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : pose.p_WScm_m) centre += p;
+    c.target_W = (centre / static_cast<double>(pose.p_WScm_m.size())).cast<float>();
+    const bool top = camera_ == "follow_top";
+    c.eye_W = c.target_W + (top ? Eigen::Vector3f(0, 0, -4.2f) : Eigen::Vector3f(0, 3.4f, -0.35f));
+    if (top) c.up_W = Eigen::Vector3f(1, 0, 0);
   } else {
     c.eye_W = scene_.render.camera_position_m.cast<float>();
     c.target_W = scene_.render.camera_target_m.cast<float>();

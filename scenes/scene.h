@@ -141,8 +141,8 @@ struct MeshSpec {
 // How a run is drawn (render/, app/run_painter).
 // The camera presets a scene's render.camera, occsim render --camera and a mesh's hidden_from
 // may name (app/run_painter.cpp places each).
-inline constexpr std::array<std::string_view, 6> kCameraPresets = {"side", "front",  "top",
-                                                                   "iso",  "follow", "custom"};
+inline constexpr std::array<std::string_view, 8> kCameraPresets = {
+    "side", "front", "top", "iso", "follow", "follow_side", "follow_top", "custom"};
 
 struct RenderSpec {
   bool enabled = true;

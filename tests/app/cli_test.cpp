@@ -175,7 +175,7 @@ TEST_CASE(
        "a whole number n)\n"},
       {{"render", run, "--camera", "fisheye"},
        "command line: --camera: \"fisheye\" is not allowed (allowed: side, front, top, iso, "
-       "follow, custom)\n"},
+       "follow, follow_side, follow_top, custom)\n"},
       {{"export", run, "--format", "obj"},
        "command line: --format: \"obj\" is not allowed (allowed: glb, isomme)\n"},
       {{"sweep", scene, "--param", "pulse.speed_kmh=20"},

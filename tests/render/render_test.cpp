@@ -80,7 +80,8 @@ PixelBox projected_box(const Standing& s, const app::RunPainter& painter) {
 
 TEST_CASE("a rendered frame has the requested size and shows the body where its projection is") {
   Standing s;
-  for (const char* camera : {"side", "front"}) {
+  // (follow_top sees a standing body end-on, too small for the checks below.)
+  for (const char* camera : {"side", "front", "follow_side"}) {
     CAPTURE(camera);
     app::RunPainter painter(s.scene, app::load_scene_meshes(s.scene), s.a->model, s.a->articulation,
                             s.pose, kWidth, kHeight, camera);
