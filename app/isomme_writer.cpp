@@ -13,11 +13,21 @@ namespace isomme = scenes::isomme;
 constexpr std::size_t kNameWidth = 28;
 constexpr std::size_t kLineWidth = 80;
 
+// Returns the text with every byte that is not printable ASCII replaced by '?': the format asks
+// for plain ASCII, and a byte-order mark or a cp1252 letter read from another tool's file must
+// not come out as something a reader takes differently (a BOM opening the file).
+std::string ascii(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7E) c = '?';
+  return out;
+}
+
 void add_line(std::string& text, const std::string& name, const std::string& value) {
-  std::string line = name;
+  std::string line = ascii(name);
   if (line.size() < kNameWidth) line.resize(kNameWidth, ' ');
   line += ':';
-  line += value;
+  line += ascii(value);
   if (line.size() > kLineWidth) line.resize(kLineWidth);
   text += line;
   text += "\r\n";
