@@ -9,6 +9,7 @@ add_library(occsim_app
   child_process.cpp
   cli.cpp
   failure_report.cpp
+  gltf_run.cpp
   guide_report.cpp
   interrupt.cpp
   isomme_export.cpp
@@ -21,6 +22,7 @@ add_library(occsim_app
   run_directory.cpp
   run_log.cpp
   run_painter.cpp
+  run_scenery.cpp
   settle_cache.cpp
   settle_key.cpp
   settle_command.cpp

@@ -2,9 +2,8 @@
 // the name padded to 28 characters (the colon in column 29), CR LF ends, at most 80 characters
 // (longer values are cut), plain ASCII (any other byte, a tab or a control character becomes
 // '?'); samples one per line as %.6E (seven significant digits, as customary; zero without a
-// sign) or NOVALUE for NaN. The .chn's Number of
-// channels and Name of channel NNN (code / name of the channel) are made from the channels, so
-// they always agree.
+// sign) or NOVALUE for NaN. The .chn's Number of channels and Name of channel NNN (code / name
+// of the channel) are made from the channels, so they always agree.
 #pragma once
 
 #include <filesystem>

@@ -10,6 +10,7 @@
 #include "app/isomme_export.h"
 #include "app/isomme_writer.h"
 #include "app/exit_codes.h"
+#include "app/gltf_run.h"
 #include "app/interrupt.h"
 #include "app/plot.h"
 #include "app/run_directory.h"
@@ -166,22 +167,16 @@ int export_run(const ExportOptions& o, std::ostream& out) {
     throw scenes::InputError({{"command line", 0, "--format",
                                "\"" + o.format + "\" is not allowed (allowed: glb, isomme)"}});
   const FinishedRun r = read_finished_run(o.run_dir);
-  std::vector<render::AnimatedPart> parts;
-  std::vector<double> times;
-  for (const engine::PoseFrame& f : r.poses) times.push_back(f.time_s);
-  for (std::size_t k = 0; k < r.articulation.links.size(); ++k) {
-    const body::Segment s = r.articulation.links[k].segment;
-    render::AnimatedPart part{
-        std::string(body::name_of(s)), render::solid_mesh(r.model.segment(s).solid), {}, {}};
-    for (const engine::PoseFrame& f : r.poses) {
-      part.position_m.push_back(f.p_WScm_m[k]);
-      part.rotation.push_back(f.q_WS[k]);
-    }
-    parts.push_back(std::move(part));
-  }
+  if (r.poses.empty())
+    throw scenes::InputError({{(std::filesystem::path(o.run_dir) / "states.csv").string(), 0,
+                               "states", "has no recorded state (allowed: a run of occsim run)"}});
+  const GltfRun g = gltf_run(
+      run_scenery(r.scene, load_scene_meshes(r.scene), r.model, r.articulation, r.poses.front()),
+      r.poses);
   const std::string path = (std::filesystem::path(o.run_dir) / "run.glb").string();
-  render::export_glb(path, parts, times);
-  out << path << ": " << parts.size() << " segments, " << times.size() << " keys\n";
+  render::export_glb(path, g.materials, g.parts, g.times_s);
+  out << path << ": " << g.parts.size() << " parts, " << g.materials.size() << " materials, "
+      << g.times_s.size() << " keys\n";
   return kExitOk;
 }
 

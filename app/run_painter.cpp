@@ -1,45 +1,16 @@
 #include "app/run_painter.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 #include "app/interrupt.h"
 #include "io/output_file.h"
 #include "render/mesh_file.h"
 #include "render/png_writer.h"
-#include "scenes/assembly.h"
-#include "scenes/vehicle_file.h"
 
 namespace occsim::app {
-namespace {
-
-// Colours (linear RGB): skin for the body, blue-grey for the seat, light grey for the rest of
-// the interior, orange for the webbing.
-const Eigen::Vector3f kBody(0.78f, 0.55f, 0.42f);
-const Eigen::Vector3f kSeat(0.22f, 0.30f, 0.48f);
-const Eigen::Vector3f kInterior(0.62f, 0.63f, 0.66f);
-const Eigen::Vector3f kBelt(0.95f, 0.45f, 0.05f);
-// An unbounded plane is drawn as a square of this half size around its point.
-constexpr float kUnboundedHalfSizeM = 1.2f;
-constexpr float kWebbingWidthM = 0.048f;
-
-Eigen::Matrix4f pose_matrix(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
-  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-  m.block<3, 3>(0, 0) = q.toRotationMatrix().cast<float>();
-  m.block<3, 1>(0, 3) = p.cast<float>();
-  return m;
-}
-
-Eigen::Vector3d point_W(const engine::BeltPoint& p, const engine::PoseFrame& pose) {
-  if (p.link < 0) return p.p_m;
-  return pose.p_WScm_m[p.link] + pose.q_WS[p.link] * p.p_m;
-}
-
-}  // namespace
 
 RunPainter::RunPainter(const scenes::Scene& scene, const std::vector<render::Mesh>& mesh_assets,
                        const body::BodyModel& model, const engine::Articulation& a,
@@ -50,49 +21,16 @@ RunPainter::RunPainter(const scenes::Scene& scene, const std::vector<render::Mes
       camera_(camera),
       renderer_(width, height),
       captioner_(static_cast<float>(height) / 28.0f),
-      pulse_(scene.pulse.spec) {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : first.p_WScm_m) centre += p;
-  centre_W_ = (centre / static_cast<double>(first.p_WScm_m.size())).cast<float>();
-  for (const engine::Link& l : a.links)
-    segment_meshes_.push_back(renderer_.upload(render::solid_mesh(model.segment(l.segment).solid)));
-  for (const scenes::SurfaceSpec& spec : scene.surfaces) {
-    if (!spec.drawn) continue;
-    const bool seat = spec.name.rfind("seat", 0) == 0;
-    for (const engine::ContactFace& f :
-         scenes::contact_surface(scenes::surface_on_track(scene, spec)).faces) {
-      const Eigen::Vector3f n = f.normal_W.cast<float>();
-      const Eigen::Vector3f u = f.u_W.cast<float>();
-      const Eigen::Vector3f v = n.cross(u);
-      const bool bounded = f.half_size_m.x() > 0;
-      const float hu = bounded ? static_cast<float>(f.half_size_m.x()) : kUnboundedHalfSizeM;
-      const float hv = bounded ? static_cast<float>(f.half_size_m.y()) : kUnboundedHalfSizeM;
-      interior_.push_back(
-          {f,
-           {renderer_.upload(render::rectangle_mesh(f.point_W_m.cast<float>(), hu * u, hv * v, n)),
-            Eigen::Matrix4f::Identity(), seat ? kSeat : kInterior}});
-    }
-  }
-  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
-    const scenes::MeshSpec& m = scene.meshes[i];
-    Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
-    placement.block<3, 3>(0, 0) =
-        (scenes::orientation_from_roll_pitch_yaw(m.rotation_rad) * m.scale).cast<float>();
-    placement.block<3, 1>(0, 3) = m.position_m.cast<float>();
-    const int link = m.on == "vehicle" ? -1 : a.link_of(*body::segment_named(m.on));
-    const bool hidden =
-        std::find(m.hidden_from.begin(), m.hidden_from.end(), camera) != m.hidden_from.end();
-    meshes_.push_back(
-        {{renderer_.upload(mesh_assets.at(i)), placement, m.colour.cast<float>()}, link, hidden});
-  }
-  belts_ = scenes::belt_specs(scene, model, a);
-  for (std::size_t i = 0; i < belts_.size(); ++i)
+      pulse_(scene.pulse.spec),
+      scenery_(run_scenery(scene, mesh_assets, model, a, first)) {
+  for (const SceneryPiece& p : scenery_.pieces) meshes_.push_back(renderer_.upload(p.mesh));
+  for (std::size_t i = 0; i < scenery_.belts.size(); ++i)
     belt_meshes_.push_back(renderer_.upload(render::Mesh{}));
 }
 
 render::Camera RunPainter::camera_for(const engine::PoseFrame& pose) const {
   render::Camera c;
-  const Eigen::Vector3f target = centre_W_ + Eigen::Vector3f(0.15f, 0, 0);
+  const Eigen::Vector3f target = scenery_.centre_W + Eigen::Vector3f(0.15f, 0, 0);
   c.target_W = target;
   if (camera_ == "side") {
     c.eye_W = target + Eigen::Vector3f(0, 3.4f, -0.35f);
@@ -143,27 +81,20 @@ std::string RunPainter::caption(double t_s) const {
 std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
   const render::Camera camera = camera_for(pose);
   std::vector<render::Instance> items;
-  for (std::size_t k = 0; k < segment_meshes_.size(); ++k)
-    items.push_back({segment_meshes_[k], pose_matrix(pose.p_WScm_m[k], pose.q_WS[k]), kBody});
-  // Interior faces are seen from their outside only, so cameras can look in through a panel
-  // from behind it and see a box from every side.
-  for (const Panel& p : interior_)
-    if (p.face.normal_W.cast<float>().dot(camera.eye_W - p.face.point_W_m.cast<float>()) > 0)
-      items.push_back(p.instance);
-  for (const Attached& m : meshes_) {
-    if (m.hidden) continue;
-    render::Instance i = m.instance;
-    if (m.link >= 0) i.model_W = pose_matrix(pose.p_WScm_m[m.link], pose.q_WS[m.link]) * i.model_W;
-    items.push_back(i);
+  for (std::size_t i = 0; i < scenery_.pieces.size(); ++i) {
+    const SceneryPiece& p = scenery_.pieces[i];
+    if (std::find(p.hidden_from.begin(), p.hidden_from.end(), camera_) != p.hidden_from.end())
+      continue;
+    // Interior faces are seen from their outside only, so cameras can look in through a panel
+    // from behind it and see a box from every side.
+    if (p.kind == SceneryPiece::Kind::interior && p.facing_W.dot(camera.eye_W - p.point_W) <= 0)
+      continue;
+    items.push_back({meshes_[i], placement_W(p, pose), p.colour});
   }
-  for (std::size_t b = 0; b < belts_.size(); ++b) {
-    std::vector<Eigen::Vector3f> path;
-    for (const engine::BeltPoint& p : belts_[b].points)
-      path.push_back(point_W(p, pose).cast<float>());
-    // The webbing lies flat on the body: its face turns toward the body's centre.
-    const Eigen::Vector3f side = (centre_W_ - path.front()).normalized();
-    renderer_.replace(belt_meshes_[b], render::ribbon_mesh(path, kWebbingWidthM, side));
-    items.push_back({belt_meshes_[b], Eigen::Matrix4f::Identity(), kBelt});
+  for (std::size_t b = 0; b < scenery_.belts.size(); ++b) {
+    renderer_.replace(belt_meshes_[b], render::ribbon_mesh(webbing_spans(scenery_, b, pose),
+                                                           scenery_.webbing_width_m));
+    items.push_back({belt_meshes_[b], Eigen::Matrix4f::Identity(), scenery_.belt_colour});
   }
   std::vector<std::uint8_t> rgba = renderer_.draw(items, camera);
   const int margin = renderer_.height() / 40;

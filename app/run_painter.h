@@ -1,5 +1,5 @@
-// Draws the frames of a run: the occupant's Hanavan solids, the scene's interior surfaces and
-// its belts as webbing ribbons, from a camera preset, with a time and pulse caption.
+// Draws the frames of a run: its scenery (app/run_scenery.h) from a camera preset, with a time
+// and pulse caption.
 #pragma once
 
 #include <cstdint>
@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/run_scenery.h"
 #include "body/body_model.h"
 #include "engine/articulation.h"
 #include "engine/contact.h"
@@ -39,24 +40,12 @@ class RunPainter {
   const scenes::Scene& scene_;
   const engine::Articulation& articulation_;
   std::string camera_;
-  Eigen::Vector3f centre_W_;
   render::Renderer renderer_;
   render::Captioner captioner_;
   engine::Pulse pulse_;
-  std::vector<int> segment_meshes_;  // per link
-  struct Panel {                     // one drawn face of an interior surface
-    engine::ContactFace face;
-    render::Instance instance;
-  };
-  std::vector<Panel> interior_;  // the faces of the drawn surfaces
-  struct Attached {
-    render::Instance instance;  // model_W: the mesh's placement in its frame
-    int link = -1;              // the segment it rides on; -1 for the vehicle
-    bool hidden = false;        // not drawn from this painter's camera
-  };
-  std::vector<Attached> meshes_;
-  std::vector<engine::BeltSpec> belts_;
-  std::vector<int> belt_meshes_;
+  RunScenery scenery_;
+  std::vector<int> meshes_;       // per scenery piece
+  std::vector<int> belt_meshes_;  // per belt
 };
 
 // Returns the scene's mesh files read through assimp, in scene order (scene.meshes); throws

@@ -123,10 +123,10 @@ class PythonInterrupt {
   std::atomic<long> calls_{0};
 };
 
-// Simulates a scene file with overrides (the GIL released); throws scenes::InputError.
+// Simulates a scene file with overrides, as occsim run does (call without the GIL); throws
+// scenes::InputError.
 Run simulate(const std::string& scene_path, const std::vector<std::string>& sets,
              PythonInterrupt& interrupt) {
-  py::gil_scoped_release released;
   std::ostringstream warnings;
   app::SimulatedScene s =
       app::simulate_scene(scenes::read_scene_file(scene_path, sets), interrupt.poll(), warnings);
@@ -261,7 +261,10 @@ PYBIND11_MODULE(occsim, m) {
         if (out) return run_into(scene, sets, *out, render);
         if (render) throw py::value_error("render=True needs out=FOLDER for the frames");
         PythonInterrupt interrupt;
-        Run r = simulate(scene, sets, interrupt);
+        Run r = [&] {
+          py::gil_scoped_release released;
+          return simulate(scene, sets, interrupt);
+        }();
         interrupt.raise_if_interrupted();
         return r;
       },
@@ -297,11 +300,7 @@ PYBIND11_MODULE(occsim, m) {
             pool.emplace_back([&] {
               for (std::size_t i = next++; i < cases.size(); i = next++) {
                 try {
-                  std::ostringstream warnings;
-                  app::SimulatedScene s = app::simulate_scene(
-                      scenes::read_scene_file(scene, cases[i]), interrupt.poll(), warnings);
-                  runs[i] = Run{std::move(s.scene), std::move(s.run.channels),
-                                std::move(s.values), s.run.complete, s.run.failure};
+                  runs[i] = simulate(scene, cases[i], interrupt);
                 } catch (...) {
                   errors[i] = std::current_exception();
                 }

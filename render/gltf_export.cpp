@@ -1,9 +1,9 @@
 #include "render/gltf_export.h"
 
+#include <assimp/material.h>
 #include <assimp/scene.h>
 
 #include <assimp/Exporter.hpp>
-#include <cmath>
 #include <stdexcept>
 #include <string_view>
 
@@ -33,14 +33,60 @@ aiMesh* to_ai(const Mesh& m, unsigned material) {
   return a;
 }
 
+aiMaterial* to_ai(const GltfMaterial& m) {
+  auto* a = new aiMaterial;
+  const aiString name(m.name);
+  a->AddProperty(&name, AI_MATKEY_NAME);
+  const aiColor4D colour(m.colour.x(), m.colour.y(), m.colour.z(), 1.0f);
+  a->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
+  a->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
+  const float metallic = 0.0f, roughness = 0.6f;
+  a->AddProperty(&metallic, 1, AI_MATKEY_METALLIC_FACTOR);
+  a->AddProperty(&roughness, 1, AI_MATKEY_ROUGHNESS_FACTOR);
+  const int two_sided = m.double_sided ? 1 : 0;
+  a->AddProperty(&two_sided, 1, AI_MATKEY_TWOSIDED);
+  return a;
+}
+
+aiMatrix4x4 to_ai(const Eigen::Matrix4f& m) {
+  return aiMatrix4x4(m(0, 0), m(0, 1), m(0, 2), m(0, 3), m(1, 0), m(1, 1), m(1, 2), m(1, 3),
+                     m(2, 0), m(2, 1), m(2, 2), m(2, 3), m(3, 0), m(3, 1), m(3, 2), m(3, 3));
+}
+
+aiNodeAnim* animation_of(const GltfPart& p, const std::vector<double>& times_s) {
+  auto* channel = new aiNodeAnim;
+  channel->mNodeName = p.name;
+  const unsigned keys = static_cast<unsigned>(times_s.size());
+  channel->mNumPositionKeys = keys;
+  channel->mPositionKeys = new aiVectorKey[keys];
+  channel->mNumRotationKeys = keys;
+  channel->mRotationKeys = new aiQuatKey[keys];
+  if (!p.scale.empty()) {
+    channel->mNumScalingKeys = keys;
+    channel->mScalingKeys = new aiVectorKey[keys];
+  }
+  for (unsigned k = 0; k < keys; ++k) {
+    const Eigen::Vector3f& x = p.position_m[k];
+    const Eigen::Quaternionf& q = p.rotation[k];
+    channel->mPositionKeys[k] = aiVectorKey(times_s[k], aiVector3D(x.x(), x.y(), x.z()));
+    channel->mRotationKeys[k] = aiQuatKey(times_s[k], aiQuaternion(q.w(), q.x(), q.y(), q.z()));
+    if (!p.scale.empty()) {
+      const Eigen::Vector3f& s = p.scale[k];
+      channel->mScalingKeys[k] = aiVectorKey(times_s[k], aiVector3D(s.x(), s.y(), s.z()));
+    }
+  }
+  return channel;
+}
+
 }  // namespace
 
-void export_glb(const std::string& path, const std::vector<AnimatedPart>& parts,
-                const std::vector<double>& times_s) {
+void export_glb(const std::string& path, const std::vector<GltfMaterial>& materials,
+                const std::vector<GltfPart>& parts, const std::vector<double>& times_s) {
   // Everything is allocated with new: the aiScene frees it.
   auto* scene = new aiScene;
-  scene->mNumMaterials = 1;
-  scene->mMaterials = new aiMaterial* [1] { new aiMaterial };
+  scene->mNumMaterials = static_cast<unsigned>(materials.size());
+  scene->mMaterials = new aiMaterial*[materials.size()];
+  for (std::size_t i = 0; i < materials.size(); ++i) scene->mMaterials[i] = to_ai(materials[i]);
   const unsigned n = static_cast<unsigned>(parts.size());
   scene->mNumMeshes = n;
   scene->mMeshes = new aiMesh*[n];
@@ -49,41 +95,29 @@ void export_glb(const std::string& path, const std::vector<AnimatedPart>& parts,
   scene->mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1);
   scene->mRootNode->mNumChildren = n;
   scene->mRootNode->mChildren = new aiNode*[n];
-  auto* animation = new aiAnimation;
-  animation->mName = "run";
-  animation->mTicksPerSecond = 1.0;  // keys in seconds
-  animation->mDuration = times_s.empty() ? 0 : times_s.back();
-  animation->mNumChannels = n;
-  animation->mChannels = new aiNodeAnim*[n];
+  std::vector<aiNodeAnim*> channels;
   for (unsigned i = 0; i < n; ++i) {
-    const AnimatedPart& p = parts[i];
-    scene->mMeshes[i] = to_ai(p.mesh, 0);
+    const GltfPart& p = parts[i];
+    scene->mMeshes[i] = to_ai(p.mesh, p.material);
     auto* node = new aiNode(p.name);
     node->mParent = scene->mRootNode;
+    node->mTransformation = to_ai(p.placement_W);
     node->mNumMeshes = 1;
     node->mMeshes = new unsigned[1]{i};
     scene->mRootNode->mChildren[i] = node;
-    auto* channel = new aiNodeAnim;
-    channel->mNodeName = p.name;
-    const unsigned keys = static_cast<unsigned>(times_s.size());
-    channel->mNumPositionKeys = keys;
-    channel->mPositionKeys = new aiVectorKey[keys];
-    channel->mNumRotationKeys = keys;
-    channel->mRotationKeys = new aiQuatKey[keys];
-    for (unsigned k = 0; k < keys; ++k) {
-      const Eigen::Vector3d& x = p.position_m[k];
-      const Eigen::Quaterniond& q = p.rotation[k];
-      channel->mPositionKeys[k] =
-          aiVectorKey(times_s[k], aiVector3D(static_cast<float>(x.x()), static_cast<float>(x.y()),
-                                             static_cast<float>(x.z())));
-      channel->mRotationKeys[k] =
-          aiQuatKey(times_s[k], aiQuaternion(static_cast<float>(q.w()), static_cast<float>(q.x()),
-                                             static_cast<float>(q.y()), static_cast<float>(q.z())));
-    }
-    animation->mChannels[i] = channel;
+    if (!p.position_m.empty()) channels.push_back(animation_of(p, times_s));
   }
-  scene->mNumAnimations = 1;
-  scene->mAnimations = new aiAnimation* [1] { animation };
+  if (!channels.empty()) {
+    auto* animation = new aiAnimation;
+    animation->mName = "run";
+    animation->mTicksPerSecond = 1.0;  // keys in seconds
+    animation->mDuration = times_s.empty() ? 0 : times_s.back();
+    animation->mNumChannels = static_cast<unsigned>(channels.size());
+    animation->mChannels = new aiNodeAnim*[channels.size()];
+    std::copy(channels.begin(), channels.end(), animation->mChannels);
+    scene->mNumAnimations = 1;
+    scene->mAnimations = new aiAnimation* [1] { animation };
+  }
   // Encoded in memory, then written by io::write_file: a failure to write reports the path and
   // the OS's reason, and no partial file stays.
   Assimp::Exporter exporter;

@@ -9,12 +9,15 @@ namespace {
 using Eigen::Vector3f;
 
 // Appends a ring strip between two rings of `segments` vertices each (indices of their first
-// vertices), the second ring further along +z.
-void strip(Mesh& m, std::uint32_t a, std::uint32_t b, int segments) {
+// vertices), the second ring further along +z. A ring that is a pole (all its vertices at one
+// point) gets no triangle with two corners on it, which would have no area.
+void strip(Mesh& m, std::uint32_t a, std::uint32_t b, int segments, bool a_pole = false,
+           bool b_pole = false) {
   for (int i = 0; i < segments; ++i) {
     const std::uint32_t i0 = static_cast<std::uint32_t>(i);
     const std::uint32_t i1 = static_cast<std::uint32_t>((i + 1) % segments);
-    m.indices.insert(m.indices.end(), {a + i0, b + i0, b + i1, a + i0, b + i1, a + i1});
+    if (!b_pole) m.indices.insert(m.indices.end(), {a + i0, b + i1, b + i0});
+    if (!a_pole) m.indices.insert(m.indices.end(), {a + i0, a + i1, b + i1});
   }
 }
 
@@ -81,7 +84,7 @@ Mesh ellipsoid(float a, float b, float c, int segments) {
   }
   for (int r = 0; r < rings; ++r)
     strip(m, static_cast<std::uint32_t>(r * segments),
-          static_cast<std::uint32_t>((r + 1) * segments), segments);
+          static_cast<std::uint32_t>((r + 1) * segments), segments, r == 0, r + 1 == rings);
   return m;
 }
 
@@ -131,22 +134,41 @@ Mesh rectangle_mesh(const Vector3f& centre, const Vector3f& half_u, const Vector
   return m;
 }
 
-Mesh ribbon_mesh(const std::vector<Vector3f>& points, float width_m, const Vector3f& side) {
+RibbonSpan ribbon_span(const Vector3f& p0, const Vector3f& p1, const Vector3f& side) {
+  RibbonSpan s;
+  s.start = p0;
+  s.length_m = (p1 - p0).norm();
+  const Vector3f along = s.length_m > 1e-9f ? Vector3f((p1 - p0) / s.length_m) : Vector3f::UnitX();
+  Vector3f across = along.cross(side);
+  if (across.norm() < 1e-6f) across = along.unitOrthogonal();
+  across.normalize();
+  s.R_WS.col(0) = along;
+  s.R_WS.col(1) = across;
+  s.R_WS.col(2) = along.cross(across);
+  return s;
+}
+
+Mesh unit_ribbon_mesh(float width_m) {
   Mesh m;
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const Vector3f along = (points[i + 1] - points[i]).normalized();
-    Vector3f across = along.cross(side);
-    if (across.norm() < 1e-6f) across = along.unitOrthogonal();
-    across = 0.5f * width_m * across.normalized();
-    const Vector3f n = across.cross(along).normalized();
+  const float h = 0.5f * width_m;
+  m.positions = {Vector3f(0, -h, 0), Vector3f(0, h, 0), Vector3f(1, h, 0), Vector3f(1, -h, 0)};
+  m.normals.assign(4, Vector3f(0, 0, -1));
+  // Counter-clockwise seen from -z.
+  m.indices = {0, 1, 2, 0, 2, 3};
+  return m;
+}
+
+Mesh ribbon_mesh(const std::vector<RibbonSpan>& spans, float width_m) {
+  Mesh m;
+  const Mesh unit = unit_ribbon_mesh(width_m);
+  for (const RibbonSpan& span : spans) {
     const std::uint32_t base = static_cast<std::uint32_t>(m.positions.size());
-    const Vector3f corners[] = {points[i] - across, points[i] + across, points[i + 1] + across,
-                                points[i + 1] - across};
-    for (const Vector3f& p : corners) {
-      m.positions.push_back(p);
-      m.normals.push_back(n);
+    for (std::size_t k = 0; k < unit.positions.size(); ++k) {
+      const Vector3f& p = unit.positions[k];
+      m.positions.push_back(span.start + span.R_WS * Vector3f(span.length_m * p.x(), p.y(), p.z()));
+      m.normals.push_back(span.R_WS * unit.normals[k]);
     }
-    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    for (std::uint32_t index : unit.indices) m.indices.push_back(base + index);
   }
   return m;
 }

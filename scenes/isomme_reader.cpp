@@ -208,12 +208,17 @@ DataSet read_data_set(const std::string& path) {
 }
 
 std::vector<double> channel_times_s(const DataSet& set, std::size_t index) {
-  const Channel& c = set.channels.at(index);
-  const std::string file = set.test_number + " channel " + std::to_string(index + 1);
+  return channel_times_s(set.channels.at(index),
+                         set.test_number + " channel " + std::to_string(index + 1),
+                         set.channels);
+}
+
+std::vector<double> channel_times_s(const Channel& c, const std::string& file,
+                                    const std::vector<Channel>& time_channels) {
   const std::string reference = value_of(c.header, "Reference channel").value_or("implicit");
   if (lower(reference) == "explicit") {
     const std::string name = value_of(c.header, "Reference channel name").value_or("");
-    for (const Channel& t : set.channels)
+    for (const Channel& t : time_channels)
       if (&t != &c && (value_of(t.header, "Channel code") == name ||
                        value_of(t.header, "Name of the channel") == name)) {
         if (t.samples.size() != c.samples.size())

@@ -24,5 +24,9 @@ DataSet read_data_set(const std::string& path);
 // Returns channel `index`'s sample times in seconds: t0 + i dt (Reference channel implicit or
 // missing), or the samples of the channel the explicit reference names.
 std::vector<double> channel_times_s(const DataSet& set, std::size_t index);
+// Returns a channel's sample times in seconds as above, the explicit reference looked up among
+// `time_channels`; `file` names the channel in errors.
+std::vector<double> channel_times_s(const Channel& c, const std::string& file,
+                                    const std::vector<Channel>& time_channels);
 
 }  // namespace occsim::scenes::isomme

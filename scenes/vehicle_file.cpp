@@ -122,10 +122,8 @@ engine::PulseSpec isomme_pulse(const std::string& text, const std::string& sourc
     to_g = 1 / engine::kStandardGravity;
   else if (unit != "g" && unit != "G")
     fail("Unit", "\"" + unit + "\" (allowed: g or m/(s*s))");
-  isomme::DataSet one;
-  one.test_number = source;
-  one.channels = {c};
-  const std::vector<double> t = isomme::channel_times_s(one, 0);
+  // A channel file alone has no time channel beside it: its times are implicit.
+  const std::vector<double> t = isomme::channel_times_s(c, source, {});
   engine::PulseSpec p;
   p.shape = engine::PulseShape::table;
   for (std::size_t i = 0; i < t.size(); ++i) {

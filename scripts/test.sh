@@ -7,6 +7,7 @@
 #   bash scripts/build.sh && ctest --test-dir build --output-on-failure -j2
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/install_test_tools.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 bash scripts/sanitize.sh

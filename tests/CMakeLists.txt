@@ -47,6 +47,7 @@ set_tests_properties(${kinematic_sanity} PROPERTIES PROCESSORS 2)
 
 occsim_test_suite(app_tests
   app/cli_test.cpp
+  app/gltf_export_test.cpp
   app/run_command_test.cpp
   app/settle_test.cpp
   app/interrupt_test.cpp
@@ -81,6 +82,7 @@ target_link_libraries(engine_tests PRIVATE occsim_engine occsim_scenes)
 
 occsim_test_suite(render_tests
   render/fxaa_test.cpp
+  render/mesh_test.cpp
   render/render_test.cpp
 )
 target_link_libraries(render_tests PRIVATE occsim_app occsim_render occsim_scenes PNG::PNG)
@@ -100,4 +102,20 @@ if(TARGET occsim_python)
       OCCSIM_SETTLE_CACHE=${PROJECT_BINARY_DIR}/test-settle-cache)
   set_tests_properties(python_module python_example_speed_sweep PROPERTIES
                        ENVIRONMENT "${python_test_environment}")
+endif()
+
+# Khronos' glTF validator on exported runs, where scripts/install_test_tools.sh installed it
+# (scripts/test.sh does).
+find_program(OCCSIM_NODE node)
+set(gltf_validator_modules ${PROJECT_BINARY_DIR}/tools/node_modules)
+if(OCCSIM_NODE AND EXISTS ${gltf_validator_modules}/gltf-validator/package.json)
+  add_test(NAME gltf_validator
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/gltf_validator_test.sh
+                   $<TARGET_FILE:occsim> ${OCCSIM_NODE} ${gltf_validator_modules}
+                   ${CMAKE_CURRENT_BINARY_DIR}/gltf_validator_runs)
+  set_tests_properties(gltf_validator PROPERTIES ENVIRONMENT
+                       OCCSIM_SETTLE_CACHE=${PROJECT_BINARY_DIR}/test-settle-cache)
+else()
+  message(STATUS "gltf-validator is not installed (bash scripts/install_test_tools.sh): "
+                 "the gltf_validator test is not registered")
 endif()

@@ -1,6 +1,8 @@
 // Runs the occsim command in-process for tests.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -45,6 +47,22 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// Returns an empty folder for outputs that the test cases of one process share: ctest runs each
+// case in a process of its own, several at once, so the folder's name carries the process id;
+// it is removed when the process ends.
+inline std::filesystem::path process_scratch_dir(const std::string& name) {
+  struct Removed {
+    std::vector<std::filesystem::path> dirs;
+    ~Removed() {
+      std::error_code ignored;
+      for (const std::filesystem::path& d : dirs) std::filesystem::remove_all(d, ignored);
+    }
+  };
+  static Removed made;
+  made.dirs.push_back(scratch_dir(name + "_" + std::to_string(::getpid())));
+  return made.dirs.back();
 }
 
 // Returns true if a file or folder is named as unfinished (NAME.partial-PID).

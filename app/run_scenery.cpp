@@ -1,0 +1,121 @@
+#include "app/run_scenery.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <filesystem>
+
+#include "scenes/assembly.h"
+#include "scenes/vehicle_file.h"
+
+namespace occsim::app {
+namespace {
+
+// Colours (linear RGB): skin for the body, blue-grey for the seat, light grey for the rest of
+// the interior, orange for the webbing.
+const Eigen::Vector3f kBody(0.78f, 0.55f, 0.42f);
+const Eigen::Vector3f kSeat(0.22f, 0.30f, 0.48f);
+const Eigen::Vector3f kInterior(0.62f, 0.63f, 0.66f);
+const Eigen::Vector3f kBelt(0.95f, 0.45f, 0.05f);
+// An unbounded plane is drawn as a square of this half size around its point.
+constexpr float kUnboundedHalfSizeM = 1.2f;
+constexpr float kWebbingWidthM = 0.048f;
+
+Eigen::Matrix4f pose_matrix(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<3, 3>(0, 0) = q.toRotationMatrix().cast<float>();
+  m.block<3, 1>(0, 3) = p.cast<float>();
+  return m;
+}
+
+Eigen::Vector3d point_W(const engine::BeltPoint& p, const engine::PoseFrame& pose) {
+  if (p.link < 0) return p.p_m;
+  return pose.p_WScm_m[p.link] + pose.q_WS[p.link] * p.p_m;
+}
+
+}  // namespace
+
+RunScenery run_scenery(const scenes::Scene& scene, const std::vector<render::Mesh>& mesh_assets,
+                       const body::BodyModel& model, const engine::Articulation& a,
+                       const engine::PoseFrame& first) {
+  RunScenery s;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : first.p_WScm_m) centre += p;
+  s.centre_W = (centre / static_cast<double>(first.p_WScm_m.size())).cast<float>();
+  for (std::size_t k = 0; k < a.links.size(); ++k) {
+    const body::Segment segment = a.links[k].segment;
+    s.pieces.push_back({SceneryPiece::Kind::segment,
+                        std::string(body::name_of(segment)),
+                        render::solid_mesh(model.segment(segment).solid),
+                        kBody,
+                        static_cast<int>(k),
+                        Eigen::Matrix4f::Identity(),
+                        {},
+                        {},
+                        {}});
+  }
+  for (const scenes::SurfaceSpec& spec : scene.surfaces) {
+    if (!spec.drawn) continue;
+    const bool seat = spec.name.rfind("seat", 0) == 0;
+    int face_number = 0;
+    for (const engine::ContactFace& f :
+         scenes::contact_surface(scenes::surface_on_track(scene, spec)).faces) {
+      const Eigen::Vector3f n = f.normal_W.cast<float>();
+      const Eigen::Vector3f u = f.u_W.cast<float>();
+      const Eigen::Vector3f v = n.cross(u);
+      const bool bounded = f.half_size_m.x() > 0;
+      const float hu = bounded ? static_cast<float>(f.half_size_m.x()) : kUnboundedHalfSizeM;
+      const float hv = bounded ? static_cast<float>(f.half_size_m.y()) : kUnboundedHalfSizeM;
+      const Eigen::Vector3f p = f.point_W_m.cast<float>();
+      s.pieces.push_back({SceneryPiece::Kind::interior,
+                          spec.name + "_" + std::to_string(face_number++),
+                          render::rectangle_mesh(p, hu * u, hv * v, n),
+                          seat ? kSeat : kInterior,
+                          -1,
+                          Eigen::Matrix4f::Identity(),
+                          n,
+                          p,
+                          {}});
+    }
+  }
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    const scenes::MeshSpec& m = scene.meshes[i];
+    Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
+    placement.block<3, 3>(0, 0) =
+        (scenes::orientation_from_roll_pitch_yaw(m.rotation_rad) * m.scale).cast<float>();
+    placement.block<3, 1>(0, 3) = m.position_m.cast<float>();
+    const int link = m.on == "vehicle" ? -1 : a.link_of(*body::segment_named(m.on));
+    s.pieces.push_back({SceneryPiece::Kind::mesh,
+                        std::filesystem::path(m.file).stem().string(),
+                        mesh_assets.at(i),
+                        m.colour.cast<float>(),
+                        link,
+                        placement,
+                        {},
+                        {},
+                        m.hidden_from});
+  }
+  s.belts = scenes::belt_specs(scene, model, a);
+  s.webbing_width_m = kWebbingWidthM;
+  s.belt_colour = kBelt;
+  return s;
+}
+
+std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::size_t b,
+                                              const engine::PoseFrame& pose) {
+  const std::vector<engine::BeltPoint>& points = scenery.belts.at(b).points;
+  // The webbing lies flat on the body: its face turns toward the body's centre.
+  const Eigen::Vector3f side =
+      (scenery.centre_W - point_W(points.front(), pose).cast<float>()).normalized();
+  std::vector<render::RibbonSpan> spans;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    spans.push_back(render::ribbon_span(point_W(points[i], pose).cast<float>(),
+                                        point_W(points[i + 1], pose).cast<float>(), side));
+  return spans;
+}
+
+Eigen::Matrix4f placement_W(const SceneryPiece& piece, const engine::PoseFrame& pose) {
+  if (piece.link < 0) return piece.placement;
+  return pose_matrix(pose.p_WScm_m[piece.link], pose.q_WS[piece.link]) * piece.placement;
+}
+
+}  // namespace occsim::app

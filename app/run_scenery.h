@@ -1,0 +1,56 @@
+// What a run looks like, whoever draws it: the occupant's Hanavan solids, the scene's drawn
+// interior faces and mesh files, and its belts as webbing, each with its colour and the frame it
+// rides in. RunPainter draws it with OpenGL; occsim export writes it as glTF, so that a run
+// opened in a glTF viewer shows what its PNG frames show.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "body/body_model.h"
+#include "engine/articulation.h"
+#include "engine/belt.h"
+#include "engine/simulation.h"
+#include "render/mesh.h"
+#include "scenes/scene.h"
+
+namespace occsim::app {
+
+// One mesh that keeps its shape: a segment's solid, an interior face or a scene mesh file.
+struct SceneryPiece {
+  enum class Kind { segment, interior, mesh };
+  Kind kind = Kind::segment;
+  std::string name;                      // segment name, surface name, or mesh file stem
+  render::Mesh mesh;                     // in the piece's frame
+  Eigen::Vector3f colour;                // linear RGB 0..1
+  int link = -1;                         // link whose frame the piece rides in; -1: W
+  Eigen::Matrix4f placement;             // piece frame to the link's centre-of-mass frame (or W)
+  Eigen::Vector3f facing_W{0, 0, 0};     // interior faces: the outward normal, seen from it only
+  Eigen::Vector3f point_W{0, 0, 0};      // interior faces: a point of the face
+  std::vector<std::string> hidden_from;  // camera presets that do not draw it
+};
+
+struct RunScenery {
+  std::vector<SceneryPiece> pieces;  // segments (link order), interior faces, mesh files
+  std::vector<engine::BeltSpec> belts;
+  Eigen::Vector3f centre_W;  // mean of the segments' centres of mass at t = 0, m
+  float webbing_width_m = 0;
+  Eigen::Vector3f belt_colour;
+};
+
+// Returns the scenery of a scene's run; `mesh_assets` are the scene's mesh files as
+// load_scene_meshes reads them, `first` the pose at t = 0.
+RunScenery run_scenery(const scenes::Scene& scene, const std::vector<render::Mesh>& mesh_assets,
+                       const body::BodyModel& model, const engine::Articulation& a,
+                       const engine::PoseFrame& first);
+
+// Returns the webbing of belt b at a pose as straight spans in W, each turned to lie flat on the
+// body (facing the occupant's centre at t = 0).
+std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::size_t b,
+                                              const engine::PoseFrame& pose);
+
+// Returns a pose's placement of a piece: piece frame to W.
+Eigen::Matrix4f placement_W(const SceneryPiece& piece, const engine::PoseFrame& pose);
+
+}  // namespace occsim::app
