@@ -26,6 +26,9 @@ constexpr const char* kCommandLine = "command line";
 struct BodyOptions {
   std::string subject = "p50";
   std::string anthropometry_path;
+  std::optional<double> stature_m;  // with mass_kg: a subject from stature and mass
+  std::optional<double> mass_kg;
+  std::string sex = "male";
   std::string posture = "guide_1";
   std::string format = "text";
   bool hanavan_units = false;
@@ -58,7 +61,16 @@ void print_warnings(const scenes::AnthropometryFile& subject, std::ostream& err)
 std::string run_body(const BodyOptions& o, std::ostream& err) {
   const auto format = static_cast<BodyFormat>(
       choice("--format", o.format, std::array<const char*, 3>{"text", "json", "csv"}));
-  const scenes::AnthropometryFile subject = load_subject(o.subject, o.anthropometry_path);
+  if (o.stature_m.has_value() != o.mass_kg.has_value())
+    bad_flag(o.stature_m ? "--mass-kg" : "--stature-m",
+             "missing (required with " + std::string(o.stature_m ? "--stature-m" : "--mass-kg") +
+                 ": a subject from stature and mass needs both)");
+  const scenes::AnthropometryFile subject =
+      o.stature_m ? scenes::stature_mass_subject(*o.stature_m, *o.mass_kg, o.sex,
+                                                 {kCommandLine, 0, "--stature-m", ""},
+                                                 {kCommandLine, 0, "--mass-kg", ""},
+                                                 {kCommandLine, 0, "--sex", ""})
+                  : load_subject(o.subject, o.anthropometry_path);
   body::BodyModel model = body::design_body(subject.anthropometry);
   std::optional<body::Posture> posture = body::named_posture(o.posture, model);
   if (!posture)
@@ -109,6 +121,15 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   auto* file = body->add_option("--anthropometry", body_options.anthropometry_path,
                                 "Anthropometry file (TOML with units = \"in_lb\" or \"m_kg\")");
   subject->excludes(file);
+  auto* stature = body->add_option("--stature-m", body_options.stature_m,
+                                   "Stature (m): with --mass-kg, a subject scaled from the "
+                                   "composites (docs/hanavan.md)");
+  auto* mass = body->add_option("--mass-kg", body_options.mass_kg, "Body mass (kg), with --stature-m");
+  body->add_option("--sex", body_options.sex, "male (default; Hanavan's composites are men)");
+  for (CLI::Option* o : {stature, mass}) {
+    o->excludes(subject);
+    o->excludes(file);
+  }
   body->add_option("--posture", body_options.posture,
                    "Named posture: guide_1..guide_31, naa_1..naa_7 (default guide_1)");
   body->add_option("--format", body_options.format, "text, json or csv (default text)");

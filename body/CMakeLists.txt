@@ -7,6 +7,7 @@ add_library(occsim_body
   posture.cpp
   segment.cpp
   solids.cpp
+  stature_mass_subject.cpp
   table_iv.cpp
   whole_body.cpp
 )

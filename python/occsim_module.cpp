@@ -322,13 +322,19 @@ PYBIND11_MODULE(occsim, m) {
   m.def(
       "body",
       [](const std::string& subject, const std::string& posture,
-         const std::optional<std::string>& anthropometry) {
+         const std::optional<std::string>& anthropometry, const std::optional<double>& stature_m,
+         const std::optional<double>& mass_kg) {
         std::vector<std::string> args = {"occsim", "body", "--posture", posture, "--format",
                                          "json"};
-        if (anthropometry)
+        if (stature_m || mass_kg) {
+          // Shortest round-trip digits: the subject is the one occsim body builds.
+          for (const auto& [flag, v] : {std::pair{"--stature-m", stature_m}, {"--mass-kg", mass_kg}})
+            if (v) args.insert(args.end(), {flag, py::str(py::float_(*v)).cast<std::string>()});
+        } else if (anthropometry) {
           args.insert(args.end(), {"--anthropometry", *anthropometry});
-        else
+        } else {
           args.insert(args.end(), {"--subject", subject});
+        }
         std::vector<const char*> argv;
         for (const std::string& a : args) argv.push_back(a.c_str());
         std::ostringstream out, err;
@@ -337,6 +343,8 @@ PYBIND11_MODULE(occsim, m) {
         return py::module_::import("json").attr("loads")(out.str());
       },
       py::arg("subject") = "p50", py::arg("posture") = "guide_1",
-      py::arg("anthropometry") = py::none(),
-      "Returns the subject's segments, joints and whole-body properties (occsim body)");
+      py::arg("anthropometry") = py::none(), py::arg("stature_m") = py::none(),
+      py::arg("mass_kg") = py::none(),
+      "Returns the subject's segments, joints and whole-body properties (occsim body); with "
+      "stature_m and mass_kg, of a subject scaled from the composites");
 }

@@ -63,16 +63,9 @@ class Parser {
                   ", one of Hanavan's 25 dimensions)");
     if (!diagnostics_.empty()) throw InputError(std::move(diagnostics_));
 
-    for (const body::DimensionProblem& p : body::find_problems(file.anthropometry, file.units)) {
-      Diagnostic d{source_, line_of(*table.get(p.symbol)), p.symbol, p.message};
-      if (p.is_warning) {
-        d.problem += " (warning)";
-        file.warnings.push_back(std::move(d));
-      } else {
-        diagnostics_.push_back(std::move(d));
-      }
-    }
-    if (!diagnostics_.empty()) throw InputError(std::move(diagnostics_));
+    check_dimensions(file, [&](const body::DimensionProblem& p) {
+      return Diagnostic{source_, line_of(*table.get(p.symbol)), p.symbol, p.message};
+    });
     return file;
   }
 
@@ -116,6 +109,21 @@ class Parser {
 };
 
 }  // namespace
+
+void check_dimensions(AnthropometryFile& file,
+                      const std::function<Diagnostic(const body::DimensionProblem&)>& where) {
+  std::vector<Diagnostic> errors;
+  for (const body::DimensionProblem& p : body::find_problems(file.anthropometry, file.units)) {
+    Diagnostic d = where(p);
+    if (p.is_warning) {
+      d.problem += " (warning)";
+      file.warnings.push_back(std::move(d));
+    } else {
+      errors.push_back(std::move(d));
+    }
+  }
+  if (!errors.empty()) throw InputError(std::move(errors));
+}
 
 AnthropometryFile parse_anthropometry(std::string_view toml_text, const std::string& source) {
   return Parser(source).parse(parse_toml(toml_text, source));

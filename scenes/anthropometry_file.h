@@ -7,6 +7,7 @@
 //   ...
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,12 @@ struct AnthropometryFile {
   body::UnitSystem units{};           // as declared in the file
   std::vector<Diagnostic> warnings;   // e.g. a weight outside Barter's 120-240 lb
 };
+
+// Checks file.anthropometry's dimensions (body::find_problems in file.units): adds each warning
+// to file.warnings with " (warning)" appended, and throws InputError listing the errors. `where`
+// returns each problem's diagnostic (file, line, key and text).
+void check_dimensions(AnthropometryFile& file,
+                      const std::function<Diagnostic(const body::DimensionProblem&)>& where);
 
 // Returns the parsed anthropometry of TOML text; `source` names it in messages. Throws
 // InputError listing every problem: syntax, missing or unknown keys, non-numeric values, missing

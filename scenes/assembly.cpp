@@ -26,6 +26,9 @@ namespace occsim::scenes {
 
 AnthropometryFile occupant_anthropometry(const OccupantSpec& o, const std::string& scene_file) {
   if (!o.anthropometry.empty()) return read_anthropometry_file(o.anthropometry_path);
+  if (o.stature_m && o.mass_kg)
+    return stature_mass_subject(*o.stature_m, *o.mass_kg, o.sex, o.stature_given_at,
+                                o.mass_given_at, o.sex_given_at);
   std::optional<AnthropometryFile> subject = builtin_subject(o.subject);
   if (!subject) {
     std::string names;

@@ -1,5 +1,8 @@
 #include "scenes/builtin_subjects.h"
 
+#include <sstream>
+
+#include "body/stature_mass_subject.h"
 #include "scenes/embedded_assets.h"
 
 namespace occsim::scenes {
@@ -27,6 +30,38 @@ std::optional<AnthropometryFile> builtin_subject(std::string_view name) {
   const std::optional<std::string_view> text = embedded_asset(path);
   if (!text) return std::nullopt;
   return parse_anthropometry(*text, "assets/" + path);
+}
+
+AnthropometryFile stature_mass_subject(double stature_m, double mass_kg, const std::string& sex,
+                                       const Diagnostic& stature_at, const Diagnostic& mass_at,
+                                       const Diagnostic& sex_at) {
+  std::vector<Diagnostic> problems;
+  const auto at = [&](const Diagnostic& where, const std::string& problem) {
+    Diagnostic d = where;
+    d.problem = problem;
+    problems.push_back(std::move(d));
+  };
+  if (sex != "male")
+    at(sex_at, "\"" + sex + "\" has no composite subjects to take proportions from (allowed: "
+               "male: Hanavan's p5..p95 are men)");
+  for (const body::DimensionProblem& p : body::stature_mass_problems(stature_m, mass_kg))
+    at(p.symbol == "stature_m" ? stature_at : mass_at, p.message);
+  if (!problems.empty()) throw InputError(std::move(problems));
+  std::vector<body::Anthropometry> composites;
+  for (const std::string& name : builtin_subject_names())
+    composites.push_back(builtin_subject(name)->anthropometry);
+  AnthropometryFile file;
+  std::ostringstream name;
+  name << "stature " << stature_m << " m, mass " << mass_kg << " kg";
+  file.name = name.str();
+  file.units = body::UnitSystem::metre_kilogram;
+  file.anthropometry = body::subject_from_stature_mass(stature_m, mass_kg, composites);
+  check_dimensions(file, [&](const body::DimensionProblem& p) {
+    Diagnostic d = p.symbol == "W" ? mass_at : stature_at;
+    d.problem = "the subject's " + p.symbol + ": " + p.message;
+    return d;
+  });
+  return file;
 }
 
 int percentile_of(std::string_view builtin_name) {

@@ -27,6 +27,12 @@ struct OccupantSpec {
   std::string subject = "p50";      // built-in composite subject, used when anthropometry is empty
   std::string anthropometry;        // anthropometry file, as written in the scene
   std::string anthropometry_path;   // the same, resolved against the scene file's folder
+  // A subject from stature and mass (body/stature_mass_subject.h) instead of subject or
+  // anthropometry, with where each was given (for messages).
+  std::optional<double> stature_m;
+  std::optional<double> mass_kg;
+  std::string sex = "male";
+  Diagnostic stature_given_at, mass_given_at, sex_given_at;
   std::string posture = "guide_1";  // named posture (occsim postures)
   // A settled-state file (occsim settle) to start from instead of settling; as written in the
   // scene, resolved against its folder, and where it was given (for messages).

@@ -7,6 +7,7 @@
 
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
+#include "body/stature_mass_subject.h"
 #include "engine/joint_angles.h"
 #include "engine/joint_axis_inertia.h"
 #include "io/input_file.h"
@@ -165,13 +166,36 @@ class SceneReader {
     }
   }
 
+  // occupant.stature_m and mass_kg (both or neither, not with an anthropometry file), sex.
+  void stature_and_mass(const toml::table& t, OccupantSpec& o) {
+    const std::string k = "occupant";
+    if (t.contains("stature_m"))
+      o.stature_m = in_.number(t, k, "stature_m", 0, {body::kMinStature_m, body::kMaxStature_m, "m"});
+    if (t.contains("mass_kg")) o.mass_kg = in_.number(t, k, "mass_kg", 0, {0, 500, "kg"});
+    o.sex = in_.choice(t, k, "sex", o.sex, {"male"});
+    o.stature_given_at = in_.locate(t.get("stature_m"), "occupant.stature_m", "");
+    o.mass_given_at = in_.locate(t.get("mass_kg"), "occupant.mass_kg", "");
+    o.sex_given_at = in_.locate(t.get("sex"), "occupant.sex", "");
+    if (o.stature_m.has_value() != o.mass_kg.has_value()) {
+      const bool stature = o.stature_m.has_value();
+      in_.error(nullptr, stature ? "occupant.mass_kg" : "occupant.stature_m",
+                std::string("missing (required with ") +
+                    (stature ? "occupant.stature_m" : "occupant.mass_kg") +
+                    ": a subject from stature and mass needs both)");
+    }
+    if (o.stature_m && !o.anthropometry.empty())
+      in_.error(t.get("stature_m"), "occupant.stature_m",
+                "given with occupant.anthropometry (allowed: one of an anthropometry file or "
+                "stature and mass)");
+  }
+
   void occupant(const toml::table& t, OccupantSpec& o) {
     const std::string k = "occupant";
     in_.check_keys(t, k,
                    {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
                     "orientation_deg", "placement", "seat_cushion", "seat_back", "seat_track_m",
                     "seat_gap_m", "heel_rest", "foot_rest", "self_contact", "neutral",
-                    "initial_state", "seat_position"});
+                    "initial_state", "seat_position", "stature_m", "mass_kg", "sex"});
     o.placement = in_.choice(t, k, "placement", o.placement, {"free", "cushion", "seat"});
     o.seat_cushion = in_.text(t, k, "seat_cushion", o.seat_cushion);
     o.seat_back = in_.text(t, k, "seat_back", o.seat_back);
@@ -186,6 +210,7 @@ class SceneReader {
                                   "rear_left", "rear_middle", "rear_right"});
     o.subject = in_.text(t, k, "subject", o.subject);
     o.anthropometry = in_.text(t, k, "anthropometry", o.anthropometry);
+    stature_and_mass(t, o);
     if (!o.anthropometry.empty()) {
       const std::filesystem::path p(o.anthropometry);
       o.anthropometry_path =

@@ -47,6 +47,11 @@ toml::table occupant_table(const OccupantSpec& o) {
     if (const auto& a = o.joint_angles_rad[body::index_of(j)])
       angles.insert(body::name_of(j), array3(degrees(*a)));
   t.insert("joint_angles_deg", std::move(angles));
+  if (o.stature_m && o.mass_kg) {
+    t.insert("stature_m", *o.stature_m);
+    t.insert("mass_kg", *o.mass_kg);
+    t.insert("sex", o.sex);
+  }
   return t;
 }
 

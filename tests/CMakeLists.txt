@@ -16,6 +16,7 @@ occsim_test_suite(body_tests
   body/body_model_test.cpp
   body/posture_test.cpp
   body/solids_test.cpp
+  body/stature_mass_subject_test.cpp
   body/table_iv_test.cpp
   body/whole_body_test.cpp
 )

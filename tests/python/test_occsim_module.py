@@ -91,6 +91,14 @@ def test_body_reports_the_subject_as_occsim_body_does():
     assert mass == pytest.approx(body["whole_body"]["mass_kg"], rel=1e-12)
 
 
+def test_body_from_stature_and_mass_weighs_the_mass_asked_for():
+    body = occsim.body(stature_m=1.8, mass_kg=85)
+    assert body["subject"] == "stature 1.8 m, mass 85 kg"
+    assert body["whole_body"]["mass_kg"] == pytest.approx(85, rel=1e-12)
+    with pytest.raises(occsim.InputError, match="body-mass index of 6.17"):
+        occsim.body(stature_m=1.8, mass_kg=20)
+
+
 def test_to_isomme_writes_a_data_set(tmp_path):
     occsim.run(SCENE, set=SHORT).to_isomme(str(tmp_path / "TEST1"))
     assert (tmp_path / "TEST1" / "frontal_belted.mme").exists()
