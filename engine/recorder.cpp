@@ -71,6 +71,13 @@ Recorder::Recorder(const Articulation& a, ChannelGroups groups,
       for (int axis = 0; axis < 3; ++axis)
         n.push_back(std::string(body::name_of(*a.links[k].joint)) + "_" +
                     anatomical_axis_name(axis) + "_torque_Nm");
+    // Joint loads on the distal body, in the child segment's frame (x forward, y right, z along
+    // the segment away from the torso, standing), moments about the joint centre.
+    for (std::size_t k = 1; k < a.links.size(); ++k) {
+      const std::string joint(body::name_of(*a.links[k].joint));
+      for (const char* c : {"_Fx_N", "_Fy_N", "_Fz_N", "_Mx_Nm", "_My_Nm", "_Mz_Nm"})
+        n.push_back(joint + c);
+    }
   }
   if (groups.whole_body) {
     add_xyz(n, "com_", "m");
@@ -149,6 +156,16 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
     for (std::size_t k = 1; k < s.links.size(); ++k)
       push(v, anatomical_axes_[k] * step.loads.joint_torque_C_Nm[k]);
   }
+  std::vector<SectionLoad> joints;
+  if (groups_.joints || groups_.crash)
+    joints = joint_loads(articulation_, step.before, step.loads, step.accel_W_mps2,
+                         step.alpha_W_rad_s2);
+  if (groups_.joints) {
+    for (std::size_t k = 1; k < s.links.size(); ++k) {
+      push(v, joints[k].force_N);
+      push(v, joints[k].moment_Nm);
+    }
+  }
   if (groups_.whole_body) {
     const WholeBodyMotion w = whole_body_motion(articulation_, s);
     push(v, w.p_WCm_m);
@@ -166,9 +183,8 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
            s.links[k].R_WS.transpose() * (step.accel_W_mps2[k] + frame_accel) / kStandardGravity);
     for (const int k : section_links_) {
       const bool head = articulation_.links[k].segment == body::Segment::head;
-      const SectionLoad load = section_load(
-          articulation_, k, step.before, step.loads, step.accel_W_mps2, step.alpha_W_rad_s2,
-          head ? std::optional<Eigen::Vector3d>(kOccipitalCondyleInHead_m) : std::nullopt);
+      const SectionLoad load =
+          head ? moved_to(joints[k], articulation_, k, kOccipitalCondyleInHead_m) : joints[k];
       push(v, load.force_N);
       push(v, load.moment_Nm);
     }

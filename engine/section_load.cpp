@@ -13,28 +13,45 @@ bool in_subtree(const Articulation& a, int i, int root) {
 
 }  // namespace
 
-SectionLoad section_load(const Articulation& a, int k, const BodyState& before, const Loads& loads,
-                         const std::vector<Eigen::Vector3d>& accel_W,
-                         const std::vector<Eigen::Vector3d>& alpha_W,
-                         const std::optional<Eigen::Vector3d>& point_in_child_m) {
-  const LinkState& child = before.links[k];
-  const Eigen::Vector3d pivot_W =
-      child.p_WScm_m + child.R_WS * point_in_child_m.value_or(a.links[k].pivot_in_child_m);
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < a.links.size(); ++i) {
-    if (!in_subtree(a, static_cast<int>(i), k)) continue;
-    const LinkState& s = before.links[i];
-    const Link& l = a.links[i];
+std::vector<SectionLoad> joint_loads(const Articulation& a, const BodyState& before,
+                                     const Loads& loads,
+                                     const std::vector<Eigen::Vector3d>& accel_W,
+                                     const std::vector<Eigen::Vector3d>& alpha_W) {
+  const std::size_t n = a.links.size();
+  std::vector<Eigen::Vector3d> force_W(n, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> moment_W(n, Eigen::Vector3d::Zero());  // about the joint centre
+  std::vector<Eigen::Vector3d> pivot_W(n);
+  for (std::size_t k = 0; k < n; ++k)
+    pivot_W[k] = before.links[k].p_WScm_m + before.links[k].R_WS * a.links[k].pivot_in_child_m;
+  // Children come after their parents: from the last link back, each link's subtree is complete
+  // when it is passed on to its parent.
+  for (std::size_t k = n; k-- > 1;) {
+    const LinkState& s = before.links[k];
+    const Link& l = a.links[k];
     const Eigen::Matrix3d I_W =
         s.R_WS * l.principal_inertia_kg_m2.asDiagonal() * s.R_WS.transpose();
-    const Eigen::Vector3d r = s.p_WScm_m - pivot_W;
-    const Eigen::Vector3d inertial = l.mass_kg * accel_W[i];
-    force += inertial - loads.force_W_N[i];
-    moment += I_W * alpha_W[i] + s.w_WS_rad_s.cross(I_W * s.w_WS_rad_s) + r.cross(inertial) -
-              loads.torque_W_Nm[i] - r.cross(loads.force_W_N[i]);
+    const Eigen::Vector3d net = l.mass_kg * accel_W[k] - loads.force_W_N[k];
+    force_W[k] += net;
+    moment_W[k] += I_W * alpha_W[k] + s.w_WS_rad_s.cross(I_W * s.w_WS_rad_s) +
+                   (s.p_WScm_m - pivot_W[k]).cross(net) - loads.torque_W_Nm[k];
+    const int p = l.parent;
+    if (p > 0) {
+      force_W[p] += force_W[k];
+      moment_W[p] += moment_W[k] + (pivot_W[k] - pivot_W[p]).cross(force_W[k]);
+    }
   }
-  return {child.R_WS.transpose() * force, child.R_WS.transpose() * moment};
+  std::vector<SectionLoad> out(n, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  for (std::size_t k = 1; k < n; ++k) {
+    const Eigen::Matrix3d R_SW = before.links[k].R_WS.transpose();
+    out[k] = {R_SW * force_W[k], R_SW * moment_W[k]};
+  }
+  return out;
+}
+
+SectionLoad moved_to(const SectionLoad& load, const Articulation& a, int k,
+                     const Eigen::Vector3d& point_in_child_m) {
+  return {load.force_N,
+          load.moment_Nm + (a.links[k].pivot_in_child_m - point_in_child_m).cross(load.force_N)};
 }
 
 MidShaftCut mid_shaft_cut(const body::BodyModel& model, const Articulation& a, body::Segment s) {

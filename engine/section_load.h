@@ -1,13 +1,16 @@
-// Section loads at a joint (upper neck, lumbar spine) from a Newton-Euler free body of the
-// segments distal to it, over one integration step. Bullet 3.24's joint feedback is wrong (it
-// counts applied joint torques twice), so occsim computes them itself:
-//   F = sum_i m_i a_i - sum_i F_ext,i
-//   M = sum_i (I_i alpha_i + w_i x I_i w_i + r_i x m_i a_i) - sum_i (M_ext,i + r_i x F_ext,i)
-// with r_i from the joint centre to segment i's centre of mass. F and M are what the proximal
-// side exerts on the distal body at the joint centre; joint torques inside the free body cancel.
-// A mid-shaft section (a femur load cell) cuts a segment at its mid-length: the free body is
-// the part beyond the cut (its mass and centroid from the segment's frustum, accelerating with
-// the segment) and every segment distal to it; the segment's contact forces are taken to act
+// Section loads at the joints and across a segment, from Newton-Euler free bodies of what lies
+// distal to the cut, over one integration step. Bullet 3.24's joint feedback is wrong (it counts
+// applied joint torques twice), so occsim computes them itself. At a joint, the free body is the
+// subtree of the joint's child; one pass from the leaves to the root (the backward pass of
+// recursive Newton-Euler) gives every joint at once:
+//   F_k = m_k a_k - F_ext,k + sum_c F_c
+//   M_k = I_k alpha_k + w_k x I_k w_k + r_k x (m_k a_k - F_ext,k) - M_ext,k
+//         + sum_c (M_c + (p_c - p_k) x F_c)
+// over the children c of link k, r_k from k's joint centre p_k to its centre of mass, (F_k, M_k)
+// what the proximal side exerts on the distal body at p_k; joint torques inside the free body
+// cancel. A mid-shaft section (a femur load cell) cuts a segment at its mid-length: the free body
+// is the part beyond the cut (its mass and centroid from the segment's frustum, accelerating
+// with the segment) and every segment distal to it; the segment's contact forces are taken to act
 // beyond the cut (at the knee end, where a knee bolster loads a thigh).
 #pragma once
 
@@ -26,13 +29,18 @@ struct SectionLoad {
   Eigen::Vector3d moment_Nm;  // about the joint centre, same frame
 };
 
-// Returns the load through the joint of link k over the step that started in `before` with
-// `loads` applied and produced accelerations accel_W (centres of mass) and alpha_W (angular);
-// moments are taken about `point_in_child_m` (child frame), the joint centre by default.
-SectionLoad section_load(const Articulation& a, int k, const BodyState& before, const Loads& loads,
-                         const std::vector<Eigen::Vector3d>& accel_W,
-                         const std::vector<Eigen::Vector3d>& alpha_W,
-                         const std::optional<Eigen::Vector3d>& point_in_child_m = std::nullopt);
+// Returns the load through the joint of every link (entry 0, the base, is zero) over the step
+// that started in `before` with `loads` applied and produced accelerations accel_W (centres of
+// mass) and alpha_W (angular).
+std::vector<SectionLoad> joint_loads(const Articulation& a, const BodyState& before,
+                                     const Loads& loads,
+                                     const std::vector<Eigen::Vector3d>& accel_W,
+                                     const std::vector<Eigen::Vector3d>& alpha_W);
+
+// Returns link k's joint load with its moment about another point of the child segment
+// (point_in_child_m, child frame): M' = M + (p_joint - p) x F.
+SectionLoad moved_to(const SectionLoad& load, const Articulation& a, int k,
+                     const Eigen::Vector3d& point_in_child_m);
 
 // A cut across a segment at its mid-length: the mass beyond it and that part's centre of mass.
 struct MidShaftCut {

@@ -72,6 +72,7 @@ occsim_test_suite(engine_tests
   engine/crash_math_test.cpp
   engine/fluid_drag_test.cpp
   engine/joint_angles_test.cpp
+  engine/joint_loads_test.cpp
   engine/maneuver_test.cpp
   engine/restraint_test.cpp
   engine/single_joint_test.cpp

@@ -16,10 +16,10 @@ namespace occsim {
 namespace {
 
 // FNV-1a of frontal_belted's channels.csv in the Release build with g++ 12 (see the test); other
-// configurations (clang, sanitizers, no optimization) only print theirs. Last moved when the
-// seating search put its knee grid at lo + k degrees instead of summing 1 degree steps: the
-// settled pose moved by round-off, every summary value agrees to 11 digits.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x883353d9ac81abf4ull;
+// configurations (clang, sanitizers, no optimization) only print theirs. Last moved when every
+// joint's load became a channel (<joint>_Fx_N ... _Mz_Nm) and the section loads came from one
+// leaf-to-root pass instead of a sum over each subtree: the neck loads agree to 15 digits.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x747789176eb7f457ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
