@@ -8,6 +8,7 @@ add_library(occsim_app
   channels_csv.cpp
   child_process.cpp
   cli.cpp
+  compare_command.cpp
   failure_report.cpp
   gltf_run.cpp
   guide_report.cpp

@@ -56,16 +56,20 @@ engine::Channels read_channels_csv(const std::string& text, const std::string& s
   const auto fail = [&](const std::string& key, const std::string& problem) {
     throw scenes::InputError({{source, line, key, problem}});
   };
+  bool header = true;
   while (start < text.size()) {
     ++line;
     const std::size_t end = std::min(text.find('\n', start), text.size());
-    const std::string_view row(text.data() + start, end - start);
+    std::string_view row(text.data() + start, end - start);
     start = end + 1;
+    // Tolerated in tables from elsewhere: CR LF ends, blank lines and # comment lines.
+    if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
+    if (row.empty() || row.front() == '#') continue;
     std::size_t column = 0, from = 0;
     for (;;) {
       const std::size_t comma = std::min(row.find(',', from), row.size());
       const std::string_view cell = row.substr(from, comma - from);
-      if (line == 1) {
+      if (header) {
         if (cell.empty()) fail("header", "an empty channel name (allowed: name,name,...)");
         c.names.emplace_back(cell);
       } else {
@@ -83,9 +87,10 @@ engine::Channels read_channels_csv(const std::string& text, const std::string& s
       if (comma >= row.size()) break;
       from = comma + 1;
     }
-    if (line > 1 && column != c.names.size())
+    if (!header && column != c.names.size())
       fail("row", std::to_string(column) + " values for " + std::to_string(c.names.size()) +
                       " channels (allowed: one per channel)");
+    header = false;
   }
   if (c.names.empty()) fail("header", "missing (allowed: a channels.csv of occsim run)");
   return c;

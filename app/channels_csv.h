@@ -33,7 +33,8 @@ class ChannelsCsvPieces {
 std::string channels_csv(const engine::Channels& channels);
 
 // Returns the channels of a channels.csv text (as occsim run writes it: a header of names, then
-// rows of numbers, all of one width); `source` names it in errors. Throws scenes::InputError
+// rows of numbers, all of one width; CR LF ends, blank lines and # comment lines are skipped, as
+// tables from elsewhere have them); `source` names it in errors. Throws scenes::InputError
 // "SOURCE:LINE: column: problem" for anything else.
 engine::Channels read_channels_csv(const std::string& text, const std::string& source);
 

@@ -11,6 +11,7 @@
 #include "app/run_command.h"
 #include "app/settle_command.h"
 #include "app/subject_loader.h"
+#include "app/compare_command.h"
 #include "app/sweep.h"
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
@@ -188,6 +189,23 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                          "Frames per simulated second (a divisor of the recorded rate)");
   render_cmd->add_flag("--video", render_options.video, "Also write animation.mp4 with ffmpeg");
 
+  CompareOptions compare_options;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "Rate a run's channels against a test's records (ISO/TS 18571)");
+  compare_cmd->add_option("run_dir", compare_options.run_dir, "Run directory of occsim run")
+      ->required();
+  compare_cmd
+      ->add_option("reference", compare_options.reference,
+                   "A CSV (time_s, then channels) or an ISO-MME data set (folder or .mme)")
+      ->required();
+  compare_cmd
+      ->add_option("--channel", compare_options.channels,
+                   "NAME=REF_NAME, a run channel and the reference's (repeatable; default: every "
+                   "name both have)")
+      ->take_all();
+  compare_cmd->add_option("--out", compare_options.out_dir, "Output folder (default RUN_DIR/compare)");
+  compare_cmd->add_flag("!--no-plot", compare_options.plot, "Do not draw the overlay plots");
+
   ExportOptions export_options;
   CLI::App* export_cmd =
       app.add_subcommand("export", "Write a finished run as an animated glTF binary (run.glb) "
@@ -238,6 +256,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       return run_scene(run_options, out, err);
     }
     if (export_cmd->parsed()) return export_run(export_options, out);
+    if (compare_cmd->parsed()) return compare_run(compare_options, out, err);
     if (settle_cmd->parsed()) return settle_scene(settle_options, out, err);
     if (sweep_cmd->parsed()) {
       sweep_options.plot = !sweep_no_plot;

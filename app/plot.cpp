@@ -29,8 +29,9 @@ std::string source_hash(const std::string& kind, const fs::path& dir) {
   io::ContentHash h;
   h.add_field(kPlotScript).add_field(kind);
   const std::vector<const char*> sources =
-      kind == "run" ? std::vector<const char*>{"channels.csv", "summary.json"}
-                    : std::vector<const char*>{"sweep.csv"};
+      kind == "run"       ? std::vector<const char*>{"channels.csv", "summary.json"}
+      : kind == "compare" ? std::vector<const char*>{"compare.csv", "compare_curves.csv"}
+                          : std::vector<const char*>{"sweep.csv"};
   for (const char* name : sources)
     h.add_field(io::read_own_file((dir / name).string()).value_or(""));
   char hex[17];
@@ -91,11 +92,12 @@ int plot_directory(const std::string& dir, std::ostream& out, std::ostream& err)
   const fs::path d(dir);
   const char* kind = fs::exists(d / "sweep.csv")      ? "sweep"
                      : fs::exists(d / "channels.csv") ? "run"
+                     : fs::exists(d / "compare.csv")  ? "compare"
                                                       : nullptr;
   if (kind == nullptr)
     throw scenes::InputError({{dir, 0, "dir",
-                               "holds neither channels.csv nor sweep.csv (allowed: "
-                               "a run or sweep directory)"}});
+                               "holds neither channels.csv, sweep.csv nor compare.csv (allowed: "
+                               "a run, sweep or compare directory)"}});
   switch (make_plots(kind, dir, err)) {
     case PlotOutcome::no_matplotlib:
       err << "occsim: no plots: " << kPython

@@ -16,8 +16,9 @@ enum class PlotOutcome {
   failed,         // the script failed; its last line went to `err`
 };
 
-// Writes DIR/plots/*.png for a run directory (kind "run": channels.csv and summary.json) or a
-// sweep directory (kind "sweep": sweep.csv) unless they are up to date; returns what happened.
+// Writes DIR/plots/*.png for a run directory (kind "run": channels.csv and summary.json), a
+// sweep directory (kind "sweep": sweep.csv) or a comparison (kind "compare": compare.csv and
+// compare_curves.csv of occsim compare) unless they are up to date; returns what happened.
 PlotOutcome make_plots(const std::string& kind, const std::string& dir, std::ostream& err);
 
 // occsim plot DIR: plots a sweep (DIR/sweep.csv) or a run (DIR/channels.csv); returns the exit

@@ -20,6 +20,7 @@ add_library(occsim_engine
   pulse.cpp
   recorder.cpp
   maneuver_summary.cpp
+  objective_rating.cpp
   settled_state.cpp
   simulation.cpp
   smith_kane.cpp

@@ -232,6 +232,8 @@ std::vector<double> channel_times_s(const Channel& c, const std::string& file,
   }
   const std::optional<double> t0 = number(value_of(c.header, "Time of first sample").value_or(""));
   const std::optional<double> dt = number(value_of(c.header, "Sampling interval").value_or(""));
+  // A one-sample channel (a criterion's value) has a time but needs no interval.
+  if (!dt && c.samples.size() <= 1) return std::vector<double>(c.samples.size(), t0.value_or(0));
   if (!dt)
     fail(file, 0, "Sampling interval", "missing (allowed: > 0, s, for implicit times)");
   std::vector<double> t(c.samples.size());

@@ -48,6 +48,7 @@ set_tests_properties(${kinematic_sanity} PROPERTIES PROCESSORS 2)
 
 occsim_test_suite(app_tests
   app/cli_test.cpp
+  app/compare_test.cpp
   app/gltf_export_test.cpp
   app/run_command_test.cpp
   app/settle_test.cpp
@@ -74,6 +75,7 @@ occsim_test_suite(engine_tests
   engine/joint_angles_test.cpp
   engine/joint_loads_test.cpp
   engine/maneuver_test.cpp
+  engine/objective_rating_test.cpp
   engine/restraint_test.cpp
   engine/single_joint_test.cpp
   engine/smith_kane_test.cpp

@@ -2,6 +2,8 @@
 
     python3 occsim_plot.py run DIR     time histories of a run: DIR/channels.csv -> DIR/plots/
     python3 occsim_plot.py sweep DIR   criteria against the swept value: DIR/sweep.csv -> DIR/plots/
+    python3 occsim_plot.py compare DIR reference, simulation and ISO/TS 18571 corridors per
+                                       channel: DIR/compare.csv, compare_curves.csv -> DIR/plots/
 
 Uses matplotlib's Agg backend (no display). Units are in the channel names (SAE J211 axes).
 """
@@ -194,9 +196,40 @@ def sweep_plots(directory):
     return [name + ".png" for name in made]
 
 
+def compare_plots(directory):
+    """One overlay per rated channel: the reference with its inner and outer corridors."""
+    _, table = read_columns(os.path.join(directory, "compare.csv"))
+    with open(os.path.join(directory, "compare_curves.csv"), newline="") as f:
+        rows = list(csv.reader(f))[1:]
+    out = os.path.join(directory, "plots")
+    os.makedirs(out, exist_ok=True)
+    made = []
+    for i, name in enumerate(table["channel"]):
+        mine = [r for r in rows if r[0] == name]
+        t = [1e3 * float(r[1]) for r in mine]
+        ref = [float(r[2]) for r in mine]
+        sim = [float(r[3]) for r in mine]
+        inner, outer = table["inner_corridor"][i], table["outer_corridor"][i]
+        fig, ax = figure("%s against %s" % (name, table["reference"][i]), name)
+        ax.fill_between(t, [v - outer for v in ref], [v + outer for v in ref], color="0.9",
+                        label="outer corridor")
+        ax.fill_between(t, [v - inner for v in ref], [v + inner for v in ref], color="0.75",
+                        label="inner corridor")
+        ax.plot(t, ref, color="black", label="reference")
+        ax.plot(t, sim, color="tab:red", label="occsim")
+        ax.text(0.02, 0.95, "ISO/TS 18571: %.3f (%s)\ncorridor %.3f  phase %.3f  magnitude %.3f  "
+                "slope %.3f" % (table["rating"][i], table["grade"][i], table["corridor"][i],
+                                 table["phase"][i], table["magnitude"][i], table["slope"][i]),
+                transform=ax.transAxes, va="top", fontsize=9, bbox=TEXT_BOX)
+        ax.legend(loc="lower right", fontsize=8)
+        save(fig, out, "compare_%s.png" % name)
+        made.append(name)
+    return ["compare_%s.png" % name for name in made]
+
+
 if __name__ == "__main__":
     kind, directory = sys.argv[1], sys.argv[2]
-    made = run_plots(directory) if kind == "run" else sweep_plots(directory)
+    made = {"run": run_plots, "sweep": sweep_plots, "compare": compare_plots}[kind](directory)
     print("%s: %d plots" % (os.path.join(directory, "plots"), len(made)))
     # Every file is closed: skip the interpreter's teardown of matplotlib (a quarter second).
     sys.stdout.flush()

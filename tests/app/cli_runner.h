@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,19 @@ inline std::filesystem::path process_scratch_dir(const std::string& name) {
   static Removed made;
   made.dirs.push_back(scratch_dir(name + "_" + std::to_string(::getpid())));
   return made.dirs.back();
+}
+
+// Returns the folder of a frontal_belted run without frames or plots, made into the process
+// scratch folder `name` with `sets` (KEY=VALUE each); the run must succeed.
+inline std::filesystem::path frontal_belted_run(const std::string& name,
+                                                const std::vector<std::string>& sets) {
+  const std::filesystem::path dir = process_scratch_dir(name) / "run";
+  std::vector<std::string> args = {
+      "run", std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml", "--out", dir.string(),
+      "--no-render", "--no-plot"};
+  for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
+  if (occsim_cli(args).code != 0) throw std::runtime_error("the test's run of frontal_belted failed");
+  return dir;
 }
 
 // Returns true if a file or folder is named as unfinished (NAME.partial-PID).

@@ -31,11 +31,8 @@ namespace fs = std::filesystem;
 // A 40 ms frontal_belted run (poses every 2 ms) exported as RUN/run.glb, once for these tests.
 const fs::path& exported_run() {
   static const fs::path run = [] {
-    const fs::path dir = test::process_scratch_dir("gltf_run") / "run";
-    const std::string scene = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
-    REQUIRE(test::occsim_cli({"run", scene, "--out", dir.string(), "--no-render", "--no-plot",
-                              "--set", "sim.duration_s=0.04", "--set", "render.fps=500"})
-                .code == app::kExitOk);
+    const fs::path dir =
+        test::frontal_belted_run("gltf_run", {"sim.duration_s=0.04", "render.fps=500"});
     REQUIRE(test::occsim_cli({"export", dir.string()}).code == app::kExitOk);
     return dir;
   }();

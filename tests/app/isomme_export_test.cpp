@@ -19,17 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 namespace isomme = scenes::isomme;
 
-const std::string kScene = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
 
 // A 30 ms frontal_belted run with its data set (RUN/isomme), run once for these tests.
 const fs::path& exported_run() {
-  static const fs::path run = [] {
-    const fs::path dir = test::process_scratch_dir("isomme_run") / "run";
-    REQUIRE(test::occsim_cli({"run", kScene, "--out", dir.string(), "--no-render", "--no-plot",
-                              "--set", "sim.duration_s=0.03", "--set", "output.isomme=true"})
-                .code == app::kExitOk);
-    return dir;
-  }();
+  static const fs::path run =
+      test::frontal_belted_run("isomme_run", {"sim.duration_s=0.03", "output.isomme=true"});
   return run;
 }
 

@@ -65,7 +65,8 @@ TEST_CASE("every composite is rebuilt from all five by its own stature and mass"
   const auto all = composites();
   std::vector<body::Anthropometry> five;
   for (const auto& [n, a] : all) five.push_back(a);
-  for (const auto& [name, c] : all) {
+  for (const auto& [composite, c] : all) {
+    const std::string name = composite;  // a named variable: CAPTURE cannot take a binding
     CAPTURE(name);
     check_recovers(body::subject_from_stature_mass(c.stature_m, c.body_mass_kg, five), c);
   }
@@ -74,8 +75,9 @@ TEST_CASE("every composite is rebuilt from all five by its own stature and mass"
 TEST_CASE("a stature-and-mass subject has the stature, and its solids the mass, requested") {
   std::vector<body::Anthropometry> five;
   for (const auto& [n, a] : composites()) five.push_back(a);
-  for (const auto& [stature, mass] :
+  for (const auto& request :
        std::vector<std::pair<double, double>>{{1.80, 85}, {1.50, 45}, {1.95, 130}, {1.65, 95}}) {
+    const double stature = request.first, mass = request.second;
     CAPTURE(stature);
     CAPTURE(mass);
     const body::Anthropometry a = body::subject_from_stature_mass(stature, mass, five);

@@ -1,0 +1,176 @@
+#include "app/compare_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "app/channels_csv.h"
+#include "app/exit_codes.h"
+#include "app/plot.h"
+#include "engine/objective_rating.h"
+#include "io/output_file.h"
+#include "scenes/input_error.h"
+#include "scenes/isomme_reader.h"
+#include "scenes/text_file.h"
+
+namespace occsim::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Curve {
+  std::vector<double> t_s;
+  std::vector<double> y;
+};
+
+std::map<std::string, Curve> curves_of(const engine::Channels& c) {
+  std::map<std::string, Curve> curves;
+  const std::vector<double> t = c.column_values("time_s");
+  for (const std::string& name : c.names)
+    if (name != "time_s") curves[name] = {t, c.column_values(name)};
+  return curves;
+}
+
+bool is_isomme(const fs::path& p) { return fs::is_directory(p) || p.extension() == ".mme"; }
+
+// Returns the reference's curves by name (an ISO-MME channel under its code and its name).
+std::map<std::string, Curve> read_reference(const std::string& path) {
+  if (!fs::exists(path))
+    throw scenes::InputError({{path, 0, "reference",
+                               "is missing (allowed: a CSV with time_s, or an ISO-MME data set)"}});
+  if (!is_isomme(path)) {
+    const engine::Channels c =
+        read_channels_csv(scenes::read_input_file(path, "a reference CSV"), path);
+    if (c.names.front() != "time_s")
+      throw scenes::InputError(
+          {{path, 1, "header", "\"" + c.names.front() + "\" comes first (allowed: time_s first)"}});
+    return curves_of(c);
+  }
+  namespace isomme = scenes::isomme;
+  const isomme::DataSet set = isomme::read_data_set(path);
+  std::map<std::string, Curve> curves;
+  for (std::size_t i = 0; i < set.channels.size(); ++i) {
+    const Curve curve{isomme::channel_times_s(set, i), set.channels[i].samples};
+    for (const char* field : {"Channel code", "Name of the channel"})
+      if (const auto name = isomme::value_of(set.channels[i].header, field)) curves[*name] = curve;
+  }
+  return curves;
+}
+
+std::string names_of(const std::map<std::string, Curve>& curves) {
+  std::string list;
+  for (const auto& [name, curve] : curves) {
+    if (list.size() > 300) return list + ", ...";
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  return list;
+}
+
+struct Pair {
+  std::string name, reference;
+};
+
+std::vector<Pair> pairs_of(const CompareOptions& o, const std::map<std::string, Curve>& run,
+                           const std::map<std::string, Curve>& reference) {
+  std::vector<Pair> pairs;
+  std::vector<scenes::Diagnostic> problems;
+  for (const std::string& spec : o.channels) {
+    const std::size_t eq = spec.find('=');
+    const Pair p =
+        eq == std::string::npos ? Pair{spec, spec} : Pair{spec.substr(0, eq), spec.substr(eq + 1)};
+    if (!run.count(p.name))
+      problems.push_back(
+          {"command line", 0, "--channel",
+           "\"" + p.name + "\" is no channel of the run (allowed: " + names_of(run) + ")"});
+    if (!reference.count(p.reference))
+      problems.push_back({"command line", 0, "--channel",
+                          "\"" + p.reference + "\" is no channel of " + o.reference +
+                              " (allowed: " + names_of(reference) + ")"});
+    pairs.push_back(p);
+  }
+  if (o.channels.empty())
+    for (const auto& [name, curve] : reference)
+      if (run.count(name)) pairs.push_back({name, name});
+  if (pairs.empty() && problems.empty())
+    problems.push_back({"command line", 0, "--channel",
+                        "missing: the run and " + o.reference +
+                            " have no channel name in common (allowed: NAME=REF_NAME, e.g. "
+                            "head_x_accel_g=test_1635)"});
+  if (!problems.empty()) throw scenes::InputError(std::move(problems));
+  return pairs;
+}
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+}  // namespace
+
+int compare_run(const CompareOptions& o, std::ostream& out, std::ostream& err) {
+  const std::string channels_path = (fs::path(o.run_dir) / "channels.csv").string();
+  const std::map<std::string, Curve> run = curves_of(read_channels_csv(
+      scenes::read_input_file(channels_path, "a channels.csv written by occsim run"),
+      channels_path));
+  const std::map<std::string, Curve> reference = read_reference(o.reference);
+  const std::vector<Pair> pairs = pairs_of(o, run, reference);
+  const engine::RatingConstants k;
+  std::string table =
+      "channel,reference,start_s,end_s,samples,shift_ms,corridor,phase,magnitude,slope,rating,"
+      "grade,inner_corridor,outer_corridor\n";
+  std::string curves = "channel,time_s,reference,simulation\n";
+  char line[160];
+  std::snprintf(line, sizeof line, "%-28s %-18s %8s %8s %8s %8s %8s %8s  %s\n", "channel",
+                "reference", "shift_ms", "corridor", "phase", "magnitude", "slope", "rating",
+                "grade");
+  std::string shown = line;
+  for (const Pair& p : pairs) {
+    const Curve& c = run.at(p.name);
+    const Curve& r = reference.at(p.reference);
+    const double start = std::max(c.t_s.front(), r.t_s.front());
+    const double end = std::min(c.t_s.back(), r.t_s.back());
+    std::vector<double> t, sim;
+    for (std::size_t i = 0; i < c.t_s.size(); ++i)
+      if (c.t_s[i] >= start && c.t_s[i] <= end) t.push_back(c.t_s[i]), sim.push_back(c.y[i]);
+    if (t.size() < 3)
+      throw scenes::InputError(
+          {{o.reference, 0, p.reference,
+            "overlaps the run's " + p.name + " in " + std::to_string(t.size()) +
+                " samples (allowed: 3 or more, the same time axis)"}});
+    const std::vector<double> ref = engine::resampled(r.t_s, r.y, t);
+    if (std::any_of(ref.begin(), ref.end(), [](double v) { return std::isnan(v); }))
+      throw scenes::InputError({{o.reference, 0, p.reference,
+                                 "has NOVALUE samples in the interval (allowed: a channel "
+                                 "without dropouts)"}});
+    const engine::Rating rating = engine::objective_rating(sim, ref, k);
+    double ref_max = 0;
+    for (double v : ref) ref_max = std::max(ref_max, std::abs(v));
+    const double shift_ms =
+        1e3 * rating.shift_samples * (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    table += p.name + "," + p.reference + "," + number(start) + "," + number(end) + "," +
+             std::to_string(t.size()) + "," + number(shift_ms) + "," + number(rating.corridor) +
+             "," + number(rating.phase) + "," + number(rating.magnitude) + "," +
+             number(rating.slope) + "," + number(rating.overall) + "," + rating.grade + "," +
+             number(k.inner_corridor * ref_max) + "," + number(k.outer_corridor * ref_max) + "\n";
+    for (std::size_t i = 0; i < t.size(); ++i)
+      curves += p.name + "," + number(t[i]) + "," + number(ref[i]) + "," + number(sim[i]) + "\n";
+    std::snprintf(line, sizeof line, "%-28s %-18s %8.1f %8.3f %8.3f %8.3f %8.3f %8.3f  %s\n",
+                  p.name.c_str(), p.reference.c_str(), shift_ms, rating.corridor, rating.phase,
+                  rating.magnitude, rating.slope, rating.overall, rating.grade.c_str());
+    shown += line;
+  }
+  const fs::path dir = o.out_dir.empty() ? fs::path(o.run_dir) / "compare" : fs::path(o.out_dir);
+  io::create_folders(dir.string());
+  io::write_file((dir / "compare.csv").string(), table);
+  io::write_file((dir / "compare_curves.csv").string(), curves);
+  out << shown;
+  if (o.plot && make_plots("compare", dir.string(), err) == PlotOutcome::failed)
+    return kExitNoPlots;
+  out << (dir / "compare.csv").string() << ": " << pairs.size() << " channels rated\n";
+  return kExitOk;
+}
+
+}  // namespace occsim::app
