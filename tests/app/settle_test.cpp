@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes/scene_file.h"
 #include "tests/app/cli_runner.h"
 #include "tests/app/program_runner.h"
 
@@ -83,6 +84,31 @@ TEST_CASE("occsim settle writes the state that occupant.initial_state starts a r
   r = occsim({"settle", kFrontal, "--out", (dir / "again.toml").string()}, "off", dir);
   REQUIRE(r.exit_code == 0);
   CHECK(test::read_text(dir / "again.toml") == text);
+}
+
+TEST_CASE("every shipped scene that settles ends on its energy threshold, not on its time cap") {
+  const fs::path dir = test::scratch_dir("settle_threshold");
+  int settling = 0;
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(std::string(OCCSIM_SOURCE_DIR) + "/scenes")) {
+    if (e.path().extension() != ".toml") continue;
+    const scenes::Scene scene = scenes::read_scene_file(e.path().string(), {});
+    if (scene.settle.max_s <= 0) continue;
+    ++settling;
+    const std::string name = e.path().stem().string();
+    CAPTURE(name);
+    const std::string state = (dir / (name + ".toml")).string();
+    REQUIRE(occsim({"settle", e.path().string(), "--out", state}, "off", dir).exit_code == 0);
+    const std::string text = test::read_text(state);
+    const auto value = [&](const std::string& key) {
+      const std::size_t at = text.find("\n" + key + " = ");
+      REQUIRE(at != std::string::npos);
+      return std::stod(text.substr(at + key.size() + 4));
+    };
+    CHECK(value("kinetic_energy_J") < scene.settle.energy_J);
+    CHECK(value("settle_steps") * scene.sim.time_step_s < scene.settle.max_s);
+  }
+  CHECK(settling >= 3);  // frontal_belted, frontal_unbelted, sled_rigid_seat_belted
 }
 
 TEST_CASE("a settled state of another scene is refused at occupant.initial_state") {

@@ -16,10 +16,10 @@ namespace occsim {
 namespace {
 
 // FNV-1a of frontal_belted's channels.csv in the Release build with g++ 12 (see the test); other
-// configurations (clang, sanitizers, no optimization) only print theirs. Last moved when every
-// joint's load became a channel (<joint>_Fx_N ... _Mz_Nm) and the section loads came from one
-// leaf-to-root pass instead of a sum over each subtree: the neck loads agree to 15 digits.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x747789176eb7f457ull;
+// configurations (clang, sanitizers, no optimization) only print theirs. Last moved when the
+// scene's settling came to end on its energy threshold (0.005 J at 1.08 s) instead of its time
+// cap (0.6 s, 0.085 J): a settled start, HIC15 164.9 instead of 155.7, Nij 0.59 instead of 0.73.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xd66f7b5f677ad5b9ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
