@@ -1,7 +1,11 @@
-// Speedup of `occsim sweep --jobs 2` over `--jobs 1` on a 12-case frontal_belted speed sweep
-// (target at least 1.8 on 2 cores), and the per-case overhead beyond the simulation itself
-// (process start, scene parsing, assembly, writing the run folder), from each case's
-// summary.json wall_time_s. Prints the figures; run from the build tree after building occsim.
+// The costs around the simulation, each as a ratio measured in this run (issue 16's targets):
+//   1. one run: `occsim run frontal_belted --no-render --no-plot` as a process against its
+//      simulation's wall time (summary.json wall_time_s, settled from the cache; target 1.3);
+//   2. a 100-case speed sweep (--jobs 2, --render none, --no-plot) against the ideal on 2 cores,
+//      the cases' simulation times / 2 + one settling (target 1.2);
+//   3. the 12-case sweep's speedup from --jobs 1 to --jobs 2 (target 1.8 on 2 cores).
+// Each sweep starts from an empty settle cache (it settles once). Prints the figures; run from
+// the build tree after building occsim.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,37 +18,74 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double sweep_seconds(int jobs, const fs::path& dir) {
-  fs::remove_all(dir);
-  const std::string command = std::string(OCCSIM_BINARY) + " sweep " + OCCSIM_SOURCE_DIR +
-                              "/scenes/frontal_belted.toml --param pulse.speed_kmh=20:64:4 "
-                              "--no-plot --jobs " +
-                              std::to_string(jobs) + " --out " + dir.string() +
-                              " 2>/dev/null >/dev/null";
+const std::string kScene = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+
+// Returns the wall time (s) of a shell command run with the settle cache `cache`.
+double seconds(const std::string& command, const fs::path& cache) {
+  const std::string line =
+      "OCCSIM_SETTLE_CACHE=" + cache.string() + " " + command + " 2>/dev/null >/dev/null";
   const auto start = std::chrono::steady_clock::now();
-  if (std::system(command.c_str()) != 0)
-    std::fprintf(stderr, "sweep failed: %s\n", command.c_str());
+  if (std::system(line.c_str()) != 0) std::fprintf(stderr, "failed: %s\n", line.c_str());
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double simulated_s(const fs::path& run) {
+  std::ifstream in(run / "summary.json");
+  return nlohmann::json::parse(in)["wall_time_s"].get<double>();
+}
+
+struct Sweep {
+  double wall_s = 0;
+  double simulated_s = 0;  // sum over the cases
+  int cases = 0;
+};
+
+Sweep sweep(const std::string& values, int jobs, const fs::path& dir) {
+  fs::remove_all(dir);
+  Sweep s;
+  s.wall_s = seconds(std::string(OCCSIM_BINARY) + " sweep " + kScene + " --param pulse.speed_kmh=" +
+                         values + " --render none --no-plot --jobs " + std::to_string(jobs) +
+                         " --out " + (dir / "sweep").string(),
+                     dir / "cache");
+  for (const auto& e : fs::directory_iterator(dir / "sweep" / "cases")) {
+    if (!fs::exists(e.path() / "summary.json")) continue;
+    s.simulated_s += simulated_s(e.path());
+    ++s.cases;
+  }
+  return s;
 }
 
 }  // namespace
 
 int main() {
   const fs::path dir = fs::temp_directory_path() / "occsim_sweep_benchmark";
-  const double one = sweep_seconds(1, dir);
-  double simulated = 0;
-  int cases = 0;
-  for (const auto& e : fs::directory_iterator(dir / "cases")) {
-    if (!fs::exists(e.path() / "summary.json")) continue;
-    std::ifstream in(e.path() / "summary.json");
-    simulated += nlohmann::json::parse(in)["wall_time_s"].get<double>();
-    ++cases;
+  fs::remove_all(dir);
+  // 1. One run as a process, its settled state already cached (the first run settles).
+  const std::string run = std::string(OCCSIM_BINARY) + " run " + kScene +
+                          " --no-render --no-plot --out " + (dir / "run").string();
+  const double settling_run_s = seconds(run, dir / "cache");
+  const double settle_event_s = simulated_s(dir / "run");
+  double best_process = 1e9, best_ratio = 0, event_s = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double p = seconds(run, dir / "cache");
+    if (p < best_process) best_process = p, event_s = simulated_s(dir / "run");
   }
-  const double two = sweep_seconds(2, dir);
-  std::printf("12-case sweep: --jobs 1 %.2f s, --jobs 2 %.2f s, speedup %.2f (target 1.8)\n", one,
-              two, one / two);
-  std::printf(
-      "per case: %.0f ms in all, %.0f ms simulating and post-processing, %.0f ms overhead\n",
-      1e3 * one / cases, 1e3 * simulated / cases, 1e3 * (one - simulated) / cases);
+  best_ratio = best_process / event_s;
+  std::printf("one run: process %.3f s, simulation %.3f s (from the settle cache): %.2f (target "
+              "1.3)\n",
+              best_process, event_s, best_ratio);
+  const double settle_s = settle_event_s - event_s;
+  std::printf("settling once: %.3f s (the first run: process %.3f s, simulation %.3f s)\n",
+              settle_s, settling_run_s, settle_event_s);
+  // 2. 100 cases on 2 cores against the ideal.
+  const Sweep hundred = sweep("15.5:65:0.5", 2, dir / "hundred");
+  const double ideal = (hundred.simulated_s - settle_s) / 2 + settle_s;
+  std::printf("%d-case sweep, --jobs 2: %.2f s; ideal (simulations / 2 + one settling) %.2f s: "
+              "%.2f (target 1.2)\n",
+              hundred.cases, hundred.wall_s, ideal, hundred.wall_s / ideal);
+  // 3. The speedup of two jobs over one.
+  const Sweep one = sweep("20:64:4", 1, dir / "one"), two = sweep("20:64:4", 2, dir / "two");
+  std::printf("%d-case sweep: --jobs 1 %.2f s, --jobs 2 %.2f s, speedup %.2f (target 1.8)\n",
+              one.cases, one.wall_s, two.wall_s, one.wall_s / two.wall_s);
   fs::remove_all(dir);
 }
