@@ -19,14 +19,19 @@ int settle_scene(const SettleOptions& o, std::ostream& out, std::ostream& err) {
         {{scene.file, 0, "settle.max_s",
           "is 0: the scene does not settle (allowed: more than 0 s, e.g. --set "
           "settle.max_s=1)"}});
-  std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
-  a->settings.duration_s = 0;  // settling only
-  a->settings.stop_requested = interrupt_requested;
-  std::string settled_from;
-  const engine::RunResult run = simulate_settled(*a, scene, settled_from, err);
+  const SettledRun settled = simulate_settled(
+      scene,
+      [](scenes::Assembly& a) {
+        a.settings.duration_s = 0;  // settling only
+        a.settings.stop_requested = interrupt_requested;
+      },
+      err);
   throw_if_interrupted();
+  const engine::RunResult& run = settled.run;
+  const std::string& settled_from = settled.source;
   const std::string path = o.out_path.empty() ? scene.name + ".settled.toml" : o.out_path;
-  io::write_file(path, scenes::settled_state_toml(settled_state_file(scene, run), a->articulation));
+  io::write_file(path, scenes::settled_state_toml(settled_state_file(scene, *settled.assembly, run),
+                                                  settled.assembly->articulation));
   out << path << ": settled in " << run.statistics.settle_steps << " steps to "
       << scenes::number_text(run.statistics.settle_end_kinetic_energy_J) << " J"
       << (settled_from.empty() ? "" : " (from " + settled_from + ")") << '\n';

@@ -4,6 +4,7 @@
 
 #include "app/settle_cache.h"
 #include "app/settle_key.h"
+#include "body/hanavan_design.h"
 #include "scenes/input_error.h"
 #include "scenes/settled_state_file.h"
 
@@ -19,19 +20,34 @@ engine::RunResult simulate_from(scenes::Assembly& a, const engine::SettledState&
   return engine::simulate(*a.world, a.elements, settings);
 }
 
+// Returns the scene assembled from the file's seated pose if it has one, else seated anew.
+std::unique_ptr<scenes::Assembly> assembled(const scenes::Scene& scene,
+                                            const scenes::SettledStateFile* from,
+                                            const std::function<void(scenes::Assembly&)>& prepare) {
+  std::unique_ptr<scenes::Assembly> a =
+      scenes::assemble(scene, from && from->seated ? &*from->seated : nullptr);
+  prepare(*a);
+  return a;
+}
+
 }  // namespace
 
-engine::RunResult simulate_settled(scenes::Assembly& a, const scenes::Scene& scene,
-                                   std::string& source, std::ostream& err) {
-  source.clear();
+SettledRun simulate_settled(const scenes::Scene& scene,
+                            const std::function<void(scenes::Assembly&)>& prepare,
+                            std::ostream& err) {
+  SettledRun r;
   const scenes::OccupantSpec& o = scene.occupant;
+  // The articulation a settled-state file is read for: the body's, before assembling it.
+  const engine::Articulation articulation = engine::full_body_articulation(
+      body::design_body(scenes::occupant_anthropometry(o, scene.file).anthropometry));
   if (!o.initial_state.empty()) {
     const scenes::SettledStateFile f =
-        scenes::read_settled_state_file(o.initial_state_path, a.articulation);
+        scenes::read_settled_state_file(o.initial_state_path, articulation);
+    r.assembly = assembled(scene, &f, prepare);
     try {
-      engine::RunResult run = simulate_from(a, f.state);
-      source = "occupant.initial_state " + o.initial_state_path;
-      return run;
+      r.run = simulate_from(*r.assembly, f.state);
+      r.source = "occupant.initial_state " + o.initial_state_path;
+      return r;
     } catch (const std::invalid_argument& e) {
       scenes::Diagnostic d = o.initial_state_given_at;
       d.problem = "\"" + o.initial_state + "\" does not fit this scene: " + e.what() +
@@ -39,29 +55,36 @@ engine::RunResult simulate_settled(scenes::Assembly& a, const scenes::Scene& sce
       throw scenes::InputError({d});
     }
   }
-  if (a.settings.settle_max_s <= 0) return engine::simulate(*a.world, a.elements, a.settings);
+  if (scene.settle.max_s <= 0) {
+    r.assembly = assembled(scene, nullptr, prepare);
+    r.run = engine::simulate(*r.assembly->world, r.assembly->elements, r.assembly->settings);
+    return r;
+  }
   const std::string key = settle_key(scene);
-  if (const auto cached = cached_settled_state(key, a.articulation)) {
+  if (const auto cached = cached_settled_state(key, articulation)) {
+    r.assembly = assembled(scene, &*cached, prepare);
     try {
-      engine::RunResult run = simulate_from(a, cached->state);
-      source = "the settle cache, " + settle_cache_entry(*settle_cache_folder(), key).string();
-      return run;
+      r.run = simulate_from(*r.assembly, cached->state);
+      r.source = "the settle cache, " + settle_cache_entry(*settle_cache_folder(), key).string();
+      return r;
     } catch (const std::invalid_argument&) {
-      // Does not fit after all: settle, and replace it.
+      // Does not fit after all: seat and settle anew, and replace it.
     }
   }
-  engine::RunResult run = engine::simulate(*a.world, a.elements, a.settings);
-  if (run.settled) {
-    scenes::SettledStateFile f{scene.name, key, *run.settled};
-    if (const std::string warning = store_settled_state(f, a.articulation); !warning.empty())
+  r.assembly = assembled(scene, nullptr, prepare);
+  r.run = engine::simulate(*r.assembly->world, r.assembly->elements, r.assembly->settings);
+  if (r.run.settled) {
+    if (const std::string warning =
+            store_settled_state(settled_state_file(scene, *r.assembly, r.run), articulation);
+        !warning.empty())
       err << "occsim: warning: " << warning << '\n';
   }
-  return run;
+  return r;
 }
 
-scenes::SettledStateFile settled_state_file(const scenes::Scene& scene,
+scenes::SettledStateFile settled_state_file(const scenes::Scene& scene, const scenes::Assembly& a,
                                             const engine::RunResult& run) {
-  return {scene.name, settle_key(scene), run.settled.value_or(engine::SettledState{})};
+  return {scene.name, settle_key(scene), run.settled.value_or(engine::SettledState{}), a.seated};
 }
 
 }  // namespace occsim::app

@@ -15,12 +15,21 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
   s.scene = std::move(scene);
   s.subject = scenes::occupant_anthropometry(s.scene.occupant, s.scene.file);
   for (const scenes::Diagnostic& w : s.subject.warnings) err << w.to_string() << '\n';
-  s.assembly = scenes::assemble(s.scene);
-  check_outputs_fit(s.scene, estimate_outputs(*s.assembly, s.scene.output.crash),
-                    memory_limit_bytes());
-  const auto start = std::chrono::steady_clock::now();
-  s.assembly->settings.stop_requested = stop_requested;
-  s.run = simulate_settled(*s.assembly, s.scene, s.settled_from, err);
+  // The simulation's wall time: from the assembled body's first step (settling included), through
+  // post-processing.
+  auto start = std::chrono::steady_clock::now();
+  SettledRun r = simulate_settled(
+      s.scene,
+      [&](scenes::Assembly& a) {
+        check_outputs_fit(s.scene, estimate_outputs(a, s.scene.output.crash),
+                          memory_limit_bytes());
+        a.settings.stop_requested = stop_requested;
+        start = std::chrono::steady_clock::now();
+      },
+      err);
+  s.assembly = std::move(r.assembly);
+  s.run = std::move(r.run);
+  s.settled_from = std::move(r.source);
   // A crash run reports its criteria; any other run its whole-body maneuver (docs/scenes.md).
   s.values = s.scene.output.crash ? engine::add_crash_channels(s.run.channels)
                                   : engine::maneuver_summary(s.run, s.assembly->motion);

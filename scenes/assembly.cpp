@@ -105,15 +105,13 @@ std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const body::BodyMod
   return belts;
 }
 
-std::unique_ptr<Assembly> assemble(const Scene& scene) {
-  auto a = std::make_unique<Assembly>();
-  a->model = body::design_body(occupant_anthropometry(scene.occupant, scene.file).anthropometry);
-  a->articulation = engine::full_body_articulation(a->model);
-  std::array<Eigen::Vector3d, body::kJointCount> angles =
-      initial_joint_angles_rad(a->model, scene.occupant);
-  const Eigen::Matrix3d R_W_base = orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad);
-  a->pose = engine::initial_pose_from_angles(a->articulation, angles, R_W_base,
-                                             scene.occupant.position_m);
+namespace {
+
+// Seats the occupant (scenes/seating.h): moves the base onto the cushion (and against the back),
+// then bends knees and ankles so that the feet rest; updates the angles and the pose.
+void seat(const Scene& scene, Assembly& assembly,
+          std::array<Eigen::Vector3d, body::kJointCount>& angles, const Eigen::Matrix3d& R_W_base) {
+  Assembly* a = &assembly;
   const OccupantSpec& o = scene.occupant;
   if (o.placement != "free") {
     const engine::BodyState posed = engine::posed_state(a->articulation, a->pose);
@@ -133,6 +131,21 @@ std::unique_ptr<Assembly> assemble(const Scene& scene) {
     a->pose =
         engine::initial_pose_from_angles(a->articulation, angles, R_W_base, a->pose.p_W_base_m);
   }
+}
+
+}  // namespace
+
+std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated) {
+  auto a = std::make_unique<Assembly>();
+  a->model = body::design_body(occupant_anthropometry(scene.occupant, scene.file).anthropometry);
+  a->articulation = engine::full_body_articulation(a->model);
+  const Eigen::Matrix3d R_W_base = orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad);
+  std::array<Eigen::Vector3d, body::kJointCount> angles =
+      seated ? seated->joint_angles_rad : initial_joint_angles_rad(a->model, scene.occupant);
+  a->pose = engine::initial_pose_from_angles(
+      a->articulation, angles, R_W_base, seated ? seated->p_W_base_m : scene.occupant.position_m);
+  if (!seated) seat(scene, *a, angles, R_W_base);
+  a->seated = {angles, a->pose.p_W_base_m};
   a->motion = engine::PrescribedMotion(scene.motion, angles);
   a->world = std::make_unique<engine::World>(a->model, a->articulation, a->pose,
                                              scene.sim.time_step_s, scene.sim.colliders);

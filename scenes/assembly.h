@@ -13,6 +13,7 @@
 #include "engine/maneuver.h"
 #include "engine/simulation.h"
 #include "engine/world.h"
+#include "scenes/seated_start.h"
 #include "scenes/anthropometry_file.h"
 #include "scenes/scene.h"
 
@@ -41,6 +42,7 @@ struct Assembly {
   std::unique_ptr<engine::World> world;
   std::vector<std::unique_ptr<engine::ForceElement>> elements;
   engine::SimulationSettings settings;
+  SeatedStart seated;  // the initial angles and base position the pose was built from
 };
 
 // Returns the engine's belts of a scene for a body model and articulation: anchors in W and
@@ -48,7 +50,8 @@ struct Assembly {
 std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,
                                          const engine::Articulation& articulation);
 
-// Returns the assembled run of a valid scene (see parse_scene).
-std::unique_ptr<Assembly> assemble(const Scene& scene);
+// Returns the assembled run of a valid scene (see parse_scene); with `seated` (from a settled
+// state of the same settle key), the occupant starts from it instead of being seated again.
+std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated = nullptr);
 
 }  // namespace occsim::scenes

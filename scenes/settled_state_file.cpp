@@ -71,7 +71,7 @@ class Parser {
   SettledStateFile parse(const toml::table& root) {
     in_.check_keys(root, "",
                    {"format", "scene", "settle_key", "settle_steps", "kinetic_energy_J", "base",
-                    "joints", "elements"});
+                    "joints", "elements", "seated"});
     if (const std::string format = in_.text(root, "", "format", ""); format != kFormat)
       in_.error(root.get("format"), "format",
                 "\"" + format + "\" is not a settled-state file (allowed: \"" +
@@ -93,6 +93,7 @@ class Parser {
     s.world.v_W_base_mps = vector<3>(base, "base", "v_W_mps");
     read_joints(in_.table(root, "", "joints"), s.world);
     read_elements(root, s);
+    if (root.get("seated") != nullptr) f.seated = read_seated(in_.table(root, "", "seated"));
     in_.throw_if_any();
     return f;
   }
@@ -162,6 +163,23 @@ class Parser {
     }
   }
 
+  SeatedStart read_seated(const toml::table& t) {
+    in_.check_keys(t, "seated", {"p_W_base_m", "joint_angles_rad"});
+    SeatedStart seated;
+    seated.p_W_base_m = vector<3>(t, "seated", "p_W_base_m");
+    const toml::table& angles = in_.table(t, "seated", "joint_angles_rad");
+    for (const body::Joint j : body::all_joints()) {
+      const std::string name(body::name_of(j));
+      seated.joint_angles_rad[body::index_of(j)] =
+          vector<3>(angles, "seated.joint_angles_rad", name);
+    }
+    for (const auto& [name, node] : angles)
+      if (!body::joint_named(name.str()))
+        in_.error(&node, "seated.joint_angles_rad." + std::string(name.str()),
+                  "unknown joint (allowed: the body's joints, e.g. lumbar, neck)");
+    return seated;
+  }
+
   void read_elements(const toml::table& root, engine::SettledState& s) {
     const toml::array* elements = in_.tables(root.get("elements"), "elements");
     if (elements == nullptr) return;
@@ -207,6 +225,14 @@ std::string settled_state_toml(const SettledStateFile& f, const engine::Articula
   for (const engine::ElementState& e : s.elements)
     out << "\n[[elements]]\nkind = " << quoted(e.kind) << "\nwords = " << words_text(e.words)
         << '\n';
+  if (f.seated) {
+    out << "\n[seated]  # where seating put the occupant: base position, anatomical angles\n"
+        << "p_W_base_m = " << array_text(f.seated->p_W_base_m) << '\n'
+        << "\n[seated.joint_angles_rad]\n";
+    for (const body::Joint j : body::all_joints())
+      out << body::name_of(j) << " = "
+          << array_text(f.seated->joint_angles_rad[body::index_of(j)]) << '\n';
+  }
   return out.str();
 }
 

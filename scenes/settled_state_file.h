@@ -15,11 +15,13 @@
 //   kind = "contacts", words = [...]
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "engine/articulation.h"
 #include "engine/settled_state.h"
+#include "scenes/seated_start.h"
 
 namespace occsim::scenes {
 
@@ -28,6 +30,7 @@ struct SettledStateFile {
   std::string scene;       // the scene's name
   std::string settle_key;  // 16 hex digits
   engine::SettledState state;
+  std::optional<SeatedStart> seated;  // where seating put the occupant (files since [seated])
 };
 
 // Returns the file's TOML text for an articulation's settled state.

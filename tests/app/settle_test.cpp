@@ -66,6 +66,34 @@ TEST_CASE("a run from the settle cache has the channels of the run that settled,
         std::string::npos);
 }
 
+TEST_CASE("a run from the settle cache is assembled from the seated pose it keeps") {
+  const fs::path dir = test::scratch_dir("settle_seated");
+  const std::string cache = (dir / "cache").string();
+  run(dir, "settled", cache);
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(cache)) entries.push_back(e.path());
+  REQUIRE(entries.size() == 1);
+  const std::string text = test::read_text(entries[0]);
+  REQUIRE(text.find("[seated.joint_angles_rad]") != std::string::npos);
+  // The knee's seated flexion is the passive joint's neutral (neutral = "initial"): nudged in
+  // the cache entry, it changes the run, which proves the run took it from there.
+  const std::size_t knee = text.find("\nr_knee = [", text.find("[seated.joint_angles_rad]"));
+  REQUIRE(knee != std::string::npos);
+  const std::size_t value = knee + std::string("\nr_knee = [").size();
+  const std::size_t end = text.find(',', value);
+  const double flexion = std::stod(text.substr(value, end - value));
+  std::string nudged = text;
+  nudged.replace(value, end - value, std::to_string(flexion + 0.05));
+  test::write_text(entries[0], nudged);
+  const std::string log = run(dir, "nudged", cache);
+  CHECK(log.find("from the settle cache") != std::string::npos);
+  CHECK(channels(dir, "nudged") != channels(dir, "settled"));
+  // Put back, the cached run is the settled one byte for byte.
+  test::write_text(entries[0], text);
+  run(dir, "restored", cache);
+  CHECK(channels(dir, "restored") == channels(dir, "settled"));
+}
+
 TEST_CASE("occsim settle writes the state that occupant.initial_state starts a run from") {
   const fs::path dir = test::scratch_dir("settle_command");
   const std::string state = (dir / "frontal.settled.toml").string();

@@ -44,6 +44,10 @@ scenes::SettledStateFile random_state() {
   }
   // -0.0 too: it must come back with its sign (written as "-0", it would read as the integer 0).
   s.elements.push_back({"contacts", {1, 0, 0.001, -0.05, 3, 4, 1.0 / 3, 2, 1e-300, -0.0}});
+  scenes::SeatedStart seated;
+  seated.p_W_base_m = v3();
+  for (Eigen::Vector3d& a : seated.joint_angles_rad) a = v3();
+  f.seated = seated;
   f.scene = "frontal \"belted\" \\ v2";  // quotes and a backslash must be escaped
   return f;
 }
@@ -76,8 +80,17 @@ TEST_CASE("a settled state written and read back has every number bit for bit") 
   REQUIRE(g.state.elements[0].words.size() == f.state.elements[0].words.size());
   for (std::size_t i = 0; i < f.state.elements[0].words.size(); ++i)
     CHECK(same_bits(g.state.elements[0].words[i], f.state.elements[0].words[i]));
+  // Where seating put the occupant, which a run from the file assembles from.
+  REQUIRE(g.seated);
+  for (int i = 0; i < 3; ++i) CHECK(same_bits(g.seated->p_W_base_m[i], f.seated->p_W_base_m[i]));
+  for (std::size_t j = 0; j < f.seated->joint_angles_rad.size(); ++j)
+    for (int i = 0; i < 3; ++i)
+      CHECK(same_bits(g.seated->joint_angles_rad[j][i], f.seated->joint_angles_rad[j][i]));
   // Written again, the same text: the file is a fixed point.
   CHECK(scenes::settled_state_toml(g, p50()) == text);
+  // A file without [seated] (written before it existed) still reads: the run seats anew.
+  const std::string old_file = text.substr(0, text.find("\n[seated]")) + "\n";
+  CHECK_FALSE(scenes::parse_settled_state(old_file, "old.toml", p50()).seated);
 }
 
 TEST_CASE("a settled-state file that is not one of this body is refused with its line") {
