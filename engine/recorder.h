@@ -56,6 +56,8 @@ class Recorder {
   void sample(const BodyState& s, const StepRecord& step);
   // Returns the recorded channels.
   const Channels& channels() const { return channels_; }
+  // Returns the recorded channels, moved out: the recorder is done.
+  Channels take_channels() { return std::move(channels_); }
 
  private:
   const Articulation& articulation_;

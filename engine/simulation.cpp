@@ -184,7 +184,7 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
     }
   }
   if (result.stopped) result.complete = false;
-  result.channels = recorder.channels();
+  result.channels = recorder.take_channels();
   result.statistics = std::move(gatherer.statistics());
   return result;
 }

@@ -34,10 +34,20 @@ Eigen::Matrix3d eig(const btQuaternion& q) {
   return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
 }
 
+// Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms: megabytes
+// touched page by page at every start, for one body whose 15 colliders make at most 105 pairs.
+// 128 of each covers them; beyond, Bullet allocates from the heap (its dynamic allocation is on).
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 128;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 128;
+  return info;
+}
+
 }  // namespace
 
 struct World::Bullet {
-  btDefaultCollisionConfiguration configuration;
+  btDefaultCollisionConfiguration configuration{small_pools()};
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
