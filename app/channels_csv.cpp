@@ -62,8 +62,9 @@ engine::Channels read_channels_csv(const std::string& text, const std::string& s
     const std::size_t end = std::min(text.find('\n', start), text.size());
     std::string_view row(text.data() + start, end - start);
     start = end + 1;
-    // Tolerated in tables from elsewhere: CR LF ends, blank lines and # comment lines.
-    if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
+    // Tolerated in tables from elsewhere: CR LF ends, blank lines and # comment lines. Every
+    // trailing CR goes, so that a name never ends in one (written back, it would not read so).
+    while (!row.empty() && row.back() == '\r') row.remove_suffix(1);
     if (row.empty() || row.front() == '#') continue;
     std::size_t column = 0, from = 0;
     for (;;) {

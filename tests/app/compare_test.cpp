@@ -85,6 +85,18 @@ TEST_CASE("a reference CSV from elsewhere, at a fifth of the rate, rates near 1"
   if (r.code == app::kExitOk) CHECK(fs::exists(dir / "out" / "plots" / "compare_head_ax_g.png"));
 }
 
+TEST_CASE("a table's CR ends, blank lines and # lines are skipped, and it writes back the same") {
+  // The last input is the channels_csv fuzzer's find: a name that ended in a CR of its own.
+  for (const std::string& text : {std::string("# from a logger\r\ntime_s,a\r\n\r\n0,1\r\n1,2\r\n"),
+                                  std::string("1,.1,.\r\r")}) {
+    const engine::Channels c = app::read_channels_csv(text, "t.csv");
+    for (const std::string& name : c.names) CHECK(name.find('\r') == std::string::npos);
+    const engine::Channels back = app::read_channels_csv(app::channels_csv(c), "back.csv");
+    CHECK(back.names == c.names);
+    CHECK(back.values == c.values);
+  }
+}
+
 TEST_CASE("compare names the channel or reference that does not fit") {
   const fs::path dir = test::process_scratch_dir("compare_bad");
   test::write_text(dir / "late.csv", "time_s,x\n5.0,1\n5.1,2\n");
