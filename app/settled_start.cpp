@@ -37,12 +37,15 @@ SettledRun simulate_settled(const scenes::Scene& scene,
                             std::ostream& err) {
   SettledRun r;
   const scenes::OccupantSpec& o = scene.occupant;
-  // The articulation a settled-state file is read for: the body's, before assembling it.
-  const engine::Articulation articulation = engine::full_body_articulation(
-      body::design_body(scenes::occupant_anthropometry(o, scene.file).anthropometry));
+  // The articulation a settled-state file is read for: the body's, before assembling it (made
+  // only where a file is read).
+  const auto articulation = [&] {
+    return engine::full_body_articulation(
+        body::design_body(scenes::occupant_anthropometry(o, scene.file).anthropometry));
+  };
   if (!o.initial_state.empty()) {
     const scenes::SettledStateFile f =
-        scenes::read_settled_state_file(o.initial_state_path, articulation);
+        scenes::read_settled_state_file(o.initial_state_path, articulation());
     r.assembly = assembled(scene, &f, prepare);
     try {
       r.run = simulate_from(*r.assembly, f.state);
@@ -61,7 +64,8 @@ SettledRun simulate_settled(const scenes::Scene& scene,
     return r;
   }
   const std::string key = settle_key(scene);
-  if (const auto cached = cached_settled_state(key, articulation)) {
+  const engine::Articulation body = articulation();
+  if (const auto cached = cached_settled_state(key, body)) {
     r.assembly = assembled(scene, &*cached, prepare);
     try {
       r.run = simulate_from(*r.assembly, cached->state);
@@ -75,7 +79,7 @@ SettledRun simulate_settled(const scenes::Scene& scene,
   r.run = engine::simulate(*r.assembly->world, r.assembly->elements, r.assembly->settings);
   if (r.run.settled) {
     if (const std::string warning =
-            store_settled_state(settled_state_file(scene, *r.assembly, r.run), articulation);
+            store_settled_state(settled_state_file(scene, *r.assembly, r.run), body);
         !warning.empty())
       err << "occsim: warning: " << warning << '\n';
   }
