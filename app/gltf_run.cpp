@@ -67,7 +67,7 @@ GltfRun gltf_run(const RunScenery& scenery, const std::vector<engine::PoseFrame>
   const unsigned webbing = material_for(g.materials, "webbing", scenery.belt_colour, true);
   const render::Mesh unit = render::unit_ribbon_mesh(scenery.webbing_width_m);
   for (std::size_t b = 0; b < scenery.belts.size(); ++b) {
-    const engine::BeltSpec& belt = scenery.belts[b];
+    const restraints::BeltSpec& belt = scenery.belts[b];
     const std::size_t first = g.parts.size();
     for (const std::string& span : belt.span_names)
       g.parts.push_back(

@@ -27,7 +27,7 @@ Eigen::Matrix4f pose_matrix(const Eigen::Vector3d& p, const Eigen::Quaterniond& 
   return m;
 }
 
-Eigen::Vector3d point_W(const engine::BeltPoint& p, const engine::PoseFrame& pose) {
+Eigen::Vector3d point_W(const restraints::BeltPoint& p, const engine::PoseFrame& pose) {
   if (p.link < 0) return p.p_m;
   return pose.p_WScm_m[p.link] + pose.q_WS[p.link] * p.p_m;
 }
@@ -102,7 +102,7 @@ RunScenery run_scenery(const scenes::Scene& scene, const std::vector<render::Mes
 
 std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::size_t b,
                                               const engine::PoseFrame& pose) {
-  const std::vector<engine::BeltPoint>& points = scenery.belts.at(b).points;
+  const std::vector<restraints::BeltPoint>& points = scenery.belts.at(b).points;
   // The webbing lies flat on the body: its face turns toward the body's centre.
   const Eigen::Vector3f side =
       (scenery.centre_W - point_W(points.front(), pose).cast<float>()).normalized();

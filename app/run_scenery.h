@@ -10,7 +10,7 @@
 
 #include "body/body_model.h"
 #include "engine/articulation.h"
-#include "engine/belt.h"
+#include "restraints/belt.h"
 #include "engine/simulation.h"
 #include "render/mesh.h"
 #include "scenes/scene.h"
@@ -33,7 +33,7 @@ struct SceneryPiece {
 
 struct RunScenery {
   std::vector<SceneryPiece> pieces;  // segments (link order), interior faces, mesh files
-  std::vector<engine::BeltSpec> belts;
+  std::vector<restraints::BeltSpec> belts;
   Eigen::Vector3f centre_W;  // mean of the segments' centres of mass at t = 0, m
   float webbing_width_m = 0;
   Eigen::Vector3f belt_colour;

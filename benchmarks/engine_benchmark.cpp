@@ -48,10 +48,12 @@ void DrivenSwimmer(benchmark::State& state) {
 }
 BENCHMARK(DrivenSwimmer)->Unit(benchmark::kMicrosecond);
 
-// Returns frontal_belted assembled, and the settings that settle it (no event after t = 0).
-std::unique_ptr<scenes::Assembly> frontal_belted(engine::SimulationSettings& settle) {
+// Returns frontal_belted assembled (with `sets`), and the settings that settle it (no event
+// after t = 0).
+std::unique_ptr<scenes::Assembly> frontal_belted(engine::SimulationSettings& settle,
+                                                 const std::vector<std::string>& sets = {}) {
   const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
-  std::unique_ptr<scenes::Assembly> a = scenes::assemble(scenes::read_scene_file(path, {}));
+  std::unique_ptr<scenes::Assembly> a = scenes::assemble(scenes::read_scene_file(path, sets));
   settle = a->settings;
   settle.duration_s = a->world->time_step_s();
   return a;
@@ -60,11 +62,12 @@ std::unique_ptr<scenes::Assembly> frontal_belted(engine::SimulationSettings& set
 // The main job: the 200 ms frontal_belted event at 0.1 ms steps, recording all channels at
 // 10 kHz and computing the filtered channels and criteria, headless, from an occupant already
 // settled in the seat (settling is timed apart). Target: below 25 ms (about 12 us per step).
-void FrontalBeltedEvent(benchmark::State& state) {
+// Simulates the frontal_belted event (with `sets`) from a settled occupant, with its criteria.
+void belted_event(benchmark::State& state, const std::vector<std::string>& sets) {
   for (auto _ : state) {
     state.PauseTiming();
     engine::SimulationSettings settle;
-    std::unique_ptr<scenes::Assembly> a = frontal_belted(settle);
+    std::unique_ptr<scenes::Assembly> a = frontal_belted(settle, sets);
     engine::simulate(*a->world, a->elements, settle);
     a->world->set_time(0);
     engine::SimulationSettings event = a->settings;
@@ -75,7 +78,25 @@ void FrontalBeltedEvent(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
 }
+
+void FrontalBeltedEvent(benchmark::State& state) { belted_event(state, {}); }
 BENCHMARK(FrontalBeltedEvent)->Unit(benchmark::kMillisecond);
+
+// The same event with the webbing tied at every ring and body point (the belt as fixed
+// springs, no sliding): what the sliding webbing costs.
+void FrontalBeltedEventTiedWebbing(benchmark::State& state) {
+  std::vector<std::string> sets;
+  for (int j = 0; j < 7; ++j)
+    sets.push_back("belt.0.through." + std::to_string(j) + ".slides=false");
+  belted_event(state, sets);
+}
+BENCHMARK(FrontalBeltedEventTiedWebbing)->Unit(benchmark::kMillisecond);
+
+// The same event without the chest's compliance (the sternum point rigid).
+void FrontalBeltedEventRigidChest(benchmark::State& state) {
+  belted_event(state, {"chest.enabled=false"});
+}
+BENCHMARK(FrontalBeltedEventRigidChest)->Unit(benchmark::kMillisecond);
 
 // Settling frontal_belted's occupant into the seat before the pulse (up to 0.6 s of dynamics).
 void FrontalBeltedSettling(benchmark::State& state) {

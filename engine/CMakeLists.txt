@@ -2,7 +2,6 @@
 add_library(occsim_engine
   articulation.cpp
   channels.cpp
-  belt.cpp
   cfc_filter.cpp
   collider_shape.cpp
   contact.cpp

@@ -142,6 +142,17 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   s.push_back({"neck_tension_peak_N", peak(neck_fz)});
   s.push_back({"neck_flexion_moment_peak_Nm", peak(neck_my)});
   if (!neck_fz.empty()) s.push_back({"nij", nij(neck_fz, neck_my, kHybridIII50thMale)});
+  // Chest deflection and compression at CFC 180, as the regulations filter chest deflection.
+  const std::vector<double> deflection =
+      post.filtered("chest_deflection_unfiltered_mm", "chest_deflection_mm", 180);
+  if (!deflection.empty()) {
+    const std::vector<double> compression =
+        post.filtered("chest_compression_unfiltered", "chest_compression", 180);
+    std::vector<double> deflection_m(deflection.size());
+    for (std::size_t i = 0; i < deflection.size(); ++i) deflection_m[i] = 1e-3 * deflection[i];
+    s.push_back({"chest_deflection_max_mm", peak(deflection)});
+    s.push_back({"viscous_criterion_max_mps", viscous_criterion_mps(deflection_m, compression, T)});
+  }
   return s;
 }
 

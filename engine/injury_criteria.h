@@ -1,5 +1,5 @@
-// Injury criteria of crash testing (see the shared crash reference): HIC, the 3 ms criteria and
-// Nij. Times in s, accelerations in g, uniformly sampled.
+// Injury criteria of crash testing (see the shared crash reference): HIC, the 3 ms criteria,
+// Nij and the viscous criterion. Times in s, accelerations in g, uniformly sampled.
 #pragma once
 
 #include <vector>
@@ -37,5 +37,11 @@ inline constexpr NijIntercepts kHybridIII50thMale{6806, 6160, 310, 135};
 // (tension Fz > 0, flexion My > 0), upper-neck loads at the occipital condyle.
 double nij(const std::vector<double>& fz_N, const std::vector<double>& my_Nm,
            const NijIntercepts& c);
+
+// Returns the viscous criterion (Lau & Viano 1986), m/s: the maximum over time of V(t) C(t), V the
+// rate of chest deflection (m/s, central differences) and C the compression, deflection over
+// chest depth.
+double viscous_criterion_mps(const std::vector<double>& deflection_m,
+                             const std::vector<double>& compression, double sample_period_s);
 
 }  // namespace occsim::engine

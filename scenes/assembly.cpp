@@ -8,7 +8,7 @@
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
 #include "body/whole_body.h"
-#include "engine/belt.h"
+#include "restraints/belt.h"
 #include "engine/contact.h"
 #include "engine/fluid_drag_field.h"
 #include "engine/joint_angles.h"
@@ -17,6 +17,7 @@
 #include "engine/self_contact.h"
 #include "engine/solid_support.h"
 #include "engine/uniform_field.h"
+#include "scenes/belt_file.h"
 #include "scenes/belt_landmarks.h"
 #include "scenes/builtin_subjects.h"
 #include "scenes/seating.h"
@@ -85,24 +86,43 @@ engine::ContactFace face_named(const Scene& scene, const std::string& name) {
 
 }  // namespace
 
-std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,
-                                         const engine::Articulation& articulation) {
-  std::vector<engine::BeltSpec> belts;
+std::vector<restraints::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,
+                                             const engine::Articulation& articulation) {
+  std::vector<restraints::BeltSpec> belts;
+  bool chest_taken = false;
   for (const BeltFileSpec& b : scene.belts) {
-    engine::BeltSpec spec = b.spec;
-    spec.points.push_back({-1, b.from_W_m});
-    for (const BeltBodyPoint& p : b.through) {
-      if (p.landmark.empty()) {
-        spec.points.push_back({articulation.link_of(p.segment), p.point_m});
-      } else {
+    restraints::BeltSpec spec = b.spec;
+    spec.points.push_back({-1, b.from_W_m, b.spec.retractor.enabled ? "retractor" : "anchor"});
+    for (std::size_t j = 0; j < b.through.size(); ++j) {
+      const BeltRoutePoint& p = b.through[j];
+      restraints::BeltPoint point{-1, p.point_m, route_point_name(p, j), p.slides,
+                                  p.friction_static, p.friction_dynamic};
+      if (p.ring.empty() && p.landmark.empty()) {
+        point.link = articulation.link_of(p.segment);
+      } else if (p.ring.empty()) {
         const BeltLandmark l = *belt_landmark(model, p.landmark);
-        spec.points.push_back({articulation.link_of(l.segment), l.point_m});
+        point.link = articulation.link_of(l.segment);
+        point.p_m = l.point_m;
+        // The first belt point on the sternum carries the chest's deflection.
+        point.chest = !chest_taken && p.landmark == "sternum";
+        chest_taken = chest_taken || point.chest;
       }
+      if (!p.ring.empty() && p.ring == b.buckle_pretensioner_ring)
+        spec.buckle_pretensioner.point = spec.points.size();
+      spec.points.push_back(point);
     }
-    spec.points.push_back({-1, b.to_W_m});
+    spec.points.push_back({-1, b.to_W_m, "anchor"});
     belts.push_back(std::move(spec));
   }
   return belts;
+}
+
+restraints::ThoraxSpec thorax_spec(const Scene& scene, const body::BodyModel& model) {
+  restraints::ThoraxSpec t = scene.chest;
+  t.depth_m =
+      2 * std::get<body::EllipticalCylinder>(model.segment(body::Segment::upper_torso).solid)
+              .semi_axis_x_m;
+  return t;
 }
 
 namespace {
@@ -177,7 +197,9 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   }
   if (!scene.belts.empty())
     a->elements.push_back(
-        std::make_unique<engine::Belts>(belt_specs(scene, a->model, a->articulation)));
+        std::make_unique<restraints::Belts>(belt_specs(scene, a->model, a->articulation),
+                                            has_pulse ? &a->pulse : nullptr,
+                                            thorax_spec(scene, a->model)));
   a->elements.push_back(
       std::make_unique<engine::JointDrives>(a->articulation, a->motion, scene.sim.time_step_s));
   if (scene.drag.enabled)

@@ -8,7 +8,7 @@
 
 #include "body/body_model.h"
 #include "engine/articulation.h"
-#include "engine/belt.h"
+#include "restraints/belt.h"
 #include "engine/force_element.h"
 #include "engine/maneuver.h"
 #include "engine/simulation.h"
@@ -45,10 +45,14 @@ struct Assembly {
   SeatedStart seated;  // the initial angles and base position the pose was built from
 };
 
-// Returns the engine's belts of a scene for a body model and articulation: anchors in W and
-// body points (landmarks resolved) in segment frames.
-std::vector<engine::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,
-                                         const engine::Articulation& articulation);
+// Returns the belts of a scene for a body model and articulation: ends and rings in W, body
+// points (landmarks resolved) in segment frames; the first point at the sternum landmark over all
+// belts is the chest point.
+std::vector<restraints::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,
+                                             const engine::Articulation& articulation);
+
+// Returns the scene's thorax law with the chest depth of the model (its upper torso's, m).
+restraints::ThoraxSpec thorax_spec(const Scene& scene, const body::BodyModel& model);
 
 // Returns the assembled run of a valid scene (see parse_scene); with `seated` (from a settled
 // state of the same settle key), the occupant starts from it instead of being seated again.

@@ -23,6 +23,8 @@ std::optional<BeltLandmark> belt_landmark(const body::BodyModel& model, const st
     return BeltLandmark{
         body::Segment::upper_torso,
         {0.3 * upper.semi_axis_x_m, side * 0.5 * upper.semi_axis_y_m, -0.5 * upper.length_m}};
+  if (name == "sternum")
+    return BeltLandmark{body::Segment::upper_torso, on_front(upper, 0.0, 0.45)};
   if (name == "chest_right" || name == "chest_left")
     return BeltLandmark{body::Segment::upper_torso, on_front(upper, side * 0.45, 0.7)};
   if (name == "pelvis_right" || name == "pelvis_left")

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "body/segment.h"
-#include "engine/belt.h"
+#include "restraints/belt.h"
 #include "engine/contact.h"
 #include "engine/fluid_drag.h"
 #include "engine/joint_resistance.h"
@@ -113,19 +113,26 @@ struct SettleSpec {
   double energy_J = 0.05;  // settled when the kinetic energy falls below this
 };
 
-// A body point of a belt: a named landmark on a segment's solid or a point in its frame.
-struct BeltBodyPoint {
+// A point a belt runs through: a ring fixed in the vehicle (D-ring, buckle tongue), or a body
+// point, a named landmark on a segment's solid or a point in its frame.
+struct BeltRoutePoint {
+  std::string ring;  // the ring's name, point_m in W; "" for a body point
   body::Segment segment{};
   std::string landmark;  // "right_shoulder", ..., or "" when point_m is used
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
+  bool slides = true;  // the webbing slides through it with friction (else it is tied there)
+  double friction_static = 0;
+  double friction_dynamic = 0;
 };
 
 struct BeltFileSpec {
   std::string name;
-  Eigen::Vector3d from_W_m = Eigen::Vector3d::Zero();  // first anchor (retractor side)
-  Eigen::Vector3d to_W_m = Eigen::Vector3d::Zero();    // last anchor (buckle)
-  std::vector<BeltBodyPoint> through;                  // body points in order
-  engine::BeltSpec spec;  // webbing, slack, retractor, pretensioner, load limiter, span names
+  Eigen::Vector3d from_W_m = Eigen::Vector3d::Zero();  // first end (the retractor, if any)
+  Eigen::Vector3d to_W_m = Eigen::Vector3d::Zero();    // last end (an anchor)
+  std::vector<BeltRoutePoint> through;                 // rings and body points in order
+  std::string buckle_pretensioner_ring;                // the ring the buckle pretensioner draws
+  // Webbing, slack, retractor, pretensioner, load limiter, span names (points: assembly.h).
+  restraints::BeltSpec spec;
 };
 
 // A mesh asset drawn with the run (visual only: physics stays on the surfaces and solids).
@@ -174,6 +181,7 @@ struct Scene {
   SettleSpec settle;
   std::vector<SurfaceSpec> surfaces;
   std::vector<BeltFileSpec> belts;
+  restraints::ThoraxSpec chest;  // [chest]: the thorax under the belts (depth from the body)
   std::vector<MeshSpec> meshes;
   RenderSpec render;
   engine::ChannelGroups output;

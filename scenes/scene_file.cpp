@@ -12,6 +12,7 @@
 #include "engine/joint_axis_inertia.h"
 #include "io/input_file.h"
 #include "scenes/assembly.h"
+#include "scenes/belt_file.h"
 #include "scenes/embedded_assets.h"
 #include "scenes/scene_overrides.h"
 #include "scenes/text_file.h"
@@ -94,7 +95,7 @@ class SceneReader {
     s.joints = default_joint_resistance();
     in_.check_keys(root, "",
                    {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle",
-                    "surface", "belt", "mesh", "render", "output"});
+                    "surface", "belt", "chest", "mesh", "render", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -108,6 +109,7 @@ class SceneReader {
     read_settle(in_, in_.table(root, "", "settle"), s.settle);
     read_surfaces(in_, root.get("surface"), s);
     read_belts(in_, root.get("belt"), s.belts);
+    read_chest(in_, in_.table(root, "", "chest"), s.chest);
     read_meshes(in_, root.get("mesh"), file_, s.surfaces, s.meshes);
     render(in_.table(root, "", "render"), s.sim, s.render);
     output(in_.table(root, "", "output"), s.sim, s.output, s.isomme);

@@ -187,40 +187,70 @@ toml::array belts_array(const std::vector<BeltFileSpec>& belts) {
   toml::array a;
   for (const BeltFileSpec& b : belts) {
     toml::array through;
-    for (const BeltBodyPoint& p : b.through) {
+    for (const BeltRoutePoint& p : b.through) {
       toml::table pt;
-      if (p.landmark.empty()) {
+      if (!p.ring.empty()) {
+        pt.insert("ring", p.ring);
+        pt.insert("point_m", array3(p.point_m));
+      } else if (p.landmark.empty()) {
         pt.insert("segment", std::string(body::name_of(p.segment)));
         pt.insert("point_m", array3(p.point_m));
       } else {
         pt.insert("at", p.landmark);
       }
+      pt.insert("slides", p.slides);
+      pt.insert("friction_static", p.friction_static);
+      pt.insert("friction_dynamic", p.friction_dynamic);
       pt.is_inline(true);
       through.push_back(std::move(pt));
     }
     toml::array spans;
     for (const std::string& n : b.spec.span_names) spans.push_back(n);
-    const engine::Pretensioner& pre = b.spec.pretensioner;
+    const restraints::RetractorSpec& r = b.spec.retractor;
+    toml::table rt{{"enabled", r.enabled},
+                   {"lock", r.lock == restraints::LockSensor::time ? "time" : "vehicle"},
+                   {"lock_s", r.lock_s},
+                   {"lock_decel_g", r.lock_decel_g},
+                   {"lock_travel_m", r.lock_travel_m},
+                   {"film_spool_m", r.film_spool_m},
+                   {"film_spool_force_N", r.film_spool_force_N}};
+    rt.is_inline(true);
+    const restraints::Pretensioner& pre = b.spec.pretensioner;
     toml::table pt{{"enabled", pre.enabled},
                    {"fire_s", pre.fire_s},
                    {"pull_in_m", pre.pull_in_m},
                    {"duration_s", pre.duration_s},
                    {"force_cap_N", pre.force_cap_N}};
     pt.is_inline(true);
-    toml::table lt{{"enabled", b.spec.load_limiter.enabled},
-                   {"force_N", b.spec.load_limiter.force_N}};
+    const restraints::BucklePretensioner& bp = b.spec.buckle_pretensioner;
+    toml::table bt{{"enabled", bp.enabled}, {"direction", array3(bp.direction_W)},
+                   {"fire_s", bp.fire_s},
+                   {"pull_in_m", bp.pull_in_m},
+                   {"duration_s", bp.duration_s},
+                   {"force_cap_N", bp.force_cap_N}};
+    if (bp.enabled) bt.insert("ring", b.buckle_pretensioner_ring);
+    bt.is_inline(true);
+    const restraints::LoadLimiter& l = b.spec.load_limiter;
+    toml::table lt{{"enabled", l.enabled},
+                   {"payout_m", numbers(l.payout_m)},
+                   {"payout_force_N", numbers(l.force_N)}};
+    if (std::isfinite(l.switch_s)) {
+      lt.insert("switch_s", l.switch_s);
+      lt.insert("switched_force_N", l.switched_force_N);
+    }
     lt.is_inline(true);
     a.push_back(toml::table{{"name", b.name},
                             {"from_m", array3(b.from_W_m)},
                             {"to_m", array3(b.to_W_m)},
                             {"through", std::move(through)},
                             {"spans", std::move(spans)},
-                            {"stiffness_N_per_strain", b.spec.stiffness_N_per_strain},
+                            {"webbing_strain", numbers(b.spec.material.strain)},
+                            {"webbing_force_N", numbers(b.spec.material.force_N)},
                             {"damping_Ns_per_m", b.spec.damping_Ns_per_m},
                             {"slack_m", b.spec.slack_m},
-                            {"retractor_span", b.spec.retractor_span},
-                            {"lock_s", b.spec.lock_s},
+                            {"retractor", std::move(rt)},
                             {"pretensioner", std::move(pt)},
+                            {"buckle_pretensioner", std::move(bt)},
                             {"load_limiter", std::move(lt)}});
   }
   return a;
@@ -265,6 +295,11 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},
       {"surface", surfaces_array(scene.surfaces)},
       {"belt", belts_array(scene.belts)},
+      {"chest", toml::table{{"enabled", scene.chest.enabled},
+                            {"deflection_m", numbers(scene.chest.deflection_m)},
+                            {"force_N", numbers(scene.chest.force_N)},
+                            {"unloading_ratio", scene.chest.unloading_ratio},
+                            {"damping_Ns_per_m", scene.chest.damping_Ns_per_m}}},
       {"mesh", meshes_array(scene.meshes)},
       {"render", toml::table{{"enabled", scene.render.enabled},
                              {"fps", scene.render.fps},

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "io/input_file.h"
-#include "scenes/belt_landmarks.h"
 #include "scenes/isomme_reader.h"
 
 namespace occsim::scenes {
@@ -29,12 +28,6 @@ const Range kStiffness{0, 1e9, "N/m"};
 const Range kDamping{0, 1e6, "N s/m"};
 const Range kDampingRamp{1e-4, 1, "m"};
 const Range kFriction{0, 2, "(coefficient)"};
-const Range kStrainStiffness{1, 1e7, "N per unit strain"};
-const Range kSlack{0, 1, "m"};
-const Range kPullIn{0, 0.5, "m"};
-const Range kBeltForce{0, 1e5, "N"};
-const Range kFireTime{0, 10, "s"};
-const Range kRampTime{1e-4, 1, "s"};
 
 std::string resolve(const std::string& scene_file, const std::string& path) {
   const std::filesystem::path p(path);
@@ -84,15 +77,6 @@ Eigen::Vector3d perpendicular(const Eigen::Vector3d& n) {
   return u.normalized();
 }
 
-std::vector<std::string> default_span_names(const std::string& belt, std::size_t spans) {
-  if (belt == "shoulder" && spans == 3)
-    return {"shoulder_upper", "shoulder_chest", "shoulder_lower"};
-  if (belt == "lap" && spans == 3) return {"lap_outboard", "lap_front", "lap_inboard"};
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < spans; ++i) names.push_back(belt + "_" + std::to_string(i + 1));
-  return names;
-}
-
 // Returns true if a pulse file is an ISO-MME channel file: its first line is "name :value"
 // (a CSV table's is a # comment or time_s,accel_g).
 bool is_isomme_channel(const std::string& text) {
@@ -140,12 +124,6 @@ engine::PulseSpec isomme_pulse(const std::string& text, const std::string& sourc
 }
 
 }  // namespace
-
-const std::vector<std::string>& belt_landmark_names() {
-  static const std::vector<std::string> names = {"right_shoulder", "left_shoulder", "chest_right",
-                                                 "chest_left",     "pelvis_right",  "pelvis_left"};
-  return names;
-}
 
 void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_file,
                 PulseFileSpec& out) {
@@ -352,101 +330,6 @@ void read_meshes(TomlReader& in, const toml::node* node, const std::string& scen
                "\"" + c + "\" is not a camera (allowed: " + cameras + ")");
     }
     out.push_back(m);
-  }
-}
-
-void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec>& out) {
-  const toml::array* array = in.tables(node, "belt");
-  if (array == nullptr) return;
-  for (std::size_t i = 0; i < array->size(); ++i) {
-    const toml::table& t = *array->get(i)->as_table();
-    const std::string k = "belt." + std::to_string(i);
-    in.check_keys(
-        t, k,
-        {"name", "from_m", "to_m", "through", "spans", "stiffness_N_per_strain", "damping_Ns_per_m",
-         "slack_m", "retractor_span", "lock_s", "pretensioner", "load_limiter"});
-    BeltFileSpec b;
-    b.name = in.text(t, k, "name", "belt_" + std::to_string(i + 1));
-    b.spec.name = b.name;
-    b.from_W_m = in.vector3(t, k, "from_m", Eigen::Vector3d::Zero(), kPosition);
-    b.to_W_m = in.vector3(t, k, "to_m", Eigen::Vector3d::Zero(), kPosition);
-    const toml::node* through = t.get("through");
-    const toml::array* points = through ? through->as_array() : nullptr;
-    if (points == nullptr || points->empty() || !points->is_array_of_tables()) {
-      in.error(through, k + ".through",
-               "names no body point (allowed: [{ segment = \"upper_torso\", at = "
-               "\"right_shoulder\" }, ...] or point_m = [x, y, z] in the segment frame)");
-      continue;
-    }
-    for (std::size_t j = 0; j < points->size(); ++j) {
-      const toml::table& p = *points->get(j)->as_table();
-      const std::string pk = k + ".through." + std::to_string(j);
-      in.check_keys(p, pk, {"segment", "at", "point_m"});
-      BeltBodyPoint bp;
-      bp.landmark = in.text(p, pk, "at", "");
-      const std::string segment = in.text(p, pk, "segment", "");
-      const std::optional<body::Segment> seg = body::segment_named(segment);
-      if (bp.landmark.empty() && !seg) {
-        in.error(p.get("segment") ? p.get("segment") : points->get(j), pk + ".segment",
-                 "\"" + segment +
-                     "\" is not a segment (allowed: a segment name such as "
-                     "upper_torso, with point_m in its frame; or at = a landmark)");
-        continue;
-      }
-      if (seg) bp.segment = *seg;
-      bp.point_m = in.vector3(p, pk, "point_m", Eigen::Vector3d::Zero(), kPosition);
-      const std::vector<std::string>& names = belt_landmark_names();
-      if (!bp.landmark.empty() &&
-          std::find(names.begin(), names.end(), bp.landmark) == names.end()) {
-        std::string list;
-        for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-        in.error(p.get("at"), pk + ".at",
-                 "\"" + bp.landmark + "\" is not a belt landmark (allowed: " + list + ")");
-      }
-      if (bp.landmark.empty() && !p.contains("point_m"))
-        in.error(points->get(j), pk, "has neither at nor point_m (allowed: one of them)");
-      b.through.push_back(bp);
-    }
-    const std::size_t spans = b.through.size() + 1;
-    b.spec.span_names = in.strings(t, k, "spans", default_span_names(b.name, spans));
-    if (b.spec.span_names.size() != spans)
-      in.error(t.get("spans"), k + ".spans",
-               "names " + std::to_string(b.spec.span_names.size()) + " spans of " +
-                   std::to_string(spans) + " (allowed: one name per span)");
-    b.spec.stiffness_N_per_strain =
-        in.number(t, k, "stiffness_N_per_strain", b.spec.stiffness_N_per_strain, kStrainStiffness);
-    b.spec.damping_Ns_per_m =
-        in.number(t, k, "damping_Ns_per_m", b.spec.damping_Ns_per_m, kDamping);
-    b.spec.slack_m = in.number(t, k, "slack_m", b.spec.slack_m, kSlack);
-    b.spec.retractor_span =
-        in.integer(t, k, "retractor_span", 0, {-1, static_cast<double>(spans) - 1, "(span index)"});
-    b.spec.lock_s = in.number(t, k, "lock_s", b.spec.lock_s, kFireTime);
-    const toml::table& pt = in.table(t, k, "pretensioner");
-    const std::string ptk = k + ".pretensioner";
-    in.check_keys(pt, ptk, {"enabled", "fire_s", "pull_in_m", "duration_s", "force_cap_N"});
-    engine::Pretensioner& pre = b.spec.pretensioner;
-    pre.enabled = in.boolean(pt, ptk, "enabled", pre.enabled);
-    pre.fire_s = in.number(pt, ptk, "fire_s", pre.fire_s, kFireTime);
-    pre.pull_in_m = in.number(pt, ptk, "pull_in_m", pre.pull_in_m, kPullIn);
-    pre.duration_s = in.number(pt, ptk, "duration_s", pre.duration_s, kRampTime);
-    pre.force_cap_N = in.number(pt, ptk, "force_cap_N", pre.force_cap_N, kBeltForce);
-    const toml::table& lt = in.table(t, k, "load_limiter");
-    const std::string ltk = k + ".load_limiter";
-    in.check_keys(lt, ltk, {"enabled", "force_N"});
-    b.spec.load_limiter.enabled = in.boolean(lt, ltk, "enabled", b.spec.load_limiter.enabled);
-    b.spec.load_limiter.force_N =
-        in.number(lt, ltk, "force_N", b.spec.load_limiter.force_N, kBeltForce);
-    if ((pre.enabled || b.spec.load_limiter.enabled) && b.spec.retractor_span < 0)
-      in.error(t.get("retractor_span"), k + ".retractor_span",
-               "-1 (no retractor) but a pretensioner or load limiter is enabled (allowed: the "
-               "index of the retractor's span)");
-    // Slack is webbing the retractor has not taken up: without one it would be ignored.
-    if (b.spec.slack_m > 0 && b.spec.retractor_span < 0)
-      in.error(t.get("slack_m"), k + ".slack_m",
-               number_text(b.spec.slack_m) +
-                   " m of slack on a belt without a retractor span, where nothing takes it up "
-                   "(allowed: 0 with retractor_span = -1, or the index of the retractor's span)");
-    out.push_back(b);
   }
 }
 

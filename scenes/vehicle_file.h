@@ -1,4 +1,4 @@
-// The vehicle sections of a scene file: [pulse], [settle], [[surface]] and [[belt]].
+// The vehicle sections of a scene file: [pulse], [settle], [[surface]] and [[mesh]].
 #pragma once
 
 #include <toml++/toml.h>
@@ -21,9 +21,6 @@ void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out);
 // Reads the [[surface]] array of tables (absent: no surfaces).
 void read_surfaces(TomlReader& in, const toml::node* array, Scene& out);
 
-// Reads the [[belt]] array of tables (absent: no belts).
-void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpec>& out);
-
 // Reads the [[mesh]] array of tables (absent: no meshes); files are resolved against the scene.
 void read_meshes(TomlReader& in, const toml::node* array, const std::string& scene_file,
                  const std::vector<SurfaceSpec>& surfaces, std::vector<MeshSpec>& out);
@@ -39,8 +36,5 @@ engine::ContactSurface contact_surface(const SurfaceSpec& s);
 // Returns a surface of the scene where the run has it: the seat's cushion and back
 // (occupant.seat_cushion, occupant.seat_back) moved along x by occupant.seat_track_m.
 SurfaceSpec surface_on_track(const Scene& scene, const SurfaceSpec& s);
-
-// Returns the names of the belt landmarks a [[belt]] `through` entry may use.
-const std::vector<std::string>& belt_landmark_names();
 
 }  // namespace occsim::scenes

@@ -76,13 +76,18 @@ occsim_test_suite(engine_tests
   engine/joint_loads_test.cpp
   engine/maneuver_test.cpp
   engine/objective_rating_test.cpp
-  engine/restraint_test.cpp
   engine/single_joint_test.cpp
   engine/smith_kane_test.cpp
   engine/so3_test.cpp
   engine/world_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE occsim_engine occsim_scenes)
+
+occsim_test_suite(restraints_tests
+  restraints/belt_test.cpp
+  restraints/thorax_test.cpp
+)
+target_link_libraries(restraints_tests PRIVATE occsim_restraints)
 
 occsim_test_suite(render_tests
   render/fxaa_test.cpp

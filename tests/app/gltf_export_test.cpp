@@ -99,7 +99,7 @@ Eigen::Vector3f base_colour(const aiNode& node) {
   return {c.r, c.g, c.b};
 }
 
-Eigen::Vector3d belt_point_W(const engine::BeltPoint& p, const engine::PoseFrame& pose) {
+Eigen::Vector3d belt_point_W(const restraints::BeltPoint& p, const engine::PoseFrame& pose) {
   return p.link < 0 ? p.p_m : Eigen::Vector3d(pose.p_WScm_m[p.link] + pose.q_WS[p.link] * p.p_m);
 }
 
@@ -124,7 +124,7 @@ TEST_CASE("a run's glb holds its segments, drawn interior faces and webbing, in 
   CHECK(base_colour(*nodes.at("seat_cushion_0")) != base_colour(*nodes.at("dashboard_0")));
   // One node per span of every belt, in the webbing's colour, seen from both sides.
   std::size_t spans = 0;
-  for (const engine::BeltSpec& b : scenes::belt_specs(r.scene, r.model, r.articulation))
+  for (const restraints::BeltSpec& b : scenes::belt_specs(r.scene, r.model, r.articulation))
     for (const std::string& span : b.span_names) {
       REQUIRE_MESSAGE(nodes.count("webbing_" + span) == 1, span);
       const aiNode& node = *nodes.at("webbing_" + span);
@@ -135,7 +135,7 @@ TEST_CASE("a run's glb holds its segments, drawn interior faces and webbing, in 
       CHECK(two_sided == 1);
       ++spans;
     }
-  CHECK(spans == 6);  // frontal_belted: shoulder and lap belt, 3 spans each
+  CHECK(spans == 8);  // frontal_belted: one webbing, retractor to anchor, of 8 spans
   CHECK(imported().mNumMeshes == nodes.size());
 }
 
@@ -174,7 +174,7 @@ TEST_CASE("segment keys are the recorded poses at the recorded times") {
 
 TEST_CASE("each webbing span's keys stretch its unit ribbon between the belt's two points") {
   const Recorded& r = recorded();
-  for (const engine::BeltSpec& b : scenes::belt_specs(r.scene, r.model, r.articulation))
+  for (const restraints::BeltSpec& b : scenes::belt_specs(r.scene, r.model, r.articulation))
     for (std::size_t s = 0; s < b.span_names.size(); ++s) {
       const aiNodeAnim& c = channel_of("webbing_" + b.span_names[s]);
       REQUIRE(c.mNumScalingKeys == r.poses.size());

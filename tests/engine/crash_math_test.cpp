@@ -162,5 +162,19 @@ TEST_CASE("Nij adds the neck force and moment over their Hybrid III intercepts p
   CHECK(nij({-c.compression_N / 4}, {-c.extension_Nm / 2}, c) == doctest::Approx(0.75));
 }
 
+TEST_CASE("the viscous criterion of a sinusoidal chest deflection matches its closed form") {
+  // D = D0 sin(w t) over a half period: V C = D0^2 w sin(w t) cos(w t) / depth, largest at
+  // w t = pi / 4 with D0^2 w / (2 depth). Central differences at 10 kHz over a 40 ms period
+  // err by (w T)^2 / 6 = 4e-5 relative.
+  const double T = 1e-4, D0 = 0.05, depth = 0.23, w = 2 * M_PI / 0.04;
+  std::vector<double> d, c;
+  for (int i = 0; i * T <= 0.02; ++i) {
+    d.push_back(D0 * std::sin(w * i * T));
+    c.push_back(d.back() / depth);
+  }
+  CHECK(viscous_criterion_mps(d, c, T) ==
+        doctest::Approx(D0 * D0 * w / (2 * depth)).epsilon(1e-3));
+}
+
 }  // namespace
 }  // namespace occsim::engine

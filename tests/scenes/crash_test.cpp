@@ -16,10 +16,12 @@ namespace occsim {
 namespace {
 
 // FNV-1a of frontal_belted's channels.csv in the Release build with g++ 12 (see the test); other
-// configurations (clang, sanitizers, no optimization) only print theirs. Last moved when the
-// scene's settling came to end on its energy threshold (0.005 J at 1.08 s) instead of its time
-// cap (0.6 s, 0.085 J): a settled start, HIC15 164.9 instead of 155.7, Nij 0.59 instead of 0.73.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xd66f7b5f677ad5b9ull;
+// configurations (clang, sanitizers, no optimization) only print theirs. Last moved when the belt
+// became one sliding webbing (restraints/belt.h: retractor, D-ring, sternum with a compliant
+// chest, buckle tongue, lap; an emergency-locking retractor): HIC15 298.6 instead of 164.9, Nij
+// 0.99 instead of 0.59, shoulder belt at the D-ring 6.1 kN instead of 4.5 kN, new payout, slid
+// and chest channels.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x1dcf9cf6eefda758ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
@@ -126,20 +128,56 @@ TEST_CASE("the belted 56 km/h passenger's criteria lie where frontal crash tests
   // 0.6 m to the dashboard.
   CHECK(s.at("head_excursion_x_mm") > 250);
   CHECK(s.at("head_excursion_x_mm") < 600);
-  // The load limiter caps the D-ring side at 4.5 kN (CFC 60 filtering rounds the plateau), and
-  // no belt span ever pushes.
+  // The load limiter holds the retractor's span at 4.5 kN. Beyond the D-ring the shoulder belt
+  // can carry more by the ring's friction, at most exp(mu_static pi) = 1.60 times (the capstan
+  // bound for the largest wrap, mu_static 0.15), and no belt span ever pushes.
   test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml");
+  const std::vector<double> spool =
+      run.result.channels.column_values("belt_retractor_unfiltered_N");
+  CHECK(*std::max_element(spool.begin(), spool.end()) <= 4500 + 1e-6);
   const std::vector<double> upper =
       run.result.channels.column_values("belt_shoulder_upper_unfiltered_N");
-  CHECK(*std::max_element(upper.begin(), upper.end()) <= 4500 + 1e-9);
+  CHECK(*std::max_element(upper.begin(), upper.end()) <= 4500 * std::exp(0.15 * M_PI));
   for (const std::string& name : run.result.channels.names)
-    if (name.rfind("belt_", 0) == 0) {
+    if (name.rfind("belt_", 0) == 0 && name.size() > 2 &&
+        name.compare(name.size() - 2, 2, "_N") == 0) {
       const std::vector<double> f = run.result.channels.column_values(name);
       CHECK(*std::min_element(f.begin(), f.end()) >= 0);
     }
-  CHECK(s.at("shoulder_belt_upper_peak_kN") < 4.6);
   CHECK(s.at("shoulder_belt_upper_peak_kN") > 3.0);
   CHECK(s.at("lap_belt_peak_kN") > 2.0);
+}
+
+TEST_CASE("frontal_belted's webbing slides through the D-ring and the buckle tongue") {
+  test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml");
+  const engine::Channels& c = run.result.channels;
+  const auto extreme = [&](const std::string& name, bool highest) {
+    const std::vector<double> v = c.column_values(name);
+    REQUIRE_MESSAGE(!v.empty(), name);
+    return highest ? *std::max_element(v.begin(), v.end()) : *std::min_element(v.begin(), v.end());
+  };
+  // The pretensioner pulls webbing into the retractor (its 80 mm less what the 2.5 kN cap
+  // stops), then the load limiter pays more out than was pulled in.
+  const double pulled_in_mm = -extreme("belt_belt_payout_mm", false);
+  MESSAGE("pulled in " << pulled_in_mm << " mm, paid out up to "
+                       << extreme("belt_belt_payout_mm", true) << " mm");
+  CHECK(pulled_in_mm > 10);
+  CHECK(pulled_in_mm < 80);
+  CHECK(extreme("belt_belt_payout_mm", true) > 0);
+  // The torso loads the shoulder belt: the webbing the spool yields comes through the D-ring
+  // toward the body.
+  const double d_ring_mm = extreme("belt_belt_slid_d_ring_mm", true);
+  const double tongue_mm = extreme("belt_belt_slid_buckle_mm", true);
+  MESSAGE("slid through the D-ring " << d_ring_mm << " mm, the tongue " << tongue_mm << " mm");
+  CHECK(d_ring_mm > 20);
+  // The pelvis loads the lap belt while the torso is still held: the tongue lets webbing pass
+  // from the shoulder belt into the lap belt.
+  CHECK(tongue_mm > 5);
+  // The chest under the belt deflects, by less than a dummy limit.
+  const double chest_mm = extreme("chest_deflection_unfiltered_mm", true);
+  MESSAGE("chest deflection " << chest_mm << " mm");
+  CHECK(chest_mm > 10);
+  CHECK(chest_mm < 63);  // FMVSS 208 (Hybrid III) limit: a limited belt stays well below it
 }
 
 TEST_CASE("without belts the head travels much further and stops against the interior") {
@@ -172,7 +210,8 @@ TEST_CASE("every criterion of the belted passenger grows with impact speed from 
         frontal("scenes/frontal_belted.toml", {std::string("pulse.speed_kmh=") + speed}));
   for (const char* k :
        {"hic15", "head_peak_g", "chest_3ms_g", "pelvis_peak_g", "head_excursion_x_mm",
-        "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN", "neck_tension_peak_N", "nij"}) {
+        "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN", "neck_tension_peak_N", "nij",
+        "chest_deflection_max_mm", "viscous_criterion_max_mps"}) {
     const std::string key(k);
     CAPTURE(key);
     MESSAGE(key << ": " << runs[0].at(k) << ", " << runs[1].at(k) << ", " << runs[2].at(k));

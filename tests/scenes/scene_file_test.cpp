@@ -224,9 +224,10 @@ TEST_CASE(
   std::string list;
   for (const std::string& k : free_text) {
     list += " " + k;
-    // Only names (of the scene, its belts, surfaces nothing refers to) and the description are
-    // free text.
-    const bool name = k.size() > 5 && k.compare(k.size() - 5, 5, ".name") == 0;
+    // Only names (of the scene, its belts and their rings, surfaces nothing refers to) and the
+    // description are free text.
+    const bool name = (k.size() > 5 && k.compare(k.size() - 5, 5, ".name") == 0) ||
+                      (k.size() > 5 && k.compare(k.size() - 5, 5, ".ring") == 0);
     CHECK_MESSAGE((name || k == "scene.description"), k << " accepts any word");
   }
   MESSAGE(strings << " string keys; free text:" << list);

@@ -1,0 +1,10 @@
+# restraints/: belts (sliding webbing, retractors, pretensioners, load limiters) and the chest
+# they load, as force elements on the engine's body state.
+add_library(occsim_restraints
+  belt.cpp
+  retractor.cpp
+  thorax.cpp
+  webbing_material.cpp
+)
+target_include_directories(occsim_restraints PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(occsim_restraints PUBLIC occsim_engine Eigen3::Eigen PRIVATE occsim_warnings)

@@ -1,0 +1,151 @@
+// Seat belts as one continuous webbing (Huston 15.7; MADYMO's and LS-DYNA's slip-ring belts): a
+// belt runs from its first end (a retractor, restraints/retractor.h, or an anchor) through
+// points to its last end (an anchor). A point is a ring fixed in the vehicle (D-ring, buckle
+// tongue) or a point on a body segment (shoulder, sternum, pelvis). Each span between two points
+// carries the tension of its stretch over its free (unstretched) length u:
+//   T = T_e(l / u - 1) + c dl/dt while T_e > 0, else 0   (restraints/webbing_material.h;
+//   damping only in tension, so a belt never pushes).
+// The webbing is massless and slides through a point whose two tensions would break the capstan
+// law T_tight <= T_slack exp(mu beta), beta the wrap angle between the spans, mu the point's
+// static friction while it sticks and its dynamic friction while it slides; where it slides the
+// law holds with equality. The webbing's free length is conserved except where the retractor
+// reels, pulls in or yields it. Each step solves this exactly (to 1e-9 of the tensions) by active
+// sets: given which points stick and which slide (and which way), the spans between sticking
+// points share one tension scaled by the sliding points' ratios, found from their total free
+// length; points whose slide runs backward stick, sticking points whose ratio is broken slide,
+// until both hold. The sternum point sinks into the chest (restraints/thorax.h) until the belt's
+// push balances the thorax, an outer root on the deflection. Forces act at the body points along
+// the spans, with their moments about the segments' centres of mass; nothing acts before t = 0,
+// when the belt is snugged.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/force_element.h"
+#include "engine/pulse.h"
+#include "restraints/retractor.h"
+#include "restraints/thorax.h"
+#include "restraints/webbing_material.h"
+
+namespace occsim::restraints {
+
+struct BeltPoint {
+  int link = -1;        // link carrying the point; -1 for a point fixed in the vehicle
+  Eigen::Vector3d p_m;  // vehicle: in W; body point: in the segment frame
+  std::string name;     // for channels (the ring's or landmark's name)
+  bool slides = false;  // interior points: webbing passes through with friction
+  double friction_static = 0;
+  double friction_dynamic = 0;
+  // The sternum point: sinks by the chest deflection along sink_S (a unit vector, segment frame).
+  bool chest = false;
+  Eigen::Vector3d sink_S = -Eigen::Vector3d::UnitX();
+};
+
+// A buckle pretensioner: from fire_s it draws the ring `point` (the buckle tongue's, an index into
+// the belt's points) along direction_W (unit) by up to pull_in_m, linearly over duration_s, and
+// stops once the two spans at the ring together carry force_cap_N (judged on the last step).
+struct BucklePretensioner {
+  bool enabled = false;
+  std::size_t point = 0;
+  Eigen::Vector3d direction_W{0, 0, 1};  // down (SAE z) by default
+  double fire_s = 0.01;
+  double pull_in_m = 0.06;
+  double duration_s = 0.008;
+  double force_cap_N = 4000;
+};
+
+struct BeltSpec {
+  std::string name;                     // "shoulder", "lap", "three_point", ...
+  std::vector<BeltPoint> points;        // first end, points..., last end
+  std::vector<std::string> span_names;  // one per span: channel belt_<span>_N
+  WebbingMaterial material;
+  double damping_Ns_per_m = 200;  // on each span's rate of stretch, in tension only
+  double slack_m = 0;             // extra webbing in the first span at t = 0 (with a retractor)
+  RetractorSpec retractor;        // at the first end when enabled
+  Pretensioner pretensioner;      // in the retractor
+  LoadLimiter load_limiter;       // in the retractor
+  BucklePretensioner buckle_pretensioner;
+};
+
+class Belts : public engine::ForceElement {
+ public:
+  // The belts; `pulse` (may be null: no vehicle deceleration) for emergency-locking retractors;
+  // the thorax law for the belts' chest points (at most one point in all belts is one).
+  Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, ThoraxSpec thorax);
+  // Adds the span forces at the body points (nothing before t = 0).
+  void add_loads(const engine::BodyState& state, engine::Loads& loads) override;
+  // Channels: belt_<span>_unfiltered_N (tension of every span; crash_report adds the CFC 60
+  // belt_<span>_N), belt_<belt>_payout_mm (webbing off the retractor, - pulled in),
+  // belt_<belt>_buckle_stroke_mm (with a buckle pretensioner),
+  // belt_<belt>_slid_<point>_mm (free length slid through each sliding point toward the last
+  // end) and, with a chest point, chest_deflection_unfiltered_mm and
+  // chest_compression_unfiltered (deflection over chest depth; crash_report adds them at CFC 180).
+  std::vector<std::string> channel_names() const override;
+  void channel_values(std::vector<double>& out) const override;
+  // Returns the tension (N) of span s of belt b in the last add_loads.
+  double tension_N(std::size_t b, std::size_t s) const { return belts_[b].tension_N[s]; }
+  // Returns the free length (m) slid through point k of belt b toward the last end so far.
+  double slid_m(std::size_t b, std::size_t k) const { return belts_[b].slid_m[k]; }
+  // Returns the webbing paid out (m, - pulled in) by belt b's retractor (0 without one).
+  double payout_m(std::size_t b) const;
+  // Returns the webbing's free length (m) of belt b, all spans together.
+  double free_length_m(std::size_t b) const;
+  // Returns the buckle pretensioner's stroke (m) of belt b so far.
+  double buckle_stroke_m(std::size_t b) const { return belts_[b].buckle_stroke_m; }
+  // Returns the chest deflection (m) at the end of the last add_loads.
+  double chest_deflection_m() const { return thorax_.deflection_m(); }
+  // Returns the active-set passes the last add_loads took (all belts, all chest trials).
+  int passes() const { return passes_; }
+
+ private:
+  enum class Slip : signed char {
+    backward = -1,
+    stick = 0,
+    forward = 1
+  };  // forward: to the last end
+  // Where the belt's points are this step (W).
+  struct Geometry {
+    std::vector<Eigen::Vector3d> p_W, v_W, r_W;      // per point: position, velocity, from the CoM
+    std::vector<double> l_m;                         // per span: length
+    std::vector<Eigen::Vector3d> e_W;                // per span: unit vector from its first point
+    int chest = -1;                                  // the chest point's index, if any
+    Eigen::Vector3d chest_cm_W, chest_r0_W, sink_W;  // its segment's CoM, undeflected offset, sink
+    // Updates span i's length and direction from its points.
+    void update_span(std::size_t i);
+    // Puts the chest point at deflection d (m) and updates its two spans.
+    void deflect(double d);
+  };
+  // A belt's state after a step: what solve() finds and add_loads() keeps.
+  struct Solution {
+    std::vector<double> free_m, elastic_N, through_m;  // per span, span, point
+    std::vector<Slip> slip;                            // per point
+    Retractor::State spool;
+  };
+  struct Live {
+    BeltSpec spec;
+    std::optional<Retractor> retractor;     // the law; its state is in `at`
+    Solution at;                            // as of the last step
+    std::vector<double> tension_N, slid_m;  // per span, per point
+    double buckle_stroke_m = 0;             // the buckle pretensioner's so far
+    Geometry g;                             // scratch
+    Solution trial;                         // scratch
+    std::vector<double> ratio, scale;       // scratch: per point, per span
+  };
+  // Finds belt b's balance of spool and sliding on its geometry at t, from its last step, in
+  // belt.trial.
+  void solve(Live& belt, double t_s);
+  // Returns the span tensions (N) of belt.trial, with damping (dt: the step).
+  void span_tensions(const Live& belt, double dt_s, std::vector<double>& out) const;
+  std::vector<Live> belts_;
+  const engine::Pulse* pulse_;
+  Thorax thorax_;
+  bool has_chest_ = false;
+  bool started_ = false;
+  double last_time_s_ = 0;
+  int passes_ = 0;
+};
+
+}  // namespace occsim::restraints

@@ -1,0 +1,47 @@
+// The chest under a belt: the belt's sternum point is massless and sinks into the upper torso by
+// the deflection d (m) along the chest's depth axis until the thorax's resistance balances the
+// belt's push on it:
+//   loading (d at its largest so far):  F = K(d) + c dd/dt,  K through the loading table;
+//   unloading (d below that largest, d_max):
+//     F = max(0, K(d_max) - s (d_max - d)) + c dd/dt,  s = unloading_ratio K(d_max) / d_max,
+//   so a ratio r dissipates 1 - 1/r of a linear loading's work (r = 3: 67 %); F >= 0 always.
+// The loading table is calibrated to the PMHS table-top diagonal-belt tests of Kent, Lessley and
+// Sherwood 2004 (0.7-2.4 kN at 19-58 mm), not to the stiffer Hybrid III (docs/restraints.md).
+// The viscous criterion uses C = d / depth_m (Lau & Viano: VC = max V(t) C(t)).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+namespace occsim::restraints {
+
+struct ThoraxSpec {
+  bool enabled = true;
+  std::vector<double> deflection_m{0.02, 0.04, 0.06};  // loading table, increasing
+  std::vector<double> force_N{750, 1550, 2450};
+  double unloading_ratio = 3;     // unloading slope over the loading secant at d_max, >= 1
+  double damping_Ns_per_m = 300;  // c, on the rate of deflection
+  double depth_m = 0.2;           // the chest's depth (set from the body's upper torso)
+};
+
+class Thorax {
+ public:
+  explicit Thorax(ThoraxSpec spec) : spec_(std::move(spec)) {}
+  // Returns the resisting force (N) at deflection d (m) reached from the last accepted
+  // deflection over dt (s; 0: no rate term).
+  double force_N(double deflection_m, double dt_s) const;
+  // Accepts deflection d (m) as the state at the end of a step.
+  void accept(double deflection_m);
+  // Returns the last accepted deflection (m).
+  double deflection_m() const { return d_; }
+  const ThoraxSpec& spec() const { return spec_; }
+
+ private:
+  // Returns K(d) through the loading table (linear from 0 and past the last point).
+  double loading_N(double d) const;
+  ThoraxSpec spec_;
+  double d_ = 0;      // last accepted deflection
+  double d_max_ = 0;  // largest so far
+};
+
+}  // namespace occsim::restraints

@@ -1,0 +1,28 @@
+// The restraint sections of a scene file: [[belt]] (webbing, route through rings and body points,
+// retractor, pretensioner, load limiter) and [chest] (the thorax under the belts).
+#pragma once
+
+#include <toml++/toml.h>
+
+#include <string>
+#include <vector>
+
+#include "scenes/scene.h"
+#include "scenes/toml_reader.h"
+
+namespace occsim::scenes {
+
+// Reads the [[belt]] array of tables (absent: no belts).
+void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpec>& out);
+
+// Reads [chest] (absent: the defaults of restraints/thorax.h).
+void read_chest(TomlReader& in, const toml::table& t, restraints::ThoraxSpec& out);
+
+// Returns the names of the belt landmarks a [[belt]] `through` entry may use.
+const std::vector<std::string>& belt_landmark_names();
+
+// Returns the name a route point gives its channels: the ring's, the landmark's, or
+// <segment>_<index> for a point given in a segment's frame.
+std::string route_point_name(const BeltRoutePoint& p, std::size_t index);
+
+}  // namespace occsim::scenes
