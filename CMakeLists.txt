@@ -64,6 +64,8 @@ endif()
 
 add_subdirectory(io)
 add_subdirectory(body)
+add_subdirectory(channels)
+add_subdirectory(post)
 add_subdirectory(engine)
 add_subdirectory(restraints)
 add_subdirectory(scenes)

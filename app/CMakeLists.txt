@@ -37,7 +37,7 @@ add_library(occsim_app
   subject_loader.cpp
 )
 target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(occsim_app PUBLIC occsim_io occsim_scenes occsim_body occsim_render
+target_link_libraries(occsim_app PUBLIC occsim_io occsim_scenes occsim_body occsim_post occsim_render
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json occsim_warnings)
 
 # The readers of states.csv, sweep.plan and channels.csv, and the ISO-MME writer, are code the

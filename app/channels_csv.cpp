@@ -14,7 +14,7 @@ constexpr std::size_t kPieceBytes = 256 * 1024;
 
 }  // namespace
 
-ChannelsCsvPieces::ChannelsCsvPieces(const engine::Channels& channels)
+ChannelsCsvPieces::ChannelsCsvPieces(const Channels& channels)
     : channels_(channels),
       rows_per_piece_(std::max<std::size_t>(
           1, kPieceBytes / ((kMaxNumberChars + 1) * std::max<std::size_t>(1, columns())))) {
@@ -41,16 +41,15 @@ std::string_view ChannelsCsvPieces::next() {
   return {start, static_cast<std::size_t>(p - start)};
 }
 
-std::string channels_csv(const engine::Channels& channels) {
+std::string channels_csv(const Channels& channels) {
   std::string text;
   ChannelsCsvPieces pieces(channels);
-  for (std::string_view piece = pieces.next(); !piece.empty(); piece = pieces.next())
-    text += piece;
+  for (std::string_view piece = pieces.next(); !piece.empty(); piece = pieces.next()) text += piece;
   return text;
 }
 
-engine::Channels read_channels_csv(const std::string& text, const std::string& source) {
-  engine::Channels c;
+Channels read_channels_csv(const std::string& text, const std::string& source) {
+  Channels c;
   std::size_t start = 0;
   int line = 0;
   const auto fail = [&](const std::string& key, const std::string& problem) {

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "engine/channels.h"
+#include "channels/channels.h"
 
 namespace occsim::app {
 
@@ -14,14 +14,14 @@ namespace occsim::app {
 class ChannelsCsvPieces {
  public:
   // Keeps a reference to `channels`, which must outlive it.
-  explicit ChannelsCsvPieces(const engine::Channels& channels);
+  explicit ChannelsCsvPieces(const Channels& channels);
   // Returns the next piece, empty after the last; valid until the next call.
   std::string_view next();
 
  private:
   std::size_t columns() const { return channels_.names.size(); }
 
-  const engine::Channels& channels_;
+  const Channels& channels_;
   std::size_t rows_per_piece_;
   std::size_t next_row_ = 0;
   bool header_given_ = false;
@@ -30,12 +30,12 @@ class ChannelsCsvPieces {
 };
 
 // Returns the whole text.
-std::string channels_csv(const engine::Channels& channels);
+std::string channels_csv(const Channels& channels);
 
 // Returns the channels of a channels.csv text (as occsim run writes it: a header of names, then
 // rows of numbers, all of one width; CR LF ends, blank lines and # comment lines are skipped, as
 // tables from elsewhere have them); `source` names it in errors. Throws scenes::InputError
 // "SOURCE:LINE: column: problem" for anything else.
-engine::Channels read_channels_csv(const std::string& text, const std::string& source);
+Channels read_channels_csv(const std::string& text, const std::string& source);
 
 }  // namespace occsim::app

@@ -9,8 +9,8 @@
 #include "app/channels_csv.h"
 #include "app/exit_codes.h"
 #include "app/plot.h"
-#include "engine/objective_rating.h"
 #include "io/output_file.h"
+#include "post/objective_rating.h"
 #include "scenes/input_error.h"
 #include "scenes/isomme_reader.h"
 #include "scenes/text_file.h"
@@ -25,7 +25,7 @@ struct Curve {
   std::vector<double> y;
 };
 
-std::map<std::string, Curve> curves_of(const engine::Channels& c) {
+std::map<std::string, Curve> curves_of(const Channels& c) {
   std::map<std::string, Curve> curves;
   const std::vector<double> t = c.column_values("time_s");
   for (const std::string& name : c.names)
@@ -41,8 +41,7 @@ std::map<std::string, Curve> read_reference(const std::string& path) {
     throw scenes::InputError({{path, 0, "reference",
                                "is missing (allowed: a CSV with time_s, or an ISO-MME data set)"}});
   if (!is_isomme(path)) {
-    const engine::Channels c =
-        read_channels_csv(scenes::read_input_file(path, "a reference CSV"), path);
+    const Channels c = read_channels_csv(scenes::read_input_file(path, "a reference CSV"), path);
     if (c.names.front() != "time_s")
       throw scenes::InputError(
           {{path, 1, "header", "\"" + c.names.front() + "\" comes first (allowed: time_s first)"}});
@@ -117,7 +116,7 @@ int compare_run(const CompareOptions& o, std::ostream& out, std::ostream& err) {
       channels_path));
   const std::map<std::string, Curve> reference = read_reference(o.reference);
   const std::vector<Pair> pairs = pairs_of(o, run, reference);
-  const engine::RatingConstants k;
+  const post::RatingConstants k;
   std::string table =
       "channel,reference,start_s,end_s,samples,shift_ms,corridor,phase,magnitude,slope,rating,"
       "grade,inner_corridor,outer_corridor\n";
@@ -140,12 +139,12 @@ int compare_run(const CompareOptions& o, std::ostream& out, std::ostream& err) {
           {{o.reference, 0, p.reference,
             "overlaps the run's " + p.name + " in " + std::to_string(t.size()) +
                 " samples (allowed: 3 or more, the same time axis)"}});
-    const std::vector<double> ref = engine::resampled(r.t_s, r.y, t);
+    const std::vector<double> ref = post::resampled(r.t_s, r.y, t);
     if (std::any_of(ref.begin(), ref.end(), [](double v) { return std::isnan(v); }))
       throw scenes::InputError({{o.reference, 0, p.reference,
                                  "has NOVALUE samples in the interval (allowed: a channel "
                                  "without dropouts)"}});
-    const engine::Rating rating = engine::objective_rating(sim, ref, k);
+    const post::Rating rating = post::objective_rating(sim, ref, k);
     double ref_max = 0;
     for (double v : ref) ref_max = std::max(ref_max, std::abs(v));
     const double shift_ms =

@@ -1,5 +1,5 @@
 // occsim compare RUN_DIR REFERENCE: rates a run's channels against a test's records with the
-// ISO/TS 18571 objective rating (engine/objective_rating.h). The reference is a CSV (time_s,
+// ISO/TS 18571 objective rating (post/objective_rating.h). The reference is a CSV (time_s,
 // then channels, units in the names; # comments) or an ISO-MME data set (its folder or .mme,
 // channels named by their code or their "Name of the channel"). Each pair is rated over the
 // interval both cover, on the run's instants, the reference interpolated linearly onto them.

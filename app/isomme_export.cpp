@@ -51,16 +51,15 @@ const Coded kChannels[] = {
     {"lumbar_my_Nm", "lumbar_my_unfiltered_Nm", "LUSP0000", "", "MO", 'Y', 'B', "Nm"},
     {"r_femur_fz_N", "r_femur_fz_unfiltered_N", "FEMRRI00", "", "FO", 'Z', 'B', "N"},
     {"l_femur_fz_N", "l_femur_fz_unfiltered_N", "FEMRLE00", "", "FO", 'Z', 'B', "N"},
-    {"belt_shoulder_upper_N", "belt_shoulder_upper_unfiltered_N", "SEBE0000", "B3", "FO", '0',
-     'D', "N"},
-    {"belt_shoulder_lower_N", "belt_shoulder_lower_unfiltered_N", "SEBE0000", "B4", "FO", '0',
-     'D', "N"},
-    {"belt_lap_inboard_N", "belt_lap_inboard_unfiltered_N", "SEBE0000", "B5", "FO", '0', 'D',
+    {"belt_shoulder_upper_N", "belt_shoulder_upper_unfiltered_N", "SEBE0000", "B3", "FO", '0', 'D',
      "N"},
+    {"belt_shoulder_lower_N", "belt_shoulder_lower_unfiltered_N", "SEBE0000", "B4", "FO", '0', 'D',
+     "N"},
+    {"belt_lap_inboard_N", "belt_lap_inboard_unfiltered_N", "SEBE0000", "B5", "FO", '0', 'D', "N"},
     {"belt_lap_outboard_N", "belt_lap_outboard_unfiltered_N", "SEBE0000", "B6", "FO", '0', 'D',
      "N"},
-    {"belt_shoulder_chest_N", "belt_shoulder_chest_unfiltered_N", "SEBE0000", "00", "FO", '0',
-     'D', "N"},
+    {"belt_shoulder_chest_N", "belt_shoulder_chest_unfiltered_N", "SEBE0000", "00", "FO", '0', 'D',
+     "N"},
     {"belt_lap_front_N", "belt_lap_front_unfiltered_N", "SEBE0000", "00", "FO", '0', 'D', "N"},
 };
 
@@ -74,13 +73,13 @@ struct Criterion {
 };
 
 const Criterion kCriteria[] = {
-    {"hic15", "HICR0015", "AC", 'R', "1"},       {"hic36", "HICR0036", "AC", 'R', "1"},
-    {"head_3ms_g", "HEAD003C", "AC", 'R', "g"},  {"chest_3ms_g", "CHST003C", "AC", 'R', "g"},
+    {"hic15", "HICR0015", "AC", 'R', "1"},      {"hic36", "HICR0036", "AC", 'R', "1"},
+    {"head_3ms_g", "HEAD003C", "AC", 'R', "g"}, {"chest_3ms_g", "CHST003C", "AC", 'R', "g"},
     {"nij", "NIJC0000", "00", '0', "1"},
 };
 
 char position_code(const std::string& seat) {
-  const char* const seats[] = {"undefined", "front_left", "front_middle", "front_right",
+  const char* const seats[] = {"undefined", "front_left",  "front_middle", "front_right",
                                "rear_left", "rear_middle", "rear_right"};
   for (int i = 0; i < 7; ++i)
     if (seat == seats[i]) return static_cast<char>('0' + i);
@@ -90,19 +89,24 @@ char position_code(const std::string& seat) {
 // Returns a time as the shortest text that reads back as the same double.
 std::string exact(double value) {
   char buffer[32];
-  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value,
-                                           std::chars_format::scientific)
-                                 .ptr);
+  return std::string(
+      buffer,
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific).ptr);
 }
 
 // Returns the J211 -3 dB frequency of a CFC in Hz as text.
 std::string cut_off_hz(char filter_class) {
   switch (filter_class) {
-    case 'A': return "1650";
-    case 'B': return "1000";
-    case 'C': return "300";
-    case 'D': return "100";
-    default: return kNoValue;
+    case 'A':
+      return "1650";
+    case 'B':
+      return "1000";
+    case 'C':
+      return "300";
+    case 'D':
+      return "100";
+    default:
+      return kNoValue;
   }
 }
 
@@ -171,8 +175,8 @@ std::string isomme_test_number(const scenes::Scene& scene) {
   return t.empty() ? "occsim" : t;
 }
 
-isomme::DataSet isomme_data_set(const scenes::Scene& scene, const engine::Channels& channels,
-                                const std::vector<engine::SummaryValue>& summary) {
+isomme::DataSet isomme_data_set(const scenes::Scene& scene, const Channels& channels,
+                                const std::vector<SummaryValue>& summary) {
   isomme::DataSet set;
   set.test_number = isomme_test_number(scene);
   const engine::Pulse pulse(scene.pulse.spec);
@@ -220,11 +224,10 @@ isomme::DataSet isomme_data_set(const scenes::Scene& scene, const engine::Channe
     }
   }
   for (const Criterion& c : kCriteria)
-    for (const engine::SummaryValue& s : summary)
+    for (const SummaryValue& s : summary)
       if (s.name == c.key && s.value)
         set.channels.push_back(channel(code_of(c.location, "", c.dimension, c.direction, 'X'),
-                                       c.key, c.unit, "calculation", 0, std::nullopt,
-                                       {*s.value}));
+                                       c.key, c.unit, "calculation", 0, std::nullopt, {*s.value}));
   return set;
 }
 

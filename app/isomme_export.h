@@ -19,17 +19,16 @@
 #include <string>
 #include <vector>
 
-#include "engine/channels.h"
-#include "engine/summary_value.h"
+#include "channels/channels.h"
+#include "channels/summary_value.h"
 #include "scenes/isomme_data_set.h"
 #include "scenes/scene.h"
 
 namespace occsim::app {
 
 // Returns the data set of a run of `scene` with its crash channels and summary values.
-scenes::isomme::DataSet isomme_data_set(const scenes::Scene& scene,
-                                        const engine::Channels& channels,
-                                        const std::vector<engine::SummaryValue>& summary);
+scenes::isomme::DataSet isomme_data_set(const scenes::Scene& scene, const Channels& channels,
+                                        const std::vector<SummaryValue>& summary);
 
 // Returns the data set's test number: the scene's name, letters, digits, - and _ only.
 std::string isomme_test_number(const scenes::Scene& scene);

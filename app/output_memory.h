@@ -1,7 +1,7 @@
 // The memory a run's outputs take, estimated before the run starts, so that a scene whose
 // channels would not fit is refused up front instead of running for hours into std::bad_alloc.
 //
-// A run holds every sample in memory until it ends (engine::Channels, row-major doubles), then
+// A run holds every sample in memory until it ends (Channels, row-major doubles), then
 // builds channels.csv as text. Per channel value that is 8 bytes recorded, 8 more while the crash
 // group's filtered columns are appended (Channels::add_columns rebuilds the table once),
 // kCsvBytesPerValue of text and kWorkingBytesPerValue of the filters' column copies; each kept

@@ -7,11 +7,11 @@
 #include <sstream>
 
 #include "app/channels_csv.h"
-#include "app/isomme_export.h"
-#include "app/isomme_writer.h"
 #include "app/exit_codes.h"
 #include "app/gltf_run.h"
 #include "app/interrupt.h"
+#include "app/isomme_export.h"
+#include "app/isomme_writer.h"
 #include "app/plot.h"
 #include "app/run_directory.h"
 #include "app/run_log.h"
@@ -32,7 +32,7 @@ namespace occsim::app {
 namespace {
 
 std::string summary_json(const scenes::Scene& scene, const engine::RunResult& run,
-                         const std::vector<engine::SummaryValue>& values, double wall_s) {
+                         const std::vector<SummaryValue>& values, double wall_s) {
   nlohmann::ordered_json j;
   j["scene"] = scene.name;
   j["complete"] = run.complete;
@@ -41,7 +41,7 @@ std::string summary_json(const scenes::Scene& scene, const engine::RunResult& ru
   j["steps"] = run.statistics.steps;
   j["settle_steps"] = run.statistics.settle_steps;
   j["wall_time_s"] = wall_s;
-  for (const engine::SummaryValue& v : values)
+  for (const SummaryValue& v : values)
     j[v.name] = v.value ? nlohmann::ordered_json(*v.value) : nlohmann::ordered_json();
   return j.dump(2) + "\n";
 }
@@ -60,7 +60,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   const scenes::Scene& scene = simulated.scene;
   const scenes::Assembly* a = simulated.assembly.get();
   engine::RunResult& run = simulated.run;
-  const std::vector<engine::SummaryValue>& values = simulated.values;
+  const std::vector<SummaryValue>& values = simulated.values;
   const double wall_s = simulated.wall_s;
 
   dir.write("states.csv", states_csv(a->articulation, run.poses));
@@ -78,9 +78,8 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   dir.write("channels.csv", [&] { return channels_text.next(); });
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
-  dir.write("run.log",
-            run_log(o.scene_path, o.sets, scene, simulated.subject, *a, run, wall_s,
-                    simulated.settled_from));
+  dir.write("run.log", run_log(o.scene_path, o.sets, scene, simulated.subject, *a, run, wall_s,
+                               simulated.settled_from));
   if (scene.isomme) {
     try {
       write_isomme(isomme_data_set(scene, run.channels, values), dir.temporary_path() / "isomme");
@@ -140,16 +139,17 @@ int export_isomme(const ExportOptions& o, std::ostream& out) {
   const std::string channels_path = (dir / "channels.csv").string();
   const std::string summary_path = (dir / "summary.json").string();
   const scenes::Scene scene = scenes::read_scene_file(scene_path, {});
-  const engine::Channels channels = read_channels_csv(
+  const Channels channels = read_channels_csv(
       scenes::read_input_file(channels_path, "a channels.csv written by occsim run"),
       channels_path);
-  std::vector<engine::SummaryValue> summary;
+  std::vector<SummaryValue> summary;
   const nlohmann::json json = nlohmann::json::parse(
       scenes::read_input_file(summary_path, "a summary.json written by occsim run"), nullptr,
       false);
   if (!json.is_object())
-    throw scenes::InputError({{summary_path, 0, "summary", "is not a JSON object (allowed: a "
-                                                             "summary.json of occsim run)"}});
+    throw scenes::InputError({{summary_path, 0, "summary",
+                               "is not a JSON object (allowed: a "
+                               "summary.json of occsim run)"}});
   for (const auto& [key, value] : json.items())
     if (value.is_number()) summary.push_back({key, value.get<double>()});
   const scenes::isomme::DataSet set = isomme_data_set(scene, channels, summary);
@@ -205,11 +205,10 @@ int render_run(const RenderOptions& o, std::ostream& out, std::ostream& err) {
   RunDirectory frames_dir(dir / "frames");
   int frames = 0;
   try {
-    frames = render_frames(scene, mesh_assets, model, a, poses,
-                           frames_dir.temporary_path().string(),
-                           o.width > 0 ? o.width : scene.render.width,
-                           o.height > 0 ? o.height : scene.render.height,
-                           o.camera.empty() ? scene.render.camera : o.camera);
+    frames = render_frames(
+        scene, mesh_assets, model, a, poses, frames_dir.temporary_path().string(),
+        o.width > 0 ? o.width : scene.render.width, o.height > 0 ? o.height : scene.render.height,
+        o.camera.empty() ? scene.render.camera : o.camera);
   } catch (const io::OutputError& e) {
     throw frames_dir.shown_as_final(e);
   }

@@ -4,8 +4,8 @@
 
 #include "app/output_memory.h"
 #include "app/settled_start.h"
-#include "engine/crash_report.h"
 #include "engine/maneuver_summary.h"
+#include "post/crash_report.h"
 
 namespace occsim::app {
 
@@ -21,8 +21,7 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
   SettledRun r = simulate_settled(
       s.scene,
       [&](scenes::Assembly& a) {
-        check_outputs_fit(s.scene, estimate_outputs(a, s.scene.output.crash),
-                          memory_limit_bytes());
+        check_outputs_fit(s.scene, estimate_outputs(a, s.scene.output.crash), memory_limit_bytes());
         a.settings.stop_requested = stop_requested;
         start = std::chrono::steady_clock::now();
       },
@@ -31,7 +30,7 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
   s.run = std::move(r.run);
   s.settled_from = std::move(r.source);
   // A crash run reports its criteria; any other run its whole-body maneuver (docs/scenes.md).
-  s.values = s.scene.output.crash ? engine::add_crash_channels(s.run.channels)
+  s.values = s.scene.output.crash ? post::add_crash_channels(s.run.channels)
                                   : engine::maneuver_summary(s.run, s.assembly->motion);
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;

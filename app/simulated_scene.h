@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "channels/summary_value.h"
 #include "engine/simulation.h"
-#include "engine/summary_value.h"
 #include "scenes/anthropometry_file.h"
 #include "scenes/assembly.h"
 #include "scenes/scene.h"
@@ -22,10 +22,10 @@ struct SimulatedScene {
   scenes::Scene scene;
   scenes::AnthropometryFile subject;
   std::unique_ptr<scenes::Assembly> assembly;
-  engine::RunResult run;                     // channels with the crash channels added
-  std::vector<engine::SummaryValue> values;  // the crash criteria, or the maneuver's results
-  double wall_s = 0;                         // simulating and post-processing, s
-  std::string settled_from;                  // run.log's line on where the settling came from
+  engine::RunResult run;             // channels with the crash channels added
+  std::vector<SummaryValue> values;  // the crash criteria, or the maneuver's results
+  double wall_s = 0;                 // simulating and post-processing, s
+  std::string settled_from;          // run.log's line on where the settling came from
 };
 
 // Returns the scene simulated; warnings (subject, settle cache) go to `err`; the run stops early

@@ -4,7 +4,7 @@ target_link_libraries(body_benchmark PRIVATE occsim_body occsim_scenes benchmark
                       occsim_warnings)
 
 add_executable(engine_benchmark engine_benchmark.cpp)
-target_link_libraries(engine_benchmark PRIVATE occsim_engine occsim_scenes benchmark::benchmark
+target_link_libraries(engine_benchmark PRIVATE occsim_engine occsim_post occsim_scenes benchmark::benchmark
                       occsim_warnings)
 target_compile_definitions(engine_benchmark PRIVATE OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

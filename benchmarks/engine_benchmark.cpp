@@ -3,8 +3,8 @@
 // target for the free body is below 12 us/step.
 #include <benchmark/benchmark.h>
 
-#include "engine/crash_report.h"
 #include "engine/simulation.h"
+#include "post/crash_report.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
 
@@ -74,7 +74,7 @@ void belted_event(benchmark::State& state, const std::vector<std::string>& sets)
     event.settle_max_s = 0;
     state.ResumeTiming();
     engine::RunResult r = engine::simulate(*a->world, a->elements, event);
-    engine::add_crash_channels(r.channels);
+    post::add_crash_channels(r.channels);
     benchmark::DoNotOptimize(r);
   }
 }

@@ -1,16 +1,12 @@
 # engine/: the articulated body in Bullet (btMultiBody), force elements, simulation, recording.
 add_library(occsim_engine
   articulation.cpp
-  channels.cpp
-  cfc_filter.cpp
   collider_shape.cpp
   contact.cpp
-  crash_report.cpp
   fluid_drag.cpp
   fluid_drag_field.cpp
   joint_drive.cpp
   initial_pose.cpp
-  injury_criteria.cpp
   joint_angles.cpp
   joint_axis_inertia.cpp
   joint_resistance.cpp
@@ -19,7 +15,6 @@ add_library(occsim_engine
   pulse.cpp
   recorder.cpp
   maneuver_summary.cpp
-  objective_rating.cpp
   settled_state.cpp
   simulation.cpp
   smith_kane.cpp
@@ -33,7 +28,7 @@ add_library(occsim_engine
   world.cpp
 )
 target_include_directories(occsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(occsim_engine PUBLIC occsim_body Eigen3::Eigen PRIVATE PkgConfig::BULLET
+target_link_libraries(occsim_engine PUBLIC occsim_body occsim_channels Eigen3::Eigen PRIVATE PkgConfig::BULLET
                       occsim_warnings)
 # The pulse table reader is a parser the fuzz targets reach (see the top-level CMakeLists.txt).
 set_source_files_properties(pulse.cpp PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")

@@ -1,6 +1,6 @@
 // The scalar results of a free-space run (a maneuver, swimming) for summary.json: whole-body
 // reorientation, momentum drift, centre-of-mass travel and swimming speed. Crash runs report
-// their criteria instead (engine/crash_report.h).
+// their criteria instead (post/crash_report.h).
 //
 // Reorientation is the base (lower torso) rotation from start to end, R = R0^T R1 in the
 // starting base frame, as a rotation vector: yaw about the forward axis x, pitch about the
@@ -12,9 +12,9 @@
 #include <optional>
 #include <vector>
 
+#include "channels/summary_value.h"
 #include "engine/maneuver.h"
 #include "engine/simulation.h"
-#include "engine/summary_value.h"
 
 namespace occsim::engine {
 

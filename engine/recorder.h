@@ -7,9 +7,9 @@
 #include <functional>
 #include <memory>
 
+#include "channels/channels.h"
 #include "engine/articulation.h"
 #include "engine/body_state.h"
-#include "engine/channels.h"
 #include "engine/force_element.h"
 #include "engine/section_load.h"
 

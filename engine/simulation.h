@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/channels.h"
+#include "channels/channels.h"
 #include "engine/force_element.h"
 #include "engine/recorder.h"
 #include "engine/settled_state.h"

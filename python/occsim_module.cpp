@@ -49,8 +49,8 @@ PyObject* input_error_type = nullptr;
 // One finished run as Python sees it.
 struct Run {
   scenes::Scene scene;
-  engine::Channels channels;
-  std::vector<engine::SummaryValue> values;
+  Channels channels;
+  std::vector<SummaryValue> values;
   bool complete = true;
   std::string failure;
 };
@@ -58,10 +58,9 @@ struct Run {
 // Returns the unit of a channel from its name's suffix (occsim puts units in names).
 std::string unit_of(const std::string& name) {
   static const std::pair<const char*, const char*> kSuffixes[] = {
-      {"_rad_s", "rad/s"}, {"_mps2", "m/s^2"}, {"_mps", "m/s"}, {"_Nms", "N m s"},
-      {"_Ns", "N s"},      {"_Nm", "N m"},     {"_deg", "deg"}, {"_kN", "kN"},
-      {"_mm", "mm"},       {"_m", "m"},        {"_N", "N"},     {"_g", "g"},
-      {"_J", "J"},         {"_s", "s"}};
+      {"_rad_s", "rad/s"}, {"_mps2", "m/s^2"}, {"_mps", "m/s"}, {"_Nms", "N m s"}, {"_Ns", "N s"},
+      {"_Nm", "N m"},      {"_deg", "deg"},    {"_kN", "kN"},   {"_mm", "mm"},     {"_m", "m"},
+      {"_N", "N"},         {"_g", "g"},        {"_J", "J"},     {"_s", "s"}};
   for (const auto& [suffix, unit] : kSuffixes) {
     const std::string s(suffix);
     if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0)
@@ -158,7 +157,7 @@ Run run_into(const std::string& scene_path, const std::vector<std::string>& sets
   const py::dict summary = py::module_::import("json").attr("loads")(
       io::read_own_file((dir / "summary.json").string()).value_or("{}"));
   // The results after the run's facts (scene ... wall_time_s), as simulate() gives them.
-  const std::set<std::string> facts = {"scene", "complete", "failure", "sim_time_s",
+  const std::set<std::string> facts = {"scene", "complete",     "failure",    "sim_time_s",
                                        "steps", "settle_steps", "wall_time_s"};
   for (const auto& [k, v] : summary) {
     const std::string key = py::str(k);
@@ -183,7 +182,7 @@ py::array column_of(const py::object& owner, std::size_t c) {
 // run.channels: a read-only mapping, channel name -> column_of (made when asked for).
 struct ChannelMap {
   py::object owner;  // the Run
-  const engine::Channels& channels() const { return owner.cast<const Run&>().channels; }
+  const Channels& channels() const { return owner.cast<const Run&>().channels; }
   std::size_t index_of(const std::string& name) const {
     const std::vector<std::string>& n = channels().names;
     const auto it = std::find(n.begin(), n.end(), name);
@@ -213,7 +212,7 @@ PYBIND11_MODULE(occsim, m) {
       .def_property_readonly("summary",
                              [](const Run& r) {
                                py::dict d;
-                               for (const engine::SummaryValue& v : r.values)
+                               for (const SummaryValue& v : r.values)
                                  d[py::str(v.name)] =
                                      v.value ? py::object(py::float_(*v.value)) : py::none();
                                return d;
@@ -324,11 +323,12 @@ PYBIND11_MODULE(occsim, m) {
       [](const std::string& subject, const std::string& posture,
          const std::optional<std::string>& anthropometry, const std::optional<double>& stature_m,
          const std::optional<double>& mass_kg) {
-        std::vector<std::string> args = {"occsim", "body", "--posture", posture, "--format",
-                                         "json"};
+        std::vector<std::string> args = {"occsim", "body",     "--posture",
+                                         posture,  "--format", "json"};
         if (stature_m || mass_kg) {
           // Shortest round-trip digits: the subject is the one occsim body builds.
-          for (const auto& [flag, v] : {std::pair{"--stature-m", stature_m}, {"--mass-kg", mass_kg}})
+          for (const auto& [flag, v] :
+               {std::pair{"--stature-m", stature_m}, {"--mass-kg", mass_kg}})
             if (v) args.insert(args.end(), {flag, py::str(py::float_(*v)).cast<std::string>()});
         } else if (anthropometry) {
           args.insert(args.end(), {"--anthropometry", *anthropometry});

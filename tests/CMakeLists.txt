@@ -38,7 +38,7 @@ target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 # one program, registered as one ctest test, so that the runs are made once and not per case.
 add_executable(kinematic_sanity_tests test_main.cpp scenes/kinematic_sanity_test.cpp)
 target_link_libraries(kinematic_sanity_tests PRIVATE doctest::doctest occsim_warnings
-                      occsim_scenes Threads::Threads)
+                      occsim_scenes occsim_post Threads::Threads)
 target_include_directories(kinematic_sanity_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(kinematic_sanity_tests PRIVATE
                            OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -70,18 +70,23 @@ target_link_libraries(platform_tests PRIVATE PkgConfig::BULLET)
 
 occsim_test_suite(engine_tests
   engine/contact_test.cpp
-  engine/crash_math_test.cpp
   engine/fluid_drag_test.cpp
   engine/joint_angles_test.cpp
   engine/joint_loads_test.cpp
   engine/maneuver_test.cpp
-  engine/objective_rating_test.cpp
+  engine/pulse_test.cpp
   engine/single_joint_test.cpp
   engine/smith_kane_test.cpp
   engine/so3_test.cpp
   engine/world_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE occsim_engine occsim_scenes)
+
+occsim_test_suite(post_tests
+  post/crash_math_test.cpp
+  post/objective_rating_test.cpp
+)
+target_link_libraries(post_tests PRIVATE occsim_post)
 
 occsim_test_suite(restraints_tests
   restraints/belt_test.cpp

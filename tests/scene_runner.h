@@ -23,7 +23,7 @@ inline SceneRun run_scene_file(const std::string& relative_path,
       scenes::read_scene_file(std::string(OCCSIM_SOURCE_DIR) + "/" + relative_path, sets);
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
   SceneRun run{engine::simulate(*a->world, a->elements, a->settings), {}};
-  for (const engine::SummaryValue& v : engine::maneuver_summary(run.result, a->motion))
+  for (const SummaryValue& v : engine::maneuver_summary(run.result, a->motion))
     if (v.value) run.summary[v.name] = *v.value;
   return run;
 }

@@ -61,7 +61,7 @@ TEST_CASE("a run rated against its own ISO-MME export is excellent on every chan
 }
 
 TEST_CASE("a reference CSV from elsewhere, at a fifth of the rate, rates near 1") {
-  const engine::Channels run =
+  const Channels run =
       app::read_channels_csv(test::read_text(rated_run() / "channels.csv"), "channels.csv");
   const std::vector<double> t = run.column_values("time_s");
   const std::vector<double> ax = run.column_values("head_ax_g");
@@ -89,9 +89,9 @@ TEST_CASE("a table's CR ends, blank lines and # lines are skipped, and it writes
   // The last input is the channels_csv fuzzer's find: a name that ended in a CR of its own.
   for (const std::string& text : {std::string("# from a logger\r\ntime_s,a\r\n\r\n0,1\r\n1,2\r\n"),
                                   std::string("1,.1,.\r\r")}) {
-    const engine::Channels c = app::read_channels_csv(text, "t.csv");
+    const Channels c = app::read_channels_csv(text, "t.csv");
     for (const std::string& name : c.names) CHECK(name.find('\r') == std::string::npos);
-    const engine::Channels back = app::read_channels_csv(app::channels_csv(c), "back.csv");
+    const Channels back = app::read_channels_csv(app::channels_csv(c), "back.csv");
     CHECK(back.names == c.names);
     CHECK(back.values == c.values);
   }

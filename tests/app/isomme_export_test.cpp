@@ -19,7 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 namespace isomme = scenes::isomme;
 
-
 // A 30 ms frontal_belted run with its data set (RUN/isomme), run once for these tests.
 const fs::path& exported_run() {
   static const fs::path run =
@@ -80,8 +79,8 @@ TEST_CASE("a data set read back and exported again is byte for byte the first") 
 }
 
 TEST_CASE("exported channels keep the run's times exactly and its values to 7 digits") {
-  const engine::Channels run = app::read_channels_csv(
-      test::read_text(exported_run() / "channels.csv"), "channels.csv");
+  const Channels run =
+      app::read_channels_csv(test::read_text(exported_run() / "channels.csv"), "channels.csv");
   const isomme::DataSet set = isomme::read_data_set((exported_run() / "isomme").string());
   const std::vector<double> time = run.column_values("time_s");
   std::size_t checked = 0;
@@ -110,8 +109,8 @@ TEST_CASE("a NaN sample is written NOVALUE and read back as NaN") {
   isomme::DataSet set;
   set.test_number = "NAN";
   set.test = {{"Comments", "b"}, {"Comments", "a"}};
-  set.channels.push_back({{{"Channel code", "11HEAD0000H3ACXA"}, {"Number of samples", "3"}},
-                          {1.0, NAN, -2.0}});
+  set.channels.push_back(
+      {{{"Channel code", "11HEAD0000H3ACXA"}, {"Number of samples", "3"}}, {1.0, NAN, -2.0}});
   const fs::path dir = test::scratch_dir("isomme_nan");
   app::write_isomme(set, dir);
   CHECK(test::read_text(dir / "Channel" / "NAN.001").find("\r\nNOVALUE\r\n") != std::string::npos);
@@ -132,13 +131,13 @@ TEST_CASE("channel codes say where, which way and how filtered each channel is")
     char direction;
     char filter_class;
   };
-  // The filter classes of J211 as occsim applies them (engine/crash_report.h).
+  // The filter classes of J211 as occsim applies them (post/crash_report.h).
   const Expect expected[] = {
-      {"head_ax_g", "HEAD", 'X', 'A'},      {"head_az_unfiltered_g", "HEAD", 'Z', '0'},
-      {"chest_ar_g", "CHST", 'R', 'C'},     {"pelvis_ay_g", "PELV", 'Y', 'A'},
-      {"neck_fz_N", "NECK", 'Z', 'A'},      {"neck_my_Nm", "NECK", 'Y', 'B'},
-      {"r_femur_fz_N", "FEMR", 'Z', 'B'},   {"belt_shoulder_upper_N", "SEBE", '0', 'D'},
-      {"vehicle_ax_g", "VEHC", 'X', 'D'},   {"hic15", "HICR", 'R', 'X'},
+      {"head_ax_g", "HEAD", 'X', 'A'},    {"head_az_unfiltered_g", "HEAD", 'Z', '0'},
+      {"chest_ar_g", "CHST", 'R', 'C'},   {"pelvis_ay_g", "PELV", 'Y', 'A'},
+      {"neck_fz_N", "NECK", 'Z', 'A'},    {"neck_my_Nm", "NECK", 'Y', 'B'},
+      {"r_femur_fz_N", "FEMR", 'Z', 'B'}, {"belt_shoulder_upper_N", "SEBE", '0', 'D'},
+      {"vehicle_ax_g", "VEHC", 'X', 'D'}, {"hic15", "HICR", 'R', 'X'},
       {"chest_3ms_g", "CHST", 'R', 'X'},
   };
   for (const Expect& e : expected) {
@@ -184,8 +183,8 @@ TEST_CASE("a vehicle pulse is read from an ISO-MME channel file as measured") {
   const scenes::Scene sled = scenes::read_scene_file(
       std::string(OCCSIM_SOURCE_DIR) + "/scenes/sled_rigid_seat_belted.toml",
       {"pulse.table=" + pulse.string()});
-  const engine::Channels run = app::read_channels_csv(
-      test::read_text(exported_run() / "channels.csv"), "channels.csv");
+  const Channels run =
+      app::read_channels_csv(test::read_text(exported_run() / "channels.csv"), "channels.csv");
   const std::vector<double> a = run.column_values("vehicle_ax_unfiltered_g");
   const std::vector<double> t = run.column_values("time_s");
   REQUIRE(sled.pulse.spec.table_accel_g.size() == a.size());

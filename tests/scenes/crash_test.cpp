@@ -7,8 +7,8 @@
 
 #include "app/channels_csv.h"
 #include "engine/contact.h"
-#include "engine/crash_report.h"
 #include "io/content_hash.h"
+#include "post/crash_report.h"
 #include "tests/scene_runner.h"
 #include "tests/test_support.h"
 
@@ -105,7 +105,7 @@ std::map<std::string, double> frontal(const std::string& scene,
                                       const std::vector<std::string>& sets) {
   test::SceneRun run = test::run_scene_file(scene, sets);
   REQUIRE(run.result.complete);
-  for (const engine::SummaryValue& v : engine::add_crash_channels(run.result.channels))
+  for (const SummaryValue& v : post::add_crash_channels(run.result.channels))
     if (v.value) run.summary[v.name] = *v.value;
   return run.summary;
 }
@@ -150,7 +150,7 @@ TEST_CASE("the belted 56 km/h passenger's criteria lie where frontal crash tests
 
 TEST_CASE("frontal_belted's webbing slides through the D-ring and the buckle tongue") {
   test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml");
-  const engine::Channels& c = run.result.channels;
+  const Channels& c = run.result.channels;
   const auto extreme = [&](const std::string& name, bool highest) {
     const std::vector<double> v = c.column_values(name);
     REQUIRE_MESSAGE(!v.empty(), name);

@@ -13,11 +13,11 @@
 #include <sstream>
 #include <thread>
 
-#include "engine/cfc_filter.h"
 #include "engine/contact.h"
-#include "engine/crash_report.h"
 #include "engine/joint_angles.h"
 #include "engine/seated_pose.h"
+#include "post/cfc_filter.h"
+#include "post/crash_report.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
 
@@ -46,7 +46,7 @@ std::unique_ptr<Case> run_case(const std::string& file, const std::vector<std::s
   c->scene = scenes::read_scene_file(std::string(OCCSIM_SOURCE_DIR) + "/" + file, sets);
   c->assembly = scenes::assemble(c->scene);
   c->result = engine::simulate(*c->assembly->world, c->assembly->elements, c->assembly->settings);
-  for (const engine::SummaryValue& v : engine::add_crash_channels(c->result.channels))
+  for (const SummaryValue& v : post::add_crash_channels(c->result.channels))
     if (v.value) c->summary[v.name] = *v.value;
   for (const auto& e : c->assembly->elements)
     if (const auto* k = dynamic_cast<const engine::Contacts*>(e.get())) c->contacts = k;
@@ -84,10 +84,10 @@ const std::vector<std::unique_ptr<Case>>& all_cases() {
         {"p5", "0.06"}, {"p50", "0.0"}, {"p95", "-0.04"}};
     for (const char* speed : {"20", "40", "56", "64"})
       for (const auto& [subject, track] : subjects)
-        runs.push_back({"scenes/frontal_belted.toml",
-                        {std::string("pulse.speed_kmh=") + speed,
-                         std::string("occupant.subject=") + subject,
-                         std::string("occupant.seat_track_m=") + track}});
+        runs.push_back(
+            {"scenes/frontal_belted.toml",
+             {std::string("pulse.speed_kmh=") + speed, std::string("occupant.subject=") + subject,
+              std::string("occupant.seat_track_m=") + track}});
     // The shipped scenes again at half the time step, for the time-step check.
     for (const char* f : kSceneFiles)
       runs.push_back({f, {"sim.time_step_s=5e-5", "sim.sample_rate_hz=20000"}});
@@ -100,9 +100,7 @@ const std::vector<std::unique_ptr<Case>>& all_cases() {
 const Case& shipped(std::size_t i) { return *all_cases()[i]; }
 
 // Returns the shipped scene `i` at half its time step.
-const Case& shipped_at_half_step(std::size_t i) {
-  return *all_cases()[all_cases().size() - 3 + i];
-}
+const Case& shipped_at_half_step(std::size_t i) { return *all_cases()[all_cases().size() - 3 + i]; }
 
 // Returns the cases every kinematic check applies to: the shipped scenes and the sweep.
 std::vector<const Case*> checked_cases() {
@@ -229,8 +227,8 @@ TEST_CASE(
     std::vector<double> axes[3];
     const char* names[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i)
-      axes[i] = engine::cfc_filter(c->column(std::string("pelvis_a") + names[i] + "_unfiltered_g"),
-                                   T, 180);
+      axes[i] =
+          post::cfc_filter(c->column(std::string("pelvis_a") + names[i] + "_unfiltered_g"), T, 180);
     double cfc180 = 0;
     for (std::size_t k = 0; k < axes[0].size(); ++k)
       cfc180 = std::max(cfc180, std::sqrt(axes[0][k] * axes[0][k] + axes[1][k] * axes[1][k] +

@@ -1,9 +1,9 @@
-#include "engine/cfc_filter.h"
+#include "post/cfc_filter.h"
 
 #include <cmath>
 #include <complex>
 
-namespace occsim::engine {
+namespace occsim::post {
 namespace {
 
 struct Coefficients {
@@ -53,4 +53,4 @@ double cfc_gain(double frequency_hz, double sample_period_s, double cfc) {
   return std::norm(h);
 }
 
-}  // namespace occsim::engine
+}  // namespace occsim::post

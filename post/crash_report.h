@@ -12,14 +12,14 @@
 
 #include <vector>
 
-#include "engine/channels.h"
-#include "engine/summary_value.h"
+#include "channels/channels.h"
+#include "channels/summary_value.h"
 
-namespace occsim::engine {
+namespace occsim::post {
 
 // Adds the filtered crash channels to `c` (belt channels are filtered in place) and returns the
 // crash summary values: HIC15/36, head and chest 3 ms, peaks, excursions, belt peaks, neck
 // loads and Nij with Hybrid III 50th male intercepts.
 std::vector<SummaryValue> add_crash_channels(Channels& c);
 
-}  // namespace occsim::engine
+}  // namespace occsim::post

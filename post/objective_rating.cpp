@@ -1,4 +1,4 @@
-#include "engine/objective_rating.h"
+#include "post/objective_rating.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace occsim::engine {
+namespace occsim::post {
 namespace {
 
 double correlation(const double* c, const double* t, std::size_t n) {
@@ -172,4 +172,4 @@ std::vector<double> resampled(const std::vector<double>& t_s, const std::vector<
   return out;
 }
 
-}  // namespace occsim::engine
+}  // namespace occsim::post

@@ -4,11 +4,11 @@
 #include <optional>
 #include <string>
 
-namespace occsim::engine {
+namespace occsim {
 
 struct SummaryValue {
   std::string name;             // with its unit, e.g. "yaw_deg"
   std::optional<double> value;  // none when the run does not define it
 };
 
-}  // namespace occsim::engine
+}  // namespace occsim

@@ -1,10 +1,10 @@
-#include "engine/injury_criteria.h"
+#include "post/injury_criteria.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 
-namespace occsim::engine {
+namespace occsim::post {
 
 HicResult hic(const std::vector<double>& t, const std::vector<double>& a, double max_window_s) {
   HicResult best;
@@ -55,12 +55,11 @@ double nij(const std::vector<double>& fz, const std::vector<double>& my, const N
   return best;
 }
 
-double viscous_criterion_mps(const std::vector<double>& d, const std::vector<double>& c,
-                             double T) {
+double viscous_criterion_mps(const std::vector<double>& d, const std::vector<double>& c, double T) {
   double vc = 0;
   for (std::size_t i = 1; i + 1 < d.size() && i < c.size(); ++i)
     vc = std::max(vc, (d[i + 1] - d[i - 1]) / (2 * T) * c[i]);
   return vc;
 }
 
-}  // namespace occsim::engine
+}  // namespace occsim::post

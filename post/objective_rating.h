@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-namespace occsim::engine {
+namespace occsim::post {
 
 struct RatingConstants {
   double inner_corridor = 0.05;      // a0, of max |T|
@@ -62,4 +62,4 @@ std::string grade_of(double overall);
 std::vector<double> resampled(const std::vector<double>& t_s, const std::vector<double>& y,
                               const std::vector<double>& at_s);
 
-}  // namespace occsim::engine
+}  // namespace occsim::post

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-namespace occsim::engine {
+namespace occsim::post {
 
 // Returns x filtered with class `cfc` (60, 180, 600, 1000) at sample period T (s).
 std::vector<double> cfc_filter(const std::vector<double>& x, double sample_period_s, double cfc);
@@ -19,4 +19,4 @@ std::vector<double> cfc_filter(const std::vector<double>& x, double sample_perio
 // the square of the one-pass gain |H(e^{i 2 pi f T})|.
 double cfc_gain(double frequency_hz, double sample_period_s, double cfc);
 
-}  // namespace occsim::engine
+}  // namespace occsim::post

@@ -1,6 +1,6 @@
-#include "engine/channels.h"
+#include "channels/channels.h"
 
-namespace occsim::engine {
+namespace occsim {
 
 int Channels::column(const std::string& name) const {
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -30,4 +30,4 @@ void Channels::add_columns(
   for (const auto& column : columns) names.push_back(column.first);
 }
 
-}  // namespace occsim::engine
+}  // namespace occsim

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-namespace occsim::engine {
+namespace occsim::post {
 
 struct HicResult {
   double value = 0;
@@ -44,4 +44,4 @@ double nij(const std::vector<double>& fz_N, const std::vector<double>& my_Nm,
 double viscous_criterion_mps(const std::vector<double>& deflection_m,
                              const std::vector<double>& compression, double sample_period_s);
 
-}  // namespace occsim::engine
+}  // namespace occsim::post

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace occsim::engine {
+namespace occsim {
 
 struct Channels {
   std::vector<std::string> names;  // first is "time_s"
@@ -25,4 +25,4 @@ struct Channels {
   void add_columns(const std::vector<std::pair<std::string, std::vector<double>>>& columns);
 };
 
-}  // namespace occsim::engine
+}  // namespace occsim

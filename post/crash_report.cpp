@@ -1,14 +1,14 @@
-#include "engine/crash_report.h"
+#include "post/crash_report.h"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
 
-#include "engine/cfc_filter.h"
-#include "engine/injury_criteria.h"
+#include "post/cfc_filter.h"
+#include "post/injury_criteria.h"
 
-namespace occsim::engine {
+namespace occsim::post {
 namespace {
 
 std::optional<double> peak(const std::vector<double>& x, double scale = 1) {
@@ -156,4 +156,4 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   return s;
 }
 
-}  // namespace occsim::engine
+}  // namespace occsim::post

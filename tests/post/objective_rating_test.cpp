@@ -1,4 +1,4 @@
-// ISO/TS 18571 rating (engine/objective_rating.h) from its definitions: a signal against itself,
+// ISO/TS 18571 rating (post/objective_rating.h) from its definitions: a signal against itself,
 // a pure scale, a pure time shift and an added high-frequency disturbance score as the formulas
 // give in closed form; the phase is symmetric and the rest is not; linear signals resample
 // exactly.
@@ -7,9 +7,9 @@
 #include <cmath>
 #include <functional>
 
-#include "engine/objective_rating.h"
+#include "post/objective_rating.h"
 
-namespace occsim::engine {
+namespace occsim::post {
 namespace {
 
 constexpr int kSamples = 1001;  // 0 .. 1 s every 1 ms
@@ -128,4 +128,4 @@ TEST_CASE("a linear reference resampled at another rate is exact") {
 }
 
 }  // namespace
-}  // namespace occsim::engine
+}  // namespace occsim::post
