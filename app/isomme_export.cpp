@@ -51,6 +51,7 @@ const Coded kChannels[] = {
     {"lumbar_my_Nm", "lumbar_my_unfiltered_Nm", "LUSP0000", "", "MO", 'Y', 'B', "Nm"},
     {"r_femur_fz_N", "r_femur_fz_unfiltered_N", "FEMRRI00", "", "FO", 'Z', 'B', "N"},
     {"l_femur_fz_N", "l_femur_fz_unfiltered_N", "FEMRLE00", "", "FO", 'Z', 'B', "N"},
+    {"belt_retractor_N", "belt_retractor_unfiltered_N", "SEBE0000", "B1", "FO", '0', 'D', "N"},
     {"belt_shoulder_upper_N", "belt_shoulder_upper_unfiltered_N", "SEBE0000", "B3", "FO", '0', 'D',
      "N"},
     {"belt_shoulder_lower_N", "belt_shoulder_lower_unfiltered_N", "SEBE0000", "B4", "FO", '0', 'D',
@@ -76,6 +77,7 @@ const Criterion kCriteria[] = {
     {"hic15", "HICR0015", "AC", 'R', "1"},      {"hic36", "HICR0036", "AC", 'R', "1"},
     {"head_3ms_g", "HEAD003C", "AC", 'R', "g"}, {"chest_3ms_g", "CHST003C", "AC", 'R', "g"},
     {"nij", "NIJC0000", "00", '0', "1"},
+    {"viscous_criterion_max_mps", "VCCR0000", "VE", '0', "m/s"},
 };
 
 char position_code(const std::string& seat) {

@@ -76,6 +76,25 @@ class Post {
   double period_;
 };
 
+// Returns a segment's forward rotation (deg) from t = 0 in the vehicle's x-z plane: the turn of
+// its long axis toward the head (the segment frame's -z, W = R_WS (0, 0, -1) from the recorded
+// quaternion) from up toward forward (+x); empty without the segment's channels.
+std::vector<double> forward_rotation_deg(const Post& post, const std::string& segment) {
+  const std::vector<double> w = post.column(segment + "_qw"), x = post.column(segment + "_qx"),
+                            y = post.column(segment + "_qy"), z = post.column(segment + "_qz");
+  if (w.empty()) return {};
+  std::vector<double> out(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    // up = -(third column of R): (-2 (xz + wy), -2 (yz - wx), -(1 - 2 (x^2 + y^2))).
+    const double forward = -2 * (x[i] * z[i] + w[i] * y[i]);
+    const double up = 1 - 2 * (x[i] * x[i] + y[i] * y[i]);
+    out[i] = std::atan2(forward, up) * (180 / M_PI);
+  }
+  const double start = out.front();
+  for (double& a : out) a -= start;
+  return out;
+}
+
 // Returns the largest of scale * x over both series.
 std::optional<double> max_of(const std::vector<double>& a, const std::vector<double>& b,
                              double scale) {
@@ -133,6 +152,8 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
       {"knee_excursion_x_mm", max_of(post.column("r_knee_x_m"), post.column("l_knee_x_m"), 1000)});
   s.push_back({"t1_excursion_x_mm", peak(post.column("t1_x_m"), 1000)});
   s.push_back({"pelvis_excursion_x_mm", peak(post.column("h_point_x_m"), 1000)});
+  const std::vector<double> torso = forward_rotation_deg(post, "upper_torso");
+  if (!torso.empty()) s.push_back({"torso_forward_rotation_peak_deg", peak(torso)});
   s.push_back({"shoulder_belt_upper_peak_kN", peak(post.column("belt_shoulder_upper_N"), 1e-3)});
   s.push_back({"shoulder_belt_lower_peak_kN", peak(post.column("belt_shoulder_lower_N"), 1e-3)});
   s.push_back({"lap_belt_peak_kN", peak(post.column("belt_lap_outboard_N"), 1e-3)});

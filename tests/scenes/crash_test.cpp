@@ -223,6 +223,27 @@ TEST_CASE("every criterion of the belted passenger grows with impact speed from 
         0.99 * runs[1].at("shoulder_belt_upper_peak_kN"));
 }
 
+TEST_CASE("Forman 2009: a force-limited belt lowers belt force and spine load, turns the torso") {
+  // PMHS at 48 km/h, 20 g / 80 ms (the note's table): standard belt 7.8 +/- 0.6 kN at the
+  // shoulder and 44 +/- 1.4 g mid-spine 3 ms; pretensioner and progressive limiter 4.4 +/- 0.13 kN
+  // and 34 +/- 3.8 g, with more forward torso rotation. One set of defaults, no tuning to these
+  // cases: the trends are asserted, the values printed against the bands (docs/restraints.md).
+  const std::map<std::string, double> standard =
+      frontal("scenes/validation/forman2009_standard_belt.toml", {});
+  const std::map<std::string, double> limited =
+      frontal("scenes/validation/forman2009_limited_belt.toml", {});
+  for (const char* k :
+       {"shoulder_belt_upper_peak_kN", "chest_3ms_g", "torso_forward_rotation_peak_deg",
+        "head_excursion_x_mm", "chest_deflection_max_mm"})
+    MESSAGE(std::string(k) << ": standard " << standard.at(k) << ", limited " << limited.at(k));
+  CHECK(limited.at("shoulder_belt_upper_peak_kN") < standard.at("shoulder_belt_upper_peak_kN"));
+  CHECK(limited.at("chest_3ms_g") < standard.at("chest_3ms_g"));
+  CHECK(limited.at("torso_forward_rotation_peak_deg") >
+        standard.at("torso_forward_rotation_peak_deg"));
+  // Forman 2008 (dummies, same buck): the limited belt cut chest deflection.
+  CHECK(limited.at("chest_deflection_max_mm") < standard.at("chest_deflection_max_mm"));
+}
+
 TEST_CASE("two runs of the same scene give byte-identical channels") {
   const test::SceneRun a =
       test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});

@@ -54,7 +54,10 @@ std::unique_ptr<Case> run_case(const std::string& file, const std::vector<std::s
 }
 
 const char* const kSceneFiles[] = {"scenes/frontal_belted.toml", "scenes/frontal_unbelted.toml",
-                                   "scenes/sled_rigid_seat_belted.toml"};
+                                   "scenes/sled_rigid_seat_belted.toml",
+                                   "scenes/validation/forman2009_standard_belt.toml",
+                                   "scenes/validation/forman2009_limited_belt.toml"};
+constexpr std::size_t kScenes = std::size(kSceneFiles);
 
 // Runs the cases described by (file, sets) on every core at once; returns them in order. The
 // runs share nothing but immutable data (Bullet is built without its global profiler).
@@ -96,16 +99,19 @@ const std::vector<std::unique_ptr<Case>>& all_cases() {
   return cases;
 }
 
-// Returns the shipped scene `i` (0, 1, 2 as kSceneFiles) at the scene's own time step.
+// Returns the shipped scene `i` (as kSceneFiles) at the scene's own time step.
 const Case& shipped(std::size_t i) { return *all_cases()[i]; }
 
 // Returns the shipped scene `i` at half its time step.
-const Case& shipped_at_half_step(std::size_t i) { return *all_cases()[all_cases().size() - 3 + i]; }
+const Case& shipped_at_half_step(std::size_t i) {
+  return *all_cases()[all_cases().size() - kScenes + i];
+}
 
 // Returns the cases every kinematic check applies to: the shipped scenes and the sweep.
 std::vector<const Case*> checked_cases() {
   std::vector<const Case*> out;
-  for (std::size_t i = 0; i + 3 < all_cases().size(); ++i) out.push_back(all_cases()[i].get());
+  for (std::size_t i = 0; i + kScenes < all_cases().size(); ++i)
+    out.push_back(all_cases()[i].get());
   return out;
 }
 
@@ -271,7 +277,7 @@ TEST_CASE("every contact starts at the face it meets, from its front") {
 TEST_CASE("halving the time step changes the criteria by less than 5 %") {
   // 1e-4 s is the step the crash scenes need: at 5e-5 s every criterion below moves by less
   // than the 5 % (by 1.5 % at most when this was written).
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < kScenes; ++i) {
     const Case& coarse = shipped(i);
     const Case& fine = shipped_at_half_step(i);
     for (const char* k :
