@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -163,6 +164,27 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   s.push_back({"neck_tension_peak_N", peak(neck_fz)});
   s.push_back({"neck_flexion_moment_peak_Nm", peak(neck_my)});
   if (!neck_fz.empty()) s.push_back({"nij", nij(neck_fz, neck_my, kHybridIII50thMale)});
+  // Submarining: a lap belt point above the ASIS (belt_<belt>_<point>_above_asis_mm > 0).
+  const std::vector<std::string> names = c.names;
+  double above_max = -std::numeric_limits<double>::infinity();
+  std::optional<double> submarined_s;
+  const std::string mark = "_above_asis_mm";
+  for (const std::string& n : names) {
+    if (n.size() <= mark.size() || n.compare(n.size() - mark.size(), mark.size(), mark) != 0)
+      continue;
+    const std::vector<double> above = post.column(n);
+    for (std::size_t i = 0; i < above.size(); ++i) {
+      above_max = std::max(above_max, above[i]);
+      if (above[i] > 0 && (!submarined_s || post.time()[i] < *submarined_s))
+        submarined_s = post.time()[i];
+    }
+  }
+  if (std::isfinite(above_max)) {
+    s.push_back({"lap_belt_above_asis_max_mm", above_max});
+    s.push_back({"submarining", submarined_s ? 1.0 : 0.0});
+    s.push_back({"submarining_time_ms",
+                 submarined_s ? std::optional<double>(1e3 * *submarined_s) : std::nullopt});
+  }
   // Chest deflection and compression at CFC 180, as the regulations filter chest deflection.
   const std::vector<double> deflection =
       post.filtered("chest_deflection_unfiltered_mm", "chest_deflection_mm", 180);

@@ -31,6 +31,13 @@ constexpr double kRatioTolerance = 1e-9;
 // Free length (m) below which a slide counts as none (a run backward makes a point stick).
 constexpr double kSlideTolerance_m = 1e-12;
 
+// Returns a body point's place in its segment frame after riding `along_m` along its track.
+Eigen::Vector3d track_point_m(const BeltPoint& p, double along_m) {
+  if (!p.tracked) return p.p_m;
+  const Eigen::Vector3d d = p.track_end_m - p.p_m;
+  return p.p_m + along_m / d.norm() * d;
+}
+
 }  // namespace
 
 Belts::Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, ThoraxSpec thorax)
@@ -43,6 +50,7 @@ Belts::Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, ThoraxSpec
     live.at.slip.assign(points, Slip::stick);
     live.ratio.assign(points, 1.0);
     live.scale.assign(points - 1, 1.0);
+    live.track_m.assign(points, 0.0);
     for (const BeltPoint& p : b.points)
       has_chest_ = has_chest_ || (p.chest && thorax_.spec().enabled);
     if (b.retractor.enabled) live.retractor.emplace(b.retractor, b.pretensioner, b.load_limiter);
@@ -159,6 +167,41 @@ void Belts::solve(Live& belt, double t_s) {
   }
 }
 
+void Belts::ride(Live& belt, const engine::BodyState& state) {
+  const BeltSpec& b = belt.spec;
+  for (std::size_t k = 1; k + 1 < b.points.size(); ++k) {
+    const BeltPoint& p = b.points[k];
+    if (!p.tracked) continue;
+    const engine::LinkState& ls = state.links[p.link];
+    const Eigen::Vector3d track_S = p.track_end_m - p.p_m;
+    const double length = track_S.norm();
+    const Eigen::Vector3d tau_W = ls.R_WS * (track_S / length);
+    const auto neighbour_W = [&](std::size_t j) {
+      const BeltPoint& q = b.points[j];
+      if (q.link < 0) return Eigen::Vector3d(q.p_m);
+      const engine::LinkState& lq = state.links[q.link];
+      return Eigen::Vector3d(lq.p_WScm_m + lq.R_WS * track_point_m(q, belt.track_m[j]));
+    };
+    const Eigen::Vector3d before_W = neighbour_W(k - 1), after_W = neighbour_W(k + 1);
+    const double ta = belt.tension_N[k - 1], tb = belt.tension_N[k];
+    // The webbing's pull on the point at `along` on the track: its part along the track less
+    // the friction its part across the track can hold, in the direction of the pull.
+    const auto excess = [&](double along, double sign) {
+      const Eigen::Vector3d x_W = ls.p_WScm_m + ls.R_WS * track_point_m(p, along);
+      const Eigen::Vector3d f_W =
+          ta * (before_W - x_W).normalized() + tb * (after_W - x_W).normalized();
+      const double along_N = f_W.dot(tau_W);
+      return sign * along_N - p.track_friction * (f_W - along_N * tau_W).norm();
+    };
+    double& s = belt.track_m[k];
+    // Moving with the pull turns the spans toward the track's normal: the excess falls.
+    if (excess(s, 1) > 0)
+      s = decreasing_root([&](double x) { return excess(x, 1); }, s, length, 1e-7);
+    else if (excess(s, -1) > 0)
+      s = -decreasing_root([&](double x) { return excess(-x, -1); }, -s, 0, 1e-7);
+  }
+}
+
 void Belts::span_tensions(const Live& belt, double dt_s, std::vector<double>& out) const {
   // Damping on the rate at which a span's ends part (not on the webbing sliding through them),
   // in tension only; none on the spool's span while the limiter holds it at its force.
@@ -194,7 +237,7 @@ void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
         continue;
       }
       const engine::LinkState& ls = state.links[p.link];
-      g.r_W[k] = ls.R_WS * p.p_m;
+      g.r_W[k] = ls.R_WS * track_point_m(p, belt.track_m[k]);
       g.v_W[k] = ls.v_WScm_mps + ls.w_WS_rad_s.cross(g.r_W[k]);
       g.p_W[k] = ls.p_WScm_m + g.r_W[k];
       if (p.chest && thorax_.spec().enabled) {
@@ -204,6 +247,7 @@ void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
         g.sink_W = ls.R_WS * p.sink_S;
       }
     }
+    if (started_) ride(belt, state);
     const BucklePretensioner& bp = b.buckle_pretensioner;
     if (bp.enabled && t >= bp.fire_s) {
       const double due = bp.pull_in_m * std::min(1.0, (t - bp.fire_s) / bp.duration_s);
@@ -285,6 +329,12 @@ std::vector<std::string> Belts::channel_names() const {
     for (std::size_t k = 1; k + 1 < b.spec.points.size(); ++k)
       if (b.spec.points[k].slides)
         names.push_back("belt_" + b.spec.name + "_slid_" + b.spec.points[k].name + "_mm");
+    for (const BeltPoint& p : b.spec.points) {
+      if (!p.tracked) continue;
+      names.push_back("belt_" + b.spec.name + "_" + p.name + "_track_mm");
+      if (!p.mark.empty())
+        names.push_back("belt_" + b.spec.name + "_" + p.name + "_above_" + p.mark + "_mm");
+    }
   }
   if (has_chest_) {
     names.push_back("chest_deflection_unfiltered_mm");
@@ -300,6 +350,12 @@ void Belts::channel_values(std::vector<double>& out) const {
     if (b.spec.buckle_pretensioner.enabled) out.push_back(1e3 * b.buckle_stroke_m);
     for (std::size_t k = 1; k + 1 < b.spec.points.size(); ++k)
       if (b.spec.points[k].slides) out.push_back(1e3 * b.slid_m[k]);
+    for (std::size_t k = 0; k < b.spec.points.size(); ++k) {
+      const BeltPoint& p = b.spec.points[k];
+      if (!p.tracked) continue;
+      out.push_back(1e3 * b.track_m[k]);
+      if (!p.mark.empty()) out.push_back(1e3 * (b.track_m[k] - p.mark_m));
+    }
   }
   if (has_chest_) {
     out.push_back(1e3 * thorax_.deflection_m());

@@ -14,7 +14,9 @@
 // points share one tension scaled by the sliding points' ratios, found from their total free
 // length; points whose slide runs backward stick, sticking points whose ratio is broken slide,
 // until both hold. The sternum point sinks into the chest (restraints/thorax.h) until the belt's
-// push balances the thorax, an outer root on the deflection. Forces act at the body points along
+// push balances the thorax, an outer root on the deflection. Points on tracks (the lap belt on the
+// pelvis) first ride across the body to where the webbing's pull along the track meets its
+// friction, with the last step's tensions. Forces act at the body points along
 // the spans, with their moments about the segments' centres of mass; nothing acts before t = 0,
 // when the belt is snugged.
 #pragma once
@@ -42,6 +44,16 @@ struct BeltPoint {
   // The sternum point: sinks by the chest deflection along sink_S (a unit vector, segment frame).
   bool chest = false;
   Eigen::Vector3d sink_S = -Eigen::Vector3d::UnitX();
+  // A point that rides across the body: it may move along the straight track from p_m to
+  // track_end_m (segment frame) where the webbing's pull along the track exceeds
+  // track_friction times its pull across it (Coulomb friction of the webbing on the body).
+  bool tracked = false;
+  Eigen::Vector3d track_end_m = Eigen::Vector3d::Zero();
+  double track_friction = 0;
+  // On the track: the distance (m) from p_m of a landmark to report the point against (the ASIS
+  // on the pelvis: channel belt_<belt>_<point>_above_<mark>_mm), and its name ("" for none).
+  double mark_m = 0;
+  std::string mark{};
 };
 
 // A buckle pretensioner: from fire_s it draws the ring `point` (the buckle tongue's, an index into
@@ -93,6 +105,8 @@ class Belts : public engine::ForceElement {
   double payout_m(std::size_t b) const;
   // Returns the webbing's free length (m) of belt b, all spans together.
   double free_length_m(std::size_t b) const;
+  // Returns how far (m) point k of belt b has ridden along its track.
+  double track_m(std::size_t b, std::size_t k) const { return belts_[b].track_m[k]; }
   // Returns the buckle pretensioner's stroke (m) of belt b so far.
   double buckle_stroke_m(std::size_t b) const { return belts_[b].buckle_stroke_m; }
   // Returns the chest deflection (m) at the end of the last add_loads.
@@ -130,10 +144,14 @@ class Belts : public engine::ForceElement {
     Solution at;                            // as of the last step
     std::vector<double> tension_N, slid_m;  // per span, per point
     double buckle_stroke_m = 0;             // the buckle pretensioner's so far
+    std::vector<double> track_m;            // per point: how far along its track (m)
     Geometry g;                             // scratch
     Solution trial;                         // scratch
     std::vector<double> ratio, scale;       // scratch: per point, per span
   };
+  // Moves belt b's tracked points to where the webbing's pull along each track balances its
+  // friction, with the last step's tensions, and updates the geometry.
+  void ride(Live& belt, const engine::BodyState& state);
   // Finds belt b's balance of spool and sliding on its geometry at t, from its last step, in
   // belt.trial.
   void solve(Live& belt, double t_s);

@@ -8,7 +8,6 @@
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
 #include "body/whole_body.h"
-#include "restraints/belt.h"
 #include "engine/contact.h"
 #include "engine/fluid_drag_field.h"
 #include "engine/joint_angles.h"
@@ -17,6 +16,7 @@
 #include "engine/self_contact.h"
 #include "engine/solid_support.h"
 #include "engine/uniform_field.h"
+#include "restraints/belt.h"
 #include "scenes/belt_file.h"
 #include "scenes/belt_landmarks.h"
 #include "scenes/builtin_subjects.h"
@@ -95,14 +95,21 @@ std::vector<restraints::BeltSpec> belt_specs(const Scene& scene, const body::Bod
     spec.points.push_back({-1, b.from_W_m, b.spec.retractor.enabled ? "retractor" : "anchor"});
     for (std::size_t j = 0; j < b.through.size(); ++j) {
       const BeltRoutePoint& p = b.through[j];
-      restraints::BeltPoint point{-1, p.point_m, route_point_name(p, j), p.slides,
-                                  p.friction_static, p.friction_dynamic};
+      restraints::BeltPoint point{-1,       p.point_m,         route_point_name(p, j),
+                                  p.slides, p.friction_static, p.friction_dynamic};
       if (p.ring.empty() && p.landmark.empty()) {
         point.link = articulation.link_of(p.segment);
       } else if (p.ring.empty()) {
         const BeltLandmark l = *belt_landmark(model, p.landmark);
         point.link = articulation.link_of(l.segment);
         point.p_m = l.point_m;
+        if (l.track_end_m && p.rides) {
+          point.tracked = true;
+          point.track_end_m = *l.track_end_m;
+          point.track_friction = p.friction_dynamic;
+          point.mark_m = l.mark_m;
+          point.mark = l.mark;
+        }
         // The first belt point on the sternum carries the chest's deflection.
         point.chest = !chest_taken && p.landmark == "sternum";
         chest_taken = chest_taken || point.chest;
@@ -196,10 +203,9 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
                                                              scene.sim.time_step_s));
   }
   if (!scene.belts.empty())
-    a->elements.push_back(
-        std::make_unique<restraints::Belts>(belt_specs(scene, a->model, a->articulation),
-                                            has_pulse ? &a->pulse : nullptr,
-                                            thorax_spec(scene, a->model)));
+    a->elements.push_back(std::make_unique<restraints::Belts>(
+        belt_specs(scene, a->model, a->articulation), has_pulse ? &a->pulse : nullptr,
+        thorax_spec(scene, a->model)));
   a->elements.push_back(
       std::make_unique<engine::JointDrives>(a->articulation, a->motion, scene.sim.time_step_s));
   if (scene.drag.enabled)

@@ -70,14 +70,16 @@ void read_curve(TomlReader& in, const toml::table& t, const std::string& k, std:
 
 BeltRoutePoint read_route_point(TomlReader& in, const toml::table& p, const std::string& pk,
                                 const toml::node* where) {
-  in.check_keys(
-      p, pk, {"ring", "segment", "at", "point_m", "slides", "friction_static", "friction_dynamic"});
+  in.check_keys(p, pk,
+                {"ring", "segment", "at", "point_m", "slides", "rides", "friction_static",
+                 "friction_dynamic"});
   BeltRoutePoint bp;
   bp.ring = in.text(p, pk, "ring", "");
   bp.landmark = in.text(p, pk, "at", "");
   bp.point_m = in.vector3(p, pk, "point_m", Eigen::Vector3d::Zero(), kPosition);
   const bool ring = p.contains("ring");
   bp.slides = in.boolean(p, pk, "slides", true);
+  bp.rides = in.boolean(p, pk, "rides", true);
   bp.friction_static = in.number(p, pk, "friction_static",
                                  ring ? kRingFrictionStatic : kBodyFrictionStatic, kFriction);
   bp.friction_dynamic = in.number(p, pk, "friction_dynamic",

@@ -19,16 +19,20 @@ std::optional<BeltLandmark> belt_landmark(const body::BodyModel& model, const st
   const auto& lower =
       std::get<body::EllipticalCylinder>(model.segment(body::Segment::lower_torso).solid);
   const double side = name.find("right") != std::string::npos ? 1.0 : -1.0;
-  if (name == "right_shoulder" || name == "left_shoulder")
-    return BeltLandmark{
-        body::Segment::upper_torso,
-        {0.3 * upper.semi_axis_x_m, side * 0.5 * upper.semi_axis_y_m, -0.5 * upper.length_m}};
+  if (name == "right_shoulder" || name == "left_shoulder") {
+    const auto top = [&](double out) {
+      return Eigen::Vector3d(0.3 * upper.semi_axis_x_m, side * out * upper.semi_axis_y_m,
+                             -0.5 * upper.length_m);
+    };
+    return BeltLandmark{body::Segment::upper_torso, top(0.5), top(0.15), 0, ""};
+  }
   if (name == "sternum")
     return BeltLandmark{body::Segment::upper_torso, on_front(upper, 0.0, 0.45)};
   if (name == "chest_right" || name == "chest_left")
     return BeltLandmark{body::Segment::upper_torso, on_front(upper, side * 0.45, 0.7)};
   if (name == "pelvis_right" || name == "pelvis_left")
-    return BeltLandmark{body::Segment::lower_torso, on_front(lower, side * 0.75, 0.7)};
+    return BeltLandmark{body::Segment::lower_torso, on_front(lower, side * 0.75, 0.7),
+                        on_front(lower, side * 0.75, 0.15), (0.7 - 0.5) * lower.length_m, "asis"};
   return std::nullopt;
 }
 

@@ -121,6 +121,7 @@ struct BeltRoutePoint {
   std::string landmark;  // "right_shoulder", ..., or "" when point_m is used
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
   bool slides = true;  // the webbing slides through it with friction (else it is tied there)
+  bool rides = true;   // at a landmark with a track: it may ride across the body along it
   double friction_static = 0;
   double friction_dynamic = 0;
 };

@@ -199,6 +199,7 @@ toml::array belts_array(const std::vector<BeltFileSpec>& belts) {
         pt.insert("at", p.landmark);
       }
       pt.insert("slides", p.slides);
+      if (p.ring.empty()) pt.insert("rides", p.rides);
       pt.insert("friction_static", p.friction_static);
       pt.insert("friction_dynamic", p.friction_dynamic);
       pt.is_inline(true);

@@ -263,6 +263,41 @@ TEST_CASE("a buckle pretensioner draws its ring until the two spans carry its fo
         doctest::Approx(1e5 * (std::hypot(1.0, stroke) - 1)).epsilon(1e-6));
 }
 
+TEST_CASE("webbing on a track rides across the body until its pull along it meets friction") {
+  // A point on the body, free to ride along z from its start (0, 0, 0.5) to (0, 0, -0.5), between
+  // anchors behind it at (-1, 0, -1) and (-1, 0, 1); frictionless along the webbing, so both
+  // spans carry one tension T. At height z the pull is T (e_a + e_b): along z it is
+  // T ((-1 - z) / r_a + (1 - z) / r_b), across it T (1 / r_a + 1 / r_b), r the spans' lengths.
+  // With friction mu the point comes to rest where the first is mu times the second.
+  for (double mu : {0.0, 0.2}) {
+    CAPTURE(mu);
+    BeltSpec b;
+    b.name = "track";
+    BeltPoint p{0, {0, 0, 0.5}, "body", true, 0, 0};
+    p.tracked = true;
+    p.track_end_m = {0, 0, -0.5};
+    p.track_friction = mu;
+    b.points = {{-1, {-1, 0, -1}, "anchor"}, p, {-1, {-1, 0, 1}, "anchor"}};
+    b.span_names = {"a", "b"};
+    b.material = linear_webbing();
+    b.damping_Ns_per_m = 0;
+    Belts belts({b}, nullptr, no_chest());
+    engine::Loads loads = engine::Loads::zero(1);
+    belts.add_loads(body_at(0.0, 0), loads);      // snug
+    belts.add_loads(body_at(0.05, 1e-4), loads);  // into the webbing: it is tensioned
+    for (int i = 2; i < 50; ++i) belts.add_loads(body_at(0.05, 1e-4 * i), loads);
+    const double z = 0.5 - belts.track_m(0, 1);  // where the point came to rest
+    const double x = 0.05;                       // the body's, and so the point's, x
+    const double ra = std::hypot(1 + x, 1 + z), rb = std::hypot(1 + x, 1 - z);
+    const double along = (-1 - z) / ra + (1 - z) / rb, across = (1 + x) * (1 / ra + 1 / rb);
+    MESSAGE("rests at z = " << z);
+    // The webbing rides down toward the middle (z = 0 with no friction); with friction it stops
+    // where |along| = mu across, to the track solver's 0.1 um.
+    CHECK(z < 0.5);
+    CHECK(std::abs(along) == doctest::Approx(mu * across).epsilon(1e-4).scale(1e-6));
+  }
+}
+
 TEST_CASE("an emergency-locking retractor reels freely until 0.7 g, then locks within 25 mm") {
   engine::PulseSpec p;
   p.shape = engine::PulseShape::table;

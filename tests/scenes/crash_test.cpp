@@ -20,8 +20,9 @@ namespace {
 // became one sliding webbing (restraints/belt.h: retractor, D-ring, sternum with a compliant
 // chest, buckle tongue, lap; an emergency-locking retractor): HIC15 298.6 instead of 164.9, Nij
 // 0.99 instead of 0.59, shoulder belt at the D-ring 6.1 kN instead of 4.5 kN, new payout, slid
-// and chest channels.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x1dcf9cf6eefda758ull;
+// and chest channels; then the webbing rode on tracks across the body (the shoulder belt rolls
+// 10 mm toward the neck; HIC15 298.7, new track and above-ASIS channels).
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xe5da63bf932d555aull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
@@ -178,6 +179,27 @@ TEST_CASE("frontal_belted's webbing slides through the D-ring and the buckle ton
   MESSAGE("chest deflection " << chest_mm << " mm");
   CHECK(chest_mm > 10);
   CHECK(chest_mm < 63);  // FMVSS 208 (Hybrid III) limit: a limited belt stays well below it
+}
+
+TEST_CASE("a lap belt pulled up from behind rides over the ASIS; frontal_belted's stays low") {
+  // Submarining's geometry (the note: a shallow lap-belt angle, slack and a slippery seat raise
+  // the risk): lap anchors raised 0.25 m to above the pelvis, 100 mm of slack and a cushion
+  // friction of 0.1 pull the webbing up the front of the pelvis, past the ASIS, into the
+  // abdomen. frontal_belted's anchors, low beside the seat, hold it down.
+  const std::map<std::string, double> normal = frontal("scenes/frontal_belted.toml", {});
+  const std::map<std::string, double> raised =
+      frontal("scenes/frontal_belted.toml",
+              {"belt.0.to_m=[-0.3, 0.26, -0.25]", "belt.0.through.4.point_m=[-0.3, -0.22, -0.25]",
+               "surface.0.friction=0.1", "belt.0.slack_m=0.1"});
+  MESSAGE("lap belt above the ASIS at most: " << normal.at("lap_belt_above_asis_max_mm")
+                                              << " mm, raised anchors "
+                                              << raised.at("lap_belt_above_asis_max_mm") << " mm");
+  CHECK(normal.at("submarining") == 0);
+  CHECK(normal.count("submarining_time_ms") == 0);
+  CHECK(normal.at("lap_belt_above_asis_max_mm") < 0);
+  CHECK(raised.at("submarining") == 1);
+  CHECK(raised.at("submarining_time_ms") > 0);
+  CHECK(raised.at("lap_belt_above_asis_max_mm") > 0);
 }
 
 TEST_CASE("without belts the head travels much further and stops against the interior") {
