@@ -91,7 +91,6 @@ void Belts::solve(Live& belt, double t_s) {
   s.elastic_N.assign(spans, 0.0);
   s.through_m.assign(spans + 1, 0.0);
   for (std::size_t pass = 0; pass < 2 * spans + 4; ++pass) {
-    ++passes_;
     s.free_m = at.free_m;
     s.spool = at.spool;
     for (std::size_t first = 0; first < spans;) {
@@ -219,7 +218,6 @@ void Belts::span_tensions(const Live& belt, double dt_s, std::vector<double>& ou
 
 void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
   const double t = state.time_s;
-  passes_ = 0;
   if (t < 0) return;
   const double dt = started_ ? t - last_time_s_ : 0;
   const double decel_g = pulse_ != nullptr ? -pulse_->accel_g(t) : 0;

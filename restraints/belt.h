@@ -111,8 +111,6 @@ class Belts : public engine::ForceElement {
   double buckle_stroke_m(std::size_t b) const { return belts_[b].buckle_stroke_m; }
   // Returns the chest deflection (m) at the end of the last add_loads.
   double chest_deflection_m() const { return thorax_.deflection_m(); }
-  // Returns the active-set passes the last add_loads took (all belts, all chest trials).
-  int passes() const { return passes_; }
 
  private:
   enum class Slip : signed char {
@@ -163,7 +161,6 @@ class Belts : public engine::ForceElement {
   bool has_chest_ = false;
   bool started_ = false;
   double last_time_s_ = 0;
-  int passes_ = 0;
 };
 
 }  // namespace occsim::restraints
