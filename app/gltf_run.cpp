@@ -84,6 +84,25 @@ GltfRun gltf_run(const RunScenery& scenery, const std::vector<engine::PoseFrame>
       }
     }
   }
+  const unsigned fabric = material_for(g.materials, "airbag", scenery.airbag_colour, false);
+  const render::Mesh sphere = render::solid_mesh(body::Sphere{1.0}, 48);
+  for (std::size_t b = 0; b < scenery.airbags.size(); ++b) {
+    render::GltfPart part{"airbag_" + scenery.airbags[b].name,
+                          sphere,
+                          fabric,
+                          Eigen::Matrix4f::Identity(),
+                          {},
+                          {},
+                          {}};
+    for (const engine::PoseFrame& f : poses) {
+      const restraints::AirbagEllipsoid e = airbag_at(scenery, b, f);
+      part.position_m.push_back(e.centre_W_m.cast<float>());
+      part.rotation.push_back(Eigen::Quaternionf(e.R_WB.cast<float>()).normalized());
+      // A unit sphere scaled to the semi-axes (a micrometre before firing: see the webbing).
+      part.scale.push_back(e.semi_axes_m.cast<float>().cwiseMax(1e-6f));
+    }
+    g.parts.push_back(std::move(part));
+  }
   return g;
 }
 

@@ -26,6 +26,8 @@ RunPainter::RunPainter(const scenes::Scene& scene, const std::vector<render::Mes
   for (const SceneryPiece& p : scenery_.pieces) meshes_.push_back(renderer_.upload(p.mesh));
   for (std::size_t i = 0; i < scenery_.belts.size(); ++i)
     belt_meshes_.push_back(renderer_.upload(render::Mesh{}));
+  for (std::size_t i = 0; i < scenery_.airbags.size(); ++i)
+    airbag_meshes_.push_back(renderer_.upload(render::Mesh{}));
 }
 
 render::Camera RunPainter::camera_for(const engine::PoseFrame& pose) const {
@@ -95,6 +97,12 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
     renderer_.replace(belt_meshes_[b], render::ribbon_mesh(webbing_spans(scenery_, b, pose),
                                                            scenery_.webbing_width_m));
     items.push_back({belt_meshes_[b], Eigen::Matrix4f::Identity(), scenery_.belt_colour});
+  }
+  for (std::size_t b = 0; b < scenery_.airbags.size(); ++b) {
+    render::Mesh bag = airbag_mesh(scenery_, b, pose);
+    if (bag.positions.empty()) continue;  // not fired yet
+    renderer_.replace(airbag_meshes_[b], bag);
+    items.push_back({airbag_meshes_[b], Eigen::Matrix4f::Identity(), scenery_.airbag_colour});
   }
   std::vector<std::uint8_t> rgba = renderer_.draw(items, camera);
   const int margin = renderer_.height() / 40;

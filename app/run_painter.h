@@ -44,8 +44,9 @@ class RunPainter {
   render::Captioner captioner_;
   engine::Pulse pulse_;
   RunScenery scenery_;
-  std::vector<int> meshes_;       // per scenery piece
-  std::vector<int> belt_meshes_;  // per belt
+  std::vector<int> meshes_;         // per scenery piece
+  std::vector<int> belt_meshes_;    // per belt
+  std::vector<int> airbag_meshes_;  // per airbag
 };
 
 // Returns the scene's mesh files read through assimp, in scene order (scene.meshes); throws

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "body/solid_samples.h"
 #include "scenes/assembly.h"
 #include "scenes/vehicle_file.h"
 
@@ -16,6 +17,7 @@ const Eigen::Vector3f kBody(0.78f, 0.55f, 0.42f);
 const Eigen::Vector3f kSeat(0.22f, 0.30f, 0.48f);
 const Eigen::Vector3f kInterior(0.62f, 0.63f, 0.66f);
 const Eigen::Vector3f kBelt(0.95f, 0.45f, 0.05f);
+const Eigen::Vector3f kAirbag(0.92f, 0.92f, 0.88f);  // undyed nylon fabric
 // An unbounded plane is drawn as a square of this half size around its point.
 constexpr float kUnboundedHalfSizeM = 1.2f;
 constexpr float kWebbingWidthM = 0.048f;
@@ -97,7 +99,15 @@ RunScenery run_scenery(const scenes::Scene& scene, const std::vector<render::Mes
   s.belts = scenes::belt_specs(scene, model, a);
   s.webbing_width_m = kWebbingWidthM;
   s.belt_colour = kBelt;
+  s.airbags = scene.airbags;
+  for (const engine::Link& l : a.links) s.link_solids.push_back(model.segment(l.segment).solid);
+  s.airbag_colour = kAirbag;
   return s;
+}
+
+restraints::AirbagEllipsoid airbag_at(const RunScenery& scenery, std::size_t b,
+                                      const engine::PoseFrame& pose) {
+  return restraints::airbag_ellipsoid(scenery.airbags.at(b).shape, pose.time_s);
 }
 
 std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::size_t b,
@@ -111,6 +121,51 @@ std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::si
     spans.push_back(render::ribbon_span(point_W(points[i], pose).cast<float>(),
                                         point_W(points[i + 1], pose).cast<float>(), side));
   return spans;
+}
+
+render::Mesh airbag_mesh(const RunScenery& scenery, std::size_t b, const engine::PoseFrame& pose) {
+  const restraints::AirbagEllipsoid e = airbag_at(scenery, b, pose);
+  if (e.semi_axes_m.x() <= 0) return {};
+  const Eigen::Vector3d& axes = e.semi_axes_m;
+  render::Mesh m = render::solid_mesh(body::Ellipsoid{axes.x(), axes.y(), axes.z()}, 48);
+  std::vector<Eigen::Matrix3d> R_SW;
+  for (const Eigen::Quaterniond& q : pose.q_WS) R_SW.push_back(q.toRotationMatrix().transpose());
+  const auto inside = [&](const Eigen::Vector3d& p_W) {
+    for (std::size_t k = 0; k < scenery.link_solids.size(); ++k)
+      if (body::solid_contains(scenery.link_solids[k], R_SW[k] * (p_W - pose.p_WScm_m[k])))
+        return true;
+    return false;
+  };
+  bool dented = false;
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const Eigen::Vector3d p_W = e.centre_W_m + e.R_WB * m.positions[i].cast<double>();
+    Eigen::Vector3d out_W = e.R_WB * m.normals[i].cast<double>();
+    m.positions[i] = p_W.cast<float>();
+    m.normals[i] = out_W.cast<float>();
+    if (!inside(p_W)) continue;
+    // Bisect for the depth along -normal where the vertex leaves the body (at most the bag's
+    // depth: a vertex that never leaves stays at that depth).
+    double lo = 0, hi = 2 * axes.maxCoeff();
+    for (int it = 0; it < 14; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (inside(p_W - mid * out_W) ? lo : hi) = mid;
+    }
+    m.positions[i] = (p_W - hi * out_W).cast<float>();
+    dented = true;
+  }
+  if (!dented) return m;
+  // Smooth normals again from the triangles around each vertex (weighted by area).
+  for (Eigen::Vector3f& n : m.normals) n.setZero();
+  std::vector<Eigen::Vector3f> sum(m.positions.size(), Eigen::Vector3f::Zero());
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const std::uint32_t i0 = m.indices[t], i1 = m.indices[t + 1], i2 = m.indices[t + 2];
+    const Eigen::Vector3f n =
+        (m.positions[i1] - m.positions[i0]).cross(m.positions[i2] - m.positions[i0]);
+    for (std::uint32_t i : {i0, i1, i2}) sum[i] += n;
+  }
+  for (std::size_t i = 0; i < sum.size(); ++i)
+    m.normals[i] = sum[i].squaredNorm() > 0 ? sum[i].normalized() : m.normals[i];
+  return m;
 }
 
 Eigen::Matrix4f placement_W(const SceneryPiece& piece, const engine::PoseFrame& pose) {

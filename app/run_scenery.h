@@ -1,7 +1,8 @@
 // What a run looks like, whoever draws it: the occupant's Hanavan solids, the scene's drawn
-// interior faces and mesh files, and its belts as webbing, each with its colour and the frame it
-// rides in. RunPainter draws it with OpenGL; occsim export writes it as glTF, so that a run
-// opened in a glTF viewer shows what its PNG frames show.
+// interior faces and mesh files, its belts as webbing and its airbags as their unfolding
+// ellipsoids, each with its colour and the frame it rides in. RunPainter draws it with OpenGL;
+// occsim export writes it as glTF, so that a run opened in a glTF viewer shows what its PNG frames
+// show.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,9 +11,10 @@
 
 #include "body/body_model.h"
 #include "engine/articulation.h"
-#include "restraints/belt.h"
 #include "engine/simulation.h"
 #include "render/mesh.h"
+#include "restraints/airbag.h"
+#include "restraints/belt.h"
 #include "scenes/scene.h"
 
 namespace occsim::app {
@@ -37,6 +39,9 @@ struct RunScenery {
   Eigen::Vector3f centre_W;  // mean of the segments' centres of mass at t = 0, m
   float webbing_width_m = 0;
   Eigen::Vector3f belt_colour;
+  std::vector<restraints::AirbagSpec> airbags;
+  std::vector<body::Solid> link_solids;  // per link, for the dents the body makes in a bag
+  Eigen::Vector3f airbag_colour;
 };
 
 // Returns the scenery of a scene's run; `mesh_assets` are the scene's mesh files as
@@ -49,6 +54,15 @@ RunScenery run_scenery(const scenes::Scene& scene, const std::vector<render::Mes
 // body (facing the occupant's centre at t = 0).
 std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::size_t b,
                                               const engine::PoseFrame& pose);
+
+// Returns airbag b's ellipsoid at a pose's time (W; zero semi-axes before it fires).
+restraints::AirbagEllipsoid airbag_at(const RunScenery& scenery, std::size_t b,
+                                      const engine::PoseFrame& pose);
+
+// Returns airbag b's surface at a pose (W), dented where the body's solids press into it: each
+// vertex inside a solid moves along the bag's inward normal to where it leaves the solid. Empty
+// before the bag fires.
+render::Mesh airbag_mesh(const RunScenery& scenery, std::size_t b, const engine::PoseFrame& pose);
 
 // Returns a pose's placement of a piece: piece frame to W.
 Eigen::Matrix4f placement_W(const SceneryPiece& piece, const engine::PoseFrame& pose);

@@ -48,11 +48,12 @@ void DrivenSwimmer(benchmark::State& state) {
 }
 BENCHMARK(DrivenSwimmer)->Unit(benchmark::kMicrosecond);
 
-// Returns frontal_belted assembled (with `sets`), and the settings that settle it (no event
-// after t = 0).
+// Returns frontal_belted (or another scene below scenes/) assembled (with `sets`), and the
+// settings that settle it (no event after t = 0).
 std::unique_ptr<scenes::Assembly> frontal_belted(engine::SimulationSettings& settle,
-                                                 const std::vector<std::string>& sets = {}) {
-  const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+                                                 const std::vector<std::string>& sets = {},
+                                                 const std::string& scene = "frontal_belted") {
+  const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/" + scene + ".toml";
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scenes::read_scene_file(path, sets));
   settle = a->settings;
   settle.duration_s = a->world->time_step_s();
@@ -62,12 +63,14 @@ std::unique_ptr<scenes::Assembly> frontal_belted(engine::SimulationSettings& set
 // The main job: the 200 ms frontal_belted event at 0.1 ms steps, recording all channels at
 // 10 kHz and computing the filtered channels and criteria, headless, from an occupant already
 // settled in the seat (settling is timed apart). Target: below 25 ms (about 12 us per step).
-// Simulates the frontal_belted event (with `sets`) from a settled occupant, with its criteria.
-void belted_event(benchmark::State& state, const std::vector<std::string>& sets) {
+// Simulates the frontal_belted event (with `sets`, or another scene's) from a settled occupant,
+// with its criteria.
+void belted_event(benchmark::State& state, const std::vector<std::string>& sets,
+                  const std::string& scene = "frontal_belted") {
   for (auto _ : state) {
     state.PauseTiming();
     engine::SimulationSettings settle;
-    std::unique_ptr<scenes::Assembly> a = frontal_belted(settle, sets);
+    std::unique_ptr<scenes::Assembly> a = frontal_belted(settle, sets, scene);
     engine::simulate(*a->world, a->elements, settle);
     a->world->set_time(0);
     engine::SimulationSettings event = a->settings;
@@ -97,6 +100,12 @@ void FrontalBeltedEventRigidChest(benchmark::State& state) {
   belted_event(state, {"chest.enabled=false"});
 }
 BENCHMARK(FrontalBeltedEventRigidChest)->Unit(benchmark::kMillisecond);
+
+// The same event with the passenger airbag of frontal_belted_airbag: what the bag costs.
+void FrontalBeltedAirbagEvent(benchmark::State& state) {
+  belted_event(state, {}, "frontal_belted_airbag");
+}
+BENCHMARK(FrontalBeltedAirbagEvent)->Unit(benchmark::kMillisecond);
 
 // Settling frontal_belted's occupant into the seat before the pulse (up to 0.6 s of dynamics).
 void FrontalBeltedSettling(benchmark::State& state) {

@@ -6,6 +6,7 @@ add_library(occsim_body
   named_postures.cpp
   posture.cpp
   segment.cpp
+  solid_samples.cpp
   solids.cpp
   stature_mass_subject.cpp
   table_iv.cpp

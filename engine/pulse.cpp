@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/linear_table.h"
+
 namespace occsim::engine {
 namespace {
 
@@ -68,15 +70,8 @@ double Pulse::accel_g(double t_s) const {
       if (t > T - spec_.fall_s) return -peak_g_ * (T - t) / spec_.fall_s;
       return -peak_g_;
     }
-    case PulseShape::table: {
-      const std::vector<double>& ts = spec_.table_time_s;
-      if (t < ts.front()) return 0;
-      std::size_t i = 1;
-      while (i < ts.size() && ts[i] < t) ++i;
-      if (i == ts.size()) return 0;
-      const double f = (t - ts[i - 1]) / (ts[i] - ts[i - 1]);
-      return table_scale_ * ((1 - f) * spec_.table_accel_g[i - 1] + f * spec_.table_accel_g[i]);
-    }
+    case PulseShape::table:
+      return table_scale_ * linear_table_or_zero(spec_.table_time_s, spec_.table_accel_g, t);
     case PulseShape::none:
       break;
   }

@@ -1,6 +1,10 @@
-# restraints/: belts (sliding webbing, retractors, pretensioners, load limiters) and the chest
-# they load, as force elements on the engine's body state.
+# restraints/: belts (sliding webbing, retractors, pretensioners, load limiters), the chest
+# they load and airbags (control-volume gas in an unfolding ellipsoid), as force elements on
+# the engine's body state.
 add_library(occsim_restraints
+  airbag.cpp
+  airbag_gas.cpp
+  airbag_shape.cpp
   belt.cpp
   retractor.cpp
   thorax.cpp

@@ -5,18 +5,14 @@
 #include <limits>
 #include <utility>
 
+#include "engine/linear_table.h"
 #include "restraints/scalar_root.h"
 
 namespace occsim::restraints {
 
 double LoadLimiter::force_at(double y, double t_s) const {
   if (t_s >= switch_s) return switched_force_N;
-  if (y <= payout_m.front()) return force_N.front();
-  for (std::size_t i = 1; i < payout_m.size(); ++i)
-    if (y <= payout_m[i])
-      return force_N[i - 1] + (force_N[i] - force_N[i - 1]) * (y - payout_m[i - 1]) /
-                                  (payout_m[i] - payout_m[i - 1]);
-  return force_N.back();
+  return engine::linear_table_clamped(payout_m, force_N, y);
 }
 
 Retractor::Retractor(RetractorSpec spec, Pretensioner pretensioner, LoadLimiter limiter)

@@ -17,6 +17,7 @@ configure_file(embedded_assets_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_
 add_library(occsim_scenes
   anthropometry_file.cpp
   assembly.cpp
+  airbag_file.cpp
   belt_file.cpp
   belt_landmarks.cpp
   builtin_subjects.cpp
@@ -40,8 +41,8 @@ target_link_libraries(occsim_scenes PUBLIC occsim_body occsim_engine occsim_rest
                       PRIVATE occsim_warnings)
 # The readers the fuzz targets reach get libFuzzer coverage; the assembly and seating search do
 # not (instrumented, the seating search alone took most of a checked run's time).
-set_source_files_properties(anthropometry_file.cpp belt_file.cpp builtin_subjects.cpp input_error.cpp
-                            isomme_data_set.cpp isomme_reader.cpp scene_file.cpp
+set_source_files_properties(airbag_file.cpp anthropometry_file.cpp belt_file.cpp
+                            builtin_subjects.cpp input_error.cpp isomme_reader.cpp scene_file.cpp
                             scene_overrides.cpp settled_state_file.cpp
                             text_file.cpp toml_reader.cpp vehicle_file.cpp
                             PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")

@@ -16,6 +16,7 @@
 #include "engine/self_contact.h"
 #include "engine/solid_support.h"
 #include "engine/uniform_field.h"
+#include "restraints/airbag.h"
 #include "restraints/belt.h"
 #include "scenes/belt_file.h"
 #include "scenes/belt_landmarks.h"
@@ -206,6 +207,9 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
     a->elements.push_back(std::make_unique<restraints::Belts>(
         belt_specs(scene, a->model, a->articulation), has_pulse ? &a->pulse : nullptr,
         thorax_spec(scene, a->model)));
+  if (!scene.airbags.empty())
+    a->elements.push_back(
+        std::make_unique<restraints::Airbags>(a->model, a->articulation, scene.airbags));
   a->elements.push_back(
       std::make_unique<engine::JointDrives>(a->articulation, a->motion, scene.sim.time_step_s));
   if (scene.drag.enabled)

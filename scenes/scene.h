@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "body/segment.h"
-#include "restraints/belt.h"
 #include "engine/contact.h"
 #include "engine/fluid_drag.h"
 #include "engine/joint_resistance.h"
@@ -19,6 +18,8 @@
 #include "engine/pulse.h"
 #include "engine/recorder.h"
 #include "engine/simulation.h"
+#include "restraints/airbag.h"
+#include "restraints/belt.h"
 #include "scenes/input_error.h"
 
 namespace occsim::scenes {
@@ -182,6 +183,7 @@ struct Scene {
   SettleSpec settle;
   std::vector<SurfaceSpec> surfaces;
   std::vector<BeltFileSpec> belts;
+  std::vector<restraints::AirbagSpec> airbags;  // [[airbag]] (scenes/airbag_file.h)
   restraints::ThoraxSpec chest;  // [chest]: the thorax under the belts (depth from the body)
   std::vector<MeshSpec> meshes;
   RenderSpec render;

@@ -11,6 +11,7 @@
 #include "engine/joint_angles.h"
 #include "engine/joint_axis_inertia.h"
 #include "io/input_file.h"
+#include "scenes/airbag_file.h"
 #include "scenes/assembly.h"
 #include "scenes/belt_file.h"
 #include "scenes/embedded_assets.h"
@@ -95,7 +96,7 @@ class SceneReader {
     s.joints = default_joint_resistance();
     in_.check_keys(root, "",
                    {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle",
-                    "surface", "belt", "chest", "mesh", "render", "output"});
+                    "surface", "belt", "airbag", "chest", "mesh", "render", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -109,6 +110,7 @@ class SceneReader {
     read_settle(in_, in_.table(root, "", "settle"), s.settle);
     read_surfaces(in_, root.get("surface"), s);
     read_belts(in_, root.get("belt"), s.belts);
+    read_airbags(in_, root.get("airbag"), s.airbags);
     read_chest(in_, in_.table(root, "", "chest"), s.chest);
     read_meshes(in_, root.get("mesh"), file_, s.surfaces, s.meshes);
     render(in_.table(root, "", "render"), s.sim, s.render);

@@ -183,6 +183,37 @@ toml::array surfaces_array(const std::vector<SurfaceSpec>& surfaces) {
   return a;
 }
 
+toml::array airbags_array(const std::vector<restraints::AirbagSpec>& bags) {
+  toml::array a;
+  for (const restraints::AirbagSpec& b : bags) {
+    const restraints::AirbagShapeSpec& s = b.shape;
+    const restraints::AirbagGasSpec& g = b.gas;
+    a.push_back(toml::table{
+        {"name", b.name},
+        {"kind", b.kind},
+        {"module_m", array3(s.module_W_m)},
+        {"deploy", array3(s.deploy_W)},
+        {"up", array3(s.up_W)},
+        {"semi_axes_m",
+         array3({s.depth_semi_axis_m, s.width_semi_axis_m, s.height_semi_axis_m})},
+        {"folded_lateral_fraction", s.folded_lateral_fraction},
+        {"fire_s", s.fire_s},
+        {"unfold_s", s.unfold_s},
+        {"inflator_time_s", numbers(g.inflator_time_s)},
+        {"inflator_mass_flow_kg_per_s", numbers(g.inflator_mass_flow_kg_per_s)},
+        {"inflator_temperature_K", numbers(g.inflator_temperature_K)},
+        {"vent_area_m2", g.vent_area_m2},
+        {"vent_discharge_coefficient", g.vent_discharge_coefficient},
+        {"leak_area_m2", g.leak_area_m2},
+        {"cp_J_per_kg_K", g.gas.cp_J_per_kg_K},
+        {"cv_J_per_kg_K", g.gas.cv_J_per_kg_K},
+        {"ambient_pressure_Pa", g.ambient_pressure_Pa},
+        {"ambient_temperature_K", g.ambient_temperature_K},
+        {"folded_volume_m3", g.initial_volume_m3}});
+  }
+  return a;
+}
+
 toml::array belts_array(const std::vector<BeltFileSpec>& belts) {
   toml::array a;
   for (const BeltFileSpec& b : belts) {
@@ -296,6 +327,7 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},
       {"surface", surfaces_array(scene.surfaces)},
       {"belt", belts_array(scene.belts)},
+      {"airbag", airbags_array(scene.airbags)},
       {"chest", toml::table{{"enabled", scene.chest.enabled},
                             {"deflection_m", numbers(scene.chest.deflection_m)},
                             {"force_N", numbers(scene.chest.force_N)},

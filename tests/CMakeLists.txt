@@ -25,6 +25,7 @@ target_link_libraries(body_tests PRIVATE occsim_body occsim_scenes)
 occsim_test_suite(scenes_tests
   scenes/anthropometry_file_test.cpp
   scenes/bad_input_test.cpp
+  scenes/airbag_scene_test.cpp
   scenes/crash_test.cpp
   scenes/free_floating_test.cpp
   scenes/isomme_reader_test.cpp
@@ -34,7 +35,7 @@ occsim_test_suite(scenes_tests
 )
 target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 
-# The kinematic sanity checks share one set of 18 crash runs (computed on every core at once):
+# The kinematic sanity checks share one set of 26 crash runs (computed on every core at once):
 # one program, registered as one ctest test, so that the runs are made once and not per case.
 add_executable(kinematic_sanity_tests test_main.cpp scenes/kinematic_sanity_test.cpp)
 target_link_libraries(kinematic_sanity_tests PRIVATE doctest::doctest occsim_warnings
@@ -89,6 +90,8 @@ occsim_test_suite(post_tests
 target_link_libraries(post_tests PRIVATE occsim_post)
 
 occsim_test_suite(restraints_tests
+  restraints/airbag_contact_test.cpp
+  restraints/airbag_gas_test.cpp
   restraints/belt_test.cpp
   restraints/thorax_test.cpp
 )

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/maneuver_summary.h"
+#include "post/crash_report.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
 
@@ -26,6 +27,17 @@ inline SceneRun run_scene_file(const std::string& relative_path,
   for (const SummaryValue& v : engine::maneuver_summary(run.result, a->motion))
     if (v.value) run.summary[v.name] = *v.value;
   return run;
+}
+
+// Returns the summary of a crash scene file's run with --set overrides, the crash report's
+// criteria included (link post/ to use it).
+inline std::map<std::string, double> crash_summary(const std::string& relative_path,
+                                                   const std::vector<std::string>& sets = {}) {
+  SceneRun run = run_scene_file(relative_path, sets);
+  if (!run.result.complete) return {};
+  for (const SummaryValue& v : post::add_crash_channels(run.result.channels))
+    if (v.value) run.summary[v.name] = *v.value;
+  return run.summary;
 }
 
 }  // namespace occsim::test

@@ -104,11 +104,9 @@ TEST_CASE("seated at rest before the pulse, the seat and floor carry the body's 
 
 std::map<std::string, double> frontal(const std::string& scene,
                                       const std::vector<std::string>& sets) {
-  test::SceneRun run = test::run_scene_file(scene, sets);
-  REQUIRE(run.result.complete);
-  for (const SummaryValue& v : post::add_crash_channels(run.result.channels))
-    if (v.value) run.summary[v.name] = *v.value;
-  return run.summary;
+  std::map<std::string, double> s = test::crash_summary(scene, sets);
+  REQUIRE(!s.empty());  // complete
+  return s;
 }
 
 TEST_CASE("the belted 56 km/h passenger's criteria lie where frontal crash tests put them") {

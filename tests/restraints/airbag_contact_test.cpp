@@ -1,0 +1,99 @@
+// The airbag's shape and its contact with the body's solids against closed forms: the unfolding
+// ellipsoid, the solids' sampled areas, and a sphere pressed into a spherical bag (the lens
+// volume of two spheres and the pressure times the cut circle's area).
+#include <doctest/doctest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "body/solid_samples.h"
+#include "restraints/airbag.h"
+
+namespace occsim::restraints {
+namespace {
+
+double area_m2(const body::SolidSamples& s) {
+  double a = 0;
+  for (const body::SurfacePatch& p : s.surface) a += p.area_m2;
+  return a;
+}
+
+TEST_CASE("the sampled surfaces of the solids have their exact areas") {
+  // The midpoint rule on 2 cm patches: within 0.5 % (the sphere's polar rows are the worst).
+  CHECK(area_m2(body::solid_samples(body::Sphere{0.1}, 0.02, 0.02)) ==
+        doctest::Approx(4 * M_PI * 0.01).epsilon(5e-3));
+  const body::EllipticalCylinder c{0.1, 0.15, 0.3};
+  const double h = 0.1, b = 0.15;  // Ramanujan's perimeter of the ellipse
+  const double perimeter = M_PI * (3 * (h + b) - std::sqrt((3 * h + b) * (h + 3 * b)));
+  CHECK(area_m2(body::solid_samples(c, 0.02, 0.02)) ==
+        doctest::Approx(perimeter * 0.3 + 2 * M_PI * h * b).epsilon(5e-3));
+  const body::Frustum f{0.06, 0.04, 0.35};
+  const double slant = std::hypot(0.35, 0.02);
+  CHECK(area_m2(body::solid_samples(f, 0.02, 0.02)) ==
+        doctest::Approx(M_PI * (0.06 + 0.04) * slant + M_PI * (0.0036 + 0.0016)).epsilon(5e-3));
+  // A closed surface's vector area is zero.
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const body::SurfacePatch& p : body::solid_samples(f, 0.02, 0.02).surface)
+    sum += p.area_m2 * p.normal;
+  CHECK(sum.norm() < 1e-9);
+}
+
+TEST_CASE("the bag unfolds from its module to its full ellipsoid") {
+  AirbagShapeSpec spec;
+  spec.module_W_m = {0.5, 0, -0.4};
+  CHECK(airbag_ellipsoid(spec, spec.fire_s).semi_axes_m.x() == 0);
+  const AirbagEllipsoid half = airbag_ellipsoid(spec, spec.fire_s + spec.unfold_s / 2);
+  CHECK(unfolded_fraction(spec, spec.fire_s + spec.unfold_s / 2) == doctest::Approx(0.75));
+  // The bag's back stays on the module.
+  CHECK((half.centre_W_m - half.semi_axes_m.x() * spec.deploy_W - spec.module_W_m).norm() < 1e-12);
+  const AirbagEllipsoid full = airbag_ellipsoid(spec, 1.0);
+  CHECK(full.volume_m3() == doctest::Approx(full_volume_m3(spec)));
+  CHECK(full.centre_W_m.x() == doctest::Approx(0.5 - spec.depth_semi_axis_m));
+  CHECK(full.R_WB.determinant() == doctest::Approx(1));
+}
+
+TEST_CASE("a sphere pressed into a spherical bag: the lens volume and the cut circle's area") {
+  // Two spheres, radii R (bag) and r (body), centres d apart: lens volume
+  // V = pi (R + r - d)^2 (d^2 + 2 d r - 3 r^2 + 2 d R + 6 r R - 3 R^2) / (12 d); the body's
+  // surface inside the bag has the vector area of the circle where the spheres cut, radius
+  // a = sqrt(R^2 - x^2), x = (d^2 - r^2 + R^2) / (2 d), pointing toward the bag's centre.
+  const double R = 0.3, r = 0.09;
+  AirbagEllipsoid bag;
+  bag.semi_axes_m = Eigen::Vector3d::Constant(R);
+  const body::SolidSamples head = body::solid_samples(body::Sphere{r}, 0.01, 0.01);
+  // Until d^2 < R^2 + r^2 the whole cap faces into the bag (the fabric covers all of it).
+  for (double d : {0.37, 0.35, 0.33, 0.32}) {
+    CAPTURE(d);
+    const BagOverlap o = bag_overlap(bag, head, Eigen::Matrix3d::Identity(), {d, 0, 0});
+    const double lens = M_PI * std::pow(R + r - d, 2) *
+                        (d * d + 2 * d * r - 3 * r * r + 2 * d * R + 6 * r * R - 3 * R * R) /
+                        (12 * d);
+    const double x = (d * d - r * r + R * R) / (2 * d);
+    const double circle = M_PI * (R * R - x * x);
+    // 1 cm samples and a 2 cm band that smooths the rim: within 5 % of the lens and the circle
+    // at 10 mm or more of penetration (the band's error is second order in its width over the
+    // cut's radius, 4-8 cm here).
+    CHECK(o.volume_m3 == doctest::Approx(lens).epsilon(0.05));
+    CHECK(o.area_W_m2.x() == doctest::Approx(-circle).epsilon(0.05));
+    CHECK(std::abs(o.area_W_m2.y()) < 1e-6);
+    // About the sphere's centre, pressure along the normals has no moment.
+    CHECK(o.moment_W_m3.norm() < 1e-9);
+  }
+}
+
+TEST_CASE("a sphere deep inside the bag is pushed out by the pressure over its front") {
+  // The fabric covers only the half facing into the bag: vector area pi r^2 toward the bag's
+  // centre, so the force -dP (vector area) pushes the sphere away from the centre; swallowed
+  // whole, a body would feel nothing.
+  const double R = 0.3, r = 0.09;
+  AirbagEllipsoid bag;
+  bag.semi_axes_m = Eigen::Vector3d::Constant(R);
+  const body::SolidSamples head = body::solid_samples(body::Sphere{r}, 0.01, 0.01);
+  const BagOverlap o = bag_overlap(bag, head, Eigen::Matrix3d::Identity(), {0.12, 0, 0});
+  // The facing band (+/- 0.1 in cosine) is symmetric about the silhouette: 2 %.
+  CHECK(o.area_W_m2.x() == doctest::Approx(-M_PI * r * r).epsilon(0.02));
+  CHECK(o.volume_m3 == doctest::Approx(4.0 / 3.0 * M_PI * r * r * r).epsilon(0.01));
+}
+
+}  // namespace
+}  // namespace occsim::restraints
