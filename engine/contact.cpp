@@ -95,8 +95,12 @@ double loading_force_N(const ContactCharacteristic& c, double delta_m) {
 }
 
 Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
-                   std::vector<ContactSurface> s, double time_step_s)
-    : surfaces_(std::move(s)), time_step_s_(time_step_s) {
+                   std::vector<ContactSurface> s, double time_step_s,
+                   std::vector<CollapsingColumn> columns)
+    : surfaces_(std::move(s)),
+      columns_(std::move(columns)),
+      column_state_(columns_.size()),
+      time_step_s_(time_step_s) {
   for (std::size_t i = 0; i < surfaces_.size(); ++i) {
     for (std::size_t f = 0; f < surfaces_[i].faces.size(); ++f) face_surface_.push_back(i);
     faces_W_.push_back(surfaces_[i].faces);
@@ -134,6 +138,11 @@ ContactFace face_in_world(const ContactSurface& surface, const ContactFace& f,
 
 void Contacts::place_faces(const BodyState& state) {
   for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+    if (const int c = surfaces_[s].column; c >= 0) {
+      const Eigen::Vector3d shift = column_state_[c].stroke_m * columns_[c].axis_W;
+      for (std::size_t i = 0; i < surfaces_[s].faces.size(); ++i)
+        faces_W_[s][i].point_W_m = surfaces_[s].faces[i].point_W_m + shift;
+    }
     if (surfaces_[s].carrier < 0) continue;
     for (std::size_t i = 0; i < surfaces_[s].faces.size(); ++i)
       faces_W_[s][i] = face_in_world(surfaces_[s], surfaces_[s].faces[i], state);
@@ -288,6 +297,8 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
     const Eigen::Vector3d p_W = ls.p_WScm_m + r_W;
     v -= carrier->v_WScm_mps + carrier->w_WS_rad_s.cross(p_W - carrier->p_WScm_m);
   }
+  if (const int col = surfaces_[s].column; col >= 0)
+    v -= column_state_[col].rate_mps * columns_[col].axis_W;
   const double ramp = std::min(1.0, delta / c.damping_ramp_m);
   hit = {s, std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v)), n, r_W, v};
   return true;
@@ -373,16 +384,38 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
       }
     }
   }
+  // The columns yield to the push their surfaces took this step (the reaction of the forces on
+  // the body, along the axis).
+  for (ColumnState& c : column_state_) c.push_N = 0;
+  for (std::size_t s = 0; s < surfaces_.size(); ++s)
+    if (const int c = surfaces_[s].column; c >= 0)
+      column_state_[c].push_N -= columns_[c].axis_W.dot(surface_force_[s]);
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    ColumnState& st = column_state_[c];
+    const CollapsingColumn& col = columns_[c];
+    st.rate_mps = st.stroke_m < col.max_stroke_m
+                      ? std::max(0.0, st.push_N - col.collapse_force_N) / col.damping_Ns_per_m
+                      : 0.0;
+    st.stroke_m = std::min(col.max_stroke_m, st.stroke_m + st.rate_mps * time_step_s_);
+  }
 }
 
 std::vector<std::string> Contacts::channel_names() const {
   std::vector<std::string> names;
   for (const ContactSurface& s : surfaces_) names.push_back("contact_" + s.name + "_N");
+  for (const CollapsingColumn& c : columns_) {
+    names.push_back("column_" + c.name + "_stroke_mm");
+    names.push_back("column_" + c.name + "_force_N");
+  }
   return names;
 }
 
 void Contacts::channel_values(std::vector<double>& out) const {
   for (const Eigen::Vector3d& f : surface_force_) out.push_back(f.norm());
+  for (const ColumnState& c : column_state_) {
+    out.push_back(1e3 * c.stroke_m);
+    out.push_back(c.push_N);
+  }
 }
 
 std::vector<double> Contacts::state_words() const {
@@ -395,6 +428,7 @@ std::vector<double> Contacts::state_words() const {
   for (const Pair& p : pairs_) w.push_back(p.delta_m);
   for (const Probe& p : probe_state_)
     w.insert(w.end(), {static_cast<double>(p.state), p.delta_max_m});
+  for (const ColumnState& c : column_state_) w.insert(w.end(), {c.stroke_m, c.rate_mps, c.push_N});
   return w;
 }
 
@@ -406,7 +440,8 @@ bool Contacts::restore_state_words(const std::vector<double>& w) {
   const double surfaces = static_cast<double>(surfaces_.size());
   if (w.size() < 2 || !whole(w[0], 0, 1) || !whole(w[1], 0, links * surfaces)) return false;
   const std::size_t n_pen = static_cast<std::size_t>(w[1]);
-  const std::size_t expected = 2 + 3 * n_pen + 4 + pairs_.size() + 2 * probe_state_.size();
+  const std::size_t expected =
+      2 + 3 * n_pen + 4 + pairs_.size() + 2 * probe_state_.size() + 3 * column_state_.size();
   if (w.size() != expected) return false;
   std::size_t i = 2;
   std::vector<StartPenetration> penetrations;
@@ -428,6 +463,10 @@ bool Contacts::restore_state_words(const std::vector<double>& w) {
     p.state = static_cast<ProbeState>(static_cast<int>(w[i]));
     p.delta_max_m = w[i + 1];
     i += 2;
+  }
+  for (ColumnState& c : column_state_) {
+    c = {w[i], w[i + 1], w[i + 2]};
+    i += 3;
   }
   return true;
 }

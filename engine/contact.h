@@ -76,6 +76,20 @@ struct ContactFace {
   Eigen::Vector2d half_size_m{0, 0};  // half extents along u and n x u; 0 0 = unbounded
 };
 
+// A steering column that collapses: the vehicle surfaces on it (the wheel's rim and hub) move
+// along axis_W (unit, forward along the column, away from the driver) by its stroke s. Massless
+// and viscoplastic: with F the push of those surfaces' contacts along the axis,
+//   ds/dt = max(0, F - collapse_force_N) / damping_Ns_per_m  while s < max_stroke_m, else 0
+// (it holds until the push passes the collapse force, then yields at about that force), judged
+// on the last step's push.
+struct CollapsingColumn {
+  std::string name;  // channels column_<name>_stroke_mm and column_<name>_force_N
+  Eigen::Vector3d axis_W{1, 0, 0};
+  double collapse_force_N = 6000;
+  double damping_Ns_per_m = 2000;
+  double max_stroke_m = 0.1;
+};
+
 // A surface of the vehicle (faces in W) or of the body itself (faces in the frame of the link
 // that carries it, which takes the reaction: the abdomen against the thighs).
 struct ContactSurface {
@@ -84,6 +98,7 @@ struct ContactSurface {
   ContactCharacteristic characteristic;
   int carrier = -1;          // the link carrying the faces; -1: the vehicle (faces in W)
   std::vector<int> acts_on;  // the links it meets; empty: every link but its carrier
+  int column = -1;           // a vehicle surface on a collapsing column (index), or -1
 };
 
 // Returns the six outward faces of a closed box whose front face is `front`, extending depth_m
@@ -107,13 +122,15 @@ inline constexpr double kFrictionStepFraction = 0.5;
 
 class Contacts : public ForceElement {
  public:
-  // Contact between every segment of `a` and every surface, integrated with time step dt.
+  // Contact between every segment of `a` and every surface, integrated with time step dt; the
+  // surfaces' `column` indices refer to `columns`.
   Contacts(const body::BodyModel& model, const Articulation& a, std::vector<ContactSurface> s,
-           double time_step_s);
+           double time_step_s, std::vector<CollapsingColumn> columns = {});
   // Adds the contact forces (at the contact points, with their moments) and advances the
   // probes' contact states.
   void add_loads(const BodyState& state, Loads& loads) override;
-  // Channels: the resultant force each surface exerts, contact_<surface>_N.
+  // Channels: the resultant force each surface exerts, contact_<surface>_N, and each column's
+  // stroke and axial push, column_<name>_stroke_mm and column_<name>_force_N.
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
   // State: whether it started, the start penetrations, the deepest onset, every pair's
@@ -125,6 +142,8 @@ class Contacts : public ForceElement {
   const std::vector<Eigen::Vector3d>& surface_forces_W_N() const { return surface_force_; }
   // Returns the surfaces.
   const std::vector<ContactSurface>& surfaces() const { return surfaces_; }
+  // Returns column c's stroke (m) after the last add_loads.
+  double column_stroke_m(std::size_t c) const { return column_state_[c].stroke_m; }
 
   // The deepest deflection at which a contact started so far: a contact entered from the front
   // starts within one step's travel of the face.
@@ -183,6 +202,13 @@ class Contacts : public ForceElement {
   void find_start_penetrations(const BodyState& state);
 
   std::vector<ContactSurface> surfaces_;
+  std::vector<CollapsingColumn> columns_;
+  struct ColumnState {
+    double stroke_m = 0;
+    double rate_mps = 0;
+    double push_N = 0;
+  };
+  std::vector<ColumnState> column_state_;
   std::vector<std::vector<ContactFace>> faces_W_;  // per surface, in W (placed each step)
   std::vector<body::Solid> solids_;                // per link
   std::vector<std::vector<ContactProbe>> probes_;  // per link

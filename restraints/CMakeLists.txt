@@ -6,6 +6,7 @@ add_library(occsim_restraints
   airbag_gas.cpp
   airbag_shape.cpp
   belt.cpp
+  grip.cpp
   retractor.cpp
   thorax.cpp
   webbing_material.cpp

@@ -18,6 +18,7 @@
 #include "engine/uniform_field.h"
 #include "restraints/airbag.h"
 #include "restraints/belt.h"
+#include "restraints/grip.h"
 #include "scenes/belt_file.h"
 #include "scenes/belt_landmarks.h"
 #include "scenes/builtin_subjects.h"
@@ -201,12 +202,22 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
       surfaces.push_back(std::move(s));
   if (!surfaces.empty()) {
     a->elements.push_back(std::make_unique<engine::Contacts>(a->model, a->articulation, surfaces,
-                                                             scene.sim.time_step_s));
+                                                             scene.sim.time_step_s, scene.columns));
   }
   if (!scene.belts.empty())
     a->elements.push_back(std::make_unique<restraints::Belts>(
         belt_specs(scene, a->model, a->articulation), has_pulse ? &a->pulse : nullptr,
         thorax_spec(scene, a->model)));
+  if (!scene.grips.empty()) {
+    std::vector<restraints::GripSpec> grips;
+    const engine::BodyState posed = engine::posed_state(a->articulation, a->pose);
+    for (auto [hand, g] : scene.grips) {
+      g.link = a->articulation.link_of(hand);
+      g.rim_W_m = posed.links[g.link].p_WScm_m;  // where the posed hand holds the rim
+      grips.push_back(g);
+    }
+    a->elements.push_back(std::make_unique<restraints::Grips>(std::move(grips)));
+  }
   if (!scene.airbags.empty())
     a->elements.push_back(
         std::make_unique<restraints::Airbags>(a->model, a->articulation, scene.airbags));

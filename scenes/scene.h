@@ -20,6 +20,7 @@
 #include "engine/simulation.h"
 #include "restraints/airbag.h"
 #include "restraints/belt.h"
+#include "restraints/grip.h"
 #include "scenes/input_error.h"
 
 namespace occsim::scenes {
@@ -107,6 +108,7 @@ struct SurfaceSpec {
   double depth_m = 0;  // > 0: a closed box extending this far behind the rectangle; 0: a panel
   bool drawn = true;   // drawn in frames (false when a mesh shows it)
   engine::ContactCharacteristic characteristic;
+  int column = -1;  // index into Scene::columns of the collapsing column it sits on, or -1
 };
 
 struct SettleSpec {
@@ -181,6 +183,9 @@ struct Scene {
   DragSpec drag;
   PulseFileSpec pulse;
   SettleSpec settle;
+  std::vector<engine::CollapsingColumn> columns;  // [[column]]: steering columns
+  // [[grip]]: hands holding the wheel where they were posed (link and rim point set by assembly)
+  std::vector<std::pair<body::Segment, restraints::GripSpec>> grips;
   std::vector<SurfaceSpec> surfaces;
   std::vector<BeltFileSpec> belts;
   std::vector<restraints::AirbagSpec> airbags;  // [[airbag]] (scenes/airbag_file.h)

@@ -1,5 +1,7 @@
 #include "scenes/scene_file.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -94,11 +96,12 @@ class SceneReader {
     Scene s;
     s.file = file_;
     s.joints = default_joint_resistance();
-    in_.check_keys(root, "",
-                   {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle",
-                    "surface", "belt", "airbag", "chest", "mesh", "render", "output"});
+    in_.check_keys(
+        root, "",
+        {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle", "column",
+         "grip", "surface", "belt", "airbag", "chest", "mesh", "render", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
-    in_.check_keys(meta, "scene", {"name", "description", "base"});
+    in_.check_keys(meta, "scene", {"name", "description", "base", "extend"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
     s.description = in_.text(meta, "scene", "description", "");
     occupant(in_.table(root, "", "occupant"), s.occupant);
@@ -108,6 +111,8 @@ class SceneReader {
     drag(in_.table(root, "", "drag"), s.drag);
     read_pulse(in_, in_.table(root, "", "pulse"), file_, s.pulse);
     read_settle(in_, in_.table(root, "", "settle"), s.settle);
+    read_columns(in_, root.get("column"), s);
+    read_grips(in_, root.get("grip"), s);
     read_surfaces(in_, root.get("surface"), s);
     read_belts(in_, root.get("belt"), s.belts);
     read_airbags(in_, root.get("airbag"), s.airbags);
@@ -572,6 +577,47 @@ void merge_missing(toml::table& into, const toml::table& base) {
   }
 }
 
+// The arrays of tables a scene may extend from its base (scene.extend).
+constexpr std::array<std::string_view, 5> kExtendable = {"column", "surface", "belt", "airbag",
+                                                         "mesh"};
+
+// Puts before each array of tables that root's scene.extend names the base's entries whose names
+// root's entries do not take (so a derived scene adds surfaces, or replaces one by its name).
+void extend_arrays(toml::table& root, const toml::table& base, const std::string& source) {
+  const toml::node* extend = root.at_path("scene.extend").node();
+  if (extend == nullptr) return;
+  const toml::array* keys = extend->as_array();
+  const auto fail = [&](const std::string& problem) {
+    throw InputError({{source, line_of(*extend), "scene.extend", problem}});
+  };
+  std::string allowed;
+  for (std::string_view k : kExtendable) allowed += (allowed.empty() ? "" : ", ") + std::string(k);
+  if (keys == nullptr) fail(shown(*extend) + " is not a list (allowed: a list of " + allowed + ")");
+  for (const toml::node& k : *keys) {
+    const std::optional<std::string> key = k.value<std::string>();
+    if (!key || std::find(kExtendable.begin(), kExtendable.end(), *key) == kExtendable.end())
+      fail(shown(k) + " cannot be extended (allowed: " + allowed + ")");
+    const toml::array* from_base = base.get_as<toml::array>(*key);
+    toml::array* mine = root.get_as<toml::array>(*key);
+    if (from_base == nullptr || mine == nullptr) continue;
+    const auto name_of_entry = [](const toml::node& n) {
+      const toml::table* t = n.as_table();
+      return t ? t->get_as<std::string>("name") : nullptr;
+    };
+    toml::array merged;
+    for (const toml::node& b : *from_base) {
+      bool replaced = false;
+      if (const toml::value<std::string>* bn = name_of_entry(b))
+        for (const toml::node& m : *mine)
+          if (const toml::value<std::string>* mn = name_of_entry(m))
+            replaced = replaced || mn->get() == bn->get();
+      if (!replaced) merged.push_back(b);
+    }
+    for (const toml::node& m : *mine) merged.push_back(m);
+    *mine = std::move(merged);
+  }
+}
+
 // Returns the scene table of `source` with its base scenes (scene.base, a file relative to it)
 // merged in, at most `depth` levels deep; `base_files` receives the bases' paths.
 toml::table with_bases(toml::table root, const std::string& source, int depth,
@@ -595,7 +641,8 @@ toml::table with_bases(toml::table root, const std::string& source, int depth,
   toml::table base_root = with_bases(parse_toml(*text.bytes, path), path, depth - 1, base_files);
   // The scene keeps its own identity: its name defaults to its own file stem.
   if (toml::table* meta = base_root["scene"].as_table())
-    for (const char* own : {"base", "name", "description"}) meta->erase(own);
+    for (const char* own : {"base", "name", "description", "extend"}) meta->erase(own);
+  extend_arrays(root, base_root, source);
   merge_missing(root, base_root);
   return root;
 }

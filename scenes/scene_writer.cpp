@@ -160,7 +160,30 @@ toml::table pulse_table(const PulseFileSpec& p) {
                      {"start_s", s.start_s}};
 }
 
-toml::array surfaces_array(const std::vector<SurfaceSpec>& surfaces) {
+toml::array columns_array(const std::vector<engine::CollapsingColumn>& columns) {
+  toml::array a;
+  for (const engine::CollapsingColumn& c : columns)
+    a.push_back(toml::table{{"name", c.name},
+                            {"axis", array3(c.axis_W)},
+                            {"collapse_force_N", c.collapse_force_N},
+                            {"damping_Ns_per_m", c.damping_Ns_per_m},
+                            {"max_stroke_m", c.max_stroke_m}});
+  return a;
+}
+
+toml::array grips_array(const std::vector<std::pair<body::Segment, restraints::GripSpec>>& grips) {
+  toml::array a;
+  for (const auto& [hand, g] : grips)
+    a.push_back(toml::table{{"segment", std::string(body::name_of(hand))},
+                            {"name", g.name},
+                            {"stiffness_N_per_m", g.stiffness_N_per_m},
+                            {"damping_Ns_per_m", g.damping_Ns_per_m},
+                            {"release_force_N", g.release_force_N}});
+  return a;
+}
+
+toml::array surfaces_array(const std::vector<SurfaceSpec>& surfaces,
+                           const std::vector<engine::CollapsingColumn>& columns) {
   toml::array a;
   for (const SurfaceSpec& s : surfaces) {
     const engine::ContactCharacteristic& c = s.characteristic;
@@ -178,6 +201,7 @@ toml::array surfaces_array(const std::vector<SurfaceSpec>& surfaces) {
                   {"damping_ramp_m", c.damping_ramp_m},
                   {"friction", c.friction_coefficient}};
     if (s.u) t.insert("u", array3(*s.u));
+    if (s.column >= 0) t.insert("column", columns[s.column].name);
     a.push_back(std::move(t));
   }
   return a;
@@ -325,7 +349,9 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"drag", drag_table(scene.drag)},
       {"pulse", pulse_table(scene.pulse)},
       {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},
-      {"surface", surfaces_array(scene.surfaces)},
+      {"column", columns_array(scene.columns)},
+      {"grip", grips_array(scene.grips)},
+      {"surface", surfaces_array(scene.surfaces, scene.columns)},
       {"belt", belts_array(scene.belts)},
       {"airbag", airbags_array(scene.airbags)},
       {"chest", toml::table{{"enabled", scene.chest.enabled},

@@ -226,6 +226,7 @@ engine::ContactSurface contact_surface(const SurfaceSpec& spec) {
   s.faces = spec.depth_m > 0 ? engine::box_faces(front, spec.depth_m)
                              : std::vector<engine::ContactFace>{front};
   s.characteristic = spec.characteristic;
+  s.column = spec.column;
   return s;
 }
 
@@ -234,6 +235,56 @@ SurfaceSpec surface_on_track(const Scene& scene, const SurfaceSpec& s) {
   if (s.name == scene.occupant.seat_cushion || s.name == scene.occupant.seat_back)
     moved.point_m.x() += scene.occupant.seat_track_m;
   return moved;
+}
+
+void read_columns(TomlReader& in, const toml::node* node, Scene& out) {
+  const toml::array* array = in.tables(node, "column");
+  if (array == nullptr) return;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::table& t = *array->get(i)->as_table();
+    const std::string k = "column." + std::to_string(i);
+    in.check_keys(t, k, {"name", "axis", "collapse_force_N", "damping_Ns_per_m", "max_stroke_m"});
+    engine::CollapsingColumn c;
+    c.name = in.text(t, k, "name", "column_" + std::to_string(i + 1));
+    for (const engine::CollapsingColumn& other : out.columns)
+      if (other.name == c.name)
+        in.error(t.get("name"), k + ".name",
+                 "\"" + c.name + "\" names another column too (allowed: unique names)");
+    const Eigen::Vector3d axis = in.vector3(t, k, "axis", c.axis_W, kUnit);
+    if (axis.norm() < 1e-6)
+      in.error(t.get("axis"), k + ".axis", "is zero (allowed: the column's direction, forward)");
+    else
+      c.axis_W = axis.normalized();
+    c.collapse_force_N = in.number(t, k, "collapse_force_N", c.collapse_force_N, {0, 1e5, "N"});
+    c.damping_Ns_per_m = in.number(t, k, "damping_Ns_per_m", c.damping_Ns_per_m, {1, 1e7, "N s/m"});
+    c.max_stroke_m = in.number(t, k, "max_stroke_m", c.max_stroke_m, {0, 0.5, "m"});
+    out.columns.push_back(c);
+  }
+}
+
+void read_grips(TomlReader& in, const toml::node* node, Scene& out) {
+  const toml::array* array = in.tables(node, "grip");
+  if (array == nullptr) return;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::table& t = *array->get(i)->as_table();
+    const std::string k = "grip." + std::to_string(i);
+    in.check_keys(t, k,
+                  {"segment", "name", "stiffness_N_per_m", "damping_Ns_per_m", "release_force_N"});
+    const std::string segment = in.text(t, k, "segment", "r_hand");
+    const std::optional<body::Segment> hand = body::segment_named(segment);
+    if (!hand || (*hand != body::Segment::r_hand && *hand != body::Segment::l_hand)) {
+      in.error(t.get("segment"), k + ".segment",
+               "\"" + segment + "\" is not a hand (allowed: r_hand, l_hand)");
+      continue;
+    }
+    restraints::GripSpec g;
+    g.name = in.text(t, k, "name", segment);
+    g.stiffness_N_per_m =
+        in.number(t, k, "stiffness_N_per_m", g.stiffness_N_per_m, {1, 1e7, "N/m"});
+    g.damping_Ns_per_m = in.number(t, k, "damping_Ns_per_m", g.damping_Ns_per_m, {0, 1e5, "N s/m"});
+    g.release_force_N = in.number(t, k, "release_force_N", g.release_force_N, {0, 1e4, "N"});
+    out.grips.push_back({*hand, g});
+  }
 }
 
 void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
@@ -245,7 +296,7 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
     in.check_keys(t, k,
                   {"name", "point_m", "normal", "tilt_deg", "u", "size_m", "depth_m",
                    "deflection_m", "force_N", "unloading_stiffness_N_per_m", "damping_Ns_per_m",
-                   "damping_ramp_m", "friction", "drawn"});
+                   "damping_ramp_m", "friction", "drawn", "column"});
     SurfaceSpec s;
     s.name = in.text(t, k, "name", "surface_" + std::to_string(i + 1));
     for (const SurfaceSpec& other : out.surfaces)
@@ -282,6 +333,14 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
                "of two sizes above 0)");
     s.drawn = in.boolean(t, k, "drawn", s.drawn);
     read_characteristic(in, t, k, s.characteristic);
+    if (t.contains("column")) {
+      const std::string column = in.text(t, k, "column", "");
+      for (std::size_t c = 0; c < out.columns.size(); ++c)
+        if (out.columns[c].name == column) s.column = static_cast<int>(c);
+      if (s.column < 0)
+        in.error(t.get("column"), k + ".column",
+                 "\"" + column + "\" is not a [[column]] of this scene (allowed: a column's name)");
+    }
     out.surfaces.push_back(s);
   }
 }

@@ -1,4 +1,5 @@
-// The vehicle sections of a scene file: [pulse], [settle], [[surface]] and [[mesh]].
+// The vehicle sections of a scene file: [pulse], [settle], [[column]], [[grip]],
+// [[surface]] and [[mesh]].
 #pragma once
 
 #include <toml++/toml.h>
@@ -17,6 +18,12 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
 
 // Reads [settle].
 void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out);
+
+// Reads the [[column]] array of tables (absent: no collapsing columns), before the surfaces.
+void read_columns(TomlReader& in, const toml::node* array, Scene& out);
+
+// Reads the [[grip]] array of tables (absent: no hand holds the wheel).
+void read_grips(TomlReader& in, const toml::node* array, Scene& out);
 
 // Reads the [[surface]] array of tables (absent: no surfaces).
 void read_surfaces(TomlReader& in, const toml::node* array, Scene& out);

@@ -35,7 +35,7 @@ occsim_test_suite(scenes_tests
 )
 target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 
-# The kinematic sanity checks share one set of 26 crash runs (computed on every core at once):
+# The kinematic sanity checks share one set of 28 crash runs (computed on every core at once):
 # one program, registered as one ctest test, so that the runs are made once and not per case.
 add_executable(kinematic_sanity_tests test_main.cpp scenes/kinematic_sanity_test.cpp)
 target_link_libraries(kinematic_sanity_tests PRIVATE doctest::doctest occsim_warnings
@@ -93,6 +93,7 @@ occsim_test_suite(restraints_tests
   restraints/airbag_contact_test.cpp
   restraints/airbag_gas_test.cpp
   restraints/belt_test.cpp
+  restraints/grip_test.cpp
   restraints/thorax_test.cpp
 )
 target_link_libraries(restraints_tests PRIVATE occsim_restraints)

@@ -263,5 +263,32 @@ TEST_CASE("a surface carried by a segment pushes the segment pressing it and its
   CHECK(moment.norm() < 1e-9);
 }
 
+TEST_CASE("a collapsing column holds until its push passes the collapse force, then yields at it") {
+  // The floor on a column along +z (away from the body above it): collapse at 200 N, viscous
+  // 200 N s/m. A segment pressed down at v = 0.1 m/s loads the floor along its curve while the
+  // column holds; past 200 N the column strokes and, once it keeps pace with the segment,
+  // carries F_c + c v = 220 N.
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face()).column = 0;
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt, {{"column", {0, 0, 1}, 200, 200, 0.5}});
+  const double r = rig.radius(), v = 0.1;
+  double z = -r - 0.001;
+  for (int i = 0; i < 4000; ++i) {  // 0.4 s: 40 mm of travel
+    z += v * kDt;
+    const double f = -rig.force(c, {0, 0, z}, {0, 0, v}).z();
+    const double travel = z + r;
+    if (travel < 0.013) {  // below 200 N on the curve: 100 N at 10 mm, 400 N at 20 mm
+      CAPTURE(travel);
+      CHECK(c.column_stroke_m(0) == 0);
+    }
+    if (i == 3999) {
+      // Steady: the deflection where the curve gives about 220 N, the rest is stroke; the force
+      // is F_c + c v to 2 % (the stroke lags the push by one step).
+      CHECK(f == doctest::Approx(220).epsilon(0.02));
+      CHECK(c.column_stroke_m(0) == doctest::Approx(travel - 0.0140).epsilon(0.02));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace occsim::engine

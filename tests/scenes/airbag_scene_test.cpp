@@ -80,6 +80,32 @@ TEST_CASE("belted with the airbag from 20 to 64 km/h: the chest deflects more wi
   CHECK(bag[2].at("head_excursion_x_mm") < belt[2].at("head_excursion_x_mm"));
 }
 
+TEST_CASE("the driver at 56 km/h: the hub's bag takes the head and chest before the wheel does") {
+  test::SceneRun run = test::run_scene_file("scenes/driver_belted_airbag.toml");
+  REQUIRE(run.result.complete);
+  const Channels& c = run.result.channels;
+  const std::map<std::string, double> s = test::crash_summary("scenes/driver_belted_airbag.toml");
+  for (const char* k : {"hic15", "head_excursion_x_mm", "neck_tension_peak_N", "nij", "chest_3ms_g",
+                        "chest_deflection_max_mm"})
+    MESSAGE(std::string(k) << " = " << s.at(k));
+  CHECK(peak(c, "airbag_driver_head_N") > 500);
+  CHECK(peak(c, "airbag_driver_upper_torso_N") > 1000);
+  // The hands hold the rim through settling and into the crash, then let go at 400 N.
+  for (const char* hand : {"grip_r_hand_N", "grip_l_hand_N"}) {
+    const std::vector<double> g = c.column_values(hand);
+    CHECK(g.front() > 0);
+    CHECK(g.back() == 0);
+    CHECK(*std::max_element(g.begin(), g.end()) <= 400);
+  }
+  // Belted and cushioned, the chest stays off the rim and hub: the column never strokes.
+  double wheel = 0;
+  for (const char* part : {"rim_upper", "rim_lower", "rim_left", "rim_right", "hub"})
+    wheel = std::max(wheel, peak(c, std::string("contact_") + part + "_N"));
+  CHECK(wheel < 1000);
+  CHECK(peak(c, "column_steering_stroke_mm") == 0);
+  CHECK(s.at("hic15") < 700);
+}
+
 TEST_CASE("the bag unfolds, fills, takes the occupant's load and vents it") {
   test::SceneRun run = test::run_scene_file("scenes/frontal_belted_airbag.toml");
   REQUIRE(run.result.complete);

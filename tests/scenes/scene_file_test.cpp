@@ -105,10 +105,26 @@ void leaf_keys(const toml::table& t, const std::string& prefix,
   }
 }
 
+TEST_CASE("scene.extend adds a scene's surfaces to its base's instead of replacing them") {
+  const std::string dir = std::string(OCCSIM_SOURCE_DIR) + "/scenes/";
+  const scenes::Scene base = scenes::read_scene_file(dir + "frontal_belted.toml", {});
+  const scenes::Scene driver = scenes::read_scene_file(dir + "driver_belted_airbag.toml", {});
+  // The base's interior first, then the wheel's five parts on the steering column.
+  REQUIRE(driver.surfaces.size() == base.surfaces.size() + 5);
+  for (std::size_t i = 0; i < base.surfaces.size(); ++i)
+    CHECK(driver.surfaces[i].name == base.surfaces[i].name);
+  CHECK(driver.surfaces.back().name == "hub");
+  CHECK(driver.surfaces.back().column == 0);
+  // Its belt, not extended, replaces the base's: one belt, over the left shoulder.
+  REQUIRE(driver.belts.size() == 1);
+  CHECK(driver.belts[0].through[1].landmark == "left_shoulder");
+}
+
 TEST_CASE("every key of the scene schema rejects a value of the wrong kind, naming the key") {
-  // The resolved frontal_belted scene holds every key (defaults filled in, surfaces, belts,
-  // meshes): each gets a value of a kind it cannot take, from the command line.
-  const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
+  // The resolved driver_belted_airbag scene holds every key (defaults filled in, a column,
+  // surfaces, belts, an airbag, meshes): each gets a value of a kind it cannot take, from the
+  // command line.
+  const std::string path = std::string(OCCSIM_SOURCE_DIR) + "/scenes/driver_belted_airbag.toml";
   const scenes::Scene scene = scenes::read_scene_file(path, {});
   const std::string resolved = scenes::resolved_scene_toml(scene);
   const toml::table root = toml::parse(resolved);
