@@ -27,12 +27,6 @@ double facing_weight(double c) { return std::clamp(0.5 - c / (2 * kFacingBand), 
 
 }  // namespace
 
-double inside_weight(const AirbagEllipsoid& e, const Eigen::Vector3d& p_W_m) {
-  const Eigen::Vector3d q =
-      (e.R_WB.transpose() * (p_W_m - e.centre_W_m)).cwiseQuotient(e.semi_axes_m);
-  return weight_of_depth(depth_inside_m(q, e.semi_axes_m));
-}
-
 BagOverlap bag_overlap(const AirbagEllipsoid& e, const body::SolidSamples& samples,
                        const Eigen::Matrix3d& R_WS, const Eigen::Vector3d& p_WS_m) {
   // q = A p_S + b: a sample's point in the bag's unit-sphere coordinates; M turns the solid's

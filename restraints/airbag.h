@@ -48,11 +48,6 @@ inline constexpr double kAirbagCellSpacingM = 0.04;
 // Least gas volume, as a fraction of the bag's full volume (a body cannot empty the bag).
 inline constexpr double kMinVolumeFraction = 0.05;
 
-// Returns the weight in [0, 1] of a point p (W, m) inside ellipsoid e: 1 deeper than half the
-// band inside its surface, 0 beyond half the band outside, linear in the signed distance
-// (first-order: -g / |grad g|, g = |D^-1 R^T (p - c)|^2 - 1) between.
-double inside_weight(const AirbagEllipsoid& e, const Eigen::Vector3d& p_W_m);
-
 // The part of a solid inside a bag: its weighted volume (m^3), the vector area of its surface
 // the fabric covers (m^2, W, along the body's outward normals) and that area's moment about the
 // solid's centroid (m^3, W).
@@ -78,14 +73,6 @@ class Airbags : public engine::ForceElement {
   // and _<segment>_N (the magnitude of the bag's force on each segment).
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
-  // Returns bag b's gas state after the last add_loads.
-  const AirbagGasState& gas_state(std::size_t b) const { return bags_[b].state; }
-  // Returns bag b's gas law.
-  const AirbagGas& gas(std::size_t b) const { return bags_[b].gas; }
-  // Returns the force (N, W) bag b put on link k in the last add_loads.
-  const Eigen::Vector3d& force_W_N(std::size_t b, std::size_t k) const {
-    return bags_[b].force_W_N[k];
-  }
 
  private:
   struct Bag {

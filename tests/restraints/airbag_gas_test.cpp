@@ -128,6 +128,8 @@ TEST_CASE("the gas energy balance closes over an inflation with vents, leakage a
   const double m_in = 0.5 * 5.0 * 0.005 + 0.5 * (5.0 + 2.5) * 0.02 + 0.5 * 2.5 * 0.015;
   const double h_in = spec.gas.cp_J_per_kg_K * 800 * m_in;
   CHECK(s.inflow_enthalpy_J == doctest::Approx(h_in).epsilon(1e-3));
+  // The work the isentropic steps did is the integral of P dV the states give.
+  CHECK(s.work_J == doctest::Approx(work_J).epsilon(1e-3));
   const double balance = s.internal_energy_J - u0 - (h_in - s.outflow_enthalpy_J - work_J);
   // The issue's bound: 0.1 % of the energy that came in.
   CHECK(std::abs(balance) < 1e-3 * h_in);
