@@ -22,9 +22,12 @@ OutputEstimate estimate_outputs(const scenes::Assembly& a, bool crash) {
   e.channels = static_cast<double>(recorder.channels().names.size());
   e.poses = s.steps_per_pose > 0 ? std::floor(steps / s.steps_per_pose) + 1 : 0;
   const double links = static_cast<double>(a.articulation.links.size());
+  std::vector<Eigen::Vector3d> points_W;
+  for (const auto& element : a.elements) element->drawn_points_W(a.world->state(), points_W);
+  const double drawn = static_cast<double>(points_W.size());
   const double bytes_per_value = 8 + (crash ? 8 : 0) + kCsvBytesPerValue + kWorkingBytesPerValue;
-  e.bytes =
-      e.samples * e.channels * bytes_per_value + e.poses * links * 7 * (8 + kCsvBytesPerValue);
+  e.bytes = e.samples * e.channels * bytes_per_value +
+            e.poses * (links * 7 + drawn * 3) * (8 + kCsvBytesPerValue);
   return e;
 }
 

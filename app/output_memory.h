@@ -5,9 +5,10 @@
 // builds channels.csv as text. Per channel value that is 8 bytes recorded, 8 more while the crash
 // group's filtered columns are appended (Channels::add_columns rebuilds the table once),
 // kCsvBytesPerValue of text and kWorkingBytesPerValue of the filters' column copies; each kept
-// pose (for frames and states.csv) holds a position and a quaternion per link and their text:
+// pose (for frames and states.csv) holds a position and a quaternion per link, a position per
+// drawn (belt) point, and their text:
 //   bytes = samples * channels * (8 + 8 [crash] + kCsvBytesPerValue + kWorkingBytesPerValue)
-//         + poses * links * 7 * (8 + kCsvBytesPerValue)
+//         + poses * (links * 7 + drawn points * 3) * (8 + kCsvBytesPerValue)
 // samples = duration / (time step * steps per sample) + 1, poses likewise with steps per pose.
 // Checked against the peak resident memory of frontal_belted (376 channels at 10 kHz): from
 // 3 s to 6 s it grew by 411.6 MiB, i.e. 38.3 bytes per value; the law gives 38.

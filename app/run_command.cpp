@@ -126,7 +126,7 @@ FinishedRun read_finished_run(const std::filesystem::path& dir) {
   r.articulation = engine::full_body_articulation(r.model);
   r.poses =
       read_states_csv(scenes::read_input_file(states_path, "a states.csv written by occsim run"),
-                      states_path, r.articulation);
+                      states_path, r.articulation, drawn_point_count(r.scene));
   return r;
 }
 

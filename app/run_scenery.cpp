@@ -113,13 +113,21 @@ restraints::AirbagEllipsoid airbag_at(const RunScenery& scenery, std::size_t b,
 std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::size_t b,
                                               const engine::PoseFrame& pose) {
   const std::vector<restraints::BeltPoint>& points = scenery.belts.at(b).points;
+  // Where the run put the points (ridden, sunk), else where the scene routes them.
+  std::size_t first = 0, total = 0;
+  for (std::size_t i = 0; i < scenery.belts.size(); ++i) {
+    if (i < b) first += scenery.belts[i].points.size();
+    total += scenery.belts[i].points.size();
+  }
+  const bool drawn = pose.drawn_points_W.size() == total;
+  const auto at = [&](std::size_t i) -> Eigen::Vector3f {
+    return (drawn ? pose.drawn_points_W[first + i] : point_W(points[i], pose)).cast<float>();
+  };
   // The webbing lies flat on the body: its face turns toward the body's centre.
-  const Eigen::Vector3f side =
-      (scenery.centre_W - point_W(points.front(), pose).cast<float>()).normalized();
+  const Eigen::Vector3f side = (scenery.centre_W - at(0)).normalized();
   std::vector<render::RibbonSpan> spans;
   for (std::size_t i = 0; i + 1 < points.size(); ++i)
-    spans.push_back(render::ribbon_span(point_W(points[i], pose).cast<float>(),
-                                        point_W(points[i + 1], pose).cast<float>(), side));
+    spans.push_back(render::ribbon_span(at(i), at(i + 1), side));
   return spans;
 }
 

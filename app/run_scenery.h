@@ -51,7 +51,8 @@ RunScenery run_scenery(const scenes::Scene& scene, const std::vector<render::Mes
                        const engine::PoseFrame& first);
 
 // Returns the webbing of belt b at a pose as straight spans in W, each turned to lie flat on the
-// body (facing the occupant's centre at t = 0).
+// body (facing the occupant's centre at t = 0), through the points the run put there (the pose's
+// drawn points, the belts' in scene order) or, for a pose without them, the scene's routing.
 std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::size_t b,
                                               const engine::PoseFrame& pose);
 

@@ -29,18 +29,22 @@ std::vector<int> segment_order(const engine::Articulation& a) {
   return order;
 }
 
-std::string header(const engine::Articulation& a) {
+std::string header(const engine::Articulation& a, std::size_t drawn_points) {
   std::string h = "time_s";
   for (const int k : segment_order(a))
     for (const char* c : kPoseColumns)
       h += "," + std::string(body::name_of(a.links[k].segment)) + "_" + c;
+  for (std::size_t i = 0; i < drawn_points; ++i)
+    for (const char* c : kPoseColumns)
+      if (c[0] == 'p') h += ",drawn_" + std::to_string(i) + "_" + c;
   return h;
 }
 
 }  // namespace
 
 std::string states_csv(const engine::Articulation& a, const std::vector<engine::PoseFrame>& poses) {
-  std::string out = header(a) + "\n";
+  const std::size_t drawn = poses.empty() ? 0 : poses.front().drawn_points_W.size();
+  std::string out = header(a, drawn) + "\n";
   for (const engine::PoseFrame& f : poses) {
     number(out, f.time_s);
     for (const int k : segment_order(a)) {
@@ -51,20 +55,27 @@ std::string states_csv(const engine::Articulation& a, const std::vector<engine::
         number(out, v);
       }
     }
+    for (const Eigen::Vector3d& p : f.drawn_points_W) {
+      for (double v : {p.x(), p.y(), p.z()}) {
+        out += ',';
+        number(out, v);
+      }
+    }
     out += '\n';
   }
   return out;
 }
 
 std::vector<engine::PoseFrame> read_states_csv(const std::string& text, const std::string& source,
-                                               const engine::Articulation& a) {
+                                               const engine::Articulation& a,
+                                               std::size_t drawn_points) {
   std::istringstream in(text);
   std::string line;
   int n = 1;
   const auto fail = [&](const std::string& problem) {
     throw scenes::InputError({{source, n, "states", problem}});
   };
-  if (!std::getline(in, line) || line != header(a))
+  if (!std::getline(in, line) || line != header(a, drawn_points))
     fail("the header is not occsim's (allowed: a states.csv written by occsim run)");
   const std::vector<int> order = segment_order(a);
   std::vector<engine::PoseFrame> poses;
@@ -80,9 +91,9 @@ std::vector<engine::PoseFrame> read_states_csv(const std::string& text, const st
       v.push_back(x);
       p = r.ptr + (r.ptr < end && *r.ptr == ',' ? 1 : 0);
     }
-    if (v.size() != 1 + 7 * order.size())
-      fail(std::to_string(v.size()) + " values (allowed: " + std::to_string(1 + 7 * order.size()) +
-           ")");
+    const std::size_t columns = 1 + 7 * order.size() + 3 * drawn_points;
+    if (v.size() != columns)
+      fail(std::to_string(v.size()) + " values (allowed: " + std::to_string(columns) + ")");
     for (std::size_t i = 0; i < v.size(); ++i)
       if (!std::isfinite(v[i]))
         fail("value " + std::to_string(i + 1) + " is " + scenes::number_text(v[i]) +
@@ -103,9 +114,19 @@ std::vector<engine::PoseFrame> read_states_csv(const std::string& text, const st
              scenes::number_text(q.norm()) + " (allowed: a unit quaternion)");
       f.q_WS[order[i]] = q.normalized();
     }
+    for (std::size_t i = 0; i < drawn_points; ++i) {
+      const double* s = &v[1 + 7 * order.size() + 3 * i];
+      f.drawn_points_W.emplace_back(s[0], s[1], s[2]);
+    }
     poses.push_back(std::move(f));
   }
   return poses;
+}
+
+std::size_t drawn_point_count(const scenes::Scene& scene) {
+  std::size_t n = 0;
+  for (const scenes::BeltFileSpec& b : scene.belts) n += b.through.size() + 2;  // with both ends
+  return n;
 }
 
 }  // namespace occsim::app

@@ -2,6 +2,7 @@
 // joint drives, fluid drag; the vehicle issue adds pulses, contacts and belts).
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,12 @@ class ForceElement {
   virtual std::vector<std::string> channel_names() const { return {}; }
   // Appends the values of those channels as of the last add_loads.
   virtual void channel_values(std::vector<double>& out) const { (void)out; }
+  // Appends the points (W) that frames draw this element through at the body's state (a belt's
+  // webbing: its rings and body points where they have ridden and sunk to); none by default.
+  virtual void drawn_points_W(const BodyState& state, std::vector<Eigen::Vector3d>& out) const {
+    (void)state;
+    (void)out;
+  }
   // Returns the name of the state this element carries from step to step ("" if none: its loads
   // depend on the body state and the time only). The settled state saves it (engine/settling.h).
   virtual std::string state_kind() const { return ""; }

@@ -109,13 +109,14 @@ long settle(World& world, std::vector<std::unique_ptr<ForceElement>>& elements,
 
 }  // namespace
 
-PoseFrame pose_of(const BodyState& s) {
+PoseFrame pose_of(const BodyState& s, const std::vector<std::unique_ptr<ForceElement>>& elements) {
   PoseFrame f;
   f.time_s = s.time_s;
   for (const LinkState& l : s.links) {
     f.p_WScm_m.push_back(l.p_WScm_m);
     f.q_WS.emplace_back(l.R_WS);
   }
+  for (const auto& e : elements) e->drawn_points_W(s, f.drawn_points_W);
   return f;
 }
 
@@ -149,7 +150,7 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
   Loads loads = Loads::zero(a.links.size());
   std::vector<Eigen::Vector3d> accel(a.links.size()), alpha(a.links.size());
   BodyState before;
-  if (settings.steps_per_pose > 0) result.poses.push_back(pose_of(world.state()));
+  if (settings.steps_per_pose > 0) result.poses.push_back(pose_of(world.state(), elements));
   for (long n = 0; n < steps; ++n) {
     loads.clear();
     for (auto& e : elements) e->add_loads(world.state(), loads);
@@ -173,7 +174,7 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
     }
     gatherer.observe(world.state());
     if (settings.steps_per_pose > 0 && (n + 1) % settings.steps_per_pose == 0)
-      result.poses.push_back(pose_of(world.state()));
+      result.poses.push_back(pose_of(world.state(), elements));
     if ((n + 1) % settings.steps_per_sample == 0) {
       recorder.sample(world.state(), step);
       gatherer.sampled(world.state());

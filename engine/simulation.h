@@ -63,11 +63,13 @@ struct RunStatistics {
   std::vector<Eigen::Vector3d> p_W_base_sample_m;  // base centre of mass at every sample
 };
 
-// The pose of every link at one instant (link order), enough to draw the body.
+// The pose of every link at one instant (link order), enough to draw the body, and the points
+// the force elements are drawn through (ForceElement::drawn_points_W, in element order).
 struct PoseFrame {
   double time_s = 0;
   std::vector<Eigen::Vector3d> p_WScm_m;
   std::vector<Eigen::Quaterniond> q_WS;
+  std::vector<Eigen::Vector3d> drawn_points_W{};
 };
 
 struct RunResult {
@@ -83,8 +85,9 @@ struct RunResult {
   std::optional<SettledState> settled;
 };
 
-// Returns the pose frame of a state.
-PoseFrame pose_of(const BodyState& s);
+// Returns the pose frame of a state, with the elements' drawn points.
+PoseFrame pose_of(const BodyState& s,
+                  const std::vector<std::unique_ptr<ForceElement>>& elements = {});
 
 // Runs the world with the elements for settings.duration_s, after settling (or from
 // settings.start_from). Throws std::invalid_argument if start_from does not fit the world.

@@ -25,6 +25,19 @@ std::vector<double> resultant(const std::vector<double>& x, const std::vector<do
   return r;
 }
 
+// Returns the columns whose names end in `suffix`, in channel order.
+std::vector<std::vector<double>> columns_ending(const Channels& c, const std::string& suffix) {
+  std::vector<std::vector<double>> out;
+  for (const std::string& n : c.names)
+    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      out.push_back(c.column_values(n));
+  return out;
+}
+
+// The lap-belt force (N) at whose fall after the peak Haland & Nilson 1993 take the lap belt's
+// angle to the pelvis.
+constexpr double kLapBeltAngleForce_N = 3000;
+
 class Post {
  public:
   explicit Post(Channels& c) : c_(c), t_(c.column_values("time_s")) {
@@ -165,25 +178,41 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   s.push_back({"neck_flexion_moment_peak_Nm", peak(neck_my)});
   if (!neck_fz.empty()) s.push_back({"nij", nij(neck_fz, neck_my, kHybridIII50thMale)});
   // Submarining: a lap belt point above the ASIS (belt_<belt>_<point>_above_asis_mm > 0).
-  const std::vector<std::string> names = c.names;
   double above_max = -std::numeric_limits<double>::infinity();
   std::optional<double> submarined_s;
-  const std::string mark = "_above_asis_mm";
-  for (const std::string& n : names) {
-    if (n.size() <= mark.size() || n.compare(n.size() - mark.size(), mark.size(), mark) != 0)
-      continue;
-    const std::vector<double> above = post.column(n);
-    for (std::size_t i = 0; i < above.size(); ++i) {
-      above_max = std::max(above_max, above[i]);
-      if (above[i] > 0 && (!submarined_s || post.time()[i] < *submarined_s))
+  const std::vector<std::vector<double>> above = columns_ending(c, "_above_asis_mm");
+  for (const std::vector<double>& mm : above) {
+    for (std::size_t i = 0; i < mm.size(); ++i) {
+      above_max = std::max(above_max, mm[i]);
+      if (mm[i] > 0 && (!submarined_s || post.time()[i] < *submarined_s))
         submarined_s = post.time()[i];
     }
   }
-  if (std::isfinite(above_max)) {
+  if (!above.empty()) {
     s.push_back({"lap_belt_above_asis_max_mm", above_max});
     s.push_back({"submarining", submarined_s ? 1.0 : 0.0});
     s.push_back({"submarining_time_ms",
                  submarined_s ? std::optional<double>(1e3 * *submarined_s) : std::nullopt});
+  }
+  // The lap belt's angle to the pelvis (the smaller of its points') when the outboard lap belt's
+  // force falls back to 3 kN after its peak, Haland & Nilson's instant (at the peak if it stays
+  // below 3 kN).
+  const std::vector<std::vector<double>> angles = columns_ending(c, "_track_angle_deg");
+  const std::vector<double> lap = post.column("belt_lap_outboard_N");
+  if (!angles.empty() && !lap.empty()) {
+    std::size_t at =
+        static_cast<std::size_t>(std::max_element(lap.begin(), lap.end()) - lap.begin());
+    while (at + 1 < lap.size() && lap[at] > kLapBeltAngleForce_N) ++at;
+    double angle = std::numeric_limits<double>::infinity();
+    for (const std::vector<double>& deg : angles) angle = std::min(angle, deg[at]);
+    s.push_back({"lap_belt_pelvis_angle_deg", angle});
+  }
+  const std::vector<std::vector<double>> abdomen = columns_ending(c, "_abdomen_penetration_mm");
+  if (!abdomen.empty()) {
+    double most = 0;
+    for (const std::vector<double>& mm : abdomen)
+      most = std::max(most, *std::max_element(mm.begin(), mm.end()));
+    s.push_back({"abdomen_penetration_max_mm", most});
   }
   // Chest deflection and compression at CFC 180, as the regulations filter chest deflection.
   const std::vector<double> deflection =

@@ -8,7 +8,7 @@ add_library(occsim_restraints
   belt.cpp
   grip.cpp
   retractor.cpp
-  thorax.cpp
+  soft_tissue.cpp
   webbing_material.cpp
 )
 target_include_directories(occsim_restraints PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,11 +15,11 @@ void Belts::Geometry::update_span(std::size_t i) {
   e_W[i] = d / l_m[i];
 }
 
-void Belts::Geometry::deflect(double d) {
-  r_W[chest] = chest_r0_W + d * sink_W;
-  p_W[chest] = chest_cm_W + r_W[chest];
-  update_span(chest - 1);
-  update_span(chest);
+void Belts::Geometry::deflect(std::size_t j, std::size_t k, double d) {
+  r_W[k] = r0_W[j] + d * sink_W[j];
+  p_W[k] = cm_W[j] + r_W[k];
+  update_span(k - 1);
+  update_span(k);
 }
 
 namespace {
@@ -30,6 +30,15 @@ constexpr double kTensionTolerance_N = 1e-6;
 constexpr double kRatioTolerance = 1e-9;
 // Free length (m) below which a slide counts as none (a run backward makes a point stick).
 constexpr double kSlideTolerance_m = 1e-12;
+// A sinking point goes at most this fraction of its segment's depth into it.
+constexpr double kDeepest = 0.8;
+// The rise (m) above the ASIS over which the pelvis lets a lap-belt point sink into the abdomen,
+// from not at all to kDeepest: about the rim of the iliac crest the webbing slides over.
+constexpr double kAbdomenBand_m = 0.02;
+// Deflection change (m) at which the Gauss-Seidel sweeps over several sinking points stop, and
+// their most (a sweep converges by an order or more: the points couple only through tension).
+constexpr double kSinkTolerance_m = 1e-9;
+constexpr int kSinkSweeps = 8;
 
 // Returns a body point's place in its segment frame after riding `along_m` along its track.
 Eigen::Vector3d track_point_m(const BeltPoint& p, double along_m) {
@@ -40,8 +49,9 @@ Eigen::Vector3d track_point_m(const BeltPoint& p, double along_m) {
 
 }  // namespace
 
-Belts::Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, ThoraxSpec thorax)
-    : pulse_(pulse), thorax_(std::move(thorax)) {
+Belts::Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, SoftTissueSpec chest,
+             SoftTissueSpec abdomen)
+    : pulse_(pulse) {
   for (BeltSpec& b : belts) {
     Live live;
     const std::size_t points = b.points.size();
@@ -51,19 +61,34 @@ Belts::Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, ThoraxSpec
     live.ratio.assign(points, 1.0);
     live.scale.assign(points - 1, 1.0);
     live.track_m.assign(points, 0.0);
-    for (const BeltPoint& p : b.points)
-      has_chest_ = has_chest_ || (p.chest && thorax_.spec().enabled);
+    live.angle_deg.assign(points, 90.0);
+    for (std::size_t k = 1; k + 1 < points; ++k) {
+      const BeltPoint& p = b.points[k];
+      if (p.chest && chest.enabled) live.sinks.push_back({k, SoftTissue(chest)});
+      if (p.abdomen && p.tracked && abdomen.enabled) live.sinks.push_back({k, SoftTissue(abdomen)});
+    }
     if (b.retractor.enabled) live.retractor.emplace(b.retractor, b.pretensioner, b.load_limiter);
     Geometry& g = live.g;
     for (auto* v : {&g.p_W, &g.v_W, &g.r_W}) v->resize(points);
     g.l_m.resize(points - 1);
     g.e_W.resize(points - 1);
+    for (auto* v : {&g.cm_W, &g.r0_W, &g.sink_W}) v->resize(live.sinks.size());
     live.spec = std::move(b);
     belts_.push_back(std::move(live));
   }
 }
 
 double Belts::payout_m(std::size_t b) const { return belts_[b].at.spool.payout_m(); }
+
+double Belts::deflection_m(std::size_t b, std::size_t k) const {
+  return deflection_m_of(belts_[b], k);
+}
+
+double Belts::deflection_m_of(const Live& belt, std::size_t k) {
+  for (const Sink& s : belt.sinks)
+    if (s.point == k) return s.tissue.deflection_m();
+  return 0;
+}
 
 double Belts::free_length_m(std::size_t b) const {
   double sum = 0;
@@ -216,67 +241,40 @@ void Belts::span_tensions(const Live& belt, double dt_s, std::vector<double>& ou
   }
 }
 
-void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
-  const double t = state.time_s;
-  if (t < 0) return;
-  const double dt = started_ ? t - last_time_s_ : 0;
-  const double decel_g = pulse_ != nullptr ? -pulse_->accel_g(t) : 0;
-  for (Live& belt : belts_) {
-    const BeltSpec& b = belt.spec;
-    const std::size_t points = b.points.size();
-    Geometry& g = belt.g;
-    g.chest = -1;
-    for (std::size_t k = 0; k < points; ++k) {
-      const BeltPoint& p = b.points[k];
-      if (p.link < 0) {
-        g.p_W[k] = p.p_m;
-        g.v_W[k].setZero();
-        g.r_W[k].setZero();
-        continue;
-      }
-      const engine::LinkState& ls = state.links[p.link];
-      g.r_W[k] = ls.R_WS * track_point_m(p, belt.track_m[k]);
-      g.v_W[k] = ls.v_WScm_mps + ls.w_WS_rad_s.cross(g.r_W[k]);
-      g.p_W[k] = ls.p_WScm_m + g.r_W[k];
-      if (p.chest && thorax_.spec().enabled) {
-        g.chest = static_cast<int>(k);
-        g.chest_cm_W = ls.p_WScm_m;
-        g.chest_r0_W = g.r_W[k];
-        g.sink_W = ls.R_WS * p.sink_S;
-      }
-    }
-    if (started_) ride(belt, state);
-    const BucklePretensioner& bp = b.buckle_pretensioner;
-    if (bp.enabled && t >= bp.fire_s) {
-      const double due = bp.pull_in_m * std::min(1.0, (t - bp.fire_s) / bp.duration_s);
-      const double held_N = belt.tension_N[bp.point - 1] + belt.tension_N[bp.point];
-      if (held_N < bp.force_cap_N) belt.buckle_stroke_m = std::max(belt.buckle_stroke_m, due);
-      g.p_W[bp.point] += belt.buckle_stroke_m * bp.direction_W;
-    }
-    for (std::size_t i = 0; i + 1 < points; ++i) g.update_span(i);
-    if (!started_) {
-      belt.at.free_m = g.l_m;
-      if (belt.retractor) belt.at.free_m[0] += b.slack_m;
-    }
-    if (belt.retractor) belt.retractor->sense(belt.at.spool, t, decel_g);
-    if (g.chest >= 0) {
-      // The belt's push into the chest falls as the sternum sinks (its spans shorten and turn
-      // less), the thorax's resistance rises: their difference falls with the deflection.
-      const std::size_t k = static_cast<std::size_t>(g.chest);
+void Belts::sink(Live& belt, double t_s, double dt_s) {
+  Geometry& g = belt.g;
+  for (std::size_t j = 0; j < belt.sinks.size(); ++j)
+    g.deflect(j, belt.sinks[j].point, belt.sinks[j].trial_m);
+  std::size_t active = 0;
+  for (const Sink& sink : belt.sinks) active += sink.most_m > 0 ? 1 : 0;
+  if (active == 0) {
+    solve(belt, t_s);
+    span_tensions(belt, dt_s, belt.tension_N);
+  }
+  for (int sweep = 0; active > 0 && sweep < kSinkSweeps; ++sweep) {
+    double change_m = 0;
+    for (std::size_t j = 0; j < belt.sinks.size(); ++j) {
+      Sink& sink = belt.sinks[j];
+      if (sink.most_m <= 0) continue;
+      const std::size_t k = sink.point;
+      // The belt's push into the tissue falls as the point sinks (its spans shorten and turn
+      // less), the tissue's resistance rises: their difference falls with the deflection.
       const auto unbalance = [&](double d) {
-        g.deflect(d);
-        solve(belt, t);
-        span_tensions(belt, dt, belt.tension_N);
+        g.deflect(j, k, d);
+        solve(belt, t_s);
+        span_tensions(belt, dt_s, belt.tension_N);
         const std::vector<double>& T = belt.tension_N;
-        // The webbing's normal load on the chest: its mean tension times its turn at the point
+        // The webbing's normal load on the tissue: its mean tension times its turn at the point
         // (the capstan's integral of T d(theta)); the spans' tension difference is friction,
-        // along the chest's surface, and does not press the sternum in.
-        const double push = 0.5 * (T[k] + T[k - 1]) * (g.e_W[k] - g.e_W[k - 1]).dot(g.sink_W);
-        return push - thorax_.force_N(d, dt);
+        // along the body's surface, and does not press the point in. (Their net pull along the
+        // sink axis would add that friction's share along it, which flips with the point's
+        // stick and slip: halving the step moved Forman's chest 3 ms by 10 %.)
+        const double push = 0.5 * (T[k] + T[k - 1]) * (g.e_W[k] - g.e_W[k - 1]).dot(g.sink_W[j]);
+        return push - sink.tissue.force_N(d, dt_s);
       };
       // Bracket the root from the last deflection outward (1 mm, doubling), then close it.
-      const double most = 0.8 * thorax_.spec().depth_m;
-      double lo = thorax_.deflection_m(), hi = lo;
+      const double most = sink.most_m;
+      double lo = sink.trial_m, hi = lo;
       double step = 1e-3;
       if (unbalance(lo) > 0) {
         do {
@@ -293,10 +291,76 @@ void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
       }
       const double d = decreasing_root(unbalance, lo, hi, 1e-9);
       unbalance(d);
-      thorax_.accept(d);
-    } else {
-      solve(belt, t);
-      span_tensions(belt, dt, belt.tension_N);
+      change_m = std::max(change_m, std::abs(d - sink.trial_m));
+      sink.trial_m = d;
+    }
+    if (active == 1 || change_m < kSinkTolerance_m) break;
+  }
+  for (Sink& sink : belt.sinks) sink.tissue.accept(sink.trial_m);
+}
+
+void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
+  const double t = state.time_s;
+  if (t < 0) return;
+  const double dt = started_ ? t - last_time_s_ : 0;
+  const double decel_g = pulse_ != nullptr ? -pulse_->accel_g(t) : 0;
+  for (Live& belt : belts_) {
+    const BeltSpec& b = belt.spec;
+    const std::size_t points = b.points.size();
+    Geometry& g = belt.g;
+    if (started_) ride(belt, state);
+    for (std::size_t k = 0; k < points; ++k) {
+      const BeltPoint& p = b.points[k];
+      if (p.link < 0) {
+        g.p_W[k] = p.p_m;
+        g.v_W[k].setZero();
+        g.r_W[k].setZero();
+        continue;
+      }
+      const engine::LinkState& ls = state.links[p.link];
+      g.r_W[k] = ls.R_WS * track_point_m(p, belt.track_m[k]);
+      g.v_W[k] = ls.v_WScm_mps + ls.w_WS_rad_s.cross(g.r_W[k]);
+      g.p_W[k] = ls.p_WScm_m + g.r_W[k];
+    }
+    for (std::size_t j = 0; j < belt.sinks.size(); ++j) {
+      Sink& sink = belt.sinks[j];
+      const BeltPoint& p = b.points[sink.point];
+      const engine::LinkState& ls = state.links[p.link];
+      g.cm_W[j] = ls.p_WScm_m;
+      g.r0_W[j] = g.r_W[sink.point];
+      g.sink_W[j] = ls.R_WS * p.sink_S;
+      const double depth = kDeepest * sink.tissue.spec().depth_m;
+      // The chest gives anywhere; the abdomen only above the ASIS, over the iliac crest's band.
+      sink.most_m =
+          p.abdomen
+              ? depth * std::clamp((belt.track_m[sink.point] - p.mark_m) / kAbdomenBand_m, 0.0, 1.0)
+              : depth;
+      sink.trial_m = std::min(sink.tissue.deflection_m(), sink.most_m);
+    }
+    const BucklePretensioner& bp = b.buckle_pretensioner;
+    if (bp.enabled && t >= bp.fire_s) {
+      const double due = bp.pull_in_m * std::min(1.0, (t - bp.fire_s) / bp.duration_s);
+      const double held_N = belt.tension_N[bp.point - 1] + belt.tension_N[bp.point];
+      if (held_N < bp.force_cap_N) belt.buckle_stroke_m = std::max(belt.buckle_stroke_m, due);
+      g.p_W[bp.point] += belt.buckle_stroke_m * bp.direction_W;
+    }
+    for (std::size_t i = 0; i + 1 < points; ++i) g.update_span(i);
+    if (!started_) {
+      belt.at.free_m = g.l_m;
+      belt.at.free_m[0] += b.slack_m;
+    }
+    if (belt.retractor) belt.retractor->sense(belt.at.spool, t, decel_g);
+    sink(belt, t, dt);
+    for (std::size_t k = 1; k + 1 < points; ++k) {
+      const BeltPoint& p = b.points[k];
+      if (!p.tracked || p.mark.empty()) continue;
+      // The belt's line at the point and the track, both in the segment's sagittal (x-z) plane.
+      const Eigen::Matrix3d& R_WS = state.links[p.link].R_WS;
+      Eigen::Vector3d line_S = R_WS.transpose() * (g.e_W[k] - g.e_W[k - 1]);
+      Eigen::Vector3d track_S = p.track_end_m - p.p_m;
+      line_S.y() = track_S.y() = 0;
+      belt.angle_deg[k] =
+          std::atan2(line_S.cross(track_S).norm(), line_S.dot(track_S)) * 180 / std::acos(-1.0);
     }
     Solution& s = belt.trial;
     for (std::size_t k = 1; k + 1 < points; ++k) belt.slid_m[k] += s.through_m[k];
@@ -317,6 +381,32 @@ void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
   last_time_s_ = t;
 }
 
+void Belts::drawn_points_W(const engine::BodyState& state,
+                           std::vector<Eigen::Vector3d>& out) const {
+  for (const Live& belt : belts_) {
+    const BeltSpec& b = belt.spec;
+    for (std::size_t k = 0; k < b.points.size(); ++k) {
+      const BeltPoint& p = b.points[k];
+      if (p.link < 0) {
+        const BucklePretensioner& bp = b.buckle_pretensioner;
+        const bool drawn = bp.enabled && k == bp.point;
+        out.push_back(p.p_m + (drawn ? belt.buckle_stroke_m : 0.0) * bp.direction_W);
+        continue;
+      }
+      const engine::LinkState& ls = state.links[p.link];
+      out.push_back(ls.p_WScm_m + ls.R_WS * (track_point_m(p, belt.track_m[k]) +
+                                             deflection_m_of(belt, k) * p.sink_S));
+    }
+  }
+}
+
+const SoftTissue* Belts::chest() const {
+  for (const Live& b : belts_)
+    for (const Sink& s : b.sinks)
+      if (b.spec.points[s.point].chest) return &s.tissue;
+  return nullptr;
+}
+
 std::vector<std::string> Belts::channel_names() const {
   std::vector<std::string> names;
   for (const Live& b : belts_) {
@@ -330,11 +420,16 @@ std::vector<std::string> Belts::channel_names() const {
     for (const BeltPoint& p : b.spec.points) {
       if (!p.tracked) continue;
       names.push_back("belt_" + b.spec.name + "_" + p.name + "_track_mm");
-      if (!p.mark.empty())
-        names.push_back("belt_" + b.spec.name + "_" + p.name + "_above_" + p.mark + "_mm");
+      if (p.mark.empty()) continue;
+      names.push_back("belt_" + b.spec.name + "_" + p.name + "_above_" + p.mark + "_mm");
+      names.push_back("belt_" + b.spec.name + "_" + p.name + "_track_angle_deg");
     }
+    for (const Sink& s : b.sinks)
+      if (b.spec.points[s.point].abdomen)
+        names.push_back("belt_" + b.spec.name + "_" + b.spec.points[s.point].name +
+                        "_abdomen_penetration_mm");
   }
-  if (has_chest_) {
+  if (chest() != nullptr) {
     names.push_back("chest_deflection_unfiltered_mm");
     names.push_back("chest_compression_unfiltered");
   }
@@ -352,12 +447,16 @@ void Belts::channel_values(std::vector<double>& out) const {
       const BeltPoint& p = b.spec.points[k];
       if (!p.tracked) continue;
       out.push_back(1e3 * b.track_m[k]);
-      if (!p.mark.empty()) out.push_back(1e3 * (b.track_m[k] - p.mark_m));
+      if (p.mark.empty()) continue;
+      out.push_back(1e3 * (b.track_m[k] - p.mark_m));
+      out.push_back(b.angle_deg[k]);
     }
+    for (const Sink& s : b.sinks)
+      if (b.spec.points[s.point].abdomen) out.push_back(1e3 * s.tissue.deflection_m());
   }
-  if (has_chest_) {
-    out.push_back(1e3 * thorax_.deflection_m());
-    out.push_back(thorax_.deflection_m() / thorax_.spec().depth_m);
+  if (const SoftTissue* c = chest(); c != nullptr) {
+    out.push_back(1e3 * c->deflection_m());
+    out.push_back(c->deflection_m() / c->spec().depth_m);
   }
 }
 

@@ -13,12 +13,14 @@
 // sets: given which points stick and which slide (and which way), the spans between sticking
 // points share one tension scaled by the sliding points' ratios, found from their total free
 // length; points whose slide runs backward stick, sticking points whose ratio is broken slide,
-// until both hold. The sternum point sinks into the chest (restraints/thorax.h) until the belt's
-// push balances the thorax, an outer root on the deflection. Points on tracks (the lap belt on the
-// pelvis) first ride across the body to where the webbing's pull along the track meets its
-// friction, with the last step's tensions. Forces act at the body points along
-// the spans, with their moments about the segments' centres of mass; nothing acts before t = 0,
-// when the belt is snugged.
+// until both hold. The sternum point sinks into the chest (restraints/soft_tissue.h) until the
+// belt's push balances the thorax, an outer root on the deflection; a lap-belt point that has
+// ridden over the ASIS sinks into the abdomen the same way, as deep as the pelvis lets it: not at
+// all at the ASIS, fully kAbdomenBand_m above it (several sinking points: Gauss-Seidel sweeps of
+// those roots). Points on tracks (the lap belt on the pelvis) first ride across the body to where
+// the webbing's pull along the track meets its friction, with the last step's tensions. Forces act
+// at the body points along the spans, with their moments about the segments' centres of mass;
+// nothing acts before t = 0, when the belt is snugged.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,7 +31,7 @@
 #include "engine/force_element.h"
 #include "engine/pulse.h"
 #include "restraints/retractor.h"
-#include "restraints/thorax.h"
+#include "restraints/soft_tissue.h"
 #include "restraints/webbing_material.h"
 
 namespace occsim::restraints {
@@ -43,6 +45,8 @@ struct BeltPoint {
   double friction_dynamic = 0;
   // The sternum point: sinks by the chest deflection along sink_S (a unit vector, segment frame).
   bool chest = false;
+  // A tracked point past its mark (the ASIS) sinks into the abdomen along sink_S.
+  bool abdomen = false;
   Eigen::Vector3d sink_S = -Eigen::Vector3d::UnitX();
   // A point that rides across the body: it may move along the straight track from p_m to
   // track_end_m (segment frame) where the webbing's pull along the track exceeds
@@ -75,7 +79,7 @@ struct BeltSpec {
   std::vector<std::string> span_names;  // one per span: channel belt_<span>_N
   WebbingMaterial material;
   double damping_Ns_per_m = 200;  // on each span's rate of stretch, in tension only
-  double slack_m = 0;             // extra webbing in the first span at t = 0 (with a retractor)
+  double slack_m = 0;             // loose webbing in the first span at t = 0
   RetractorSpec retractor;        // at the first end when enabled
   Pretensioner pretensioner;      // in the retractor
   LoadLimiter load_limiter;       // in the retractor
@@ -85,18 +89,29 @@ struct BeltSpec {
 class Belts : public engine::ForceElement {
  public:
   // The belts; `pulse` (may be null: no vehicle deceleration) for emergency-locking retractors;
-  // the thorax law for the belts' chest points (at most one point in all belts is one).
-  Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, ThoraxSpec thorax);
+  // the tissue laws under the belts' chest point (at most one in all belts) and abdomen points.
+  Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, SoftTissueSpec chest,
+        SoftTissueSpec abdomen);
   // Adds the span forces at the body points (nothing before t = 0).
   void add_loads(const engine::BodyState& state, engine::Loads& loads) override;
   // Channels: belt_<span>_unfiltered_N (tension of every span; crash_report adds the CFC 60
   // belt_<span>_N), belt_<belt>_payout_mm (webbing off the retractor, - pulled in),
   // belt_<belt>_buckle_stroke_mm (with a buckle pretensioner),
   // belt_<belt>_slid_<point>_mm (free length slid through each sliding point toward the last
-  // end) and, with a chest point, chest_deflection_unfiltered_mm and
-  // chest_compression_unfiltered (deflection over chest depth; crash_report adds them at CFC 180).
+  // end), for points on tracks belt_<belt>_<point>_track_mm (how far it rode) and, with a mark,
+  // belt_<belt>_<point>_above_<mark>_mm and belt_<belt>_<point>_track_angle_deg (the angle in
+  // the segment's sagittal plane between the belt's line at the point, the sum of its two span
+  // directions, and the track: 0 pulled along it, up the pelvis, 90 square to it, 180 down it),
+  // for abdomen points belt_<belt>_<point>_abdomen_penetration_mm, and, with a chest point,
+  // chest_deflection_unfiltered_mm and chest_compression_unfiltered (deflection over chest
+  // depth; crash_report adds them at CFC 180).
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
+  // Appends every belt's points (W) at the body's state, first end to last: rings where they are
+  // (a buckle tongue drawn by its pretensioner), body points where they have ridden along their
+  // tracks and sunk into the tissue by the last add_loads.
+  void drawn_points_W(const engine::BodyState& state,
+                      std::vector<Eigen::Vector3d>& out) const override;
   // Returns the tension (N) of span s of belt b in the last add_loads.
   double tension_N(std::size_t b, std::size_t s) const { return belts_[b].tension_N[s]; }
   // Returns the free length (m) slid through point k of belt b toward the last end so far.
@@ -109,8 +124,9 @@ class Belts : public engine::ForceElement {
   double track_m(std::size_t b, std::size_t k) const { return belts_[b].track_m[k]; }
   // Returns the buckle pretensioner's stroke (m) of belt b so far.
   double buckle_stroke_m(std::size_t b) const { return belts_[b].buckle_stroke_m; }
-  // Returns the chest deflection (m) at the end of the last add_loads.
-  double chest_deflection_m() const { return thorax_.deflection_m(); }
+  // Returns the deflection (m) of point k of belt b into its tissue (0 for other points) at the
+  // end of the last add_loads.
+  double deflection_m(std::size_t b, std::size_t k) const;
 
  private:
   enum class Slip : signed char {
@@ -123,12 +139,19 @@ class Belts : public engine::ForceElement {
     std::vector<Eigen::Vector3d> p_W, v_W, r_W;      // per point: position, velocity, from the CoM
     std::vector<double> l_m;                         // per span: length
     std::vector<Eigen::Vector3d> e_W;                // per span: unit vector from its first point
-    int chest = -1;                                  // the chest point's index, if any
-    Eigen::Vector3d chest_cm_W, chest_r0_W, sink_W;  // its segment's CoM, undeflected offset, sink
+    // Per sinking point (as Live::sinks): its segment's CoM, undeflected offset, sink (W).
+    std::vector<Eigen::Vector3d> cm_W, r0_W, sink_W;
     // Updates span i's length and direction from its points.
     void update_span(std::size_t i);
-    // Puts the chest point at deflection d (m) and updates its two spans.
-    void deflect(double d);
+    // Puts point k (sinking point j) at deflection d (m) and updates its two spans.
+    void deflect(std::size_t j, std::size_t k, double d);
+  };
+  // A point that sinks into soft tissue: its index, its tissue's law and state.
+  struct Sink {
+    std::size_t point;
+    SoftTissue tissue;
+    double most_m = 0;   // this step: the deepest the body lets it go (m)
+    double trial_m = 0;  // this step: the deflection being balanced (m)
   };
   // A belt's state after a step: what solve() finds and add_loads() keeps.
   struct Solution {
@@ -146,6 +169,8 @@ class Belts : public engine::ForceElement {
     Geometry g;                             // scratch
     Solution trial;                         // scratch
     std::vector<double> ratio, scale;       // scratch: per point, per span
+    std::vector<Sink> sinks;                // chest and abdomen points
+    std::vector<double> angle_deg;          // per point with a mark: its track angle
   };
   // Moves belt b's tracked points to where the webbing's pull along each track balances its
   // friction, with the last step's tensions, and updates the geometry.
@@ -155,10 +180,15 @@ class Belts : public engine::ForceElement {
   void solve(Live& belt, double t_s);
   // Returns the span tensions (N) of belt.trial, with damping (dt: the step).
   void span_tensions(const Live& belt, double dt_s, std::vector<double>& out) const;
+  // Sinks belt b's chest and abdomen points until the belt's push on each balances its tissue,
+  // solving the belt at those deflections into belt.trial and belt.tension_N.
+  void sink(Live& belt, double t_s, double dt_s);
+  // Returns the deflection (m) of the belt's point k into its tissue (0 for other points).
+  static double deflection_m_of(const Live& belt, std::size_t k);
+  // Returns the chest's tissue under a belt, or null without one.
+  const SoftTissue* chest() const;
   std::vector<Live> belts_;
   const engine::Pulse* pulse_;
-  Thorax thorax_;
-  bool has_chest_ = false;
   bool started_ = false;
   double last_time_s_ = 0;
 };

@@ -111,6 +111,8 @@ std::vector<restraints::BeltSpec> belt_specs(const Scene& scene, const body::Bod
           point.track_friction = p.friction_dynamic;
           point.mark_m = l.mark_m;
           point.mark = l.mark;
+          // A lap belt past the ASIS lies on the abdomen.
+          point.abdomen = l.mark == "asis";
         }
         // The first belt point on the sternum carries the chest's deflection.
         point.chest = !chest_taken && p.landmark == "sternum";
@@ -126,12 +128,11 @@ std::vector<restraints::BeltSpec> belt_specs(const Scene& scene, const body::Bod
   return belts;
 }
 
-restraints::ThoraxSpec thorax_spec(const Scene& scene, const body::BodyModel& model) {
-  restraints::ThoraxSpec t = scene.chest;
-  t.depth_m =
-      2 * std::get<body::EllipticalCylinder>(model.segment(body::Segment::upper_torso).solid)
-              .semi_axis_x_m;
-  return t;
+restraints::SoftTissueSpec tissue_in(restraints::SoftTissueSpec tissue,
+                                     const body::BodyModel& model, body::Segment segment) {
+  tissue.depth_m =
+      2 * std::get<body::EllipticalCylinder>(model.segment(segment).solid).semi_axis_x_m;
+  return tissue;
 }
 
 namespace {
@@ -207,7 +208,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   if (!scene.belts.empty())
     a->elements.push_back(std::make_unique<restraints::Belts>(
         belt_specs(scene, a->model, a->articulation), has_pulse ? &a->pulse : nullptr,
-        thorax_spec(scene, a->model)));
+        tissue_in(scene.chest, a->model, body::Segment::upper_torso),
+        tissue_in(scene.abdomen, a->model, body::Segment::lower_torso)));
   if (!scene.grips.empty()) {
     std::vector<restraints::GripSpec> grips;
     const engine::BodyState posed = engine::posed_state(a->articulation, a->pose);

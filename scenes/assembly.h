@@ -51,8 +51,10 @@ struct Assembly {
 std::vector<restraints::BeltSpec> belt_specs(const Scene& scene, const body::BodyModel& model,
                                              const engine::Articulation& articulation);
 
-// Returns the scene's thorax law with the chest depth of the model (its upper torso's, m).
-restraints::ThoraxSpec thorax_spec(const Scene& scene, const body::BodyModel& model);
+// Returns the tissue law with the depth (m) of the model's segment (an elliptical cylinder: the
+// chest in the upper torso, the abdomen in the lower).
+restraints::SoftTissueSpec tissue_in(restraints::SoftTissueSpec tissue,
+                                     const body::BodyModel& model, body::Segment segment);
 
 // Returns the assembled run of a valid scene (see parse_scene); with `seated` (from a settled
 // state of the same settle key), the occupant starts from it instead of being seated again.

@@ -19,8 +19,8 @@ const Range kFireTime{0, 10, "s"};
 const Range kRampTime{1e-4, 1, "s"};
 const Range kDecel{0.05, 10, "g"};
 const Range kTravel{0, 0.5, "m"};
-const Range kChestDeflection{1e-4, 0.3, "m"};
-const Range kChestForce{1, 1e5, "N"};
+const Range kTissueDeflection{1e-4, 0.3, "m"};
+const Range kTissueForce{1, 1e5, "N"};
 const Range kUnloadingRatio{1, 100, "(unloading slope over loading secant)"};
 const Range kUnitComponent{-1, 1, "(direction component)"};
 
@@ -139,7 +139,7 @@ void read_retractor(TomlReader& in, const toml::table& t, const std::string& k,
   r.lock_decel_g = in.number(t, k, "lock_decel_g", r.lock_decel_g, kDecel);
   r.lock_travel_m = in.number(t, k, "lock_travel_m", r.lock_travel_m, kTravel);
   r.film_spool_m = in.number(t, k, "film_spool_m", 0.015, kTravel);
-  r.film_spool_force_N = in.number(t, k, "film_spool_force_N", r.film_spool_force_N, kChestForce);
+  r.film_spool_force_N = in.number(t, k, "film_spool_force_N", r.film_spool_force_N, kTissueForce);
 }
 
 void read_limiter(TomlReader& in, const toml::table& t, const std::string& k,
@@ -279,22 +279,25 @@ void read_belts(TomlReader& in, const toml::node* node, std::vector<BeltFileSpec
       in.error(enabled, k + ".retractor.enabled",
                "false (no retractor) but a pretensioner or load limiter is enabled (allowed: true, "
                "a retractor at from_m holding them)");
-    // Slack is webbing the retractor has not taken up: without one it would be ignored.
-    if (b.spec.slack_m > 0 && !b.spec.retractor.enabled)
+    // Slack is loose webbing at t = 0: an unlocked spool reels it in at once, so a retractor
+    // must be locked from t = 0 to keep it (as sled tests lock it).
+    const restraints::RetractorSpec& r = b.spec.retractor;
+    if (b.spec.slack_m > 0 && r.enabled &&
+        !(r.lock == restraints::LockSensor::time && r.lock_s <= 0))
       in.error(t.get("slack_m"), k + ".slack_m",
                number_text(b.spec.slack_m) +
-                   " m of slack on a belt without a retractor, where nothing holds it (allowed: "
-                   "0 with retractor.enabled = false)");
+                   " m of slack that the retractor reels in before it locks (allowed: 0, or "
+                   "a retractor locked from t = 0: lock = \"time\", lock_s = 0)");
     out.push_back(b);
   }
 }
 
-void read_chest(TomlReader& in, const toml::table& t, restraints::ThoraxSpec& out) {
-  const std::string k = "chest";
+void read_tissue(TomlReader& in, const toml::table& t, const std::string& k,
+                 restraints::SoftTissueSpec& out) {
   in.check_keys(t, k,
                 {"enabled", "deflection_m", "force_N", "unloading_ratio", "damping_Ns_per_m"});
   out.enabled = in.boolean(t, k, "enabled", out.enabled);
-  read_curve(in, t, k, "deflection_m", "force_N", kChestDeflection, kChestForce, out.deflection_m,
+  read_curve(in, t, k, "deflection_m", "force_N", kTissueDeflection, kTissueForce, out.deflection_m,
              out.force_N);
   out.unloading_ratio = in.number(t, k, "unloading_ratio", out.unloading_ratio, kUnloadingRatio);
   out.damping_Ns_per_m = in.number(t, k, "damping_Ns_per_m", out.damping_Ns_per_m, kDamping);

@@ -15,8 +15,9 @@ namespace occsim::scenes {
 // Reads the [[belt]] array of tables (absent: no belts).
 void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpec>& out);
 
-// Reads [chest] (absent: the defaults of restraints/thorax.h).
-void read_chest(TomlReader& in, const toml::table& t, restraints::ThoraxSpec& out);
+// Reads a soft-tissue table, [chest] or [abdomen] by `key` (absent: the defaults in `out`).
+void read_tissue(TomlReader& in, const toml::table& t, const std::string& key,
+                 restraints::SoftTissueSpec& out);
 
 // Returns the names of the belt landmarks a [[belt]] `through` entry may use.
 const std::vector<std::string>& belt_landmark_names();

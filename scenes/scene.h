@@ -189,7 +189,10 @@ struct Scene {
   std::vector<SurfaceSpec> surfaces;
   std::vector<BeltFileSpec> belts;
   std::vector<restraints::AirbagSpec> airbags;  // [[airbag]] (scenes/airbag_file.h)
-  restraints::ThoraxSpec chest;  // [chest]: the thorax under the belts (depth from the body)
+  // [chest]: the thorax under the belts' sternum point; [abdomen]: under a lap belt above the
+  // ASIS (depths from the body).
+  restraints::SoftTissueSpec chest = restraints::chest_tissue();
+  restraints::SoftTissueSpec abdomen = restraints::abdomen_tissue();
   std::vector<MeshSpec> meshes;
   RenderSpec render;
   engine::ChannelGroups output;

@@ -99,7 +99,7 @@ class SceneReader {
     in_.check_keys(
         root, "",
         {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle", "column",
-         "grip", "surface", "belt", "airbag", "chest", "mesh", "render", "output"});
+         "grip", "surface", "belt", "airbag", "chest", "abdomen", "mesh", "render", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base", "extend"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -116,7 +116,8 @@ class SceneReader {
     read_surfaces(in_, root.get("surface"), s);
     read_belts(in_, root.get("belt"), s.belts);
     read_airbags(in_, root.get("airbag"), s.airbags);
-    read_chest(in_, in_.table(root, "", "chest"), s.chest);
+    read_tissue(in_, in_.table(root, "", "chest"), "chest", s.chest);
+    read_tissue(in_, in_.table(root, "", "abdomen"), "abdomen", s.abdomen);
     read_meshes(in_, root.get("mesh"), file_, s.surfaces, s.meshes);
     render(in_.table(root, "", "render"), s.sim, s.render);
     output(in_.table(root, "", "output"), s.sim, s.output, s.isomme);

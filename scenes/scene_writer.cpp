@@ -328,6 +328,15 @@ toml::array meshes_array(const std::vector<MeshSpec>& meshes) {
   return a;
 }
 
+// Returns a [chest] or [abdomen] table.
+toml::table tissue_table(const restraints::SoftTissueSpec& t) {
+  return toml::table{{"enabled", t.enabled},
+                     {"deflection_m", numbers(t.deflection_m)},
+                     {"force_N", numbers(t.force_N)},
+                     {"unloading_ratio", t.unloading_ratio},
+                     {"damping_Ns_per_m", t.damping_Ns_per_m}};
+}
+
 toml::table output_table(const engine::ChannelGroups& g, bool isomme) {
   toml::array channels;
   if (g.segments) channels.push_back("segments");
@@ -354,11 +363,8 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"surface", surfaces_array(scene.surfaces, scene.columns)},
       {"belt", belts_array(scene.belts)},
       {"airbag", airbags_array(scene.airbags)},
-      {"chest", toml::table{{"enabled", scene.chest.enabled},
-                            {"deflection_m", numbers(scene.chest.deflection_m)},
-                            {"force_N", numbers(scene.chest.force_N)},
-                            {"unloading_ratio", scene.chest.unloading_ratio},
-                            {"damping_Ns_per_m", scene.chest.damping_Ns_per_m}}},
+      {"chest", tissue_table(scene.chest)},
+      {"abdomen", tissue_table(scene.abdomen)},
       {"mesh", meshes_array(scene.meshes)},
       {"render", toml::table{{"enabled", scene.render.enabled},
                              {"fps", scene.render.fps},

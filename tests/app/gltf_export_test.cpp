@@ -55,7 +55,8 @@ const Recorded& recorded() {
         scenes::occupant_anthropometry(x.scene.occupant, x.scene.file).anthropometry);
     x.articulation = engine::full_body_articulation(x.model);
     const std::string states = (exported_run() / "states.csv").string();
-    x.poses = app::read_states_csv(test::read_text(states), states, x.articulation);
+    x.poses = app::read_states_csv(test::read_text(states), states, x.articulation,
+                                   app::drawn_point_count(x.scene));
     return x;
   }();
   return r;
@@ -174,7 +175,10 @@ TEST_CASE("segment keys are the recorded poses at the recorded times") {
 
 TEST_CASE("each webbing span's keys stretch its unit ribbon between the belt's two points") {
   const Recorded& r = recorded();
-  for (const restraints::BeltSpec& b : scenes::belt_specs(r.scene, r.model, r.articulation))
+  const std::vector<restraints::BeltSpec> belts =
+      scenes::belt_specs(r.scene, r.model, r.articulation);
+  REQUIRE(belts.size() == 1);  // frontal_belted: its points are the first drawn points
+  for (const restraints::BeltSpec& b : belts)
     for (std::size_t s = 0; s < b.span_names.size(); ++s) {
       const aiNodeAnim& c = channel_of("webbing_" + b.span_names[s]);
       REQUIRE(c.mNumScalingKeys == r.poses.size());
@@ -186,8 +190,15 @@ TEST_CASE("each webbing span's keys stretch its unit ribbon between the belt's t
         const Eigen::Vector3d start(t.x, t.y, t.z);
         const Eigen::Vector3d end =
             start + Eigen::Quaterniond(q.w, q.x, q.y, q.z) * Eigen::Vector3d(scale.x, 0, 0);
-        CHECK((start - belt_point_W(b.points[s], r.poses[i])).norm() < kKeyToleranceM);
-        CHECK((end - belt_point_W(b.points[s + 1], r.poses[i])).norm() < kKeyToleranceM);
+        // Where the run put the points (states.csv), ...
+        const std::vector<Eigen::Vector3d>& drawn_W = r.poses[i].drawn_points_W;
+        REQUIRE(drawn_W.size() == b.points.size());
+        CHECK((start - drawn_W[s]).norm() < kKeyToleranceM);
+        CHECK((end - drawn_W[s + 1]).norm() < kKeyToleranceM);
+        // ... within what riding (10 mm at the shoulder) and the chest's deflection (under
+        // 30 mm in 40 ms) move them from the routing on the posed segments.
+        for (std::size_t k : {s, s + 1})
+          CHECK((drawn_W[k] - belt_point_W(b.points[k], r.poses[i])).norm() < 0.04);
         CHECK(scale.y == doctest::Approx(1));  // the width is the webbing's
       }
     }

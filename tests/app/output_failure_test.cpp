@@ -264,8 +264,9 @@ TEST_CASE("outputs that would not fit in memory are refused before the run, with
   CHECK(e.samples == doctest::Approx(0.1 * scene.sim.sample_rate_hz + 1));
   CHECK(e.poses == doctest::Approx(0.1 * scene.render.fps + 1));
   CHECK(e.channels > 300);  // 15 segments' kinematics, loads, contacts, belts, sensors
+  // Per pose 15 segments' positions and orientations and the 9 belt points' positions.
   CHECK(e.bytes == doctest::Approx(e.samples * e.channels * 38 +
-                                   e.poses * 15 * 7 * (8 + app::kCsvBytesPerValue)));
+                                   e.poses * (15 * 7 + 9 * 3) * (8 + app::kCsvBytesPerValue)));
   CHECK_NOTHROW(app::check_outputs_fit(scene, e, e.bytes));
   CHECK_THROWS_WITH_AS(app::check_outputs_fit(scene, e, e.bytes / 2),
                        doctest::Contains(("the outputs would take about " +

@@ -16,9 +16,11 @@ namespace {
 
 const engine::Articulation& p50() { return test::p50_articulation(); }
 
-// Returns a states.csv of two poses: every segment at rest at the origin, at t = 0 and 0.001 s.
+// Returns a states.csv of two poses: every segment at one place, at t = 0 and 0.001 s, with two
+// drawn points.
 std::string two_poses() {
   engine::PoseFrame f;
+  f.drawn_points_W = {Eigen::Vector3d(0.25, -0.5, 1.0 / 3), Eigen::Vector3d(-1e-7, 2, 0)};
   f.p_WScm_m.assign(p50().links.size(), Eigen::Vector3d(0.1, -0.2, 0.3));
   f.q_WS.assign(p50().links.size(),
                 Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.6, 0, 0.8))));
@@ -63,8 +65,11 @@ std::string row_with(const std::string& text, int row_line, std::size_t index,
 }
 
 TEST_CASE("written poses read back exactly (shortest round-trip numbers)") {
-  const std::vector<engine::PoseFrame> poses = app::read_states_csv(two_poses(), "s.csv", p50());
+  const std::vector<engine::PoseFrame> poses = app::read_states_csv(two_poses(), "s.csv", p50(), 2);
   REQUIRE(poses.size() == 2);
+  REQUIRE(poses[1].drawn_points_W.size() == 2);
+  CHECK(poses[1].drawn_points_W[0] == Eigen::Vector3d(0.25, -0.5, 1.0 / 3));
+  CHECK(poses[1].drawn_points_W[1] == Eigen::Vector3d(-1e-7, 2, 0));
   CHECK(poses[1].time_s == 0.001);
   CHECK(poses[1].p_WScm_m[3] == Eigen::Vector3d(0.1, -0.2, 0.3));
   CHECK(poses[1].q_WS[3].angularDistance(
@@ -81,7 +86,7 @@ TEST_CASE("a damaged states.csv is bad input naming the line and what is wrong")
       {"time_s,x\n1,2\n",
        "s.csv:1: states: the header is not occsim's (allowed: a states.csv written by occsim "
        "run)"},
-      {with_line(good, 3, "0.002,1,2"), "s.csv:3: states: 3 values (allowed: 106)"},
+      {with_line(good, 3, "0.002,1,2"), "s.csv:3: states: 3 values (allowed: 112)"},
       {with_line(good, 3, "0.002,x"), "s.csv:3: states: \"0.002,x...\" is not a row of numbers"},
       {with_line(good, 3, row_with(good, 3, 2, "nan")),
        "s.csv:3: states: value 3 is nan (allowed: finite numbers, as occsim run writes)"},
@@ -94,9 +99,14 @@ TEST_CASE("a damaged states.csv is bad input naming the line and what is wrong")
        "s.csv:3: states: head orientation has norm 0.247403959254523 (allowed: a unit "
        "quaternion)"},
   };
+  // A file of another scene's belts (one drawn point fewer) has another header.
+  CHECK_THROWS_WITH_AS(app::read_states_csv(good, "s.csv", p50(), 1),
+                       "s.csv:1: states: the header is not occsim's (allowed: a states.csv "
+                       "written by occsim run)",
+                       scenes::InputError);
   for (const Case& c : cases) {
     CAPTURE(c.message);
-    CHECK_THROWS_WITH_AS(app::read_states_csv(c.text, "s.csv", p50()), c.message.c_str(),
+    CHECK_THROWS_WITH_AS(app::read_states_csv(c.text, "s.csv", p50(), 2), c.message.c_str(),
                          scenes::InputError);
   }
 }

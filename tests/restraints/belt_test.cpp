@@ -25,8 +25,8 @@ engine::BodyState body_at(double x, double t) { return body_at({x, 0, 0}, t); }
 // Linear webbing of EA = 1e5 N per unit strain.
 WebbingMaterial linear_webbing() { return {{1.0}, {1e5}}; }
 
-ThoraxSpec no_chest() {
-  ThoraxSpec t;
+SoftTissueSpec no_tissue() {
+  SoftTissueSpec t;
   t.enabled = false;
   return t;
 }
@@ -52,7 +52,7 @@ double tension(Belts& belts, double x, double t, std::size_t span) {
 }
 
 TEST_CASE("a belt is slack until its slack is taken up, then pulls by the force-strain law") {
-  Belts belts({straight_belt()}, nullptr, no_chest());
+  Belts belts({straight_belt()}, nullptr, no_tissue(), no_tissue());
   CHECK(tension(belts, 1.0, 0.0, 0) == 0);     // snug at t = 0, plus 50 mm of slack
   CHECK(tension(belts, 1.04, 0.001, 0) == 0);  // 40 mm: still slack
   // 100 mm out: span 0 is 1.1 m long over a free length of 1.05 m.
@@ -72,7 +72,7 @@ TEST_CASE("webbing stretches by its force-strain table, about 10 % at 10 kN by d
 }
 
 TEST_CASE("a belt never pushes: a shortened span carries no force") {
-  Belts belts({straight_belt()}, nullptr, no_chest());
+  Belts belts({straight_belt()}, nullptr, no_tissue(), no_tissue());
   tension(belts, 1.0, 0.0, 0);
   for (double x : {1.1, 1.3, 0.7, 1.0}) {
     CAPTURE(x);
@@ -84,7 +84,7 @@ TEST_CASE("a belt never pushes: a shortened span carries no force") {
 }
 
 TEST_CASE("a belt's force acts on the body along the webbing, toward the anchor") {
-  Belts belts({straight_belt()}, nullptr, no_chest());
+  Belts belts({straight_belt()}, nullptr, no_tissue(), no_tissue());
   tension(belts, 1.0, 0.0, 0);
   engine::Loads loads = engine::Loads::zero(1);
   belts.add_loads(body_at(1.2, 0.001), loads);
@@ -115,7 +115,7 @@ TEST_CASE("capstan: a ring holds a tension ratio up to exp(mu beta), then the we
     CAPTURE(beta_deg);
     const double beta = beta_deg * M_PI / 180;
     const double mu = 0.2;  // static = dynamic here: the ratio while sliding is the limit
-    Belts belts({ring_belt(mu, mu)}, nullptr, no_chest());
+    Belts belts({ring_belt(mu, mu)}, nullptr, no_tissue(), no_tissue());
     engine::Loads loads = engine::Loads::zero(1);
     // Snug with the body end 1 m beyond the ring, then pull it out by up to 30 mm.
     belts.add_loads(body_at(beyond_ring(beta, 1.0), 0), loads);
@@ -135,7 +135,7 @@ TEST_CASE("capstan: a ring holds a tension ratio up to exp(mu beta), then the we
 
 TEST_CASE("capstan: the webbing sticks while the ratio lies within exp(+-mu beta)") {
   const double beta = M_PI / 2, mu = 0.3;
-  Belts belts({ring_belt(mu, mu)}, nullptr, no_chest());
+  Belts belts({ring_belt(mu, mu)}, nullptr, no_tissue(), no_tissue());
   engine::Loads loads = engine::Loads::zero(1);
   belts.add_loads(body_at(beyond_ring(beta, 1.0), 0), loads);
   belts.add_loads(body_at(beyond_ring(beta, 1.02), 1e-4), loads);  // slides toward the body
@@ -162,7 +162,7 @@ TEST_CASE("webbing slides without being made or lost: its free length is conserv
   b.points[2].friction_static = 0.5;
   b.points[2].friction_dynamic = 0.4;
   b.span_names.push_back("return");
-  Belts belts({b}, nullptr, no_chest());
+  Belts belts({b}, nullptr, no_tissue(), no_tissue());
   engine::Loads loads = engine::Loads::zero(1);
   belts.add_loads(body_at({1, 1, 0}, 0), loads);
   const double total = belts.free_length_m(0);
@@ -187,7 +187,7 @@ TEST_CASE("a load limiter bounds the tension of the whole belt, not of one span"
   BeltSpec spec = retractor_belt();
   spec.load_limiter.enabled = true;
   spec.load_limiter.force_N = {4000};
-  Belts belts({spec}, nullptr, no_chest());
+  Belts belts({spec}, nullptr, no_tissue(), no_tissue());
   engine::Loads loads = engine::Loads::zero(1);
   belts.add_loads(body_at(beyond_ring(M_PI / 2, 1.0), 0), loads);
   double peak = 0;
@@ -215,7 +215,7 @@ TEST_CASE("a progressive load limiter follows its force-payout table, a two-stag
   CHECK(l.force_at(0.05, 0.06) == doctest::Approx(2000));
   BeltSpec spec = retractor_belt();
   spec.load_limiter = l;
-  Belts belts({spec}, nullptr, no_chest());
+  Belts belts({spec}, nullptr, no_tissue(), no_tissue());
   engine::Loads loads = engine::Loads::zero(1);
   belts.add_loads(body_at(beyond_ring(M_PI / 2, 1.0), 0), loads);
   for (int i = 1; i <= 400; ++i) {
@@ -233,7 +233,7 @@ TEST_CASE("a pretensioner pulls webbing in after it fires, up to its force cap")
   BeltSpec spec = straight_belt();
   spec.slack_m = 0;
   spec.pretensioner = {true, 0.001, 0.08, 0.008, 2000};
-  Belts belts({spec}, nullptr, no_chest());
+  Belts belts({spec}, nullptr, no_tissue(), no_tissue());
   CHECK(tension(belts, 1.0, 0.0, 0) == 0);
   CHECK(tension(belts, 1.0, 0.0005, 0) == 0);  // not fired yet
   double peak = 0;
@@ -248,7 +248,7 @@ TEST_CASE("a buckle pretensioner draws its ring until the two spans carry its fo
   BeltSpec b = ring_belt(0, 0);
   b.points[2].p_m.setZero();
   b.buckle_pretensioner = {true, 1, {0, -1, 0}, 0.0, 0.1, 0.01, 600};
-  Belts belts({b}, nullptr, no_chest());
+  Belts belts({b}, nullptr, no_tissue(), no_tissue());
   engine::Loads loads = engine::Loads::zero(1);
   for (int i = 0; i <= 200; ++i) belts.add_loads(body_at(2.0, 1e-4 * i), loads);
   const double stroke = belts.buckle_stroke_m(0);
@@ -281,7 +281,7 @@ TEST_CASE("webbing on a track rides across the body until its pull along it meet
     b.span_names = {"a", "b"};
     b.material = linear_webbing();
     b.damping_Ns_per_m = 0;
-    Belts belts({b}, nullptr, no_chest());
+    Belts belts({b}, nullptr, no_tissue(), no_tissue());
     engine::Loads loads = engine::Loads::zero(1);
     belts.add_loads(body_at(0.0, 0), loads);      // snug
     belts.add_loads(body_at(0.05, 1e-4), loads);  // into the webbing: it is tensioned
@@ -308,7 +308,7 @@ TEST_CASE("an emergency-locking retractor reels freely until 0.7 g, then locks w
   BeltSpec spec = straight_belt();
   spec.slack_m = 0;
   spec.retractor.lock = LockSensor::vehicle;
-  Belts belts({spec}, &pulse, no_chest());
+  Belts belts({spec}, &pulse, no_tissue(), no_tissue());
   double x = 1.0;
   CHECK(tension(belts, x, 0.0, 0) == 0);
   // 1 mm a step (10 m/s) out of the retractor: free under 0.5 g however far the body goes.
@@ -328,7 +328,7 @@ TEST_CASE("a locked spool's film-spool effect yields webbing in proportion to te
   spec.slack_m = 0;
   spec.retractor.film_spool_m = 0.02;
   spec.retractor.film_spool_force_N = 2000;
-  Belts belts({spec}, nullptr, no_chest());
+  Belts belts({spec}, nullptr, no_tissue(), no_tissue());
   tension(belts, 1.0, 0.0, 0);
   const double t = tension(belts, 1.02, 1e-4, 0);
   // T = EA (l - u) / u with u = 1 + y and y = 0.02 T / 2000 (below 2 kN): solved exactly.

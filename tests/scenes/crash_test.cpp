@@ -21,8 +21,10 @@ namespace {
 // chest, buckle tongue, lap; an emergency-locking retractor): HIC15 298.6 instead of 164.9, Nij
 // 0.99 instead of 0.59, shoulder belt at the D-ring 6.1 kN instead of 4.5 kN, new payout, slid
 // and chest channels; then the webbing rode on tracks across the body (the shoulder belt rolls
-// 10 mm toward the neck; HIC15 298.7, new track and above-ASIS channels).
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xe5da63bf932d555aull;
+// 10 mm toward the neck; HIC15 298.7, new track and above-ASIS channels); then the lap points'
+// angle to the pelvis and abdomen channels came, and tracked points ride before the step's
+// geometry is taken (not a step late; HIC15 298.68, chest deflection 25.79 mm).
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xd4808a71cd1de444ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
@@ -179,25 +181,44 @@ TEST_CASE("frontal_belted's webbing slides through the D-ring and the buckle ton
   CHECK(chest_mm < 63);  // FMVSS 208 (Hybrid III) limit: a limited belt stays well below it
 }
 
-TEST_CASE("a lap belt pulled up from behind rides over the ASIS; frontal_belted's stays low") {
-  // Submarining's geometry (the note: a shallow lap-belt angle, slack and a slippery seat raise
-  // the risk): lap anchors raised 0.25 m to above the pelvis, 100 mm of slack and a cushion
-  // friction of 0.1 pull the webbing up the front of the pelvis, past the ASIS, into the
-  // abdomen. frontal_belted's anchors, low beside the seat, hold it down.
+TEST_CASE("a slouched occupant in a reclined, slippery seat with slack submarines") {
+  // Submarining's set-up (the note: seat friction the most sensitive parameter; a slouched
+  // posture, slack and a shallow lap-belt angle raise the risk): the seat back reclined to 45
+  // degrees, the pelvis tilted back 60 degrees (the torso 40: slouched down the back), a cushion
+  // friction of 0.1, 100 mm of slack kept by a retractor locked from t = 0, no pretensioner.
+  // frontal_belted's upright occupant on a 0.4 cushion stays below the ASIS.
+  const std::vector<std::string> slouched = {
+      "surface.1.tilt_deg=45",
+      "occupant.orientation_deg=[0, 60, 0]",
+      "occupant.joint_angles_deg={ r_shoulder = [15.0, 0.0, 0.0], l_shoulder = [15.0, 0.0, 0.0], "
+      "r_elbow = [70.0, 0.0, 0.0], l_elbow = [70.0, 0.0, 0.0], lumbar = [20.0, 0.0, 0.0] }",
+      "belt.0.slack_m=0.1",
+      "belt.0.pretensioner.enabled=false",
+      "belt.0.retractor={ enabled = true, lock = \"time\", lock_s = 0.0 }"};
+  std::vector<std::string> slippery = slouched, gripping = slouched;
+  slippery.push_back("surface.0.friction=0.1");
+  gripping.push_back("surface.0.friction=0.4");
   const std::map<std::string, double> normal = frontal("scenes/frontal_belted.toml", {});
-  const std::map<std::string, double> raised =
-      frontal("scenes/frontal_belted.toml",
-              {"belt.0.to_m=[-0.3, 0.26, -0.25]", "belt.0.through.4.point_m=[-0.3, -0.22, -0.25]",
-               "surface.0.friction=0.1", "belt.0.slack_m=0.1"});
-  MESSAGE("lap belt above the ASIS at most: " << normal.at("lap_belt_above_asis_max_mm")
-                                              << " mm, raised anchors "
-                                              << raised.at("lap_belt_above_asis_max_mm") << " mm");
+  const std::map<std::string, double> slid = frontal("scenes/frontal_belted.toml", slippery);
+  const std::map<std::string, double> held = frontal("scenes/frontal_belted.toml", gripping);
+  for (const auto* s : {&normal, &slid, &held})
+    MESSAGE("lap belt above the ASIS at most "
+            << s->at("lap_belt_above_asis_max_mm") << " mm, abdomen "
+            << s->at("abdomen_penetration_max_mm") << " mm, angle to the pelvis at 3 kN "
+            << s->at("lap_belt_pelvis_angle_deg") << " deg");
   CHECK(normal.at("submarining") == 0);
   CHECK(normal.count("submarining_time_ms") == 0);
   CHECK(normal.at("lap_belt_above_asis_max_mm") < 0);
-  CHECK(raised.at("submarining") == 1);
-  CHECK(raised.at("submarining_time_ms") > 0);
-  CHECK(raised.at("lap_belt_above_asis_max_mm") > 0);
+  CHECK(normal.at("abdomen_penetration_max_mm") == 0);
+  CHECK(slid.at("submarining") == 1);
+  CHECK(slid.at("submarining_time_ms") > 0);
+  // Well over the iliac crest (the 20 mm band over which the pelvis lets go), into the abdomen.
+  CHECK(slid.at("lap_belt_above_asis_max_mm") > 20);
+  CHECK(slid.at("abdomen_penetration_max_mm") > 10);
+  // The cushion's friction holds the pelvis back: the belt rides less far over the ASIS.
+  CHECK(held.at("lap_belt_above_asis_max_mm") < slid.at("lap_belt_above_asis_max_mm") - 20);
+  // The upright occupant's lap belt pulls more squarely on the pelvis than the slouched one's.
+  CHECK(normal.at("lap_belt_pelvis_angle_deg") > slid.at("lap_belt_pelvis_angle_deg"));
 }
 
 TEST_CASE("without belts the head travels much further and stops against the interior") {

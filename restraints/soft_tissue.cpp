@@ -1,4 +1,4 @@
-#include "restraints/thorax.h"
+#include "restraints/soft_tissue.h"
 
 #include <algorithm>
 
@@ -6,11 +6,17 @@
 
 namespace occsim::restraints {
 
-double Thorax::loading_N(double d) const {
+SoftTissueSpec chest_tissue() { return {true, {0.02, 0.04, 0.06}, {750, 1550, 2450}, 3, 300, 0.2}; }
+
+SoftTissueSpec abdomen_tissue() {
+  return {true, {0.04, 0.08, 0.12}, {1000, 2500, 5000}, 3, 500, 0.2};
+}
+
+double SoftTissue::loading_N(double d) const {
   return origin_curve(spec_.deflection_m, spec_.force_N, d);
 }
 
-double Thorax::force_N(double d, double dt_s) const {
+double SoftTissue::force_N(double d, double dt_s) const {
   double elastic = 0;
   if (d >= d_max_) {
     elastic = loading_N(d);
@@ -23,7 +29,7 @@ double Thorax::force_N(double d, double dt_s) const {
   return std::max(0.0, elastic + viscous);
 }
 
-void Thorax::accept(double d) {
+void SoftTissue::accept(double d) {
   d_ = d;
   d_max_ = std::max(d_max_, d);
 }
