@@ -6,6 +6,7 @@
 #include "app/settled_start.h"
 #include "engine/maneuver_summary.h"
 #include "post/crash_report.h"
+#include "post/head_response.h"
 
 namespace occsim::app {
 
@@ -32,6 +33,10 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
   // A crash run reports its criteria; any other run its whole-body maneuver (docs/scenes.md).
   s.values = s.scene.output.crash ? post::add_crash_channels(s.run.channels)
                                   : engine::maneuver_summary(s.run, s.assembly->motion);
+  // A head-neck validation run (T1 driven by a test's motion) reports the head as its records do.
+  if (!s.scene.t1_motion.table.empty())
+    for (SummaryValue& v : post::add_head_response_channels(s.run.channels))
+      s.values.push_back(std::move(v));
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

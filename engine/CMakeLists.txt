@@ -3,6 +3,7 @@ add_library(occsim_engine
   articulation.cpp
   collider_shape.cpp
   contact.cpp
+  csv_table.cpp
   fluid_drag.cpp
   fluid_drag_field.cpp
   joint_drive.cpp
@@ -10,6 +11,7 @@ add_library(occsim_engine
   joint_angles.cpp
   joint_axis_inertia.cpp
   joint_resistance.cpp
+  link_drive.cpp
   maneuver.cpp
   passive_joints.cpp
   pulse.cpp
@@ -30,5 +32,5 @@ add_library(occsim_engine
 target_include_directories(occsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_engine PUBLIC occsim_body occsim_channels Eigen3::Eigen PRIVATE PkgConfig::BULLET
                       occsim_warnings)
-# The pulse table reader is a parser the fuzz targets reach (see the top-level CMakeLists.txt).
-set_source_files_properties(pulse.cpp PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")
+# The pulse table and CSV table readers are parsers the fuzz targets reach (see the top-level CMakeLists.txt).
+set_source_files_properties(pulse.cpp csv_table.cpp PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")

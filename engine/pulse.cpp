@@ -1,9 +1,9 @@
 #include "engine/pulse.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "engine/csv_table.h"
 #include "engine/linear_table.h"
 
 namespace occsim::engine {
@@ -81,35 +81,10 @@ double Pulse::accel_g(double t_s) const {
 PulseSpec read_pulse_table(const std::string& csv_text, const std::string& source) {
   PulseSpec s;
   s.shape = PulseShape::table;
-  std::istringstream in(csv_text);
-  std::string line;
-  int n = 0;
-  const auto fail = [&](const std::string& what) {
-    throw std::runtime_error(source + ":" + std::to_string(n) + ": " + what);
-  };
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (s.table_time_s.empty() && line.find("time_s") != std::string::npos) {
-      if (line != "time_s,accel_g") fail("header \"" + line + "\" (allowed: time_s,accel_g)");
-      continue;
-    }
-    std::istringstream row(line);
-    double t = 0, a = 0;
-    char comma = 0;
-    if (!(row >> t >> comma >> a) || comma != ',' || !std::isfinite(t) || !std::isfinite(a) ||
-        std::abs(a) > 1000)
-      fail("\"" + line +
-           "\" is not a row time_s,accel_g (allowed: two numbers, |accel_g| <= 1000)");
-    if (!s.table_time_s.empty() && t <= s.table_time_s.back())
-      fail("time " + std::to_string(t) + " s does not increase (allowed: increasing times)");
-    if (s.table_time_s.empty() && t < 0) fail("time is negative (allowed: >= 0 s)");
-    s.table_time_s.push_back(t);
-    s.table_accel_g.push_back(a);
-  }
-  if (s.table_time_s.size() < 2)
-    fail("fewer than two samples (allowed: a table of at least two rows)");
+  std::vector<std::vector<double>> table =
+      read_csv_table(csv_text, source, {{"time_s", 0}, {"accel_g", 1000}});
+  s.table_time_s = std::move(table[0]);
+  s.table_accel_g = std::move(table[1]);
   return s;
 }
 

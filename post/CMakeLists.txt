@@ -3,6 +3,7 @@
 add_library(occsim_post
   cfc_filter.cpp
   crash_report.cpp
+  head_response.cpp
   injury_criteria.cpp
   objective_rating.cpp
 )

@@ -12,6 +12,7 @@
 #include "engine/fluid_drag_field.h"
 #include "engine/joint_angles.h"
 #include "engine/joint_drive.h"
+#include "engine/link_drive.h"
 #include "engine/passive_joints.h"
 #include "engine/self_contact.h"
 #include "engine/solid_support.h"
@@ -223,6 +224,16 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   if (!scene.airbags.empty())
     a->elements.push_back(
         std::make_unique<restraints::Airbags>(a->model, a->articulation, scene.airbags));
+  if (!scene.t1_motion.table.empty()) {
+    // T1: the neck joint's centre on the upper torso (the top of Hanavan's rigid torso).
+    const engine::Link& head = a->articulation.links.at(a->articulation.link_of(body::Joint::neck));
+    engine::LinkDriveSpec drive;
+    drive.link = head.parent;
+    drive.point_S_m = head.pivot_in_parent_m;
+    drive.path = scene.t1_motion.path;
+    drive.name = "t1_drive";
+    a->elements.push_back(std::make_unique<engine::LinkDrive>(a->articulation, drive));
+  }
   a->elements.push_back(
       std::make_unique<engine::JointDrives>(a->articulation, a->motion, scene.sim.time_step_s));
   if (scene.drag.enabled)

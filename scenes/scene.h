@@ -14,6 +14,7 @@
 #include "engine/contact.h"
 #include "engine/fluid_drag.h"
 #include "engine/joint_resistance.h"
+#include "engine/link_drive.h"
 #include "engine/maneuver.h"
 #include "engine/pulse.h"
 #include "engine/recorder.h"
@@ -95,6 +96,13 @@ struct PulseFileSpec {
   engine::PulseSpec spec;  // table samples filled from `table` when given
   std::string table;       // CSV file as written in the scene ("" for an analytic shape)
   std::string table_path;  // resolved against the scene's folder
+};
+
+// [t1_motion]: T1 driven along a test's measured motion (engine/link_drive.h) from t = 0.
+struct T1MotionFileSpec {
+  std::string table;            // CSV time_s,x_mm,z_mm,rot_y_deg as written ("" for none)
+  std::string table_path;       // resolved against the scene's folder
+  engine::PrescribedPath path;  // in W (SAE): the data's z and rotation negated
 };
 
 // An interior surface as the scene file gives it (contact_surface() makes the engine's).
@@ -182,6 +190,7 @@ struct Scene {
   engine::Maneuver motion;
   DragSpec drag;
   PulseFileSpec pulse;
+  T1MotionFileSpec t1_motion;
   SettleSpec settle;
   std::vector<engine::CollapsingColumn> columns;  // [[column]]: steering columns
   // [[grip]]: hands holding the wheel where they were posed (link and rim point set by assembly)

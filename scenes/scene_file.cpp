@@ -96,10 +96,10 @@ class SceneReader {
     Scene s;
     s.file = file_;
     s.joints = default_joint_resistance();
-    in_.check_keys(
-        root, "",
-        {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "settle", "column",
-         "grip", "surface", "belt", "airbag", "chest", "abdomen", "mesh", "render", "output"});
+    in_.check_keys(root, "",
+                   {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "t1_motion",
+                    "settle", "column", "grip", "surface", "belt", "airbag", "chest", "abdomen",
+                    "mesh", "render", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base", "extend"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -110,6 +110,7 @@ class SceneReader {
     motion(in_.table(root, "", "motion"), s.motion);
     drag(in_.table(root, "", "drag"), s.drag);
     read_pulse(in_, in_.table(root, "", "pulse"), file_, s.pulse);
+    read_t1_motion(in_, in_.table(root, "", "t1_motion"), file_, s.t1_motion);
     read_settle(in_, in_.table(root, "", "settle"), s.settle);
     read_columns(in_, root.get("column"), s);
     read_grips(in_, root.get("grip"), s);

@@ -357,6 +357,7 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"motion", motion_table(scene.motion)},
       {"drag", drag_table(scene.drag)},
       {"pulse", pulse_table(scene.pulse)},
+      {"t1_motion", toml::table{{"table", absolute(scene.t1_motion.table_path)}}},
       {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},
       {"column", columns_array(scene.columns)},
       {"grip", grips_array(scene.grips)},

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
+#include "engine/csv_table.h"
 #include "io/input_file.h"
 #include "scenes/isomme_reader.h"
 
@@ -33,6 +35,22 @@ std::string resolve(const std::string& scene_file, const std::string& path) {
   const std::filesystem::path p(path);
   return p.is_absolute() ? p.string()
                          : (std::filesystem::path(scene_file).parent_path() / p).string();
+}
+
+// Returns the contents of the table file `name` given at key `key` (`node` where it is written):
+// one named on the command line is relative to the working folder, one in a file to the file's
+// folder; sets `path`; reports a missing or unreadable file (`allowed` says what it should be).
+std::optional<std::string> table_file(TomlReader& in, const toml::node* node,
+                                      const std::string& key, const std::string& name,
+                                      const std::string& scene_file, const std::string& allowed,
+                                      std::string& path) {
+  path = in.override_of(key) ? name : resolve(scene_file, name);
+  io::InputFile text = io::read_input_file(path);
+  if (!text.bytes)
+    in.error(node, key,
+             "\"" + name + "\" " + text.problem + " (looked for " + path + "; allowed: " + allowed +
+                 ", relative to the scene's folder)");
+  return std::move(text.bytes);
 }
 
 void read_characteristic(TomlReader& in, const toml::table& t, const std::string& k,
@@ -175,21 +193,14 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
       in.error(where, "pulse.table", "a table pulse needs a file (allowed: a CSV time_s,accel_g)");
       return;
     }
-    // A table named on the command line is relative to the working folder, one in a file to
-    // the file's folder.
-    out.table_path = in.override_of("pulse.table") ? out.table : resolve(scene_file, out.table);
-    const io::InputFile text = io::read_input_file(out.table_path);
-    if (!text.bytes) {
-      in.error(t.get("table"), "pulse.table",
-               "\"" + out.table + "\" " + text.problem + " (looked for " + out.table_path +
-                   "; allowed: a CSV file time_s,accel_g or an ISO-MME channel file, relative "
-                   "to the scene's folder)");
-      return;
-    }
+    const std::optional<std::string> text =
+        table_file(in, t.get("table"), "pulse.table", out.table, scene_file,
+                   "a CSV file time_s,accel_g or an ISO-MME channel file", out.table_path);
+    if (!text) return;
     try {
-      const engine::PulseSpec table = is_isomme_channel(*text.bytes)
-                                          ? isomme_pulse(*text.bytes, out.table)
-                                          : engine::read_pulse_table(*text.bytes, out.table);
+      const engine::PulseSpec table = is_isomme_channel(*text)
+                                          ? isomme_pulse(*text, out.table)
+                                          : engine::read_pulse_table(*text, out.table);
       p.table_time_s = table.table_time_s;
       p.table_accel_g = table.table_accel_g;
     } catch (const std::runtime_error& e) {
@@ -199,6 +210,35 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
       in.error(t.get("speed_kmh") ? t.get("speed_kmh") : t.get("table"), "pulse.speed_kmh",
                "scaling the table to a speed needs one (allowed: above 0 to 200 km/h, or "
                "scale_table_to_speed = false)");
+  }
+}
+
+void read_t1_motion(TomlReader& in, const toml::table& t, const std::string& scene_file,
+                    T1MotionFileSpec& out) {
+  const std::string k = "t1_motion";
+  in.check_keys(t, k, {"table"});
+  out.table = in.text(t, k, "table", out.table);
+  out.path = {};
+  if (out.table.empty()) return;
+  const std::optional<std::string> text =
+      table_file(in, t.get("table"), "t1_motion.table", out.table, scene_file,
+                 "a CSV file time_s,x_mm,z_mm,rot_y_deg", out.table_path);
+  if (!text) return;
+  try {
+    // The data's frame: x forward, z up, rotation about y positive in flexion (the head
+    // pitching forward, a negative rotation about SAE's y, which points right).
+    const std::vector<std::vector<double>> v = engine::read_csv_table(
+        *text, out.table, {{"time_s", 0}, {"x_mm", 1000}, {"z_mm", 1000}, {"rot_y_deg", 180}});
+    engine::PrescribedPath& p = out.path;
+    p.time_s = v[0];
+    for (std::size_t i = 0; i < v[0].size(); ++i) {
+      p.dx_m.push_back(1e-3 * v[1][i]);
+      p.dy_m.push_back(0);
+      p.dz_m.push_back(-1e-3 * v[2][i]);
+      p.pitch_rad.push_back(-v[3][i] * M_PI / 180);
+    }
+  } catch (const std::runtime_error& e) {
+    in.error(t.get("table"), "t1_motion.table", e.what());
   }
 }
 

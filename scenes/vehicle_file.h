@@ -1,4 +1,4 @@
-// The vehicle sections of a scene file: [pulse], [settle], [[column]], [[grip]],
+// The vehicle sections of a scene file: [pulse], [t1_motion], [settle], [[column]], [[grip]],
 // [[surface]] and [[mesh]].
 #pragma once
 
@@ -15,6 +15,10 @@ namespace occsim::scenes {
 // Reads [pulse] (a table file is resolved against the scene file's folder and read).
 void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_file,
                 PulseFileSpec& out);
+
+// Reads [t1_motion] (a table file is resolved against the scene file's folder and read).
+void read_t1_motion(TomlReader& in, const toml::table& t, const std::string& scene_file,
+                    T1MotionFileSpec& out);
 
 // Reads [settle].
 void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out);

@@ -29,6 +29,7 @@ occsim_test_suite(scenes_tests
   scenes/crash_test.cpp
   scenes/free_floating_test.cpp
   scenes/isomme_reader_test.cpp
+  scenes/nbdl_validation_test.cpp
   scenes/scene_file_test.cpp
   scenes/settled_state_file_test.cpp
   scenes/swimming_test.cpp
@@ -74,6 +75,7 @@ occsim_test_suite(engine_tests
   engine/fluid_drag_test.cpp
   engine/joint_angles_test.cpp
   engine/joint_loads_test.cpp
+  engine/link_drive_test.cpp
   engine/maneuver_test.cpp
   engine/pulse_test.cpp
   engine/single_joint_test.cpp

@@ -60,7 +60,8 @@ const char* const kSceneFiles[] = {"scenes/frontal_belted.toml",
                                    "scenes/validation/forman2009_limited_belt.toml",
                                    "scenes/frontal_belted_airbag.toml",
                                    "scenes/frontal_unbelted_airbag.toml",
-                                   "scenes/driver_belted_airbag.toml"};
+                                   "scenes/driver_belted_airbag.toml",
+                                   "scenes/validation/nbdl_15g_frontal.toml"};
 constexpr std::size_t kScenes = std::size(kSceneFiles);
 
 // Runs the cases described by (file, sets) on every core at once; returns them in order. The
