@@ -9,6 +9,7 @@ add_library(occsim_app
   child_process.cpp
   cli.cpp
   compare_command.cpp
+  curve_rating.cpp
   failure_report.cpp
   gltf_run.cpp
   guide_report.cpp
@@ -33,6 +34,8 @@ add_library(occsim_app
   states_file.cpp
   sweep.cpp
   sweep_plan.cpp
+  validation.cpp
+  validate_command.cpp
   video.cpp
   subject_loader.cpp
 )

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/body_report.h"
+#include "app/compare_command.h"
 #include "app/exit_codes.h"
 #include "app/failure_report.h"
 #include "app/guide_report.h"
@@ -11,8 +12,8 @@
 #include "app/run_command.h"
 #include "app/settle_command.h"
 #include "app/subject_loader.h"
-#include "app/compare_command.h"
 #include "app/sweep.h"
+#include "app/validate_command.h"
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
 #include "scenes/builtin_subjects.h"
@@ -206,6 +207,17 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   compare_cmd->add_option("--out", compare_options.out_dir, "Output folder (default RUN_DIR/compare)");
   compare_cmd->add_flag("!--no-plot", compare_options.plot, "Do not draw the overlay plots");
 
+  ValidateOptions validate_options;
+  CLI::App* validate_cmd =
+      app.add_subcommand("validate",
+                         "Run every validation case and rate the occupant against the human data "
+                         "(docs/validation.md)");
+  validate_cmd->add_option("--root", validate_options.root,
+                           "occsim's source tree, holding scenes/validation and assets "
+                           "(default: the working folder)");
+  validate_cmd->add_option("--out", validate_options.out_dir,
+                           "Output folder for validate.csv (default runs/validate)");
+
   ExportOptions export_options;
   CLI::App* export_cmd =
       app.add_subcommand("export", "Write a finished run as an animated glTF binary (run.glb) "
@@ -257,6 +269,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     }
     if (export_cmd->parsed()) return export_run(export_options, out);
     if (compare_cmd->parsed()) return compare_run(compare_options, out, err);
+    if (validate_cmd->parsed()) return validate_run(validate_options, out, err);
     if (settle_cmd->parsed()) return settle_scene(settle_options, out, err);
     if (sweep_cmd->parsed()) {
       sweep_options.plot = !sweep_no_plot;

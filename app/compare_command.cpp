@@ -7,7 +7,9 @@
 #include <map>
 
 #include "app/channels_csv.h"
+#include "app/curve_rating.h"
 #include "app/exit_codes.h"
+#include "app/number_format.h"
 #include "app/plot.h"
 #include "io/output_file.h"
 #include "post/objective_rating.h"
@@ -19,11 +21,6 @@ namespace occsim::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Curve {
-  std::vector<double> t_s;
-  std::vector<double> y;
-};
 
 std::map<std::string, Curve> curves_of(const Channels& c) {
   std::map<std::string, Curve> curves;
@@ -101,11 +98,7 @@ std::vector<Pair> pairs_of(const CompareOptions& o, const std::map<std::string, 
   return pairs;
 }
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
+std::string number(double v) { return significant(v, 6); }
 
 }  // namespace
 
@@ -127,26 +120,13 @@ int compare_run(const CompareOptions& o, std::ostream& out, std::ostream& err) {
                 "grade");
   std::string shown = line;
   for (const Pair& p : pairs) {
-    const Curve& c = run.at(p.name);
-    const Curve& r = reference.at(p.reference);
-    const double start = std::max(c.t_s.front(), r.t_s.front());
-    const double end = std::min(c.t_s.back(), r.t_s.back());
-    std::vector<double> t, sim;
-    for (std::size_t i = 0; i < c.t_s.size(); ++i)
-      if (c.t_s[i] >= start && c.t_s[i] <= end) t.push_back(c.t_s[i]), sim.push_back(c.y[i]);
-    if (t.size() < 3)
-      throw scenes::InputError(
-          {{o.reference, 0, p.reference,
-            "overlaps the run's " + p.name + " in " + std::to_string(t.size()) +
-                " samples (allowed: 3 or more, the same time axis)"}});
-    const std::vector<double> ref = post::resampled(r.t_s, r.y, t);
-    if (std::any_of(ref.begin(), ref.end(), [](double v) { return std::isnan(v); }))
-      throw scenes::InputError({{o.reference, 0, p.reference,
-                                 "has NOVALUE samples in the interval (allowed: a channel "
-                                 "without dropouts)"}});
-    const post::Rating rating = post::objective_rating(sim, ref, k);
-    double ref_max = 0;
-    for (double v : ref) ref_max = std::max(ref_max, std::abs(v));
+    const RatedCurve rated =
+        rate_curve(run.at(p.name), reference.at(p.reference), o.reference, p.reference, p.name);
+    const std::vector<double>& t = rated.t_s;
+    const std::vector<double>& sim = rated.simulation;
+    const std::vector<double>& ref = rated.reference;
+    const post::Rating& rating = rated.rating;
+    const double start = t.front(), end = t.back(), ref_max = rated.reference_peak;
     const double shift_ms =
         1e3 * rating.shift_samples * (t.back() - t.front()) / static_cast<double>(t.size() - 1);
     table += p.name + "," + p.reference + "," + number(start) + "," + number(end) + "," +

@@ -63,9 +63,16 @@ std::vector<SummaryValue> add_head_response_channels(Channels& c) {
                  {"head_x_disp_mm", std::move(dx)},
                  {"head_z_disp_mm", std::move(dz)},
                  {"head_y_rotation_deg", rotation}});
-  return {{"head_rotation_peak_deg", rotation[peak]},
-          {"head_rotation_peak_time_ms", 1e3 * t[peak]},
-          {"head_x_accel_min_g", ax_min}};
+  std::vector<SummaryValue> s = {{"head_rotation_peak_deg", rotation[peak]},
+                                 {"head_rotation_peak_time_ms", 1e3 * t[peak]},
+                                 {"head_x_accel_min_g", ax_min}};
+  for (const char* unit : {"mm", "deg"}) {
+    const std::vector<double> e = c.column_values(std::string("t1_drive_error_") + unit);
+    if (!e.empty())
+      s.push_back(
+          {std::string("t1_drive_error_max_") + unit, *std::max_element(e.begin(), e.end())});
+  }
+  return s;
 }
 
 }  // namespace occsim::post

@@ -20,8 +20,9 @@
 namespace occsim::post {
 
 // Adds those six channels to `c` and returns head_rotation_peak_deg, head_rotation_peak_time_ms
-// and head_x_accel_min_g; adds nothing (and returns nothing) without the head's segment
-// channels.
+// and head_x_accel_min_g, and with a T1 drive's channels how closely T1 followed its motion
+// (t1_drive_error_max_mm, t1_drive_error_max_deg); adds nothing (and returns nothing) without
+// the head's segment channels.
 std::vector<SummaryValue> add_head_response_channels(Channels& c);
 
 }  // namespace occsim::post

@@ -51,6 +51,7 @@ set_tests_properties(${kinematic_sanity} PROPERTIES PROCESSORS 2)
 occsim_test_suite(app_tests
   app/cli_test.cpp
   app/compare_test.cpp
+  app/validate_test.cpp
   app/gltf_export_test.cpp
   app/run_command_test.cpp
   app/settle_test.cpp

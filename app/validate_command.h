@@ -1,0 +1,22 @@
+// occsim validate: runs every shipped validation case (app/validation.h) and reports how the
+// occupant stands against the human data: each recorded channel's ISO/TS 18571 rating and
+// grade, each published band with the run's value (inside: within one SD of the mean; near:
+// within two), each published trend (holds or fails). Prints the table and writes
+// OUT/validate.csv (case, kind, item, value, reference, score, verdict). The verdicts are results,
+// not failures: it exits 0 when every case ran.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace occsim::app {
+
+struct ValidateOptions {
+  std::string root = ".";  // occsim's source tree (scenes/validation, assets)
+  std::string out_dir = "runs/validate";
+};
+
+// Runs occsim validate; returns the exit code. Throws scenes::InputError for bad input.
+int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err);
+
+}  // namespace occsim::app

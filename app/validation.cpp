@@ -1,0 +1,99 @@
+#include "app/validation.h"
+
+#include <cmath>
+#include <limits>
+
+#include "app/channels_csv.h"
+#include "app/simulated_scene.h"
+#include "scenes/scene_file.h"
+#include "scenes/text_file.h"
+
+namespace occsim::app {
+namespace {
+
+// NBDL: the seven volunteer tests and the head channels their records hold; the records
+// diverge between tests after about 200 ms (assets/validation/nbdl/README.md).
+const char* const kNbdlTests[] = {"1635", "1636", "1637", "1638", "1639", "1641", "1644"};
+const char* const kNbdlChannels[] = {
+    "head_x_accel_g", "head_z_accel_g", "head_y_angular_accel_rad_s2",
+    "head_x_disp_mm", "head_z_disp_mm", "head_y_rotation_deg"};
+constexpr double kNbdlUntil_s = 0.2;
+
+}  // namespace
+
+std::vector<ValidationCase> validation_cases(const std::string& root) {
+  std::vector<ValidationCase> cases;
+  const std::string nbdl = root + "/assets/validation/nbdl/";
+  for (const char* test : kNbdlTests) {
+    ValidationCase c;
+    c.name = std::string("nbdl_") + test;
+    c.scene = root + "/scenes/validation/nbdl_15g_frontal.toml";
+    c.sets = {"t1_motion.table=" + nbdl + "t1_motion_" + test + ".csv",
+              "pulse.table=" + nbdl + "sled_pulse_" + test + ".csv"};
+    for (const char* channel : kNbdlChannels)
+      c.curves.push_back(
+          {channel, nbdl + channel + ".csv", std::string("test_") + test, kNbdlUntil_s});
+    cases.push_back(std::move(c));
+  }
+  // Forman et al. 2009 (the note's biofidelity-and-restraints.md): peak shoulder belt and
+  // mid-spine (T8) 3 ms resultant, mean +/- SD of the PMHS.
+  cases.push_back({"forman2009_standard_belt",
+                   root + "/scenes/validation/forman2009_standard_belt.toml",
+                   {},
+                   {},
+                   {{"shoulder_belt_upper_peak_kN", 7.8, 0.6}, {"chest_3ms_g", 44, 1.4}}});
+  cases.push_back({"forman2009_limited_belt",
+                   root + "/scenes/validation/forman2009_limited_belt.toml",
+                   {},
+                   {},
+                   {{"shoulder_belt_upper_peak_kN", 4.4, 0.13}, {"chest_3ms_g", 34, 3.8}}});
+  return cases;
+}
+
+std::vector<PublishedTrend> validation_trends() {
+  return {
+      {"shoulder_belt_upper_peak_kN", "forman2009_limited_belt", "forman2009_standard_belt"},
+      {"chest_3ms_g", "forman2009_limited_belt", "forman2009_standard_belt"},
+      {"torso_forward_rotation_peak_deg", "forman2009_standard_belt", "forman2009_limited_belt"}};
+}
+
+CaseResult validate_case(const ValidationCase& c, std::ostream& err) {
+  SimulatedScene s = simulate_scene(
+      scenes::read_scene_file(c.scene, c.sets), [] { return false; }, err);
+  CaseResult r;
+  r.name = c.name;
+  for (const SummaryValue& v : s.values)
+    if (v.value) r.summary.emplace_back(v.name, *v.value);
+  const Channels& channels = s.run.channels;
+  const std::vector<double> t = channels.column_values("time_s");
+  for (const RecordedChannel& rc : c.curves) {
+    const Channels records = read_channels_csv(
+        scenes::read_input_file(rc.records, "a CSV of records (time_s, then one per test)"),
+        rc.records);
+    const Curve simulated{t, channels.column_values(rc.channel)};
+    const Curve recorded{records.column_values("time_s"), records.column_values(rc.column)};
+    if (simulated.y.empty() || recorded.y.empty())
+      throw scenes::InputError({{rc.records, 0, rc.column,
+                                 "or the run's " + rc.channel +
+                                     " is missing (allowed: a records column and a run "
+                                     "channel of these names)"}});
+    r.curves.emplace_back(
+        rc.channel, rate_curve(simulated, recorded, rc.records, rc.column, rc.channel, rc.until_s));
+  }
+  for (const PublishedBand& b : c.bands) r.bands.emplace_back(b, summary_value(r, b.key));
+  return r;
+}
+
+std::string band_verdict(const PublishedBand& b, double value) {
+  const double off = std::abs(value - b.mean);
+  if (std::isnan(value)) return "missing";
+  return off <= b.sd ? "inside" : off <= 2 * b.sd ? "near" : "outside";
+}
+
+double summary_value(const CaseResult& r, const std::string& key) {
+  for (const auto& [name, value] : r.summary)
+    if (name == key) return value;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace occsim::app

@@ -1,0 +1,68 @@
+// The validation cases occsim ships (docs/validation.md), each a scene in scenes/validation/ run
+// as occsim run runs it and judged against human data:
+//   - time histories: the run's channels rated against a test's records (app/curve_rating.h,
+//     ISO/TS 18571) over the records' trustworthy span: NBDL's seven volunteer tests, the head's
+//     six channels against each test's own records over 0-200 ms;
+//   - published bands: a summary value against a mean +/- SD (Forman 2009's shoulder belt and
+//     mid-spine 3 ms, standard and force-limited belt);
+//   - trends between two cases: a summary value that the published test saw fall or rise
+//     (Forman: the limiter lowers belt force and spine acceleration, turns the torso further).
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "app/curve_rating.h"
+
+namespace occsim::app {
+
+struct RecordedChannel {
+  std::string channel;  // the run's
+  std::string records;  // CSV file (time_s, then one column per test), below the source root
+  std::string column;   // the test's column
+  double until_s;       // rated up to here
+};
+
+struct PublishedBand {
+  std::string key;  // summary key
+  double mean, sd;  // in the key's unit
+};
+
+struct ValidationCase {
+  std::string name;
+  std::string scene;              // below the source root
+  std::vector<std::string> sets;  // --set overrides (paths below the source root)
+  std::vector<RecordedChannel> curves;
+  std::vector<PublishedBand> bands;
+};
+
+struct PublishedTrend {
+  std::string key;
+  std::string lower, higher;  // case names: the key is lower in the first
+};
+
+// Returns the shipped cases, with paths below `root` (the source tree).
+std::vector<ValidationCase> validation_cases(const std::string& root);
+// Returns the published trends between those cases.
+std::vector<PublishedTrend> validation_trends();
+
+struct CaseResult {
+  std::string name;
+  std::vector<std::pair<std::string, RatedCurve>> curves;  // per recorded channel
+  std::vector<std::pair<PublishedBand, double>> bands;     // with the run's value
+  std::vector<std::pair<std::string, double>> summary;     // the run's summary values
+};
+
+// Returns a case run (nothing written) and judged; warnings go to `err`. Throws
+// scenes::InputError for a scene or records file that cannot be read.
+CaseResult validate_case(const ValidationCase& c, std::ostream& err);
+
+// Returns a value's verdict against a published band: "inside" one SD of the mean, "near"
+// (within two), "outside", or "missing" for NaN.
+std::string band_verdict(const PublishedBand& b, double value);
+
+// Returns the summary value `key` of a case result (NaN if it has none).
+double summary_value(const CaseResult& r, const std::string& key);
+
+}  // namespace occsim::app
