@@ -42,7 +42,9 @@ TEST_CASE("each NBDL volunteer test drives T1 and rates the head against its own
     // 10 kHz instants).
     REQUIRE(r.curves.size() == 6);
     CHECK(r.curves.back().first == "head_y_rotation_deg");
-    for (const auto& [channel, rated] : r.curves) {
+    for (const auto& curve : r.curves) {
+      const std::string& channel = curve.first;  // named: clang rejects bindings in CAPTURE
+      const app::RatedCurve& rated = curve.second;
       CAPTURE(channel);
       CHECK(rated.t_s.back() == doctest::Approx(0.2));
       CHECK(rated.rating.overall >= 0);
