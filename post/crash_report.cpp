@@ -188,7 +188,7 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
         submarined_s = post.time()[i];
     }
   }
-  if (!above.empty()) {
+  if (std::isfinite(above_max)) {
     s.push_back({"lap_belt_above_asis_max_mm", above_max});
     s.push_back({"submarining", submarined_s ? 1.0 : 0.0});
     s.push_back({"submarining_time_ms",
@@ -204,14 +204,15 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
         static_cast<std::size_t>(std::max_element(lap.begin(), lap.end()) - lap.begin());
     while (at + 1 < lap.size() && lap[at] > kLapBeltAngleForce_N) ++at;
     double angle = std::numeric_limits<double>::infinity();
-    for (const std::vector<double>& deg : angles) angle = std::min(angle, deg[at]);
-    s.push_back({"lap_belt_pelvis_angle_deg", angle});
+    for (const std::vector<double>& deg : angles)
+      if (at < deg.size()) angle = std::min(angle, deg[at]);
+    if (std::isfinite(angle)) s.push_back({"lap_belt_pelvis_angle_deg", angle});
   }
   const std::vector<std::vector<double>> abdomen = columns_ending(c, "_abdomen_penetration_mm");
   if (!abdomen.empty()) {
     double most = 0;
     for (const std::vector<double>& mm : abdomen)
-      most = std::max(most, *std::max_element(mm.begin(), mm.end()));
+      for (double v : mm) most = std::max(most, v);
     s.push_back({"abdomen_penetration_max_mm", most});
   }
   // Chest deflection and compression at CFC 180, as the regulations filter chest deflection.

@@ -108,17 +108,11 @@ void Airbags::add_loads(const engine::BodyState& state, engine::Loads& loads) {
       penetration_m3 += overlaps_[k].volume_m3;
     }
     const double full_m3 = full_volume_m3(shape);
-    double volume_m3 = std::max({e.volume_m3() - penetration_m3, kMinVolumeFraction * full_m3,
-                                 bag.gas.spec().initial_volume_m3});
-    // Fabric holds no suction: the gas fills the room it is given only down to ambient pressure
-    // (its isentropic volume there); the rest of the bag hangs slack.
-    const double p_Pa = bag.gas.pressure_Pa(bag.state);
-    const double ambient_Pa = bag.gas.spec().ambient_pressure_Pa;
-    const double slack_m3 = bag.state.volume_m3 * std::pow(std::max(p_Pa, ambient_Pa) / ambient_Pa,
-                                                           1 / bag.gas.spec().gas.gamma());
-    volume_m3 = std::min(volume_m3, std::max(slack_m3, bag.gas.spec().initial_volume_m3));
-    if (dt > 0) bag.gas.step(bag.state, t - dt - shape.fire_s, dt, volume_m3);
-    const double gauge_Pa = std::max(0.0, bag.gas.pressure_Pa(bag.state) - ambient_Pa);
+    const double room_m3 = std::max({e.volume_m3() - penetration_m3, kMinVolumeFraction * full_m3,
+                                     bag.gas.spec().initial_volume_m3});
+    if (dt > 0) bag.gas.step(bag.state, t - dt - shape.fire_s, dt, room_m3);
+    const double gauge_Pa =
+        std::max(0.0, bag.gas.pressure_Pa(bag.state) - bag.gas.spec().ambient_pressure_Pa);
     for (std::size_t k = 0; k < state.links.size(); ++k) {
       if (overlaps_[k].area_W_m2.isZero()) continue;
       bag.force_W_N[k] = -gauge_Pa * overlaps_[k].area_W_m2;

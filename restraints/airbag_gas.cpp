@@ -69,8 +69,11 @@ void AirbagGas::flow(AirbagGasState& s, double t_since_fire_s, double dt_s) cons
   s.inflow_kg_per_s = inflow;
 }
 
-void AirbagGas::step(AirbagGasState& s, double t_since_fire_s, double dt_s,
-                     double volume_m3) const {
+void AirbagGas::step(AirbagGasState& s, double t_since_fire_s, double dt_s, double room_m3) const {
+  const double ambient_Pa = spec_.ambient_pressure_Pa;
+  const double slack_m3 = s.volume_m3 * std::pow(std::max(pressure_Pa(s), ambient_Pa) / ambient_Pa,
+                                                 1 / spec_.gas.gamma());
+  const double volume_m3 = std::min(room_m3, std::max(slack_m3, spec_.initial_volume_m3));
   // Strang splitting: half the flows, the volume change, the other half (second order).
   flow(s, t_since_fire_s, dt_s / 2);
   const double vent = s.vent_flow_kg_per_s, leak = s.leak_flow_kg_per_s;

@@ -11,7 +11,10 @@
 // the fabric's leak area is its porosity times its area (Cd 1). Each step is split (Strang): the
 // flows over half the step, the volume change as an isentropic compression or expansion of the gas
 // held (P V^gamma kept exactly), the flows over the other half (explicit, the inflator at each
-// half's middle; a half step removes at most half the gas).
+// half's middle; a half step removes at most half the gas). Fabric holds no suction: the gas
+// fills the room the bag offers only down to ambient pressure, V <= V_s (P / P_ambient)^(1/gamma)
+// from the state V_s at P before the step (its isentropic volume at ambient; never below the
+// folded bag's); the rest of the bag hangs slack.
 #pragma once
 
 #include <vector>
@@ -67,8 +70,9 @@ class AirbagGas {
   explicit AirbagGas(AirbagGasSpec spec);
   // Returns the state before firing: the folded bag's volume of ambient gas.
   AirbagGasState initial_state() const;
-  // Advances s over dt (s) to volume V (m^3) at time since firing t (s, the step's start).
-  void step(AirbagGasState& s, double t_since_fire_s, double dt_s, double volume_m3) const;
+  // Advances s over dt (s) at time since firing t (s, the step's start), the gas taking of the
+  // room the bag offers (m^3) what it fills without suction.
+  void step(AirbagGasState& s, double t_since_fire_s, double dt_s, double room_m3) const;
   // Returns the temperature (K) of state s.
   double temperature_K(const AirbagGasState& s) const;
   // Returns the absolute pressure (Pa) of state s.

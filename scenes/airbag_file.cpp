@@ -2,14 +2,13 @@
 
 #include <cmath>
 
+#include "scenes/vehicle_ranges.h"
+
 namespace occsim::scenes {
 namespace {
 
-const Range kPosition{-100, 100, "m"};
-const Range kUnitComponent{-1, 1, "(direction component)"};
 const Range kSemiAxis{0.02, 1.5, "m"};
 const Range kFraction{0.01, 1, "(fraction of the full lateral size)"};
-const Range kFireTime{0, 10, "s"};
 const Range kUnfoldTime{1e-3, 0.5, "s"};
 const Range kTableTime{0, 1, "s after firing"};
 const Range kMassFlow{0, 100, "kg/s"};
@@ -45,17 +44,6 @@ constexpr KindDefaults kKinds[] = {
 // The inflator's gas temperature (K): a hybrid inflator's tank-test figure; the bag's walls are
 // adiabatic here, so a lower figure than a pyrotechnic one stands in for the heat the fabric takes.
 constexpr double kInflatorTemperatureK = 600;
-
-Eigen::Vector3d unit(TomlReader& in, const toml::table& t, const std::string& k,
-                     std::string_view key, const Eigen::Vector3d& fallback) {
-  const Eigen::Vector3d d = in.vector3(t, k, key, fallback, kUnitComponent);
-  if (d.norm() < 1e-6) {
-    in.error(t.get(key), dotted(k, key),
-             "is the zero vector (allowed: a direction, normalised here)");
-    return fallback;
-  }
-  return d.normalized();
-}
 
 // Reads the inflator table: three arrays of one length, times strictly increasing.
 void read_inflator(TomlReader& in, const toml::table& t, const std::string& k,
@@ -143,8 +131,8 @@ void read_airbags(TomlReader& in, const toml::node* node,
     b.name = in.text(t, k, "name", kind);
     restraints::AirbagShapeSpec& s = b.shape;
     s.module_W_m = in.vector3(t, k, "module_m", s.module_W_m, kPosition);
-    s.deploy_W = unit(in, t, k, "deploy", s.deploy_W);
-    const Eigen::Vector3d up = unit(in, t, k, "up", s.up_W);
+    s.deploy_W = in.direction(t, k, "deploy", s.deploy_W, "the direction the bag unfolds");
+    const Eigen::Vector3d up = in.direction(t, k, "up", s.up_W, "the bag's up direction");
     const Eigen::Vector3d normal_up = up - up.dot(s.deploy_W) * s.deploy_W;
     if (normal_up.norm() < 0.1)
       in.error(t.get("up") ? t.get("up") : t.get("deploy"), k + ".up",

@@ -3,26 +3,23 @@
 #include <algorithm>
 #include <limits>
 
+#include "scenes/vehicle_ranges.h"
+
 namespace occsim::scenes {
 namespace {
 
-const Range kPosition{-100, 100, "m"};
-const Range kDamping{0, 1e6, "N s/m"};
-const Range kFriction{0, 2, "(coefficient)"};
 const Range kStrain{1e-4, 1, "(unit strain)"};
 const Range kStrainStiffness{1, 1e7, "N per unit strain"};
 const Range kSlack{0, 1, "m"};
 const Range kPullIn{0, 0.5, "m"};
 const Range kPayout{0, 2, "m"};
 const Range kBeltForce{0, 1e5, "N"};
-const Range kFireTime{0, 10, "s"};
 const Range kRampTime{1e-4, 1, "s"};
 const Range kDecel{0.05, 10, "g"};
 const Range kTravel{0, 0.5, "m"};
 const Range kTissueDeflection{1e-4, 0.3, "m"};
 const Range kTissueForce{1, 1e5, "N"};
 const Range kUnloadingRatio{1, 100, "(unloading slope over loading secant)"};
-const Range kUnitComponent{-1, 1, "(direction component)"};
 
 // Default friction (static, dynamic) of webbing over a vehicle ring and over the body: starting
 // values of docs/restraints.md (D-ring and buckle 0.1-0.3, polished rings at the low end; body
@@ -171,12 +168,7 @@ void read_buckle_pretensioner(TomlReader& in, const toml::table& t, const std::s
   restraints::BucklePretensioner& p = b.spec.buckle_pretensioner;
   p.enabled = in.boolean(t, k, "enabled", p.enabled);
   b.buckle_pretensioner_ring = in.text(t, k, "ring", "buckle");
-  const Eigen::Vector3d d = in.vector3(t, k, "direction", p.direction_W, kUnitComponent);
-  if (d.norm() < 1e-6)
-    in.error(t.get("direction"), k + ".direction",
-             "is the zero vector (allowed: any direction in W, normalised here)");
-  else
-    p.direction_W = d.normalized();
+  p.direction_W = in.direction(t, k, "direction", p.direction_W, "any direction in W");
   p.fire_s = in.number(t, k, "fire_s", p.fire_s, kFireTime);
   p.pull_in_m = in.number(t, k, "pull_in_m", p.pull_in_m, kPullIn);
   p.duration_s = in.number(t, k, "duration_s", p.duration_s, kRampTime);

@@ -208,6 +208,16 @@ Eigen::Vector3d TomlReader::vector3(const toml::table& t, const std::string& pre
   return {v[0], v[1], v[2]};
 }
 
+Eigen::Vector3d TomlReader::direction(const toml::table& t, const std::string& prefix,
+                                      std::string_view key, const Eigen::Vector3d& fallback,
+                                      std::string_view what) {
+  const Eigen::Vector3d d = vector3(t, prefix, key, fallback, {-1, 1, "(direction component)"});
+  if (d.norm() >= 1e-6) return d.normalized();
+  error(t.get(key), dotted(prefix, key),
+        "is the zero vector (allowed: " + std::string(what) + ", normalised here)");
+  return fallback;
+}
+
 std::vector<double> TomlReader::numbers(const toml::table& t, const std::string& prefix,
                                         std::string_view key, const std::vector<double>& fallback,
                                         const Range& r) {

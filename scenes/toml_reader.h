@@ -73,6 +73,11 @@ class TomlReader {
   // Returns the array of three numbers at `key`, `fallback` if absent, each within r.
   Eigen::Vector3d vector3(const toml::table& t, const std::string& prefix, std::string_view key,
                           const Eigen::Vector3d& fallback, const Range& r);
+  // Returns the direction at `key` normalised, `fallback` (a unit vector) if absent; components
+  // within -1..1; a zero vector is reported (`what` says what the direction is) and gives
+  // `fallback`.
+  Eigen::Vector3d direction(const toml::table& t, const std::string& prefix, std::string_view key,
+                            const Eigen::Vector3d& fallback, std::string_view what);
   // Returns the array of numbers at `key` (each within r), `fallback` if absent.
   std::vector<double> numbers(const toml::table& t, const std::string& prefix, std::string_view key,
                               const std::vector<double>& fallback, const Range& r);

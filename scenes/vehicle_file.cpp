@@ -10,6 +10,7 @@
 #include "engine/csv_table.h"
 #include "io/input_file.h"
 #include "scenes/isomme_reader.h"
+#include "scenes/vehicle_ranges.h"
 
 namespace occsim::scenes {
 namespace {
@@ -20,16 +21,12 @@ const Range kCrush{0, 5, "m"};
 const Range kBraking{0, 2, "g"};
 const Range kSettle{0, 10, "s"};
 const Range kEnergy{1e-6, 1e3, "J"};
-const Range kPosition{-100, 100, "m"};
-const Range kUnit{-1, 1, "(direction component)"};
 const Range kTilt{-180, 180, "deg"};
 const Range kSize{0, 100, "m"};
 const Range kDeflection{0, 1, "m"};
 const Range kForce{0, 1e7, "N"};
 const Range kStiffness{0, 1e9, "N/m"};
-const Range kDamping{0, 1e6, "N s/m"};
 const Range kDampingRamp{1e-4, 1, "m"};
-const Range kFriction{0, 2, "(coefficient)"};
 
 std::string resolve(const std::string& scene_file, const std::string& path) {
   const std::filesystem::path p(path);
@@ -290,11 +287,7 @@ void read_columns(TomlReader& in, const toml::node* node, Scene& out) {
       if (other.name == c.name)
         in.error(t.get("name"), k + ".name",
                  "\"" + c.name + "\" names another column too (allowed: unique names)");
-    const Eigen::Vector3d axis = in.vector3(t, k, "axis", c.axis_W, kUnit);
-    if (axis.norm() < 1e-6)
-      in.error(t.get("axis"), k + ".axis", "is zero (allowed: the column's direction, forward)");
-    else
-      c.axis_W = axis.normalized();
+    c.axis_W = in.direction(t, k, "axis", c.axis_W, "the column's direction, forward");
     c.collapse_force_N = in.number(t, k, "collapse_force_N", c.collapse_force_N, {0, 1e5, "N"});
     c.damping_Ns_per_m = in.number(t, k, "damping_Ns_per_m", c.damping_Ns_per_m, {1, 1e7, "N s/m"});
     c.max_stroke_m = in.number(t, k, "max_stroke_m", c.max_stroke_m, {0, 0.5, "m"});
@@ -344,14 +337,14 @@ void read_surfaces(TomlReader& in, const toml::node* node, Scene& out) {
         in.error(t.get("name"), k + ".name",
                  "\"" + s.name + "\" names another surface too (allowed: unique names)");
     s.point_m = in.vector3(t, k, "point_m", s.point_m, kPosition);
-    s.normal = in.vector3(t, k, "normal", s.normal, kUnit);
+    s.normal = in.vector3(t, k, "normal", s.normal, kUnitComponent);
     s.tilt_deg = in.number(t, k, "tilt_deg", 0, kTilt);
     if (s.normal.norm() < 1e-6) {
       in.error(t.get("normal"), k + ".normal", "is zero (allowed: a direction out of the surface)");
       continue;
     }
     if (t.contains("u")) {
-      s.u = in.vector3(t, k, "u", Eigen::Vector3d::UnitX(), kUnit);
+      s.u = in.vector3(t, k, "u", Eigen::Vector3d::UnitX(), kUnitComponent);
       SurfaceSpec without_u = s;
       without_u.u.reset();
       const Eigen::Vector3d n = front_face(without_u).normal_W;

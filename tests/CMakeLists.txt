@@ -88,6 +88,7 @@ target_link_libraries(engine_tests PRIVATE occsim_engine occsim_scenes)
 
 occsim_test_suite(post_tests
   post/crash_math_test.cpp
+  post/crash_report_test.cpp
   post/objective_rating_test.cpp
 )
 target_link_libraries(post_tests PRIVATE occsim_post)

@@ -38,6 +38,22 @@ TEST_CASE("a closed unvented bag compressed adiabatically keeps P V^gamma") {
   CHECK(gas.pressure_Pa(s) > 1.5 * gas.spec().ambient_pressure_Pa);
 }
 
+TEST_CASE("a closed bag offered more room than its gas fills hangs slack at ambient pressure") {
+  // Squeezed to half, then offered twice its volume: the gas expands isentropically only back to
+  // ambient pressure, where P V^gamma puts it at its first volume; fabric holds no suction.
+  AirbagGas gas(closed_bag(0.06));
+  AirbagGasState s = gas.initial_state();
+  const double ambient_Pa = gas.spec().ambient_pressure_Pa;
+  gas.step(s, 0, 1e-4, 0.03);
+  CHECK(gas.pressure_Pa(s) > 2.5 * ambient_Pa);  // 2^1.4 = 2.64 times
+  gas.step(s, 1e-4, 1e-4, 0.12);
+  // To rounding: the ambient volume of the squeezed state is computed from it.
+  CHECK(s.volume_m3 == doctest::Approx(0.06).epsilon(1e-12));
+  CHECK(gas.pressure_Pa(s) == doctest::Approx(ambient_Pa).epsilon(1e-12));
+  gas.step(s, 2e-4, 1e-4, 0.12);  // and stays there, slack, however much room is offered
+  CHECK(s.volume_m3 == doctest::Approx(0.06).epsilon(1e-12));
+}
+
 TEST_CASE("the vent's mass flow follows the orifice law, choked and unchoked") {
   const GasProperties gas;
   const double g = gas.gamma(), R = gas.r_J_per_kg_K(), T = 600, Pa = 101325;
@@ -117,9 +133,10 @@ TEST_CASE("the gas energy balance closes over an inflation with vents, leakage a
   double work_J = 0;  // trapezoid rule on P dV, from the states alone
   double p_last = gas.pressure_Pa(s), v_last = s.volume_m3;
   for (int i = 0; i < 1200; ++i) {
-    const double v = volume_at((i + 1) * dt);
-    gas.step(s, i * dt, dt, v);
-    const double p = gas.pressure_Pa(s);
+    gas.step(s, i * dt, dt, volume_at((i + 1) * dt));
+    // The gas's own volume: while the inflator lags the unfolding, less than the room (no
+    // suction: the bag hangs slack), and the work is done on that.
+    const double p = gas.pressure_Pa(s), v = s.volume_m3;
     work_J += 0.5 * (p + p_last) * (v - v_last);
     p_last = p;
     v_last = v;
