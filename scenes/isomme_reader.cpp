@@ -126,7 +126,8 @@ Channel parse_channel(const std::string& text, const std::string& file) {
     if (!count || *count < 0 || *count != std::floor(*count))
       fail(file, line_of("Number of samples"), "Number of samples",
            "\"" + *n + "\" is not a count (allowed: a whole number >= 0)");
-    if (static_cast<std::size_t>(*count) != c.samples.size())
+    // Compared as numbers: a count beyond any size_t (isomme_fuzzer found 1e30) is no cast.
+    if (*count != static_cast<double>(c.samples.size()))
       fail(file, line_of("Number of samples"), "Number of samples",
            *n + " but the file holds " + std::to_string(c.samples.size()) +
                " samples (allowed: the number of sample lines)");

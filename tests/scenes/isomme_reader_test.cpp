@@ -112,6 +112,9 @@ TEST_CASE("what the reader refuses, each with its file, line, key and allowed va
       {head + "Number of samples           :3\n1\n2\n",
        "c.001:2: Number of samples: 3 but the file holds 2 samples (allowed: the number of "
        "sample lines)"},
+      {head + "Number of samples           :1e30\n1\n",  // isomme_fuzzer: beyond any size_t
+       "c.001:2: Number of samples: 1e30 but the file holds 1 samples (allowed: the number of "
+       "sample lines)"},
       {head + "Number of samples           :two\n1\n",
        "c.001:2: Number of samples: \"two\" is not a count (allowed: a whole number >= 0)"},
       {head + "Sampling interval           :0\n1\n",
