@@ -95,7 +95,10 @@ def run_plots(directory):
     ax.legend(loc="upper left")
     save(fig, out, "excursions.png")
     made.append("excursions.png")
-    belts = [n for n in header if n.startswith("belt_") and not n.endswith("_unfiltered_N")]
+    # Forces only (belt_<span>_N at CFC 60): the payout, slid, track, angle and penetration
+    # channels beside them are not forces.
+    belts = [n for n in header
+             if n.startswith("belt_") and n.endswith("_N") and not n.endswith("_unfiltered_N")]
     if belts:
         fig, ax = figure("Belt forces (CFC 60)", "kN")
         for name in belts:
