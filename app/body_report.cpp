@@ -100,11 +100,10 @@ void write_text(const BodyReport& r, std::ostream& out) {
   for (const body::JointModel& j : r.model.joints) {
     const Eigen::Vector3d& a = j.pivot_in_parent_m;
     const Eigen::Vector3d& b = j.pivot_in_child_m;
-    out << format("%-12s %-12s %-12s %9.4f%9.4f%9.4f %9.4f%9.4f%9.4f\n",
-                  std::string(body::name_of(j.joint)).c_str(),
-                  std::string(body::name_of(body::parent_of(j.joint))).c_str(),
-                  std::string(body::name_of(body::child_of(j.joint))).c_str(), a.x(), a.y(), a.z(),
-                  b.x(), b.y(), b.z());
+    out << format(
+        "%-12s %-12s %-12s %9.4f%9.4f%9.4f %9.4f%9.4f%9.4f\n",
+        std::string(body::name_of(j.joint)).c_str(), std::string(body::name_of(j.parent)).c_str(),
+        std::string(body::name_of(j.child)).c_str(), a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
   }
   const body::MassProperties& w = r.whole_body;
   out << "\nWhole body\n"
@@ -172,8 +171,8 @@ void write_json(const BodyReport& r, std::ostream& out) {
   Json joints = Json::array();
   for (const body::JointModel& j : r.model.joints)
     joints.push_back({{"name", body::name_of(j.joint)},
-                      {"parent", body::name_of(body::parent_of(j.joint))},
-                      {"child", body::name_of(body::child_of(j.joint))},
+                      {"parent", body::name_of(j.parent)},
+                      {"child", body::name_of(j.child)},
                       {"pivot_in_parent_m", vector_json(j.pivot_in_parent_m)},
                       {"pivot_in_child_m", vector_json(j.pivot_in_child_m)}});
   const body::MassProperties& w = r.whole_body;

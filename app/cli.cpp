@@ -18,6 +18,7 @@
 #include "body/named_postures.h"
 #include "scenes/builtin_subjects.h"
 #include "scenes/input_error.h"
+#include "scenes/occupant_model.h"
 #include "scenes/scene.h"
 
 namespace occsim::app {
@@ -26,7 +27,8 @@ namespace {
 constexpr const char* kCommandLine = "command line";
 
 struct BodyOptions {
-  std::string subject = "p50";
+  std::string model = "hanavan15";
+  std::string subject;  // default p50 (hanavan15), m50 (huston17)
   std::string anthropometry_path;
   std::optional<double> stature_m;  // with mass_kg: a subject from stature and mass
   std::optional<double> mass_kg;
@@ -67,21 +69,46 @@ std::string run_body(const BodyOptions& o, std::ostream& err) {
     bad_flag(o.stature_m ? "--mass-kg" : "--stature-m",
              "missing (required with " + std::string(o.stature_m ? "--stature-m" : "--mass-kg") +
                  ": a subject from stature and mass needs both)");
-  const scenes::AnthropometryFile subject =
-      o.stature_m ? scenes::stature_mass_subject(*o.stature_m, *o.mass_kg, o.sex,
-                                                 {kCommandLine, 0, "--stature-m", ""},
-                                                 {kCommandLine, 0, "--mass-kg", ""},
-                                                 {kCommandLine, 0, "--sex", ""})
-                  : load_subject(o.subject, o.anthropometry_path);
-  body::BodyModel model = body::design_body(subject.anthropometry);
+  const auto kind = static_cast<body::ModelKind>(
+      choice("--model", o.model, std::array<const char*, 2>{"hanavan15", "huston17"}));
+  choice("--sex", o.sex, std::array<const char*, 2>{"male", "female"});
+  std::string subject_name;
+  body::BodyModel model;
+  if (kind == body::ModelKind::huston17) {
+    scenes::OccupantSpec occupant;
+    occupant.model = kind;
+    occupant.subject = o.subject.empty() ? "m50" : o.subject;
+    occupant.anthropometry = occupant.anthropometry_path = o.anthropometry_path;
+    occupant.stature_m = o.stature_m;
+    occupant.mass_kg = o.mass_kg;
+    occupant.sex = o.sex;
+    occupant.stature_given_at = {kCommandLine, 0, "--stature-m", ""};
+    occupant.mass_given_at = {kCommandLine, 0, "--mass-kg", ""};
+    if (!o.stature_m && o.anthropometry_path.empty() && !body::huston_table(occupant.subject) &&
+        !scenes::builtin_subject(occupant.subject))
+      bad_flag("--subject", "\"" + occupant.subject +
+                                "\" is not a built-in subject of huston17 (allowed: " +
+                                scenes::builtin_subject_list(kind) + ")");
+    const body::HustonSubject h = scenes::huston_occupant(occupant, kCommandLine);
+    subject_name = h.name;
+    model = scenes::huston_model(h);
+  } else {
+    const scenes::AnthropometryFile subject =
+        o.stature_m ? scenes::stature_mass_subject(
+                          *o.stature_m, *o.mass_kg, o.sex, {kCommandLine, 0, "--stature-m", ""},
+                          {kCommandLine, 0, "--mass-kg", ""}, {kCommandLine, 0, "--sex", ""})
+                    : load_subject(o.subject.empty() ? "p50" : o.subject, o.anthropometry_path);
+    print_warnings(subject, err);
+    subject_name = subject.name;
+    model = body::design_body(subject.anthropometry);
+  }
   std::optional<body::Posture> posture = body::named_posture(o.posture, model);
   if (!posture)
     bad_flag("--posture", "\"" + o.posture +
                               "\" is not a named posture (allowed: guide_1 ... guide_31, naa_1 "
                               "... naa_7; `occsim postures` lists them)");
-  print_warnings(subject, err);
   std::ostringstream text;
-  write_body_report(make_body_report(subject.name, std::move(model), *posture, o.hanavan_units),
+  write_body_report(make_body_report(subject_name, std::move(model), *posture, o.hanavan_units),
                     format, text);
   return text.str();
 }
@@ -118,8 +145,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   BodyOptions body_options;
   CLI::App* body = app.add_subcommand(
       "body", "Print a subject's segments, joints and whole-body mass properties (SI)");
+  body->add_option("--model", body_options.model,
+                   "Body model: hanavan15 (default) or huston17 (docs/huston17.md)");
   auto* subject = body->add_option("--subject", body_options.subject,
-                                   "Built-in composite subject: p5, p25, p50, p75, p95");
+                                   "Built-in composite subject: p5, p25, p50 (default), p75, p95; "
+                                   "huston17 also m5, m50 (its default), m95, f5, f50, f95");
   auto* file = body->add_option("--anthropometry", body_options.anthropometry_path,
                                 "Anthropometry file (TOML with units = \"in_lb\" or \"m_kg\")");
   subject->excludes(file);
@@ -127,7 +157,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                                    "Stature (m): with --mass-kg, a subject scaled from the "
                                    "composites (docs/hanavan.md)");
   auto* mass = body->add_option("--mass-kg", body_options.mass_kg, "Body mass (kg), with --stature-m");
-  body->add_option("--sex", body_options.sex, "male (default; Hanavan's composites are men)");
+  body->add_option("--sex", body_options.sex,
+                   "male (default) or female (huston17 only: Hanavan's composites are men)");
   for (CLI::Option* o : {stature, mass}) {
     o->excludes(subject);
     o->excludes(file);

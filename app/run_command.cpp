@@ -23,6 +23,7 @@
 #include "io/output_error.h"
 #include "render/gltf_export.h"
 #include "scenes/assembly.h"
+#include "scenes/occupant_model.h"
 #include "scenes/scene_file.h"
 #include "scenes/scene_writer.h"
 #include "scenes/text_file.h"
@@ -121,8 +122,7 @@ FinishedRun read_finished_run(const std::filesystem::path& dir) {
                                  "occsim run)"}});
   FinishedRun r;
   r.scene = scenes::read_scene_file(scene_path, {});
-  r.model = body::design_body(
-      scenes::occupant_anthropometry(r.scene.occupant, r.scene.file).anthropometry);
+  r.model = scenes::occupant_model(r.scene.occupant, r.scene.file);
   r.articulation = engine::full_body_articulation(r.model);
   r.poses =
       read_states_csv(scenes::read_input_file(states_path, "a states.csv written by occsim run"),

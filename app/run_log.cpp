@@ -50,7 +50,11 @@ std::string run_log(const std::string& scene_path, const std::vector<std::string
   log << "occsim run " << scene_path;
   for (const std::string& s : sets) log << " --set " << s;
   log << "\nscene: " << scene.name << " (" << scene.file << ")\n"
-      << "subject: " << subject.name << ", " << a.model.mass_kg << " kg\n";
+      << "subject: " << subject.name << ", " << a.model.mass_kg << " kg";
+  // huston17 takes a Hanavan subject's stature and mass (docs/huston17.md).
+  if (a.model.kind == body::ModelKind::huston17)
+    log << " (huston17 of stature " << a.model.anthropometry.stature_m << " m)";
+  log << '\n';
   for (const scenes::Diagnostic& w : subject.warnings) log << "warning: " << w.to_string() << '\n';
   if (run.statistics.settle_steps > 0)
     log << "settled: " << run.statistics.settle_steps << " steps, kinetic energy "

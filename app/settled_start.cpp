@@ -4,8 +4,8 @@
 
 #include "app/settle_cache.h"
 #include "app/settle_key.h"
-#include "body/hanavan_design.h"
 #include "scenes/input_error.h"
+#include "scenes/occupant_model.h"
 #include "scenes/settled_state_file.h"
 
 namespace occsim::app {
@@ -40,8 +40,7 @@ SettledRun simulate_settled(const scenes::Scene& scene,
   // The articulation a settled-state file is read for: the body's, before assembling it (made
   // only where a file is read).
   const auto articulation = [&] {
-    return engine::full_body_articulation(
-        body::design_body(scenes::occupant_anthropometry(o, scene.file).anthropometry));
+    return engine::full_body_articulation(scenes::occupant_model(o, scene.file));
   };
   if (!o.initial_state.empty()) {
     const scenes::SettledStateFile f =

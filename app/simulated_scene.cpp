@@ -7,6 +7,7 @@
 #include "engine/maneuver_summary.h"
 #include "post/crash_report.h"
 #include "post/head_response.h"
+#include "scenes/occupant_model.h"
 
 namespace occsim::app {
 
@@ -14,7 +15,10 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
                               std::ostream& err) {
   SimulatedScene s;
   s.scene = std::move(scene);
-  s.subject = scenes::occupant_anthropometry(s.scene.occupant, s.scene.file);
+  if (s.scene.occupant.model == body::ModelKind::huston17)
+    s.subject.name = scenes::huston_occupant(s.scene.occupant, s.scene.file).name;
+  else
+    s.subject = scenes::occupant_anthropometry(s.scene.occupant, s.scene.file);
   for (const scenes::Diagnostic& w : s.subject.warnings) err << w.to_string() << '\n';
   // The simulation's wall time: from the assembled body's first step (settling included), through
   // post-processing.

@@ -2,7 +2,11 @@
 add_library(occsim_body
   anthropometry.cpp
   barter.cpp
+  body_model.cpp
   hanavan_design.cpp
+  huston_design.cpp
+  huston_tables.cpp
+  model_kind.cpp
   named_postures.cpp
   posture.cpp
   segment.cpp

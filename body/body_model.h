@@ -10,8 +10,10 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <vector>
 
 #include "body/anthropometry.h"
+#include "body/model_kind.h"
 #include "body/segment.h"
 #include "body/solids.h"
 
@@ -26,17 +28,26 @@ struct SegmentModel {
   double com_from_proximal_end_m = 0;       // Hanavan's Y: from the top (R) end along z
 };
 
+// Returns the model of segment s as a uniform solid of this mass: its inertia, specific gravity
+// and centre of mass from the solid.
+SegmentModel uniform_segment(Segment s, const Solid& solid, double mass_kg);
+
 struct JointModel {
   Joint joint{};
+  Segment parent{};                   // the segment on the root side
+  Segment child{};                    // the segment the joint moves
   Eigen::Vector3d pivot_in_parent_m;  // joint centre, in the parent segment frame
   Eigen::Vector3d pivot_in_child_m;   // joint centre, in the child segment frame
 };
 
 struct BodyModel {
-  Anthropometry anthropometry;  // the subject it was designed from (SI)
-  std::array<SegmentModel, kSegmentCount> segments;
-  std::array<JointModel, kJointCount> joints;
-  double mass_kg = 0;              // sum of segment masses (= anthropometry.body_mass_kg)
+  ModelKind kind = ModelKind::hanavan15;
+  // The Hanavan dimensions it was designed from (SI): the subject's own for hanavan15; for
+  // huston17 the stature-and-mass subject whose proportions shape its cross-sections.
+  Anthropometry anthropometry;
+  std::vector<SegmentModel> segments;  // the model's segments, in enum (Hanavan's) order
+  std::vector<JointModel> joints;      // the model's joints, parents before children
+  double mass_kg = 0;                  // sum of segment masses (= anthropometry.body_mass_kg)
   Eigen::Vector3d p_B_root_com_m;  // lower torso centre of mass in B (Hanavan never moves it)
   // Hanavan puts the foot's centre of mass on the lower leg's axis, SPHYH/2 beyond the ankle
   // (his hinge point of the foot, YY(14) = 0); his posture method places it there.
@@ -45,10 +56,34 @@ struct BodyModel {
   // 2.144323 in + .1521804 WAISD in front of it (his least-squares fit, program MODMOM).
   double back_plane_to_body_axis_m = 0;
 
-  // Returns the segment's model.
-  const SegmentModel& segment(Segment s) const { return segments[index_of(s)]; }
-  // Returns the joint's model.
-  const JointModel& joint(Joint j) const { return joints[index_of(j)]; }
+  // Returns true if the model has this segment.
+  bool has(Segment s) const { return segment_slot[index_of(s)] >= 0; }
+  // Returns true if the model has this joint.
+  bool has(Joint j) const { return joint_slot[index_of(j)] >= 0; }
+  // Returns the segment's model; throws std::out_of_range if the model lacks it.
+  const SegmentModel& segment(Segment s) const;
+  // Returns the joint's model; throws std::out_of_range if the model lacks it.
+  const JointModel& joint(Joint j) const;
+  // Returns the joint whose child is s (none for the root).
+  const JointModel* joint_to(Segment s) const;
+  // Returns true if no joint has s as its parent (a hand, a foot; hanavan15's head).
+  bool is_terminal(Segment s) const;
+
+  // Adds or replaces a segment (design time only).
+  void set(const SegmentModel& s);
+  // Adds or replaces a joint (design time only); joints are kept in the order first set.
+  void set(const JointModel& j);
+
+ private:
+  std::array<int, kSegmentCount> segment_slot = filled(-1);  // index into segments, -1: absent
+  std::array<int, kJointCount> joint_slot =
+      filled<kJointCount>(-1);  // index into joints, -1: absent
+  template <int N = kSegmentCount>
+  static constexpr std::array<int, N> filled(int v) {
+    std::array<int, N> a{};
+    for (int& x : a) x = v;
+    return a;
+  }
 };
 
 }  // namespace occsim::body

@@ -15,24 +15,11 @@ using units::kPi;
 // Dempster's densities of the lower and upper torso, 1.01 and .92 (Hanavan Eq. 3g): the torso
 // mass is split between the two cylinders in proportion to volume times density.
 constexpr double kLowerToUpperTorsoDensityRatio = 1.01 / 0.92;
-// Hanavan's foot: the centre of mass lies .429 of the foot length from the heel (Eq. 10c).
-constexpr double kFootCentroidFraction = 0.429;
 // Back plane to body axis, Hanavan's fit X = 2.144323 in + .1521804 WAISD (program MODMOM).
 constexpr double kBackPlaneOffset_in = 2.144323;
 constexpr double kBackPlanePerWaistDepth = 0.1521804;
 
 double radius_from_circumference(double circumference_m) { return circumference_m / (2.0 * kPi); }
-
-SegmentModel make_segment(Segment s, const Solid& solid, double mass_kg) {
-  SegmentModel m;
-  m.segment = s;
-  m.solid = solid;
-  m.mass_kg = mass_kg;
-  m.principal_inertia_kg_m2 = principal_inertia_kg_m2(solid, mass_kg);
-  m.specific_gravity = mass_kg / volume_m3(solid) / units::kWaterDensity_kg_per_m3;
-  m.com_from_proximal_end_m = centroid_from_proximal_end_m(solid);
-  return m;
-}
 
 // Returns the left twin of a right-side joint pivot (mirror in the sagittal plane).
 Vector3d mirrored(const Vector3d& p) { return {p.x(), 0.0 - p.y(), p.z()}; }
@@ -40,11 +27,8 @@ Vector3d mirrored(const Vector3d& p) { return {p.x(), 0.0 - p.y(), p.z()}; }
 void design_segments(const Anthropometry& a, BodyModel& model) {
   const BarterMasses barter = barter_masses(a.body_mass_kg);
   auto set = [&model](Segment s, const Solid& solid, double mass_kg) {
-    model.segments[index_of(s)] = make_segment(s, solid, mass_kg);
-    if (is_movable(s)) {
-      const Segment left = mirror_of(s);
-      model.segments[index_of(left)] = make_segment(left, solid, mass_kg);
-    }
+    model.set(uniform_segment(s, solid, mass_kg));
+    if (is_movable(s)) model.set(uniform_segment(mirror_of(s), solid, mass_kg));
   };
 
   // Head: ellipsoid of revolution, vertical semi-axis R = (STAT - SHLDH)/2, RR = HEADC/2pi (Eq. 2).
@@ -91,7 +75,7 @@ void design_segments(const Anthropometry& a, BodyModel& model) {
   const double heel_radius_m = 0.5 * a.sphyrion_height_m;
   set(Segment::r_foot,
       Frustum{heel_radius_m,
-              frustum_radius_ratio_for_centroid(kFootCentroidFraction) * heel_radius_m,
+              frustum_radius_ratio_for_centroid(kHanavanFootCentroidFraction) * heel_radius_m,
               a.foot_length_m},
       0.5 * barter.feet_kg);
 }
@@ -105,44 +89,54 @@ void design_joints(const Anthropometry& a, BodyModel& model) {
   auto proximal_radius = [&model](Segment s) {
     return std::get<Frustum>(model.segment(s).solid).proximal_radius_m;
   };
-  auto set = [&model](Joint j, const Vector3d& in_parent, const Vector3d& in_child) {
-    model.joints[index_of(j)] = {j, in_parent, in_child};
+  auto set = [&model](Joint j, Segment parent, Segment child, const Vector3d& in_parent,
+                      const Vector3d& in_child) {
+    model.set(JointModel{j, parent, child, in_parent, in_child});
   };
-  auto set_pair = [&set](Joint right, const Vector3d& in_parent, const Vector3d& in_child) {
-    set(right, in_parent, in_child);
-    set(static_cast<Joint>(index_of(right) + 1), mirrored(in_parent), mirrored(in_child));
+  auto set_pair = [&set](Joint right, Segment parent, Segment child, const Vector3d& in_parent,
+                         const Vector3d& in_child) {
+    set(right, parent, child, in_parent, in_child);
+    set(mirror_of(right), mirror_of(parent), mirror_of(child), mirrored(in_parent),
+        mirrored(in_child));
   };
   const double upper_torso_m = length(Segment::upper_torso);
   const double lower_torso_m = length(Segment::lower_torso);
 
-  set(Joint::lumbar, {0, 0, -0.5 * lower_torso_m}, {0, 0, 0.5 * upper_torso_m});
-  set(Joint::neck, {0, 0, -0.5 * upper_torso_m}, {0, 0, 0.5 * length(Segment::head)});
+  set(Joint::lumbar, Segment::lower_torso, Segment::upper_torso, {0, 0, -0.5 * lower_torso_m},
+      {0, 0, 0.5 * upper_torso_m});
+  set(Joint::neck, Segment::upper_torso, Segment::head, {0, 0, -0.5 * upper_torso_m},
+      {0, 0, 0.5 * length(Segment::head)});
 
   // Shoulder socket: R(6) below the top and R(6) outside the side of the upper torso; the upper
   // arm's hinge is R(6) below its top end (YY(6) = Y(6) - R(6)).
   const double r6 = proximal_radius(Segment::r_upper_arm);
-  set_pair(Joint::r_shoulder, {0, 0.5 * a.chest_breadth_m + r6, r6 - 0.5 * upper_torso_m},
+  set_pair(Joint::r_shoulder, Segment::upper_torso, Segment::r_upper_arm,
+           {0, 0.5 * a.chest_breadth_m + r6, r6 - 0.5 * upper_torso_m},
            {0, 0, -(com_depth(Segment::r_upper_arm) - r6)});
-  set_pair(Joint::r_elbow, {0, 0, length(Segment::r_upper_arm) - com_depth(Segment::r_upper_arm)},
+  set_pair(Joint::r_elbow, Segment::r_upper_arm, Segment::r_forearm,
+           {0, 0, length(Segment::r_upper_arm) - com_depth(Segment::r_upper_arm)},
            {0, 0, -com_depth(Segment::r_forearm)});
-  set_pair(Joint::r_wrist, {0, 0, length(Segment::r_forearm) - com_depth(Segment::r_forearm)},
+  set_pair(Joint::r_wrist, Segment::r_forearm, Segment::r_hand,
+           {0, 0, length(Segment::r_forearm) - com_depth(Segment::r_forearm)},
            {0, 0, -com_depth(Segment::r_hand)});
 
   // Hip socket: DELSH = SITH - (STAT - TROCH) above the lower end of the lower torso and R(10)
   // inside its side; the thigh's hinge is DELSH above its top end (YY(10) = Y(10) + DELSH).
   const double delsh_m = a.sitting_height_m - (a.stature_m - a.trochanteric_height_m);
   const double r10 = proximal_radius(Segment::r_thigh);
-  set_pair(Joint::r_hip, {0, 0.5 * a.hip_breadth_m - r10, 0.5 * lower_torso_m - delsh_m},
+  set_pair(Joint::r_hip, Segment::lower_torso, Segment::r_thigh,
+           {0, 0.5 * a.hip_breadth_m - r10, 0.5 * lower_torso_m - delsh_m},
            {0, 0, -(com_depth(Segment::r_thigh) + delsh_m)});
-  set_pair(Joint::r_knee, {0, 0, length(Segment::r_thigh) - com_depth(Segment::r_thigh)},
+  set_pair(Joint::r_knee, Segment::r_thigh, Segment::r_shank,
+           {0, 0, length(Segment::r_thigh) - com_depth(Segment::r_thigh)},
            {0, 0, -com_depth(Segment::r_shank)});
   // Ankle: at the lower end of the lower leg. The foot's centre of mass is SPHYH/2 below it in
   // the standing posture, where both feet have elevation = azimuth = 90 deg and so both foot
   // frames have y pointing up: the foot-side pivot is the same for both sides, not mirrored.
   const Vector3d ankle_in_foot{0, model.foot_com_beyond_ankle_m, 0};
   const Vector3d ankle_in_shank{0, 0, length(Segment::r_shank) - com_depth(Segment::r_shank)};
-  set(Joint::r_ankle, ankle_in_shank, ankle_in_foot);
-  set(Joint::l_ankle, ankle_in_shank, ankle_in_foot);
+  set(Joint::r_ankle, Segment::r_shank, Segment::r_foot, ankle_in_shank, ankle_in_foot);
+  set(Joint::l_ankle, Segment::l_shank, Segment::l_foot, ankle_in_shank, ankle_in_foot);
 }
 
 std::string describe(const Vector3d& v) {

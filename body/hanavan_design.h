@@ -8,6 +8,9 @@
 
 namespace occsim::body {
 
+// Hanavan's foot: the centre of mass lies .429 of the foot length from the heel (Eq. 10c).
+inline constexpr double kHanavanFootCentroidFraction = 0.429;
+
 // Thrown when a body model cannot be built from a dimension set or fails its validity checks.
 class BodyModelError : public std::invalid_argument {
  public:

@@ -4,34 +4,14 @@ namespace occsim::body {
 namespace {
 
 constexpr std::array<std::string_view, kSegmentCount> kSegmentNames = {
-    "head",        "upper_torso", "lower_torso", "r_hand",    "l_hand",
-    "r_upper_arm", "l_upper_arm", "r_forearm",   "l_forearm", "r_thigh",
-    "l_thigh",     "r_shank",     "l_shank",     "r_foot",    "l_foot"};
+    "head",        "upper_torso", "lower_torso", "r_hand",  "l_hand",      "r_upper_arm",
+    "l_upper_arm", "r_forearm",   "l_forearm",   "r_thigh", "l_thigh",     "r_shank",
+    "l_shank",     "r_foot",      "l_foot",      "neck",    "middle_torso"};
 
 constexpr std::array<std::string_view, kJointCount> kJointNames = {
-    "lumbar",  "neck",  "r_shoulder", "l_shoulder", "r_elbow", "l_elbow", "r_wrist",
-    "l_wrist", "r_hip", "l_hip",      "r_knee",     "l_knee",  "r_ankle", "l_ankle"};
-
-struct JointEnds {
-  Segment parent;
-  Segment child;
-};
-constexpr std::array<JointEnds, kJointCount> kJointEnds = {{
-    {Segment::lower_torso, Segment::upper_torso},
-    {Segment::upper_torso, Segment::head},
-    {Segment::upper_torso, Segment::r_upper_arm},
-    {Segment::upper_torso, Segment::l_upper_arm},
-    {Segment::r_upper_arm, Segment::r_forearm},
-    {Segment::l_upper_arm, Segment::l_forearm},
-    {Segment::r_forearm, Segment::r_hand},
-    {Segment::l_forearm, Segment::l_hand},
-    {Segment::lower_torso, Segment::r_thigh},
-    {Segment::lower_torso, Segment::l_thigh},
-    {Segment::r_thigh, Segment::r_shank},
-    {Segment::l_thigh, Segment::l_shank},
-    {Segment::r_shank, Segment::r_foot},
-    {Segment::l_shank, Segment::l_foot},
-}};
+    "lumbar",  "neck",    "r_shoulder",    "l_shoulder", "r_elbow", "l_elbow",
+    "r_wrist", "l_wrist", "r_hip",         "l_hip",      "r_knee",  "l_knee",
+    "r_ankle", "l_ankle", "thoracolumbar", "upper_neck"};
 
 template <typename E, std::size_t N>
 std::array<E, N> enumerate() {
@@ -74,7 +54,11 @@ Segment mirror_of(Segment s) {
   return static_cast<Segment>(i % 2 == 1 ? i + 1 : i - 1);
 }
 
-Segment parent_of(Joint j) { return kJointEnds[index_of(j)].parent; }
-Segment child_of(Joint j) { return kJointEnds[index_of(j)].child; }
+Joint mirror_of(Joint j) {
+  const int i = index_of(j);
+  if (i < index_of(Joint::r_shoulder) || i > index_of(Joint::l_ankle)) return j;
+  // Right joints have even indices from r_shoulder on; the left twin follows each.
+  return static_cast<Joint>(i % 2 == 0 ? i + 1 : i - 1);
+}
 
 }  // namespace occsim::body

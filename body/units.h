@@ -1,4 +1,5 @@
-// The one place where Hanavan's report units (inches, pounds, slugs) meet SI.
+// The one place where Hanavan's report units (inches, pounds, slugs) and Huston's appendix units
+// (inches, feet, pounds) meet SI.
 //
 // Everything inside occsim is SI. Hanavan (1964) works in inches and pounds, turns weight into
 // mass with g = 32.2 ft/s^2 (so his "slug" is lb/32.2) and prints inertia in slug*ft^2. To
@@ -19,6 +20,8 @@ inline constexpr double kWaterDensity_kg_per_m3 =
 
 // Returns a length in metres given inches.
 constexpr double metres_from_inches(double length_in) { return length_in * kMetresPerInch; }
+// Returns a length in metres given feet.
+constexpr double metres_from_feet(double length_ft) { return length_ft * kMetresPerFoot; }
 // Returns a length in inches given metres.
 constexpr double inches_from_metres(double length_m) { return length_m / kMetresPerInch; }
 // Returns a mass in kilograms given a weight in pounds (standard gravity).

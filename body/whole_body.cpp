@@ -10,10 +10,10 @@ BodyPose hanavan_pose(const BodyModel& model, const Posture& posture) {
   for (Segment s : all_segments())
     pose[index_of(s)].R_BS = rotation_body_from_segment(posture.direction(s));
   pose[index_of(Segment::lower_torso)].p_BScm_m = model.p_B_root_com_m;
-  // all_joints() lists parents before children, so each parent is placed before its child.
+  // A model lists parents before children, so each parent is placed before its child.
   for (const JointModel& j : model.joints) {
-    const SegmentPose& parent = pose[index_of(parent_of(j.joint))];
-    SegmentPose& child = pose[index_of(child_of(j.joint))];
+    const SegmentPose& parent = pose[index_of(j.parent)];
+    SegmentPose& child = pose[index_of(j.child)];
     const Eigen::Vector3d p_B_pivot_m = parent.p_BScm_m + parent.R_BS * j.pivot_in_parent_m;
     const bool is_ankle = j.joint == Joint::r_ankle || j.joint == Joint::l_ankle;
     child.p_BScm_m =

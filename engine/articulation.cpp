@@ -14,7 +14,7 @@ Link link_for(const body::BodyModel& model, body::Segment s) {
 }
 
 Link joint_link(const body::BodyModel& model, body::Joint j, int parent) {
-  Link link = link_for(model, body::child_of(j));
+  Link link = link_for(model, model.joint(j).child);
   link.parent = parent;
   link.joint = j;
   link.pivot_in_parent_m = model.joint(j).pivot_in_parent_m;
@@ -43,8 +43,8 @@ Eigen::Vector3d joint_centre_W_m(const Articulation& a, const BodyState& s, int 
 Articulation full_body_articulation(const body::BodyModel& model) {
   Articulation a;
   a.links.push_back(link_for(model, body::Segment::lower_torso));
-  for (body::Joint j : body::all_joints())
-    a.links.push_back(joint_link(model, j, a.link_of(body::parent_of(j))));
+  for (const body::JointModel& j : model.joints)
+    a.links.push_back(joint_link(model, j.joint, a.link_of(j.parent)));
   return a;
 }
 
@@ -57,7 +57,7 @@ Articulation single_segment_articulation(const body::BodyModel& model, body::Seg
 Articulation single_joint_articulation(const body::BodyModel& model, body::Joint joint) {
   Articulation a;
   a.fixed_base = true;
-  a.links.push_back(link_for(model, body::parent_of(joint)));
+  a.links.push_back(link_for(model, model.joint(joint).parent));
   a.links.push_back(joint_link(model, joint, 0));
   return a;
 }

@@ -1,4 +1,4 @@
-// A tree of Hanavan segments joined by spherical joints, described without Bullet: which segment
+// A tree of body segments joined by spherical joints, described without Bullet: which segment
 // each link carries, its parent and where the joint centre is in both segment frames.
 //
 // Rest pose: every segment frame is parallel to the base frame (Hanavan's reference posture,
@@ -38,7 +38,7 @@ struct Articulation {
 Eigen::Vector3d joint_centre_W_m(const Articulation& a, const BodyState& s, int k);
 
 // Returns the whole body: the lower torso as the floating base and one link per joint, in the
-// order of body::all_joints().
+// model's joint order (parents before children).
 Articulation full_body_articulation(const body::BodyModel& model);
 
 // Returns an articulation of one free segment (for tests of what acts on a single segment).

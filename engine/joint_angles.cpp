@@ -42,7 +42,9 @@ constexpr JointAxes kLeftAnkle = {{{0, -1}, {1, +1}, {2, -1}}};
 const JointAxes& axes_of(Joint j) {
   switch (j) {
     case Joint::lumbar:
+    case Joint::thoracolumbar:
     case Joint::neck:
+    case Joint::upper_neck:
       return kMidline;
     case Joint::r_knee:
       return kRightKnee;

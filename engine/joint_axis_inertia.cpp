@@ -19,8 +19,9 @@ double joint_axis_inertia_kg_m2(const body::BodyModel& model, body::Joint j, int
   const Eigen::Vector3d u_child = anatomical_from_joint_coordinates(j).transpose().col(axis);
   const Eigen::Vector3d u_parent = zero_rotation(j) * u_child;
   const body::JointModel& jm = model.joint(j);
-  return std::min(about_axis(model.segment(body::child_of(j)), u_child, jm.pivot_in_child_m),
-                  about_axis(model.segment(body::parent_of(j)), u_parent, jm.pivot_in_parent_m));
+  const double child_share = model.is_terminal(jm.child) ? 2.0 : 1.0;
+  return std::min(child_share * about_axis(model.segment(jm.child), u_child, jm.pivot_in_child_m),
+                  about_axis(model.segment(jm.parent), u_parent, jm.pivot_in_parent_m));
 }
 
 }  // namespace occsim::engine

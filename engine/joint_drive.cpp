@@ -11,7 +11,9 @@ JointDrives::JointDrives(const Articulation& a, const PrescribedMotion& motion, 
   for (std::size_t k = 1; k < a.links.size(); ++k) {
     const body::Joint j = *a.links[k].joint;
     if (!motion.drives(j)) continue;
-    const Eigen::Vector3d& inertia = a.links[k].principal_inertia_kg_m2;
+    // The lighter of the two segments, axis by axis: the drive's reaction turns the parent.
+    const Eigen::Vector3d inertia = a.links[k].principal_inertia_kg_m2.cwiseMin(
+        a.links[static_cast<std::size_t>(a.links[k].parent)].principal_inertia_kg_m2);
     drives_.push_back({static_cast<int>(k), j, inertia * w * w, inertia * 2 * w});
   }
 }

@@ -1,7 +1,9 @@
 #include "engine/recorder.h"
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
+#include <string_view>
 
 #include "engine/joint_angles.h"
 #include "engine/pulse.h"
@@ -18,8 +20,18 @@ constexpr std::pair<body::Segment, const char*> kAccelerometers[] = {
     {body::Segment::head, "head"},
     {body::Segment::upper_torso, "chest"},
     {body::Segment::lower_torso, "pelvis"}};
-constexpr std::pair<body::Joint, const char*> kSections[] = {{body::Joint::neck, "upper_neck"},
-                                                             {body::Joint::lumbar, "lumbar"}};
+// Each name is recorded at the first of its joints the body has: huston17's upper_neck joint is
+// at the occipital condyles and its neck joint at C7/T1; hanavan15's neck joint (T1) carries the
+// head and neck together and gives the upper-neck load once moved to the condyles.
+constexpr std::pair<const char*, std::array<body::Joint, 2>> kSections[] = {
+    {"upper_neck", {body::Joint::upper_neck, body::Joint::neck}},
+    {"lower_neck", {body::Joint::neck, body::Joint::neck}},
+    {"lumbar", {body::Joint::lumbar, body::Joint::lumbar}}};
+
+// Returns true for hanavan15's neck joint, whose child is the head (with the neck in it).
+bool head_on_t1(const Articulation& a, int k) {
+  return a.links[k].segment == body::Segment::head && *a.links[k].joint == body::Joint::neck;
+}
 
 // Hanavan's head ellipsoid takes in the neck; the upper-neck load is taken about the occipital
 // condyles, placed as in the Hybrid III 50th male: about 2 cm behind and 5 cm below the head's
@@ -95,8 +107,10 @@ Recorder::Recorder(const Articulation& a, ChannelGroups groups,
         add_xyz(n, std::string(name) + "_a", "unfiltered_g");
       }
     }
-    for (const auto& [joint, name] : kSections) {
-      if (const int k = a.link_of(joint); k >= 0) {
+    for (const auto& [name, joints] : kSections) {
+      const int k = a.link_of(joints[0]) >= 0 ? a.link_of(joints[0]) : a.link_of(joints[1]);
+      // hanavan15 has no lower neck: its neck joint is the upper neck's.
+      if (k >= 0 && !(std::string_view(name) == "lower_neck" && head_on_t1(a, k))) {
         section_links_.push_back(k);
         add_xyz(n, std::string(name) + "_f", "unfiltered_N");
         add_xyz(n, std::string(name) + "_m", "unfiltered_Nm");
@@ -182,9 +196,9 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
       push(v,
            s.links[k].R_WS.transpose() * (step.accel_W_mps2[k] + frame_accel) / kStandardGravity);
     for (const int k : section_links_) {
-      const bool head = articulation_.links[k].segment == body::Segment::head;
-      const SectionLoad load =
-          head ? moved_to(joints[k], articulation_, k, kOccipitalCondyleInHead_m) : joints[k];
+      const SectionLoad load = head_on_t1(articulation_, k) ? moved_to(joints[k], articulation_, k,
+                                                                       kOccipitalCondyleInHead_m)
+                                                            : joints[k];
       push(v, load.force_N);
       push(v, load.moment_Nm);
     }

@@ -139,6 +139,12 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
       post.filtered("upper_neck_fz_unfiltered_N", "neck_fz_N", 1000);
   const std::vector<double> neck_my =
       post.filtered("upper_neck_my_unfiltered_Nm", "neck_my_Nm", 600);
+  // huston17's lower neck (C7/T1), filtered like the upper neck (SAE J211 neck load cells).
+  post.filtered("lower_neck_fx_unfiltered_N", "lower_neck_fx_N", 1000);
+  const std::vector<double> lower_neck_fz =
+      post.filtered("lower_neck_fz_unfiltered_N", "lower_neck_fz_N", 1000);
+  const std::vector<double> lower_neck_my =
+      post.filtered("lower_neck_my_unfiltered_Nm", "lower_neck_my_Nm", 600);
   post.filtered("lumbar_fx_unfiltered_N", "lumbar_fx_N", 1000);
   post.filtered("lumbar_fz_unfiltered_N", "lumbar_fz_N", 1000);
   post.filtered("lumbar_my_unfiltered_Nm", "lumbar_my_Nm", 600);
@@ -177,6 +183,10 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   s.push_back({"neck_tension_peak_N", peak(neck_fz)});
   s.push_back({"neck_flexion_moment_peak_Nm", peak(neck_my)});
   if (!neck_fz.empty()) s.push_back({"nij", nij(neck_fz, neck_my, kHybridIII50thMale)});
+  if (!lower_neck_fz.empty()) {
+    s.push_back({"lower_neck_tension_peak_N", peak(lower_neck_fz)});
+    s.push_back({"lower_neck_flexion_moment_peak_Nm", peak(lower_neck_my)});
+  }
   // Submarining: a lap belt point above the ASIS (belt_<belt>_<point>_above_asis_mm > 0).
   double above_max = -std::numeric_limits<double>::infinity();
   std::optional<double> submarined_s;

@@ -2,7 +2,7 @@
 # the assembly of a world from a scene.
 set(OCCSIM_EMBEDDED_ASSETS
   subjects/p5.toml subjects/p25.toml subjects/p50.toml subjects/p75.toml subjects/p95.toml
-  joints/resistance.toml
+  joints/resistance.toml joints/huston17_spine.toml
 )
 set(OCCSIM_ASSET_ENTRIES "")
 foreach(asset IN LISTS OCCSIM_EMBEDDED_ASSETS)
@@ -25,6 +25,7 @@ add_library(occsim_scenes
   input_error.cpp
   isomme_data_set.cpp
   isomme_reader.cpp
+  occupant_model.cpp
   scene_file.cpp
   scene_overrides.cpp
   scene_writer.cpp

@@ -23,6 +23,7 @@
 #include "scenes/belt_file.h"
 #include "scenes/belt_landmarks.h"
 #include "scenes/builtin_subjects.h"
+#include "scenes/occupant_model.h"
 #include "scenes/seating.h"
 #include "scenes/vehicle_file.h"
 
@@ -49,14 +50,15 @@ std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
   const body::BodyPose pose = body::hanavan_pose(model, *body::named_posture(o.posture, model));
   std::array<Eigen::Vector3d, body::kJointCount> angles;
   // Orientation of each segment in B as the chain builds it (the torso and head stay as Hanavan
-  // has them); parents come before children in all_joints().
+  // has them); a model lists parents before children.
   std::array<Eigen::Matrix3d, body::kSegmentCount> R_BS;
   for (body::Segment s : body::all_segments())
     R_BS[body::index_of(s)] = pose[body::index_of(s)].R_BS;
-  for (body::Joint j : body::all_joints()) {
+  for (const body::JointModel& jm : model.joints) {
+    const body::Joint j = jm.joint;
     const int i = body::index_of(j);
-    const int parent = body::index_of(body::parent_of(j));
-    const int child = body::index_of(body::child_of(j));
+    const int parent = body::index_of(jm.parent);
+    const int child = body::index_of(jm.child);
     // Hanavan's postures set only each limb's long axis (his limbs are solids of revolution, and
     // his transformation's turn about the axis is arbitrary): the joint takes the swing from its
     // zero pose to that axis, with no twist.
@@ -168,7 +170,7 @@ void seat(const Scene& scene, Assembly& assembly,
 
 std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated) {
   auto a = std::make_unique<Assembly>();
-  a->model = body::design_body(occupant_anthropometry(scene.occupant, scene.file).anthropometry);
+  a->model = occupant_model(scene.occupant, scene.file);
   a->articulation = engine::full_body_articulation(a->model);
   const Eigen::Matrix3d R_W_base = orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad);
   std::array<Eigen::Vector3d, body::kJointCount> angles =

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "body/model_kind.h"
 #include "body/segment.h"
 #include "engine/contact.h"
 #include "engine/fluid_drag.h"
@@ -27,7 +28,10 @@
 namespace occsim::scenes {
 
 struct OccupantSpec {
-  std::string subject = "p50";      // built-in composite subject, used when anthropometry is empty
+  body::ModelKind model = body::ModelKind::hanavan15;  // the segmentation (body/model_kind.h)
+  // Built-in composite subject, used when anthropometry is empty: p5 ... p95 for hanavan15,
+  // m5 ... f95 for huston17 (m50 unless the scene names one).
+  std::string subject = "p50";
   std::string anthropometry;        // anthropometry file, as written in the scene
   std::string anthropometry_path;   // the same, resolved against the scene file's folder
   // A subject from stature and mass (body/stature_mass_subject.h) instead of subject or

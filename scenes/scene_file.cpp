@@ -17,6 +17,7 @@
 #include "scenes/assembly.h"
 #include "scenes/belt_file.h"
 #include "scenes/embedded_assets.h"
+#include "scenes/occupant_model.h"
 #include "scenes/scene_overrides.h"
 #include "scenes/text_file.h"
 #include "scenes/toml_reader.h"
@@ -27,6 +28,7 @@ namespace {
 
 constexpr double kRadPerDeg = M_PI / 180.0;
 constexpr const char* kResistanceAsset = "joints/resistance.toml";
+constexpr const char* kHustonSpineAsset = "joints/huston17_spine.toml";
 
 // Ranges of the scene schema: physically meaningful bounds, wide enough for any study.
 const Range kAngleDeg{-360, 360, "deg"};
@@ -54,37 +56,46 @@ constexpr double kCrashSampleRateHz = 10000;
 
 // Explicit viscous torque c w on a segment of inertia I is stable while c dt / I < 2, and an
 // explicit spring k while k dt^2 / I < 4; a segment between two joints sees both, so each joint
-// may use half of the first, a quarter of the second.
+// may use half of the first, a quarter of the second; a terminal segment (hand, foot) sees one
+// joint, which may use twice that share of its inertia.
 constexpr double kDampingStabilityLimit = 1.0;
 constexpr double kStiffnessStabilityLimit = 1.0;
 
-std::string joint_list() {
+std::string segment_list(body::ModelKind model) {
   std::string list;
-  for (body::Joint j : body::all_joints())
-    list += (list.empty() ? "" : ", ") + std::string(body::name_of(j));
+  for (body::Segment x : body::segments_of(model))
+    list += (list.empty() ? "" : ", ") + std::string(body::name_of(x));
   return list;
 }
 
-std::string segment_list() {
-  std::string list;
-  for (body::Segment s : body::all_segments())
-    list += (list.empty() ? "" : ", ") + std::string(body::name_of(s));
-  return list;
+// Returns the joint of this name if the model has it.
+std::optional<body::Joint> model_joint(body::ModelKind model, std::string_view name) {
+  const std::optional<body::Joint> j = body::joint_named(name);
+  const std::vector<body::Joint>& has = body::joints_of(model);
+  if (j && std::find(has.begin(), has.end(), *j) != has.end()) return j;
+  return std::nullopt;
+}
+
+// Returns the segment of this name if the model has it.
+std::optional<body::Segment> model_segment(body::ModelKind model, std::string_view name) {
+  const std::optional<body::Segment> s = body::segment_named(name);
+  const std::vector<body::Segment>& has = body::segments_of(model);
+  if (s && std::find(has.begin(), has.end(), *s) != has.end()) return s;
+  return std::nullopt;
 }
 
 class SceneReader {
  public:
-  explicit SceneReader(std::string file) : file_(file), in_(std::move(file)) {}
+  explicit SceneReader(std::string file, body::ModelKind model = body::ModelKind::hanavan15)
+      : file_(file), in_(std::move(file)), model_(model) {}
 
   // Reads the [joints] table over `joints` (every joint name optional, every key optional).
   void joints(const toml::table& t, std::array<engine::JointResistance, body::kJointCount>& out) {
-    std::vector<std::string_view> names;
-    for (body::Joint j : body::all_joints()) names.push_back(body::name_of(j));
     for (const auto& [key, node] : t) {
-      const std::optional<body::Joint> j = body::joint_named(key.str());
+      const std::optional<body::Joint> j = model_joint(model_, key.str());
       if (!j) {
         in_.error(&node, dotted("joints", key.str()),
-                  "unknown joint (allowed: " + joint_list() + ")");
+                  "unknown joint (allowed: " + body::joint_names_of(model_) + ")");
         continue;
       }
       joint(in_.table(t, "joints", key.str()), dotted("joints", key.str()),
@@ -95,7 +106,6 @@ class SceneReader {
   Scene scene(const toml::table& root) {
     Scene s;
     s.file = file_;
-    s.joints = default_joint_resistance();
     in_.check_keys(root, "",
                    {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "t1_motion",
                     "settle", "column", "grip", "surface", "belt", "airbag", "chest", "abdomen",
@@ -105,6 +115,8 @@ class SceneReader {
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
     s.description = in_.text(meta, "scene", "description", "");
     occupant(in_.table(root, "", "occupant"), s.occupant);
+    model_ = s.occupant.model;
+    s.joints = default_joint_resistance(model_);
     sim(in_.table(root, "", "sim"), s.sim);
     joints(in_.table(root, "", "joints"), s.joints);
     motion(in_.table(root, "", "motion"), s.motion);
@@ -183,7 +195,7 @@ class SceneReader {
     if (t.contains("stature_m"))
       o.stature_m = in_.number(t, k, "stature_m", 0, {body::kMinStature_m, body::kMaxStature_m, "m"});
     if (t.contains("mass_kg")) o.mass_kg = in_.number(t, k, "mass_kg", 0, {0, 500, "kg"});
-    o.sex = in_.choice(t, k, "sex", o.sex, {"male"});
+    o.sex = in_.choice(t, k, "sex", o.sex, {"male", "female"});
     o.stature_given_at = in_.locate(t.get("stature_m"), "occupant.stature_m", "");
     o.mass_given_at = in_.locate(t.get("mass_kg"), "occupant.mass_kg", "");
     o.sex_given_at = in_.locate(t.get("sex"), "occupant.sex", "");
@@ -202,11 +214,20 @@ class SceneReader {
 
   void occupant(const toml::table& t, OccupantSpec& o) {
     const std::string k = "occupant";
-    in_.check_keys(t, k,
-                   {"subject", "anthropometry", "posture", "joint_angles_deg", "position_m",
-                    "orientation_deg", "placement", "seat_cushion", "seat_back", "seat_track_m",
-                    "seat_gap_m", "heel_rest", "foot_rest", "self_contact", "neutral",
-                    "initial_state", "seat_position", "stature_m", "mass_kg", "sex"});
+    in_.check_keys(t, k, {"subject",       "anthropometry",   "posture",    "joint_angles_deg",
+                          "position_m",    "orientation_deg", "placement",  "seat_cushion",
+                          "seat_back",     "seat_track_m",    "seat_gap_m", "heel_rest",
+                          "foot_rest",     "self_contact",    "neutral",    "initial_state",
+                          "seat_position", "stature_m",       "mass_kg",    "sex",
+                          "model"});
+    const std::string model_name = in_.text(t, k, "model", std::string(body::name_of(o.model)));
+    if (const std::optional<body::ModelKind> m = body::model_named(model_name))
+      o.model = *m;
+    else
+      in_.error(t.get("model"), "occupant.model",
+                "\"" + model_name +
+                    "\" is not a body model (allowed: " + std::string(body::model_names()) + ")");
+    model_ = o.model;
     o.placement = in_.choice(t, k, "placement", o.placement, {"free", "cushion", "seat"});
     o.seat_cushion = in_.text(t, k, "seat_cushion", o.seat_cushion);
     o.seat_back = in_.text(t, k, "seat_back", o.seat_back);
@@ -219,7 +240,7 @@ class SceneReader {
     o.seat_position = in_.choice(t, k, "seat_position", o.seat_position,
                                  {"undefined", "front_left", "front_middle", "front_right",
                                   "rear_left", "rear_middle", "rear_right"});
-    o.subject = in_.text(t, k, "subject", o.subject);
+    o.subject = in_.text(t, k, "subject", o.model == body::ModelKind::huston17 ? "m50" : o.subject);
     o.anthropometry = in_.text(t, k, "anthropometry", o.anthropometry);
     stature_and_mass(t, o);
     if (!o.anthropometry.empty()) {
@@ -247,9 +268,10 @@ class SceneReader {
     const toml::table& angles = in_.table(t, k, "joint_angles_deg");
     const std::string ak = dotted(k, "joint_angles_deg");
     for (const auto& [key, node] : angles) {
-      const std::optional<body::Joint> j = body::joint_named(key.str());
+      const std::optional<body::Joint> j = model_joint(model_, key.str());
       if (!j) {
-        in_.error(&node, dotted(ak, key.str()), "unknown joint (allowed: " + joint_list() + ")");
+        in_.error(&node, dotted(ak, key.str()),
+                  "unknown joint (allowed: " + body::joint_names_of(model_) + ")");
         continue;
       }
       o.joint_angles_rad[body::index_of(*j)] =
@@ -314,12 +336,12 @@ class SceneReader {
       const std::vector<std::string> names = in_.strings(p, pk, "joints", {});
       if (names.empty())
         in_.error(p.get("joints") ? p.get("joints") : array->get(i), dotted(pk, "joints"),
-                  "names no joint (allowed: a list of " + joint_list() + ")");
+                  "names no joint (allowed: a list of " + body::joint_names_of(model_) + ")");
       for (const std::string& n : names) {
-        const std::optional<body::Joint> j = body::joint_named(n);
+        const std::optional<body::Joint> j = model_joint(model_, n);
         if (!j) {
           in_.error(p.get("joints"), dotted(pk, "joints"),
-                    "\"" + n + "\" is not a joint (allowed: " + joint_list() + ")");
+                    "\"" + n + "\" is not a joint (allowed: " + body::joint_names_of(model_) + ")");
           continue;
         }
         phase.joint = *j;
@@ -341,12 +363,12 @@ class SceneReader {
     if (!t.contains("segments")) return;
     d.segments.fill(false);
     for (const std::string& n : in_.strings(t, k, "segments", {})) {
-      const std::optional<body::Segment> s = body::segment_named(n);
+      const std::optional<body::Segment> s = model_segment(model_, n);
       if (s)
         d.segments[body::index_of(*s)] = true;
       else
         in_.error(t.get("segments"), "drag.segments",
-                  "\"" + n + "\" is not a segment (allowed: " + segment_list() + ")");
+                  "\"" + n + "\" is not a segment (allowed: " + segment_list(model_) + ")");
     }
   }
 
@@ -418,7 +440,7 @@ class SceneReader {
     }
     body::BodyModel model;
     try {
-      model = body::design_body(occupant_anthropometry(s.occupant, file_).anthropometry);
+      model = occupant_model(s.occupant, file_);
     } catch (const InputError& e) {
       for (Diagnostic d : e.diagnostics()) {
         // A bad subject name is this scene's problem; a bad anthropometry file reports itself.
@@ -471,11 +493,14 @@ class SceneReader {
       const std::string key = p.key == "joint" ? "joints" : p.key;
       in_.error(pt.get(key) ? pt.get(key) : phases_->get(i), dotted(pk, key), p.message);
     }
-    std::array<bool, body::kJointCount> damping_stable;
-    for (body::Joint j : body::all_joints()) {
+    std::array<bool, body::kJointCount> damping_stable{};
+    for (const body::JointModel& jm : model.joints) {
+      const body::Joint j = jm.joint;
+      // A terminal child feels this joint alone (engine/joint_axis_inertia.h).
       const double inertia =
-          std::min(model.segment(body::parent_of(j)).principal_inertia_kg_m2.minCoeff(),
-                   model.segment(body::child_of(j)).principal_inertia_kg_m2.minCoeff());
+          std::min(model.segment(jm.parent).principal_inertia_kg_m2.minCoeff(),
+                   (model.is_terminal(jm.child) ? 2.0 : 1.0) *
+                       model.segment(jm.child).principal_inertia_kg_m2.minCoeff());
       const engine::JointResistance& r = s.joints[body::index_of(j)];
       const double c = engine::effective_damping_Nms_per_rad(r);
       damping_stable[body::index_of(j)] = c * s.sim.time_step_s / inertia <= kDampingStabilityLimit;
@@ -484,8 +509,9 @@ class SceneReader {
       problem << c << " N m s/rad (damping plus friction / friction speed) makes explicit "
               << "integration unstable at sim.time_step_s = " << s.sim.time_step_s
               << " s (allowed: 0 to " << kDampingStabilityLimit * inertia / s.sim.time_step_s
-              << " N m s/rad, set by the lighter segment's smallest inertia " << inertia
-              << " kg m^2; or a smaller time step)";
+              << " N m s/rad, set by the limiting inertia " << inertia
+              << " kg m^2: the lighter segment's smallest, a hand's or foot's counted twice as "
+              << "it feels one joint; or a smaller time step)";
       const toml::node* joints = root.get("joints");
       const toml::node* here = nullptr;
       if (joints && joints->as_table())
@@ -503,7 +529,8 @@ class SceneReader {
   void check_stop_stability(const toml::table& root, const Scene& s, const body::BodyModel& model,
                             const std::array<bool, body::kJointCount>& damping_stable) {
     const double dt = s.sim.time_step_s;
-    for (body::Joint j : body::all_joints()) {
+    for (const body::JointModel& jm : model.joints) {
+      const body::Joint j = jm.joint;
       if (!damping_stable[body::index_of(j)]) continue;
       const engine::JointResistance& r = s.joints[body::index_of(j)];
       const std::string jk = "joints." + std::string(body::name_of(j));
@@ -526,7 +553,8 @@ class SceneReader {
                     << " N m, more than explicit integration holds at "
                     << "sim.time_step_s = " << dt << " s about this axis (allowed: up to "
                     << kStiffnessStabilityLimit * inertia / (dt * dt) << " N m/rad for the "
-                    << "lighter segment's " << inertia << " kg m^2: a larger growth angle, a "
+                    << "limiting inertia " << inertia << " kg m^2, the lighter segment's about "
+                    << "this axis, a hand's or foot's counted twice: a larger growth angle, a "
                     << "smaller stop_max_moment_Nm or a smaller time step)";
           } else if (c * dt / inertia > kDampingStabilityLimit) {
             key = jk + ".stop_damping_time_s";
@@ -560,6 +588,7 @@ class SceneReader {
 
   std::string file_;
   TomlReader in_;
+  body::ModelKind model_;  // the occupant's model: which joint and segment names exist
   const toml::array* phases_ = nullptr;
   std::vector<int> phase_index_;  // [[motion.phase]] block of each expanded phase
   std::vector<Diagnostic> extra_;
@@ -651,18 +680,29 @@ toml::table with_bases(toml::table root, const std::string& source, int depth,
 
 }  // namespace
 
-const std::array<engine::JointResistance, body::kJointCount>& default_joint_resistance() {
-  static const std::array<engine::JointResistance, body::kJointCount> defaults = [] {
-    const std::string source = std::string("assets/") + kResistanceAsset;
-    const toml::table root = parse_toml(*embedded_asset(kResistanceAsset), source);
-    SceneReader reader(source);
-    std::array<engine::JointResistance, body::kJointCount> r{};
+const std::array<engine::JointResistance, body::kJointCount>& default_joint_resistance(
+    body::ModelKind model) {
+  // Reads an asset's [joints] over `r` (for the model's joint names).
+  const auto read = [](const char* asset, body::ModelKind kind,
+                       std::array<engine::JointResistance, body::kJointCount>& r) {
+    const std::string source = std::string("assets/") + asset;
+    const toml::table root = parse_toml(*embedded_asset(asset), source);
+    SceneReader reader(source, kind);
     reader.reader().check_keys(root, "", {"joints"});
     reader.joints(reader.reader().table(root, "", "joints"), r);
     reader.reader().throw_if_any();
+  };
+  static const auto hanavan = [&] {
+    std::array<engine::JointResistance, body::kJointCount> r{};
+    read(kResistanceAsset, body::ModelKind::hanavan15, r);
     return r;
   }();
-  return defaults;
+  static const auto huston = [&] {
+    std::array<engine::JointResistance, body::kJointCount> r = hanavan;
+    read(kHustonSpineAsset, body::ModelKind::huston17, r);
+    return r;
+  }();
+  return model == body::ModelKind::huston17 ? huston : hanavan;
 }
 
 Scene parse_scene(std::string_view toml_text, const std::string& source,

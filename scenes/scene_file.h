@@ -21,7 +21,9 @@ Scene parse_scene(std::string_view toml_text, const std::string& source,
 // and if the file cannot be read.
 Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides);
 
-// Returns occsim's default joint resistance (assets/joints/resistance.toml, compiled in).
-const std::array<engine::JointResistance, body::kJointCount>& default_joint_resistance();
+// Returns the model's default joint resistance (assets/joints/resistance.toml and, for huston17,
+// joints/huston17_spine.toml over it; compiled in).
+const std::array<engine::JointResistance, body::kJointCount>& default_joint_resistance(
+    body::ModelKind model = body::ModelKind::hanavan15);
 
 }  // namespace occsim::scenes

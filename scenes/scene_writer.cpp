@@ -21,7 +21,8 @@ Eigen::Vector3d degrees(const Eigen::Vector3d& rad) {
 toml::array array3(const Eigen::Vector3d& v) { return toml::array{v.x(), v.y(), v.z()}; }
 
 toml::table occupant_table(const OccupantSpec& o) {
-  toml::table t{{"subject", o.subject},
+  toml::table t{{"model", std::string(body::name_of(o.model))},
+                {"subject", o.subject},
                 // Absolute, so that the resolved scene runs from the run directory too.
                 {"anthropometry", o.anthropometry.empty()
                                       ? std::string()
@@ -43,7 +44,7 @@ toml::table occupant_table(const OccupantSpec& o) {
                 {"neutral", o.neutral},
                 {"seat_position", o.seat_position}};
   toml::table angles;
-  for (body::Joint j : body::all_joints())
+  for (body::Joint j : body::joints_of(o.model))
     if (const auto& a = o.joint_angles_rad[body::index_of(j)])
       angles.insert(body::name_of(j), array3(degrees(*a)));
   t.insert("joint_angles_deg", std::move(angles));
@@ -65,9 +66,10 @@ toml::table sim_table(const SimSpec& s) {
                      {"max_angular_speed_rad_s", s.limits.max_angular_speed_rad_s}};
 }
 
-toml::table joints_table(const std::array<engine::JointResistance, body::kJointCount>& joints) {
+toml::table joints_table(const std::array<engine::JointResistance, body::kJointCount>& joints,
+                         body::ModelKind model) {
   toml::table t;
-  for (body::Joint j : body::all_joints()) {
+  for (body::Joint j : body::joints_of(model)) {
     const engine::JointResistance& r = joints[body::index_of(j)];
     toml::table jt{{"damping_Nms_per_rad", r.damping_Nms_per_rad},
                    {"friction_Nm", r.friction_Nm},
@@ -110,9 +112,9 @@ toml::table motion_table(const engine::Maneuver& m) {
   return t;
 }
 
-toml::table drag_table(const DragSpec& d) {
+toml::table drag_table(const DragSpec& d, body::ModelKind model) {
   toml::array segments;
-  for (body::Segment s : body::all_segments())
+  for (body::Segment s : body::segments_of(model))
     if (d.segments[body::index_of(s)]) segments.push_back(std::string(body::name_of(s)));
   return toml::table{{"enabled", d.enabled},
                      {"fluid_density_kg_m3", d.fluid.density_kg_m3},
@@ -353,9 +355,9 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"scene", toml::table{{"name", scene.name}, {"description", scene.description}}},
       {"occupant", occupant_table(scene.occupant)},
       {"sim", sim_table(scene.sim)},
-      {"joints", joints_table(scene.joints)},
+      {"joints", joints_table(scene.joints, scene.occupant.model)},
       {"motion", motion_table(scene.motion)},
-      {"drag", drag_table(scene.drag)},
+      {"drag", drag_table(scene.drag, scene.occupant.model)},
       {"pulse", pulse_table(scene.pulse)},
       {"t1_motion", toml::table{{"table", absolute(scene.t1_motion.table_path)}}},
       {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},

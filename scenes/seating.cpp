@@ -120,7 +120,7 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
   const std::pair<Joint, Joint> legs[] = {{Joint::r_knee, Joint::r_ankle},
                                           {Joint::l_knee, Joint::l_ankle}};
   for (const auto& [knee, ankle] : legs) {
-    const Segment foot = body::child_of(ankle);
+    const Segment foot = model.joint(ankle).child;
     // Only the shank and the foot move while this leg's knee and ankle are searched.
     engine::BodyState leg_state =
         engine::posed_state(a, engine::initial_pose_from_angles(a, angles, R_W_base, p_W_base_m));

@@ -168,13 +168,14 @@ class Parser {
     SeatedStart seated;
     seated.p_W_base_m = vector<3>(t, "seated", "p_W_base_m");
     const toml::table& angles = in_.table(t, "seated", "joint_angles_rad");
-    for (const body::Joint j : body::all_joints()) {
-      const std::string name(body::name_of(j));
+    for (std::size_t k = 1; k < a_.links.size(); ++k) {
+      const body::Joint j = *a_.links[k].joint;
       seated.joint_angles_rad[body::index_of(j)] =
-          vector<3>(angles, "seated.joint_angles_rad", name);
+          vector<3>(angles, "seated.joint_angles_rad", std::string(body::name_of(j)));
     }
     for (const auto& [name, node] : angles)
-      if (!body::joint_named(name.str()))
+      if (const std::optional<body::Joint> j = body::joint_named(name.str());
+          !j || a_.link_of(*j) < 0)
         in_.error(&node, "seated.joint_angles_rad." + std::string(name.str()),
                   "unknown joint (allowed: the body's joints, e.g. lumbar, neck)");
     return seated;
@@ -229,9 +230,9 @@ std::string settled_state_toml(const SettledStateFile& f, const engine::Articula
     out << "\n[seated]  # where seating put the occupant: base position, anatomical angles\n"
         << "p_W_base_m = " << array_text(f.seated->p_W_base_m) << '\n'
         << "\n[seated.joint_angles_rad]\n";
-    for (const body::Joint j : body::all_joints())
-      out << body::name_of(j) << " = "
-          << array_text(f.seated->joint_angles_rad[body::index_of(j)]) << '\n';
+    for (std::size_t k = 1; k < a.links.size(); ++k)
+      out << body::name_of(*a.links[k].joint) << " = "
+          << array_text(f.seated->joint_angles_rad[body::index_of(*a.links[k].joint)]) << '\n';
   }
   return out.str();
 }

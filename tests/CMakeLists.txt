@@ -13,6 +13,7 @@ endfunction()
 
 occsim_test_suite(body_tests
   body/barter_test.cpp
+  body/huston17_test.cpp
   body/body_model_test.cpp
   body/posture_test.cpp
   body/solids_test.cpp
@@ -28,6 +29,7 @@ occsim_test_suite(scenes_tests
   scenes/airbag_scene_test.cpp
   scenes/crash_test.cpp
   scenes/free_floating_test.cpp
+  scenes/huston17_scenes_test.cpp
   scenes/isomme_reader_test.cpp
   scenes/nbdl_validation_test.cpp
   scenes/scene_file_test.cpp

@@ -2,18 +2,38 @@
 #pragma once
 
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
 #include "body/hanavan_design.h"
+#include "body/named_postures.h"
+#include "body/whole_body.h"
 #include "engine/articulation.h"
 #include "scenes/builtin_subjects.h"
+#include "scenes/occupant_model.h"
 
 namespace occsim::test {
 
 // Returns the body model of a built-in composite subject ("p5" ... "p95").
 inline body::BodyModel composite_model(const std::string& name) {
   return body::design_body(scenes::builtin_subject(name)->anthropometry);
+}
+
+// Returns Huston's model of one of his tabulated subjects ("m5" ... "f95").
+inline body::BodyModel huston_model(const std::string& name) {
+  return scenes::huston_model(body::huston_subject(*body::huston_table(name)));
+}
+
+// Returns every joint centre of the model standing (guide_1), in B (m).
+inline std::map<body::Joint, Eigen::Vector3d> standing_joint_centres_B(const body::BodyModel& m) {
+  const body::BodyPose pose = body::hanavan_pose(m, body::guide_posture(1));
+  std::map<body::Joint, Eigen::Vector3d> p;
+  for (const body::JointModel& j : m.joints) {
+    const body::SegmentPose& parent = pose[body::index_of(j.parent)];
+    p[j.joint] = parent.p_BScm_m + parent.R_BS * j.pivot_in_parent_m;
+  }
+  return p;
 }
 
 // Returns the articulation of the p50 subject's body (built once).

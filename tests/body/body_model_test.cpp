@@ -38,14 +38,14 @@ TEST_CASE("Torso density ratio is Dempster's 1.01 / .92") {
 
 TEST_CASE("Left and right segments are mirror images") {
   const body::BodyModel model = test::composite_model("p75");
-  for (Segment s : body::all_segments()) {
+  for (Segment s : body::segments_of(model.kind)) {
     const Segment m = body::mirror_of(s);
     CHECK(model.segment(s).mass_kg == model.segment(m).mass_kg);
     CHECK(model.segment(s).principal_inertia_kg_m2 == model.segment(m).principal_inertia_kg_m2);
   }
   for (int position = 1; position <= body::kGuidePositionCount; ++position) {
     const body::BodyPose pose = body::hanavan_pose(model, body::guide_posture(position));
-    for (Segment s : body::all_segments()) {
+    for (Segment s : body::segments_of(model.kind)) {
       const Eigen::Vector3d p = pose[body::index_of(s)].p_BScm_m;
       const Eigen::Vector3d q = pose[body::index_of(body::mirror_of(s))].p_BScm_m;
       CAPTURE(position);
@@ -131,8 +131,8 @@ TEST_CASE("Joint pivots sit at the subject's landmarks in the standing posture")
   for (const auto& [joint_in_table, p_B_expected] : expected) {
     const body::Joint joint = joint_in_table;  // a named variable: CAPTURE cannot take a binding
     const body::JointModel& jm = model.joint(joint);
-    const body::SegmentPose& parent = pose[body::index_of(body::parent_of(joint))];
-    const body::SegmentPose& child = pose[body::index_of(body::child_of(joint))];
+    const body::SegmentPose& parent = pose[body::index_of(jm.parent)];
+    const body::SegmentPose& child = pose[body::index_of(jm.child)];
     CAPTURE(body::name_of(joint));
     // 1e-12 m: sums of a few lengths of order 1 m.
     CHECK((parent.p_BScm_m + parent.R_BS * jm.pivot_in_parent_m - p_B_expected).norm() < 1e-12);

@@ -12,6 +12,7 @@
 #include "body/whole_body.h"
 #include "scenes/builtin_subjects.h"
 #include "scenes/input_error.h"
+#include "tests/test_support.h"
 
 namespace occsim {
 namespace {
@@ -23,27 +24,16 @@ std::map<std::string, body::Anthropometry> composites() {
   return c;
 }
 
-// Returns every joint centre in B, standing (guide_1), m.
-std::map<body::Joint, Eigen::Vector3d> joint_centres_B(const body::BodyModel& m) {
-  const body::BodyPose pose = body::hanavan_pose(m, body::guide_posture(1));
-  std::map<body::Joint, Eigen::Vector3d> p;
-  for (const body::Joint j : body::all_joints()) {
-    const body::SegmentPose& parent = pose[body::index_of(body::parent_of(j))];
-    p[j] = parent.p_BScm_m + parent.R_BS * m.joint(j).pivot_in_parent_m;
-  }
-  return p;
-}
-
 // The acceptance bounds: 3 % on a segment mass, 10 mm on a joint centre.
 void check_recovers(const body::Anthropometry& rebuilt, const body::Anthropometry& composite) {
   const body::BodyModel a = body::design_body(rebuilt);
   const body::BodyModel b = body::design_body(composite);
-  for (const body::Segment s : body::all_segments()) {
+  for (const body::Segment s : body::segments_of(a.kind)) {
     CAPTURE(body::name_of(s));
     CHECK(a.segment(s).mass_kg == doctest::Approx(b.segment(s).mass_kg).epsilon(0.03));
   }
-  const auto pa = joint_centres_B(a), pb = joint_centres_B(b);
-  for (const body::Joint j : body::all_joints()) {
+  const auto pa = test::standing_joint_centres_B(a), pb = test::standing_joint_centres_B(b);
+  for (const body::Joint j : body::joints_of(a.kind)) {
     CAPTURE(body::name_of(j));
     CHECK((pa.at(j) - pb.at(j)).norm() < 0.010);
   }

@@ -12,23 +12,24 @@ namespace occsim {
 namespace {
 
 TEST_CASE("every triangle of a segment's solid faces away from its centre of mass") {
-  const body::BodyModel model = test::composite_model("p50");
-  for (const body::Segment s : body::all_segments()) {
-    CAPTURE(body::name_of(s));
-    const render::Mesh m = render::solid_mesh(model.segment(s).solid);
-    REQUIRE(m.indices.size() % 3 == 0);
-    for (std::size_t t = 0; t < m.indices.size(); t += 3) {
-      const Eigen::Vector3f& a = m.positions[m.indices[t]];
-      const Eigen::Vector3f& b = m.positions[m.indices[t + 1]];
-      const Eigen::Vector3f& c = m.positions[m.indices[t + 2]];
-      const Eigen::Vector3f face = (b - a).cross(c - a);
-      // Convex solids around their centroid (the mesh origin): the counter-clockwise normal
-      // points away from it, and the triangle has area.
-      REQUIRE(face.norm() > 1e-9f);
-      REQUIRE(face.dot((a + b + c) / 3) > 0);
-      for (std::size_t k = 0; k < 3; ++k) REQUIRE(m.normals[m.indices[t + k]].dot(face) > 0);
+  for (const body::BodyModel& model : {test::composite_model("p50"), test::huston_model("m50")})
+    for (const body::SegmentModel& segment : model.segments) {
+      const body::Segment s = segment.segment;
+      CAPTURE(body::name_of(s));
+      const render::Mesh m = render::solid_mesh(model.segment(s).solid);
+      REQUIRE(m.indices.size() % 3 == 0);
+      for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+        const Eigen::Vector3f& a = m.positions[m.indices[t]];
+        const Eigen::Vector3f& b = m.positions[m.indices[t + 1]];
+        const Eigen::Vector3f& c = m.positions[m.indices[t + 2]];
+        const Eigen::Vector3f face = (b - a).cross(c - a);
+        // Convex solids around their centroid (the mesh origin): the counter-clockwise normal
+        // points away from it, and the triangle has area.
+        REQUIRE(face.norm() > 1e-9f);
+        REQUIRE(face.dot((a + b + c) / 3) > 0);
+        for (std::size_t k = 0; k < 3; ++k) REQUIRE(m.normals[m.indices[t + k]].dot(face) > 0);
+      }
     }
-  }
 }
 
 TEST_CASE("a ribbon is its spans' unit ribbons, stretched along each span") {

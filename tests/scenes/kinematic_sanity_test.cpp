@@ -175,7 +175,7 @@ TEST_CASE("every joint stays within its range of motion plus 15 degrees") {
   CHECK(neck_flexion_bound_deg == doctest::Approx(83).epsilon(0.01));
   for (const Case* c : checked_cases()) {
     CAPTURE(c->label);
-    for (body::Joint j : body::all_joints()) {
+    for (body::Joint j : body::joints_of(c->scene.occupant.model)) {
       const engine::JointResistance& r = c->scene.joints[body::index_of(j)];
       for (int axis = 0; axis < 3; ++axis) {
         const std::string name =
@@ -262,7 +262,7 @@ TEST_CASE("every contact starts at the face it meets, from its front") {
     // fastest point of a segment (its centre's speed plus its spin times the 0.3 m a segment's
     // surface lies from its centre at most) times the step.
     double speed = 0, spin = 0;
-    for (body::Segment s : body::all_segments()) {
+    for (body::Segment s : body::segments_of(c->scene.occupant.model)) {
       const std::string n(body::name_of(s));
       const std::vector<double> vx = c->column(n + "_vx_mps"), vy = c->column(n + "_vy_mps"),
                                 vz = c->column(n + "_vz_mps"), wx = c->column(n + "_wx_rad_s"),

@@ -39,23 +39,25 @@ TEST_CASE("every built-in subject takes the default joints at the crash scenes' 
 }
 
 TEST_CASE("the default joint resistance gives every joint a range, stiffness, stops and damping") {
-  for (body::Joint j : body::all_joints()) {
-    CAPTURE(body::name_of(j));
-    const engine::JointResistance& r = scenes::default_joint_resistance()[body::index_of(j)];
-    CHECK(r.damping_Nms_per_rad > 0);
-    CHECK(r.stop_damping_time_s > 0);
-    CHECK(r.stop_max_moment_Nm > 0);
-    for (const engine::AxisResistance& a : r.axes) {
-      for (const engine::StopEnd& end : a.stop) {
-        CHECK(end.moment_Nm > 0);
-        CHECK(end.growth_rad > 0);
+  for (const body::ModelKind model : {body::ModelKind::hanavan15, body::ModelKind::huston17})
+    for (body::Joint j : body::joints_of(model)) {
+      CAPTURE(body::name_of(model));
+      CAPTURE(body::name_of(j));
+      const engine::JointResistance& r = scenes::default_joint_resistance(model)[body::index_of(j)];
+      CHECK(r.damping_Nms_per_rad > 0);
+      CHECK(r.stop_damping_time_s > 0);
+      CHECK(r.stop_max_moment_Nm > 0);
+      for (const engine::AxisResistance& a : r.axes) {
+        for (const engine::StopEnd& end : a.stop) {
+          CHECK(end.moment_Nm > 0);
+          CHECK(end.growth_rad > 0);
+        }
+        CHECK(a.min_rad < a.max_rad);
+        CHECK(a.min_rad <= a.neutral_rad);
+        CHECK(a.neutral_rad <= a.max_rad);
+        CHECK(a.stiffness_Nm_per_rad > 0);
       }
-      CHECK(a.min_rad < a.max_rad);
-      CHECK(a.min_rad <= a.neutral_rad);
-      CHECK(a.neutral_rad <= a.max_rad);
-      CHECK(a.stiffness_Nm_per_rad > 0);
     }
-  }
   // Knees and elbows do not hyperextend.
   for (body::Joint j : {body::Joint::r_knee, body::Joint::l_elbow})
     CHECK(scenes::default_joint_resistance()[body::index_of(j)].axes[0].min_rad == 0);

@@ -83,9 +83,11 @@ TEST_CASE("a settled state written and read back has every number bit for bit") 
   // Where seating put the occupant, which a run from the file assembles from.
   REQUIRE(g.seated);
   for (int i = 0; i < 3; ++i) CHECK(same_bits(g.seated->p_W_base_m[i], f.seated->p_W_base_m[i]));
-  for (std::size_t j = 0; j < f.seated->joint_angles_rad.size(); ++j)
+  for (std::size_t k = 1; k < p50().links.size(); ++k) {
+    const int j = body::index_of(*p50().links[k].joint);
     for (int i = 0; i < 3; ++i)
       CHECK(same_bits(g.seated->joint_angles_rad[j][i], f.seated->joint_angles_rad[j][i]));
+  }
   // Written again, the same text: the file is a fixed point.
   CHECK(scenes::settled_state_toml(g, p50()) == text);
   // A file without [seated] (written before it existed) still reads: the run seats anew.
