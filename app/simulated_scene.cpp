@@ -4,10 +4,12 @@
 
 #include "app/output_memory.h"
 #include "app/settled_start.h"
+#include "engine/erect_stance.h"
 #include "engine/maneuver_summary.h"
 #include "post/crash_report.h"
 #include "post/head_response.h"
 #include "scenes/occupant_model.h"
+#include "scenes/tray.h"
 
 namespace occsim::app {
 
@@ -41,6 +43,12 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
   if (!s.scene.t1_motion.table.empty())
     for (SummaryValue& v : post::add_head_response_channels(s.run.channels))
       s.values.push_back(std::move(v));
+  // A waiter's tray: the posture found and its moments (scenes/tray.h).
+  if (const auto tray = scenes::scene_tray_posture(s.scene, s.assembly->model))
+    for (SummaryValue& v : scenes::tray_summary(*tray)) s.values.push_back(std::move(v));
+  // Feet held to the ground: the ground's reaction as Huston reports his lift (15.3).
+  for (SummaryValue& v : engine::reaction_summary(s.run.channels, s.assembly->model))
+    s.values.push_back(std::move(v));
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

@@ -101,6 +101,13 @@ void FrontalBeltedEventRigidChest(benchmark::State& state) {
 }
 BENCHMARK(FrontalBeltedEventRigidChest)->Unit(benchmark::kMillisecond);
 
+// The same event with Huston's 17 segments (occupant.model = huston17): what the neck and the
+// middle torso cost against FrontalBeltedEvent (hanavan15) of the same run.
+void FrontalBeltedEventHuston17(benchmark::State& state) {
+  belted_event(state, {"occupant.model=huston17"});
+}
+BENCHMARK(FrontalBeltedEventHuston17)->Unit(benchmark::kMillisecond);
+
 // The same event with the passenger airbag of frontal_belted_airbag: what the bag costs.
 void FrontalBeltedAirbagEvent(benchmark::State& state) {
   belted_event(state, {}, "frontal_belted_airbag");

@@ -14,6 +14,7 @@ add_library(occsim_body
   solids.cpp
   stature_mass_subject.cpp
   table_iv.cpp
+  tray_posture.cpp
   whole_body.cpp
 )
 target_include_directories(occsim_body PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,13 @@ SegmentModel uniform_segment(Segment s, const Solid& solid, double mass_kg) {
   return m;
 }
 
+void add_segment_load(BodyModel& model, Segment s, double load_kg) {
+  SegmentModel m = model.segment(s);
+  m.mass_kg += load_kg;
+  model.set(m);
+  model.mass_kg += load_kg;
+}
+
 const SegmentModel& BodyModel::segment(Segment s) const {
   const int slot = segment_slot[index_of(s)];
   if (slot < 0)

@@ -32,6 +32,12 @@ struct SegmentModel {
 // and centre of mass from the solid.
 SegmentModel uniform_segment(Segment s, const Solid& solid, double mass_kg);
 
+struct BodyModel;
+// Adds a load carried by segment s (kg) as a point mass at its centre of mass: the segment's
+// mass grows, its inertia about its centre of mass does not, and its specific gravity stays the
+// tissue's (the load is not tissue). Design time only.
+void add_segment_load(BodyModel& model, Segment s, double load_kg);
+
 struct JointModel {
   Joint joint{};
   Segment parent{};                   // the segment on the root side

@@ -11,6 +11,7 @@ add_library(occsim_engine
   joint_angles.cpp
   joint_axis_inertia.cpp
   joint_resistance.cpp
+  erect_stance.cpp
   link_drive.cpp
   maneuver.cpp
   passive_joints.cpp

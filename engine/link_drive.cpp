@@ -64,7 +64,7 @@ double LinkDrive::pitch_rad(double t) const {
 
 void LinkDrive::add_loads(const BodyState& state, Loads& loads) {
   const double t = state.time_s;
-  if (t < 0) return;
+  if (t < spec_.start_s) return;
   const LinkState& ls = state.links[spec_.link];
   const Eigen::Vector3d r_W = ls.R_WS * spec_.point_S_m;
   if (!started_) {
@@ -91,6 +91,22 @@ void LinkDrive::add_loads(const BodyState& state, Loads& loads) {
   loads.torque_W_Nm[spec_.link] += I_W * (w * w * phi + c * (w_target - ls.w_WS_rad_s));
   error_m_ = (p_target - ls.p_WScm_m - r_W).norm();
   error_rad_ = phi.norm();
+}
+
+std::vector<double> LinkDrive::state_words() const {
+  std::vector<double> w = {started_ ? 1.0 : 0.0, p0_W_m_.x(), p0_W_m_.y(), p0_W_m_.z()};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) w.push_back(R0_WS_(r, c));
+  return w;
+}
+
+bool LinkDrive::restore_state_words(const std::vector<double>& w) {
+  if (w.size() != 13 || (w[0] != 0 && w[0] != 1)) return false;
+  started_ = w[0] == 1;
+  p0_W_m_ = {w[1], w[2], w[3]};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R0_WS_(r, c) = w[static_cast<std::size_t>(4 + 3 * r + c)];
+  return true;
 }
 
 std::vector<std::string> LinkDrive::channel_names() const {

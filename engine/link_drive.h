@@ -10,7 +10,7 @@
 //              F = m (w^2 (c* - c) + 2 zeta w (dc*/dt - v)) at the centre of mass,
 //              tau = I_W (w^2 phi + 2 zeta w (w* - w)),  phi = rotation vector of R* R^T,
 // w = 2 pi f; the targets' rates v*, w* by central differences of the table over 0.1 ms.
-// Nothing acts before t = 0.
+// Nothing acts before spec.start_s (t = 0 by default).
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +36,9 @@ struct LinkDriveSpec {
   std::string name = "drive";  // channels <name>_error_mm, <name>_error_deg
   double frequency_hz = 300;   // stiff against the body it carries: 0.1 mm at 6 kN on 20 kg
   double damping_ratio = 1;
+  // The drive acts from this time on, the path's t = 0 at the pose it first meets (-infinity:
+  // from the start of settling, a hold).
+  double start_s = 0;
 };
 
 class LinkDrive : public ForceElement {
@@ -47,6 +50,12 @@ class LinkDrive : public ForceElement {
   // add_loads.
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
+  // The pose it holds the path's start at: started, p0 (W, m), R0 row by row (13 words).
+  std::string state_kind() const override { return "link_drive"; }
+  std::vector<double> state_words() const override;
+  bool restore_state_words(const std::vector<double>& words) override;
+  // Returns P's position at the path's start (W, m), once started.
+  const Eigen::Vector3d& anchor_W_m() const { return p0_W_m_; }
 
  private:
   // Returns the target displacement (m, W) and pitch (rad) at t.

@@ -32,6 +32,7 @@ add_library(occsim_scenes
   seating.cpp
   settled_state_file.cpp
   text_file.cpp
+  tray.cpp
   toml_reader.cpp
   vehicle_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets_data.cpp

@@ -9,6 +9,7 @@
 #include "body/named_postures.h"
 #include "body/whole_body.h"
 #include "engine/contact.h"
+#include "engine/erect_stance.h"
 #include "engine/fluid_drag_field.h"
 #include "engine/joint_angles.h"
 #include "engine/joint_drive.h"
@@ -25,6 +26,7 @@
 #include "scenes/builtin_subjects.h"
 #include "scenes/occupant_model.h"
 #include "scenes/seating.h"
+#include "scenes/tray.h"
 #include "scenes/vehicle_file.h"
 
 namespace occsim::scenes {
@@ -173,8 +175,16 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   a->model = occupant_model(scene.occupant, scene.file);
   a->articulation = engine::full_body_articulation(a->model);
   const Eigen::Matrix3d R_W_base = orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad);
+  OccupantSpec occupant = scene.occupant;
+  // A waiter's tray: the right arm in the posture of least load sharing (scenes/tray.h).
+  if (const std::optional<body::TrayPosture> tray = scene_tray_posture(scene, a->model)) {
+    const body::Joint arm[] = {body::Joint::r_shoulder, body::Joint::r_elbow, body::Joint::r_wrist};
+    for (int i = 0; i < 3; ++i)
+      occupant.joint_angles_rad[body::index_of(arm[i])] =
+          Eigen::Vector3d(tray->flexion_rad[i], 0, 0);
+  }
   std::array<Eigen::Vector3d, body::kJointCount> angles =
-      seated ? seated->joint_angles_rad : initial_joint_angles_rad(a->model, scene.occupant);
+      seated ? seated->joint_angles_rad : initial_joint_angles_rad(a->model, occupant);
   a->pose = engine::initial_pose_from_angles(
       a->articulation, angles, R_W_base, seated ? seated->p_W_base_m : scene.occupant.position_m);
   if (!seated) seat(scene, *a, angles, R_W_base);
@@ -236,6 +246,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
     drive.name = "t1_drive";
     a->elements.push_back(std::make_unique<engine::LinkDrive>(a->articulation, drive));
   }
+  if (scene.occupant.held_erect)
+    a->elements.push_back(std::make_unique<engine::ErectStance>(a->model, a->articulation));
   a->elements.push_back(
       std::make_unique<engine::JointDrives>(a->articulation, a->motion, scene.sim.time_step_s));
   if (scene.drag.enabled)

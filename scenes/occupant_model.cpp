@@ -54,8 +54,14 @@ body::BodyModel huston_model(const body::HustonSubject& subject) {
 }
 
 body::BodyModel occupant_model(const OccupantSpec& o, const std::string& scene_file) {
-  if (o.model == body::ModelKind::huston17) return huston_model(huston_occupant(o, scene_file));
-  return body::design_body(occupant_anthropometry(o, scene_file).anthropometry);
+  body::BodyModel model =
+      o.model == body::ModelKind::huston17
+          ? huston_model(huston_occupant(o, scene_file))
+          : body::design_body(occupant_anthropometry(o, scene_file).anthropometry);
+  for (body::Segment hand : {body::Segment::r_hand, body::Segment::l_hand})
+    if (o.hand_load_kg > 0) body::add_segment_load(model, hand, 0.5 * o.hand_load_kg);
+  if (o.tray_kg > 0) body::add_segment_load(model, body::Segment::r_hand, o.tray_kg);
+  return model;
 }
 
 }  // namespace occsim::scenes

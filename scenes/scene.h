@@ -66,6 +66,19 @@ struct OccupantSpec {
   std::string foot_rest;
   // The body's contact with itself (engine/self_contact.h: the thighs against the abdomen).
   bool self_contact = true;
+  // Huston's erect stance: the lower torso and feet held where the run starts (settling
+  // included), the ground's reaction recorded as Huston's lift reports it (engine/erect_stance.h).
+  bool held_erect = false;
+  // A weight held in the hands (kg), half in each, as point masses at the hands' centres of mass
+  // (the body model is built with it: scenes/occupant_model.h).
+  double hand_load_kg = 0;
+  // A waiter's tray on the right hand (kg, a point mass at its centre of mass), held level at eye
+  // height in the posture of least load sharing (scenes/tray.h), with the shoulder's, elbow's
+  // and wrist's maximal flexion moments (N m) that share it. Defaults: approximate mean adult
+  // male maximal isometric moments (the ergonomics literature gives shoulder flexion 50-100,
+  // elbow flexion 50-90 and wrist flexion 10-20 N m; not in the project's notes).
+  double tray_kg = 0;
+  std::array<double, 3> arm_strength_Nm = {70.0, 70.0, 15.0};
   // The occupant's seat in the vehicle, the second character of its ISO-MME channel codes:
   // "front_left" (1), "front_middle" (2), "front_right" (3), "rear_left" (4), "rear_middle"
   // (5), "rear_right" (6) or "undefined" (0).

@@ -214,12 +214,13 @@ class SceneReader {
 
   void occupant(const toml::table& t, OccupantSpec& o) {
     const std::string k = "occupant";
-    in_.check_keys(t, k, {"subject",       "anthropometry",   "posture",    "joint_angles_deg",
-                          "position_m",    "orientation_deg", "placement",  "seat_cushion",
-                          "seat_back",     "seat_track_m",    "seat_gap_m", "heel_rest",
-                          "foot_rest",     "self_contact",    "neutral",    "initial_state",
-                          "seat_position", "stature_m",       "mass_kg",    "sex",
-                          "model"});
+    in_.check_keys(t, k, {"subject",        "anthropometry",   "posture",      "joint_angles_deg",
+                          "position_m",     "orientation_deg", "placement",    "seat_cushion",
+                          "seat_back",      "seat_track_m",    "seat_gap_m",   "heel_rest",
+                          "foot_rest",      "self_contact",    "neutral",      "initial_state",
+                          "seat_position",  "stature_m",       "mass_kg",      "sex",
+                          "model",          "held_erect",      "hand_load_kg", "tray_kg",
+                          "arm_strength_Nm"});
     const std::string model_name = in_.text(t, k, "model", std::string(body::name_of(o.model)));
     if (const std::optional<body::ModelKind> m = body::model_named(model_name))
       o.model = *m;
@@ -236,6 +237,17 @@ class SceneReader {
     o.heel_rest = in_.text(t, k, "heel_rest", o.heel_rest);
     o.foot_rest = in_.text(t, k, "foot_rest", o.foot_rest);
     o.self_contact = in_.boolean(t, k, "self_contact", o.self_contact);
+    o.held_erect = in_.boolean(t, k, "held_erect", o.held_erect);
+    o.hand_load_kg = in_.number(t, k, "hand_load_kg", o.hand_load_kg, {0, 100, "kg"});
+    o.tray_kg = in_.number(t, k, "tray_kg", o.tray_kg, {0, 50, "kg"});
+    const std::vector<double> strength =
+        in_.numbers(t, k, "arm_strength_Nm", {o.arm_strength_Nm.begin(), o.arm_strength_Nm.end()},
+                    {1, 1000, "N m"});
+    if (strength.size() == 3)
+      std::copy(strength.begin(), strength.end(), o.arm_strength_Nm.begin());
+    else
+      in_.error(t.get("arm_strength_Nm"), "occupant.arm_strength_Nm",
+                "is not [shoulder, elbow, wrist] (allowed: three numbers, 1 to 1000 N m)");
     o.neutral = in_.choice(t, k, "neutral", o.neutral, {"anatomical", "initial"});
     o.seat_position = in_.choice(t, k, "seat_position", o.seat_position,
                                  {"undefined", "front_left", "front_middle", "front_right",

@@ -41,6 +41,11 @@ toml::table occupant_table(const OccupantSpec& o) {
                 {"heel_rest", o.heel_rest},
                 {"foot_rest", o.foot_rest},
                 {"self_contact", o.self_contact},
+                {"held_erect", o.held_erect},
+                {"hand_load_kg", o.hand_load_kg},
+                {"tray_kg", o.tray_kg},
+                {"arm_strength_Nm",
+                 toml::array{o.arm_strength_Nm[0], o.arm_strength_Nm[1], o.arm_strength_Nm[2]}},
                 {"neutral", o.neutral},
                 {"seat_position", o.seat_position}};
   toml::table angles;

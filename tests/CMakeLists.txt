@@ -30,6 +30,8 @@ occsim_test_suite(scenes_tests
   scenes/crash_test.cpp
   scenes/free_floating_test.cpp
   scenes/huston17_scenes_test.cpp
+  scenes/lifting_test.cpp
+  scenes/waiter_tray_test.cpp
   scenes/isomme_reader_test.cpp
   scenes/nbdl_validation_test.cpp
   scenes/scene_file_test.cpp

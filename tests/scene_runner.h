@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/erect_stance.h"
 #include "engine/maneuver_summary.h"
 #include "post/crash_report.h"
 #include "scenes/assembly.h"
@@ -25,6 +26,8 @@ inline SceneRun run_scene_file(const std::string& relative_path,
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
   SceneRun run{engine::simulate(*a->world, a->elements, a->settings), {}};
   for (const SummaryValue& v : engine::maneuver_summary(run.result, a->motion))
+    if (v.value) run.summary[v.name] = *v.value;
+  for (const SummaryValue& v : engine::reaction_summary(run.result.channels, a->model))
     if (v.value) run.summary[v.name] = *v.value;
   return run;
 }

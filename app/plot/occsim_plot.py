@@ -123,6 +123,30 @@ def run_plots(directory):
         ax.plot(t, c["vehicle_ax_g"])
         save(fig, out, "pulse.png")
         made.append("pulse.png")
+    if "reaction_vertical_N" in c:
+        # Huston's figures 15.8-15.10: H, V and the line of action d ahead of the shoulders.
+        fig = Figure(figsize=(8, 7))
+        FigureCanvasAgg(fig)
+        top, bottom = fig.add_subplot(2, 1, 1), fig.add_subplot(2, 1, 2)
+        top.set_title("Ground reaction on the feet (W: x forward, V up)")
+        top.plot(t, c["reaction_horizontal_N"], label="H (horizontal)")
+        top.plot(t, c["reaction_vertical_N"], label="V (vertical)")
+        top.axhline(0, color="k", lw=0.6)
+        top.set_ylabel("N")
+        top.legend(loc="upper right")
+        d = [v if abs(v) < 2.0 else float("nan") for v in c["reaction_line_m"]]
+        bottom.plot(t, d, color="C2", label="d, ahead of the shoulder axis")
+        foot = summary.get("foot_length_m")
+        if foot:
+            bottom.axhline(foot, color="k", ls="--", lw=0.8, label="foot length %.3f m" % foot)
+        bottom.set_ylim(-2.0, 2.0)
+        bottom.set_xlabel("time (ms)")
+        bottom.set_ylabel("m (|d| > 2 m not drawn)")
+        bottom.legend(loc="upper right")
+        for ax in (top, bottom):
+            ax.grid(True, alpha=0.3)
+        save(fig, out, "reaction.png")
+        made.append("reaction.png")
     if "kinetic_energy_J" in c:
         fig, ax = figure("Whole body", "kinetic energy (J)")
         ax.plot(t, c["kinetic_energy_J"])

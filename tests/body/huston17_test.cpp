@@ -84,12 +84,15 @@ TEST_CASE("Huston's origin tables scale uniformly, as the women's 50th and 95th 
     return r;
   };
   for (const auto& [a, b, ratio] :
-       {std::tuple{"m5", "m50", 1.060}, {"m50", "m95", 1.059}, {"m5", "f5", 0.905}})
-    for (double r : ratios(a, b)) {
-      CAPTURE(a);
-      CAPTURE(b);
-      CHECK(r == doctest::Approx(ratio).epsilon(0.012));
+       {std::tuple{"m5", "m50", 1.060}, {"m50", "m95", 1.059}, {"m5", "f5", 0.905}}) {
+    const std::string from = a, to = b;  // named: clang's CAPTURE cannot take a binding
+    const double step = ratio;
+    for (double r : ratios(from, to)) {
+      CAPTURE(from);
+      CAPTURE(to);
+      CHECK(r == doctest::Approx(step).epsilon(0.012));
     }
+  }
 }
 
 TEST_CASE("huston17 joint centres standing are Huston's tabulated origins") {
@@ -231,7 +234,8 @@ TEST_CASE("a huston17 composite is rebuilt from the other two of its sex by stat
 
 TEST_CASE("huston17 from extreme but real statures and masses is valid; an impossible one is not") {
   for (const bool female : {false, true})
-    for (const auto& [stature_m, mass_kg] : {std::pair{1.50, 45.0}, {1.95, 130.0}}) {
+    for (const auto& [stature, mass] : {std::pair{1.50, 45.0}, {1.95, 130.0}}) {
+      const double stature_m = stature, mass_kg = mass;  // named: CAPTURE cannot take a binding
       CAPTURE(female);
       CAPTURE(stature_m);
       scenes::OccupantSpec o;
