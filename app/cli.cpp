@@ -248,6 +248,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                            "(default: the working folder)");
   validate_cmd->add_option("--out", validate_options.out_dir,
                            "Output folder for validate.csv (default runs/validate)");
+  validate_cmd->add_option("--set", validate_options.sets,
+                           "Override a scene key in every case, e.g. --set occupant.model=huston17 "
+                           "(repeatable)");
 
   ExportOptions export_options;
   CLI::App* export_cmd =

@@ -28,7 +28,8 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
   std::string table = "case,kind,item,value,reference,score,verdict\n";
   std::map<std::string, CaseResult> results;
   char line[200];
-  for (const ValidationCase& c : validation_cases(o.root)) {
+  for (ValidationCase c : validation_cases(o.root)) {
+    c.sets.insert(c.sets.end(), o.sets.begin(), o.sets.end());
     const CaseResult r = validate_case(c, err);
     out << c.name << "\n";
     for (const auto& [channel, rated] : r.curves) {

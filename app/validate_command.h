@@ -8,12 +8,16 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace occsim::app {
 
 struct ValidateOptions {
   std::string root = ".";  // occsim's source tree (scenes/validation, assets)
   std::string out_dir = "runs/validate";
+  // Overrides for every case, after its own (e.g. occupant.model=huston17: the same validation
+  // of another body or parameter set).
+  std::vector<std::string> sets;
 };
 
 // Runs occsim validate; returns the exit code. Throws scenes::InputError for bad input.

@@ -320,11 +320,11 @@ PYBIND11_MODULE(occsim, m) {
 
   m.def(
       "body",
-      [](const std::string& subject, const std::string& posture,
+      [](const std::optional<std::string>& subject, const std::string& posture,
          const std::optional<std::string>& anthropometry, const std::optional<double>& stature_m,
-         const std::optional<double>& mass_kg) {
-        std::vector<std::string> args = {"occsim", "body",     "--posture",
-                                         posture,  "--format", "json"};
+         const std::optional<double>& mass_kg, const std::string& model, const std::string& sex) {
+        std::vector<std::string> args = {"occsim", "body",    "--posture", posture, "--format",
+                                         "json",   "--model", model,       "--sex", sex};
         if (stature_m || mass_kg) {
           // Shortest round-trip digits: the subject is the one occsim body builds.
           for (const auto& [flag, v] :
@@ -332,8 +332,8 @@ PYBIND11_MODULE(occsim, m) {
             if (v) args.insert(args.end(), {flag, py::str(py::float_(*v)).cast<std::string>()});
         } else if (anthropometry) {
           args.insert(args.end(), {"--anthropometry", *anthropometry});
-        } else {
-          args.insert(args.end(), {"--subject", subject});
+        } else if (subject) {
+          args.insert(args.end(), {"--subject", *subject});
         }
         std::vector<const char*> argv;
         for (const std::string& a : args) argv.push_back(a.c_str());
@@ -342,9 +342,10 @@ PYBIND11_MODULE(occsim, m) {
           raise_input_error(err.str());
         return py::module_::import("json").attr("loads")(out.str());
       },
-      py::arg("subject") = "p50", py::arg("posture") = "guide_1",
+      py::arg("subject") = py::none(), py::arg("posture") = "guide_1",
       py::arg("anthropometry") = py::none(), py::arg("stature_m") = py::none(),
-      py::arg("mass_kg") = py::none(),
-      "Returns the subject's segments, joints and whole-body properties (occsim body); with "
-      "stature_m and mass_kg, of a subject scaled from the composites");
+      py::arg("mass_kg") = py::none(), py::arg("model") = "hanavan15", py::arg("sex") = "male",
+      "Returns the subject's segments, joints and whole-body properties (occsim body) for the "
+      "model (hanavan15, huston17; subject p50 or m50 unless given); with stature_m and mass_kg, "
+      "of a subject scaled from the composites of that sex");
 }

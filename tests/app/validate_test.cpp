@@ -29,5 +29,15 @@ TEST_CASE("validate refuses a root without scenes/validation") {
         "source tree, where the validation cases and their data are)\n");
 }
 
+TEST_CASE("validate --set overrides a key in every case") {
+  // A subject no model has: the first case refuses it, naming the key; with the override
+  // ignored the cases would run.
+  const test::Result r =
+      test::occsim_cli({"validate", "--root", OCCSIM_SOURCE_DIR, "--out",
+                        "/tmp/occsim_test_validate_set", "--set", "occupant.subject=nobody"});
+  CHECK(r.code == app::kExitBadInput);
+  CHECK(r.err.find("occupant.subject: \"nobody\" is not a built-in subject") != std::string::npos);
+}
+
 }  // namespace
 }  // namespace occsim

@@ -99,6 +99,16 @@ def test_body_from_stature_and_mass_weighs_the_mass_asked_for():
         occsim.body(stature_m=1.8, mass_kg=20)
 
 
+def test_body_builds_hustons_17_segments_for_a_woman():
+    body = occsim.body(model="huston17", subject="f50")
+    assert len(body["segments"]) == 17
+    assert len(body["joints"]) == 16
+    # Huston's Table A.2.5: 131.92 lb.
+    assert body["whole_body"]["mass_kg"] == pytest.approx(131.92 * 0.45359237, rel=1e-3)
+    tall = occsim.body(model="huston17", stature_m=1.7, mass_kg=60, sex="female")
+    assert tall["whole_body"]["mass_kg"] == pytest.approx(60, rel=1e-12)
+
+
 def test_to_isomme_writes_a_data_set(tmp_path):
     occsim.run(SCENE, set=SHORT).to_isomme(str(tmp_path / "TEST1"))
     assert (tmp_path / "TEST1" / "frontal_belted.mme").exists()
