@@ -147,6 +147,29 @@ def run_plots(directory):
             ax.grid(True, alpha=0.3)
         save(fig, out, "reaction.png")
         made.append("reaction.png")
+    if summary.get("tray_stress_ratio") is not None:
+        # Huston's waitron: the statics' joint moments against what the held body carries.
+        fig, ax = new_figure(8, 4.5)
+        joints = ("shoulder", "elbow", "wrist")
+        statics = [abs(summary["tray_%s_moment_Nm" % j]) for j in joints]
+        held = []
+        for j in joints:
+            m = c.get("r_%s_My_Nm" % j, [])
+            tail = m[len(m) // 2:]
+            held.append(sum(abs(v) for v in tail) / len(tail) if tail else float("nan"))
+        x = range(len(joints))
+        ax.bar([i - 0.2 for i in x], statics, width=0.4, label="statics (the posture found)")
+        ax.bar([i + 0.2 for i in x], held, width=0.4, label="simulated, held (second half)")
+        ax.set_xticks(list(x))
+        ax.set_xticklabels(["%s\nflexion %.0f deg" % (j, summary["tray_%s_flexion_deg" % j])
+                            for j in joints])
+        ax.set_ylabel("|moment| (N m)")
+        ax.set_title("Waitron's arm: the tray at eye height (largest moment / strength %.2f)"
+                     % summary["tray_stress_ratio"])
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.legend(loc="upper right")
+        save(fig, out, "tray.png")
+        made.append("tray.png")
     if "kinetic_energy_J" in c:
         fig, ax = figure("Whole body", "kinetic energy (J)")
         ax.plot(t, c["kinetic_energy_J"])

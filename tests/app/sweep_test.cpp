@@ -192,6 +192,21 @@ TEST_CASE("runs and sweeps are plotted through matplotlib when it is installed")
   CHECK(fs::exists(run / "plots" / "neck.png"));
 }
 
+TEST_CASE("Huston's lift and waitron are plotted: the ground's reaction and the arm's moments") {
+  if (sh("/usr/bin/python3 -c 'import matplotlib'") != 0) {
+    MESSAGE("matplotlib is not installed: occsim makes no plots");
+    return;
+  }
+  const fs::path dir = scratch("huston_plots");
+  for (const auto& [scene, plot] :
+       {std::pair{"lifting_moon", "reaction.png"}, {"waiter_tray", "tray.png"}}) {
+    const fs::path run = dir / scene;
+    REQUIRE(sh(kOccsim + " run " + std::string(OCCSIM_SOURCE_DIR) + "/scenes/" + scene +
+               ".toml --no-render --out " + run.string()) == 0);
+    CHECK(fs::file_size(run / "plots" / plot) > 10000);
+  }
+}
+
 TEST_CASE("sweep plots are drawn once per change of the sweep's table") {
   const fs::path dir = scratch("plots_once");
   const std::string sweep_command =
