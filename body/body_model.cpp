@@ -41,12 +41,6 @@ const JointModel& BodyModel::joint(Joint j) const {
   return joints[static_cast<std::size_t>(slot)];
 }
 
-const JointModel* BodyModel::joint_to(Segment s) const {
-  for (const JointModel& j : joints)
-    if (j.child == s) return &j;
-  return nullptr;
-}
-
 bool BodyModel::is_terminal(Segment s) const {
   for (const JointModel& j : joints)
     if (j.parent == s) return false;

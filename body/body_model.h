@@ -62,16 +62,10 @@ struct BodyModel {
   // 2.144323 in + .1521804 WAISD in front of it (his least-squares fit, program MODMOM).
   double back_plane_to_body_axis_m = 0;
 
-  // Returns true if the model has this segment.
-  bool has(Segment s) const { return segment_slot[index_of(s)] >= 0; }
-  // Returns true if the model has this joint.
-  bool has(Joint j) const { return joint_slot[index_of(j)] >= 0; }
   // Returns the segment's model; throws std::out_of_range if the model lacks it.
   const SegmentModel& segment(Segment s) const;
   // Returns the joint's model; throws std::out_of_range if the model lacks it.
   const JointModel& joint(Joint j) const;
-  // Returns the joint whose child is s (none for the root).
-  const JointModel* joint_to(Segment s) const;
   // Returns true if no joint has s as its parent (a hand, a foot; hanavan15's head).
   bool is_terminal(Segment s) const;
 

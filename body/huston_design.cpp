@@ -42,7 +42,6 @@ enum : std::size_t {
   kLower = 0,
   kMiddle = 1,
   kUpper = 2,
-  kLUpperArm = 3,
   kNeck = 6,
   kHead = 7,
   kRUpperArm = 8,
