@@ -44,8 +44,9 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
     for (SummaryValue& v : post::add_head_response_channels(s.run.channels))
       s.values.push_back(std::move(v));
   // A waiter's tray: the posture found and its moments (scenes/tray.h).
-  if (const auto tray = scenes::scene_tray_posture(s.scene, s.assembly->model))
-    for (SummaryValue& v : scenes::tray_summary(*tray)) s.values.push_back(std::move(v));
+  if (s.assembly->tray)
+    for (SummaryValue& v : scenes::tray_summary(*s.assembly->tray))
+      s.values.push_back(std::move(v));
   // Feet held to the ground: the ground's reaction as Huston reports his lift (15.3).
   for (SummaryValue& v : engine::reaction_summary(s.run.channels, s.assembly->model))
     s.values.push_back(std::move(v));

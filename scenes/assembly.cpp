@@ -177,7 +177,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   const Eigen::Matrix3d R_W_base = orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad);
   OccupantSpec occupant = scene.occupant;
   // A waiter's tray: the right arm in the posture of least load sharing (scenes/tray.h).
-  if (const std::optional<body::TrayPosture> tray = scene_tray_posture(scene, a->model)) {
+  a->tray = scene_tray_posture(scene, a->model);
+  if (const std::optional<body::TrayPosture>& tray = a->tray) {
     const body::Joint arm[] = {body::Joint::r_shoulder, body::Joint::r_elbow, body::Joint::r_wrist};
     for (int i = 0; i < 3; ++i)
       occupant.joint_angles_rad[body::index_of(arm[i])] =

@@ -4,18 +4,20 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "body/body_model.h"
+#include "body/tray_posture.h"
 #include "engine/articulation.h"
-#include "restraints/belt.h"
 #include "engine/force_element.h"
 #include "engine/maneuver.h"
 #include "engine/simulation.h"
 #include "engine/world.h"
-#include "scenes/seated_start.h"
+#include "restraints/belt.h"
 #include "scenes/anthropometry_file.h"
 #include "scenes/scene.h"
+#include "scenes/seated_start.h"
 
 namespace occsim::scenes {
 
@@ -43,6 +45,7 @@ struct Assembly {
   std::vector<std::unique_ptr<engine::ForceElement>> elements;
   engine::SimulationSettings settings;
   SeatedStart seated;  // the initial angles and base position the pose was built from
+  std::optional<body::TrayPosture> tray;  // a waiter's tray: the arm's posture (scenes/tray.h)
 };
 
 // Returns the belts of a scene for a body model and articulation: ends and rings in W, body

@@ -32,6 +32,13 @@ std::optional<AnthropometryFile> builtin_subject(std::string_view name) {
   return parse_anthropometry(*text, "assets/" + path);
 }
 
+std::vector<body::Anthropometry> builtin_composites() {
+  std::vector<body::Anthropometry> composites;
+  for (const std::string& name : builtin_subject_names())
+    composites.push_back(builtin_subject(name)->anthropometry);
+  return composites;
+}
+
 AnthropometryFile stature_mass_subject(double stature_m, double mass_kg, const std::string& sex,
                                        const Diagnostic& stature_at, const Diagnostic& mass_at,
                                        const Diagnostic& sex_at) {
@@ -47,15 +54,12 @@ AnthropometryFile stature_mass_subject(double stature_m, double mass_kg, const s
   for (const body::DimensionProblem& p : body::stature_mass_problems(stature_m, mass_kg))
     at(p.symbol == "stature_m" ? stature_at : mass_at, p.message);
   if (!problems.empty()) throw InputError(std::move(problems));
-  std::vector<body::Anthropometry> composites;
-  for (const std::string& name : builtin_subject_names())
-    composites.push_back(builtin_subject(name)->anthropometry);
   AnthropometryFile file;
   std::ostringstream name;
   name << "stature " << stature_m << " m, mass " << mass_kg << " kg";
   file.name = name.str();
   file.units = body::UnitSystem::metre_kilogram;
-  file.anthropometry = body::subject_from_stature_mass(stature_m, mass_kg, composites);
+  file.anthropometry = body::subject_from_stature_mass(stature_m, mass_kg, builtin_composites());
   check_dimensions(file, [&](const body::DimensionProblem& p) {
     Diagnostic d = p.symbol == "W" ? mass_at : stature_at;
     d.problem = "the subject's " + p.symbol + ": " + p.message;

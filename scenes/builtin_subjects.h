@@ -17,6 +17,10 @@ const std::vector<std::string>& builtin_subject_names();
 // Returns the built-in subject of this name, parsed, or nothing if there is none.
 std::optional<AnthropometryFile> builtin_subject(std::string_view name);
 
+// Returns the built-in composite subjects' dimensions (p5 ... p95), the proportions that
+// subjects from stature and mass take.
+std::vector<body::Anthropometry> builtin_composites();
+
 // Returns a subject of this stature (m) and mass (kg) built from the built-in composites
 // (body/stature_mass_subject.h), named "stature S m, mass M kg". `stature_at` and `mass_at` say
 // where each value was given (file, line, key) for messages; sex "male" (Hanavan's composites

@@ -45,12 +45,9 @@ body::HustonSubject huston_occupant(const OccupantSpec& o, const std::string& sc
 }
 
 body::BodyModel huston_model(const body::HustonSubject& subject) {
-  std::vector<body::Anthropometry> composites;
-  for (const std::string& name : builtin_subject_names())
-    composites.push_back(builtin_subject(name)->anthropometry);
   return body::design_huston_body(
       subject,
-      body::subject_from_stature_mass(subject.stature_m, subject.mass_kg(), std::move(composites)));
+      body::subject_from_stature_mass(subject.stature_m, subject.mass_kg(), builtin_composites()));
 }
 
 body::BodyModel occupant_model(const OccupantSpec& o, const std::string& scene_file) {

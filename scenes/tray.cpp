@@ -7,20 +7,19 @@
 
 namespace occsim::scenes {
 
-std::optional<body::TrayPosture> scene_tray_posture(const Scene& scene,
-                                                    const body::BodyModel& model) {
+std::optional<TrayProblem> scene_tray_problem(const Scene& scene, const body::BodyModel& model) {
   const OccupantSpec& o = scene.occupant;
   if (!(o.tray_kg > 0)) return std::nullopt;
-  body::TrayArm arm = body::right_arm(model);
-  arm.mass_kg[2] -= o.tray_kg;  // the hand's own mass: the tray is the load
-  body::ArmLimits limits;
+  TrayProblem p;
+  p.arm = body::right_arm(model);
+  p.arm.mass_kg[2] -= o.tray_kg;  // the hand's own mass: the tray is the load
   const body::Joint joints[] = {body::Joint::r_shoulder, body::Joint::r_elbow,
                                 body::Joint::r_wrist};
   for (int i = 0; i < 3; ++i) {
     const engine::AxisResistance& flexion = scene.joints[body::index_of(joints[i])].axes[0];
-    limits.min_flexion_rad[i] = flexion.min_rad;
-    limits.max_flexion_rad[i] = flexion.max_rad;
-    limits.strength_Nm[i] = o.arm_strength_Nm[i];
+    p.limits.min_flexion_rad[i] = flexion.min_rad;
+    p.limits.max_flexion_rad[i] = flexion.max_rad;
+    p.limits.strength_Nm[i] = o.arm_strength_Nm[i];
   }
   // Standing, B's origin at the vertex and z down: the shoulder's depth below the vertex less
   // the eyes'.
@@ -29,8 +28,18 @@ std::optional<body::TrayPosture> scene_tray_posture(const Scene& scene,
   const body::SegmentPose& torso = pose[body::index_of(shoulder.parent)];
   const double shoulder_z_m = (torso.p_BScm_m + torso.R_BS * shoulder.pivot_in_parent_m).z();
   const double eye_z_m = (1 - kEyeHeightPerStature) * model.anthropometry.stature_m;
-  return body::best_tray_posture(arm, limits, o.tray_kg, scene.sim.gravity_mps2.norm(),
-                                 shoulder_z_m - eye_z_m, kTrayReach_m);
+  p.load_kg = o.tray_kg;
+  p.gravity_mps2 = scene.sim.gravity_mps2.norm();
+  p.height_m = shoulder_z_m - eye_z_m;
+  return p;
+}
+
+std::optional<body::TrayPosture> scene_tray_posture(const Scene& scene,
+                                                    const body::BodyModel& model) {
+  const std::optional<TrayProblem> p = scene_tray_problem(scene, model);
+  if (!p) return std::nullopt;
+  return body::best_tray_posture(p->arm, p->limits, p->load_kg, p->gravity_mps2, p->height_m,
+                                 p->reach_m);
 }
 
 std::vector<SummaryValue> tray_summary(const body::TrayPosture& p) {

@@ -21,8 +21,23 @@ inline constexpr double kEyeHeightPerStature = 0.938;
 // edge clears the face (the head's front lies about 0.1 m ahead of the shoulder joints).
 inline constexpr double kTrayReach_m = 0.2;
 
-// Returns the best posture for the scene's tray (the model carries the tray on its right hand),
-// or nothing if the scene has no tray or no posture in the ranges reaches eye height.
+// Huston's waitron problem as the scene poses it: the right arm without the tray, its ranges and
+// strengths, the tray's load, gravity, the eye height above the shoulder and the reach.
+struct TrayProblem {
+  body::TrayArm arm;
+  body::ArmLimits limits;
+  double load_kg = 0;
+  double gravity_mps2 = 0;
+  double height_m = 0;  // eye level above the shoulder joint, standing
+  double reach_m = kTrayReach_m;
+};
+
+// Returns the scene's tray problem (the model carries the tray on its right hand), or nothing if
+// the scene has no tray.
+std::optional<TrayProblem> scene_tray_problem(const Scene& scene, const body::BodyModel& model);
+
+// Returns the best posture for the scene's tray, or nothing if the scene has no tray or no
+// posture in the ranges reaches eye height.
 std::optional<body::TrayPosture> scene_tray_posture(const Scene& scene,
                                                     const body::BodyModel& model);
 

@@ -35,20 +35,15 @@ const Waiter& waiter() {
 
 TEST_CASE("waiter: the posture found beats every perturbed posture that holds the tray as high") {
   const Waiter& w = waiter();
-  body::TrayArm arm = body::right_arm(w.model);
-  arm.mass_kg[2] -= w.scene.occupant.tray_kg;
-  body::ArmLimits limits;
-  const body::Joint joints[] = {body::Joint::r_shoulder, body::Joint::r_elbow,
-                                body::Joint::r_wrist};
-  for (int i = 0; i < 3; ++i) {
-    limits.min_flexion_rad[i] = w.scene.joints[body::index_of(joints[i])].axes[0].min_rad;
-    limits.max_flexion_rad[i] = w.scene.joints[body::index_of(joints[i])].axes[0].max_rad;
-    limits.strength_Nm[i] = w.scene.occupant.arm_strength_Nm[i];
-  }
+  // The scene's own problem (scenes/tray.h): the arm without the tray, ranges, strengths.
+  const scenes::TrayProblem problem = *scenes::scene_tray_problem(w.scene, w.model);
+  const body::TrayArm& arm = problem.arm;
+  const body::ArmLimits& limits = problem.limits;
   const auto& l = arm.length_m;
-  const double height_m = l[0] * std::sin(w.best.theta_rad[0]) +
-                          l[1] * std::sin(w.best.theta_rad[1]) +
-                          l[2] * std::sin(w.best.theta_rad[2]);
+  const double height_m = problem.height_m;
+  // The posture found holds the tray at that height (1e-9 m: the asin's round-off).
+  CHECK(std::abs(l[0] * std::sin(w.best.theta_rad[0]) + l[1] * std::sin(w.best.theta_rad[1]) +
+                 l[2] * std::sin(w.best.theta_rad[2]) - height_m) < 1e-9);
   int tried = 0;
   for (double d1 : {-10.0, -5.0, -2.0, -0.5, 0.0, 0.5, 2.0, 5.0, 10.0})
     for (double d2 : {-10.0, -5.0, -2.0, -0.5, 0.0, 0.5, 2.0, 5.0, 10.0}) {
@@ -58,13 +53,13 @@ TEST_CASE("waiter: the posture found beats every perturbed posture that holds th
       if (std::abs(s) > 1) continue;
       for (double t3 : {std::asin(s), M_PI - std::asin(s)}) {
         const body::TrayPosture p =
-            body::tray_posture_at(arm, limits, w.scene.occupant.tray_kg, 9.80665, {t1, t2, t3});
+            body::tray_posture_at(arm, limits, problem.load_kg, problem.gravity_mps2, {t1, t2, t3});
         bool inside = true;
         for (int i = 0; i < 3; ++i)
           inside = inside && p.flexion_rad[i] >= limits.min_flexion_rad[i] &&
                    p.flexion_rad[i] <= limits.max_flexion_rad[i];
         const double reach_m = l[0] * std::cos(t1) + l[1] * std::cos(t2) + l[2] * std::cos(t3);
-        if (!inside || reach_m < scenes::kTrayReach_m) continue;
+        if (!inside || reach_m < problem.reach_m) continue;
         ++tried;
         CHECK(p.stress_ratio >= w.best.stress_ratio - 1e-12);
       }
