@@ -6,6 +6,7 @@ configure_file(plot/plot_script.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/plot_script.c
 add_library(occsim_app
   body_report.cpp
   channels_csv.cpp
+  channels_csv_stream.cpp
   child_process.cpp
   cli.cpp
   compare_command.cpp

@@ -8,8 +8,6 @@
 namespace occsim::app {
 namespace {
 
-// The longest shortest-round-trip double: sign, 17 digits, point, "e-308".
-constexpr std::size_t kMaxNumberChars = 24;
 constexpr std::size_t kPieceBytes = 256 * 1024;
 
 }  // namespace
@@ -17,10 +15,18 @@ constexpr std::size_t kPieceBytes = 256 * 1024;
 ChannelsCsvPieces::ChannelsCsvPieces(const Channels& channels)
     : channels_(channels),
       rows_per_piece_(std::max<std::size_t>(
-          1, kPieceBytes / ((kMaxNumberChars + 1) * std::max<std::size_t>(1, columns())))) {
+          1, kPieceBytes / (kCsvNumberChars * std::max<std::size_t>(1, columns())))) {
   for (std::size_t c = 0; c < columns(); ++c) header_ += (c ? "," : "") + channels.names[c];
   header_ += '\n';
-  buffer_.resize(rows_per_piece_ * columns() * (kMaxNumberChars + 1));
+  buffer_.resize(rows_per_piece_ * columns() * kCsvNumberChars);
+}
+
+char* format_csv_numbers(const double* v, std::size_t n, char* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    out = std::to_chars(out, out + kCsvNumberChars, v[i] == 0 ? 0.0 : v[i]).ptr;
+    if (i + 1 < n) *out++ = ',';
+  }
+  return out;
 }
 
 std::string_view ChannelsCsvPieces::next() {
@@ -30,12 +36,10 @@ std::string_view ChannelsCsvPieces::next() {
   }
   const std::size_t end_row = std::min(channels_.rows(), next_row_ + rows_per_piece_);
   char* const start = buffer_.data();
-  char* const end = start + buffer_.size();
   char* p = start;
-  for (std::size_t i = next_row_ * columns(); i < end_row * columns(); ++i) {
-    const double v = channels_.values[i];
-    p = std::to_chars(p, end, v == 0 ? 0.0 : v).ptr;
-    *p++ = (i + 1) % columns() == 0 ? '\n' : ',';
+  for (std::size_t r = next_row_; r < end_row; ++r) {
+    p = format_csv_numbers(&channels_.values[r * columns()], columns(), p);
+    *p++ = '\n';
   }
   next_row_ = end_row;
   return {start, static_cast<std::size_t>(p - start)};

@@ -29,6 +29,14 @@ class ChannelsCsvPieces {
   std::string buffer_;  // room for rows_per_piece_ rows of the longest numbers
 };
 
+// Room one number of channels.csv takes at most, with its separator: sign, 17 digits, point,
+// "e-308", and a comma or the row's end.
+inline constexpr std::size_t kCsvNumberChars = 25;
+
+// Writes the numbers v[0, n) as channels.csv has them, a comma after each but the last; returns
+// the end of what it wrote (room for n * kCsvNumberChars chars must be at `out`).
+char* format_csv_numbers(const double* v, std::size_t n, char* out);
+
 // Returns the whole text.
 std::string channels_csv(const Channels& channels);
 

@@ -193,6 +193,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   run_cmd->add_flag("--video", run_options.video, "Also write animation.mp4 with ffmpeg");
   bool no_plot = false;
   run_cmd->add_flag("--no-plot", no_plot, "Do not draw plots/ (made when matplotlib is installed)");
+  run_cmd
+      ->add_option("--threads", run_options.threads,
+                   "Threads to use: 2 or more write channels.csv while simulating (default: one "
+                   "per core)")
+      ->check(CLI::Range(1, 1024));
 
   SettleOptions settle_options;
   CLI::App* settle_cmd = app.add_subcommand(

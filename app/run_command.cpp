@@ -4,7 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "app/channels_csv.h"
 #include "app/exit_codes.h"
@@ -56,7 +58,13 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   // The run's folder is made before simulating, so that one that cannot be written fails now,
   // not after the simulation.
   RunDirectory dir(o.out_dir.empty() ? "runs/" + read.name : o.out_dir);
-  SimulatedScene simulated = simulate_scene(std::move(read), interrupt_requested, err);
+  // channels.csv formatted as the rows come, on a second thread, if the run has one.
+  const unsigned threads =
+      o.threads > 0 ? static_cast<unsigned>(o.threads) : std::thread::hardware_concurrency();
+  std::optional<ChannelsCsvStream> streamed;
+  if (threads >= 2) streamed.emplace();
+  SimulatedScene simulated =
+      simulate_scene(std::move(read), interrupt_requested, err, streamed ? &*streamed : nullptr);
   throw_if_interrupted();
   const scenes::Scene& scene = simulated.scene;
   const scenes::Assembly* a = simulated.assembly.get();
@@ -75,8 +83,12 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       throw dir.shown_as_final(e);
     }
   }
-  ChannelsCsvPieces channels_text(run.channels);
-  dir.write("channels.csv", [&] { return channels_text.next(); });
+  if (streamed) {
+    dir.write("channels.csv", [&] { return streamed->next(run.channels); });
+  } else {
+    ChannelsCsvPieces pieces(run.channels);
+    dir.write("channels.csv", [&] { return pieces.next(); });
+  }
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log", run_log(o.scene_path, o.sets, scene, simulated.subject, *a, run, wall_s,

@@ -15,6 +15,9 @@ struct RunOptions {
   bool render = true;             // draw frames/ (unless render.enabled = false)
   bool video = false;             // also encode animation.mp4 with ffmpeg
   bool plot = true;               // plots/ when matplotlib is installed
+  // Threads the run may use: 2 or more formats channels.csv on a second thread while it
+  // simulates; 0 is one per core (occsim sweep gives its cases their share of the cores).
+  int threads = 0;
 };
 
 struct RenderOptions {

@@ -14,7 +14,7 @@
 namespace occsim::app {
 
 SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& stop_requested,
-                              std::ostream& err) {
+                              std::ostream& err, ChannelsCsvStream* csv) {
   SimulatedScene s;
   s.scene = std::move(scene);
   if (s.scene.occupant.model == body::ModelKind::huston17)
@@ -30,9 +30,14 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
       [&](scenes::Assembly& a) {
         check_outputs_fit(s.scene, estimate_outputs(a, s.scene.output.crash), memory_limit_bytes());
         a.settings.stop_requested = stop_requested;
+        if (csv)
+          a.settings.sampled = [csv](const double* row, std::size_t columns) {
+            csv->sampled(row, columns);
+          };
         start = std::chrono::steady_clock::now();
       },
       err);
+  if (csv) csv->finish();
   s.assembly = std::move(r.assembly);
   s.run = std::move(r.run);
   s.settled_from = std::move(r.source);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/channels_csv_stream.h"
 #include "channels/summary_value.h"
 #include "engine/simulation.h"
 #include "scenes/anthropometry_file.h"
@@ -29,9 +30,10 @@ struct SimulatedScene {
 };
 
 // Returns the scene simulated; warnings (subject, settle cache) go to `err`; the run stops early
-// when `stop_requested` says so. Throws scenes::InputError for a scene that cannot be assembled
-// or whose outputs would not fit in memory.
+// when `stop_requested` says so; `csv`, if given, takes every row as it is recorded and is
+// finished before post-processing. Throws scenes::InputError for a scene that cannot be
+// assembled or whose outputs would not fit in memory.
 SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& stop_requested,
-                              std::ostream& err);
+                              std::ostream& err, ChannelsCsvStream* csv = nullptr);
 
 }  // namespace occsim::app

@@ -127,10 +127,17 @@ struct Child {
   std::size_t index;
 };
 
-pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render) {
-  std::vector<std::string> args = {
-      "/proc/self/exe", "run", plan.scene_path, "--out", (dir / "cases" / c.id).string(),
-      "--no-plot"};
+// `threads`: the case's share of the cores.
+pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
+                 unsigned threads) {
+  std::vector<std::string> args = {"/proc/self/exe",
+                                   "run",
+                                   plan.scene_path,
+                                   "--out",
+                                   (dir / "cases" / c.id).string(),
+                                   "--no-plot",
+                                   "--threads",
+                                   std::to_string(threads)};
   if (!render) args.push_back("--no-render");
   for (const std::string& s : c.sets) {
     args.push_back("--set");
@@ -213,7 +220,8 @@ int output_failed(const SweepCase& c, const fs::path& dir, std::ostream& err) {
 // Returns how it ended.
 CaseOutcome run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
                      std::ostream& err) {
-  const std::vector<Child> child = {{spawn_case(plan, c, dir, render), 0}};
+  // One case per MPI rank, one rank per core: the case has its core.
+  const std::vector<Child> child = {{spawn_case(plan, c, dir, render, 1), 0}};
   int status = 0;
   while (::waitpid(child.front().pid, &status, 0) < 0)
     if (interrupt_requested()) stop_cases(child, err);
@@ -314,7 +322,9 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
         return groups.may_start(cases[k], k);
       });
       if (i == pending.end()) break;  // the rest wait for a case that is settling
-      running.push_back({spawn_case(plan, cases[*i], dir, renders(o, *i)), *i});
+      running.push_back({spawn_case(plan, cases[*i], dir, renders(o, *i),
+                                    std::max(1u, cores / static_cast<unsigned>(jobs))),
+                         *i});
       pending.erase(i);
     }
     if (interrupt_requested()) stop_cases(running, err);

@@ -1,6 +1,6 @@
 // Cost of one time step of the articulated body (dt = 1e-4 s). The reference is the bare
-// 15-link spherical chain measured on this platform: 8.9 us/step (shared platform facts); the
-// target for the free body is below 12 us/step.
+// 15-link spherical chain measured in the same run (FreeBodyBare; 8.9 us/step in the shared
+// platform facts, 11.2 us on this project's machines).
 #include <benchmark/benchmark.h>
 
 #include "engine/simulation.h"
@@ -62,7 +62,8 @@ std::unique_ptr<scenes::Assembly> frontal_belted(engine::SimulationSettings& set
 
 // The main job: the 200 ms frontal_belted event at 0.1 ms steps, recording all channels at
 // 10 kHz and computing the filtered channels and criteria, headless, from an occupant already
-// settled in the seat (settling is timed apart). Target: below 25 ms (about 12 us per step).
+// settled in the seat (settling is timed apart). Issue 16's target: at most 1.6 times
+// FreeBodyBare per step, in the same run.
 // Simulates the frontal_belted event (with `sets`, or another scene's) from a settled occupant,
 // with its criteria.
 void belted_event(benchmark::State& state, const std::vector<std::string>& sets,

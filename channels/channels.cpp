@@ -1,5 +1,7 @@
 #include "channels/channels.h"
 
+#include "channels/huge_pages.h"
+
 namespace occsim {
 
 int Channels::column(const std::string& name) const {
@@ -21,6 +23,7 @@ void Channels::add_columns(
   const std::size_t n = rows(), width = names.size();
   std::vector<double> widened;
   widened.reserve(n * (width + columns.size()));
+  advise_huge_pages(widened.data(), widened.capacity() * sizeof(double));
   for (std::size_t r = 0; r < n; ++r) {
     widened.insert(widened.end(), values.begin() + static_cast<long>(r * width),
                    values.begin() + static_cast<long>((r + 1) * width));

@@ -13,6 +13,9 @@ constexpr double kFrictionSmoothingMps = 1e-3;
 // A probe sliding into a face's bounds joins its contact when it is no deeper than the contact's
 // deflection plus this: the same indentation continued, not a segment come round the edge.
 constexpr double kJoinToleranceM = 1e-3;
+// Room for one step's motion (1 cm at the runaway limit of 100 m/s and 1e-4 s) when a segment is
+// judged wholly beside a face's rectangle.
+constexpr double kBesideMarginM = 0.02;
 
 // In-plane coordinates of a point relative to a face's centre, along u and v_W = normal x u.
 Eigen::Vector2d in_plane(const ContactFace& f, const Eigen::Vector3d& v_W,
@@ -163,6 +166,20 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   Probe* probe = &probe_state_[pair.first_probe];
   const double radius = bounding_radius_m_[k];
   const bool was_in_contact = pair.delta_m > 0;
+  // Farther from the face's rectangle than the segment reaches, with room for a step's motion:
+  // nothing to compute, and no state to keep. No probe can be in contact or behind the plane
+  // within the bounds, and the step that brings the segment back within reach finds it wholly
+  // in front of the plane, wholly behind it, or beside the rectangle: each probe's state is then
+  // set from its depth alone, whatever it was.
+  const double reach_m = radius + kBesideMarginM;
+  const bool known = probe[0].state != ProbeState::unknown;
+  if (!was_in_contact && known && std::abs(depth_of_centre) > reach_m) return false;
+  const Eigen::Vector3d v_W = f.normal_W.cross(f.u_W);
+  if (!was_in_contact && known && bounded(f)) {
+    const Eigen::Vector2d beside =
+        (in_plane(f, v_W, ls.p_WScm_m).cwiseAbs() - f.half_size_m).cwiseMax(0);
+    if (depth_of_centre * depth_of_centre + beside.squaredNorm() > reach_m * reach_m) return false;
+  }
   // Wholly in front of the plane, or wholly behind it and not in contact: nothing to compute.
   if (depth_of_centre < -radius ||
       (depth_of_centre > radius && !was_in_contact && probe[0].state != ProbeState::unknown)) {
@@ -178,7 +195,6 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   std::array<Eigen::Vector3d, kContactSections> q_S;
   std::array<double, kContactSections> d{}, w{};
   std::array<Eigen::Vector2d, kContactSections> q{};
-  const Eigen::Vector3d v_W = f.normal_W.cross(f.u_W);
   // How far the patch in contact was compressed: a probe that joins it shares that memory.
   double patch_memory = 0;
   for (std::size_t i = 0; i < probes.size(); ++i)

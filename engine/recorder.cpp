@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "channels/huge_pages.h"
 #include "engine/joint_angles.h"
 #include "engine/pulse.h"
 #include "engine/section_load.h"
@@ -144,6 +145,11 @@ Eigen::Vector3d Recorder::landmark_W(const BodyState& s, const Landmark& l) cons
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const int k : l.joint_links) sum += joint_centre_W_m(articulation_, s, k);
   return sum / static_cast<double>(l.joint_links.size());
+}
+
+void Recorder::reserve(std::size_t samples) {
+  channels_.values.reserve(samples * channels_.names.size());
+  advise_huge_pages(channels_.values.data(), channels_.values.capacity() * sizeof(double));
 }
 
 void Recorder::sample(const BodyState& s, const StepRecord& step) {

@@ -51,7 +51,7 @@ class Recorder {
            const std::vector<std::unique_ptr<ForceElement>>& elements,
            std::function<Eigen::Vector3d(double)> frame_accel_W_mps2, CrashSensors sensors);
   // Reserves room for this many samples.
-  void reserve(std::size_t samples) { channels_.values.reserve(samples * channels_.names.size()); }
+  void reserve(std::size_t samples);
   // Appends one sample of state s, reached by the step `step`.
   void sample(const BodyState& s, const StepRecord& step);
   // Returns the recorded channels.

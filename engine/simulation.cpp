@@ -150,6 +150,14 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
   Loads loads = Loads::zero(a.links.size());
   std::vector<Eigen::Vector3d> accel(a.links.size()), alpha(a.links.size());
   BodyState before;
+  const auto sample = [&](const BodyState& s, const StepRecord& step) {
+    recorder.sample(s, step);
+    gatherer.sampled(s);
+    if (settings.sampled) {
+      const Channels& c = recorder.channels();
+      settings.sampled(c.values.data() + (c.values.size() - c.names.size()), c.names.size());
+    }
+  };
   if (settings.steps_per_pose > 0) result.poses.push_back(pose_of(world.state(), elements));
   for (long n = 0; n < steps; ++n) {
     loads.clear();
@@ -162,10 +170,7 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
     }
     const StepRecord step{before, loads, accel, alpha};
     // The first row (t = 0) shows the first step's accelerations and loads.
-    if (n == 0) {
-      recorder.sample(before, step);
-      gatherer.sampled(before);
-    }
+    if (n == 0) sample(before, step);
     ++gatherer.statistics().steps;
     result.failure = find_runaway(a, world.state(), settings.limits);
     if (!result.failure.empty()) {
@@ -175,10 +180,7 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
     gatherer.observe(world.state());
     if (settings.steps_per_pose > 0 && (n + 1) % settings.steps_per_pose == 0)
       result.poses.push_back(pose_of(world.state(), elements));
-    if ((n + 1) % settings.steps_per_sample == 0) {
-      recorder.sample(world.state(), step);
-      gatherer.sampled(world.state());
-    }
+    if ((n + 1) % settings.steps_per_sample == 0) sample(world.state(), step);
     if ((n + 1) % check_every == 0 && settings.stop_requested()) {
       result.stopped = true;
       break;

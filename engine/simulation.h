@@ -46,6 +46,9 @@ struct SimulationSettings {
   // Polled every millisecond of simulated time; returning true ends the run early with
   // RunResult::stopped set (the caller was asked to stop, e.g. by SIGINT).
   std::function<bool()> stop_requested = [] { return false; };
+  // If given, called after every sample with the row just recorded (`columns` values, valid
+  // during the call): a caller can use the rows while the run goes on (app/channels_csv_stream.h).
+  std::function<void(const double* row, std::size_t columns)> sampled;
 };
 
 // Extremes and end points gathered every step, for summary.json.

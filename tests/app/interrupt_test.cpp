@@ -49,12 +49,15 @@ bool whole_png(const fs::path& p) {
 // Returns the exit code of a process that exited (-1 if a signal ended it).
 int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
 
-// Writes a short complete run (10 ms of crash) to `out` in-process, as the earlier result that
-// an interrupted rerun must leave untouched.
+// Writes a short complete run (10 ms of crash) to `out`, as the earlier result that an
+// interrupted rerun must leave untouched. In a process of its own: a test process that drew
+// frames keeps Mesa's threads to its end, where LeakSanitizer's check must stop them all (its
+// tracer crashed on them once in CI).
 void earlier_run(const fs::path& out) {
-  REQUIRE(test::occsim_cli(
-              {"run", kBelted, "--out", out.string(), "--no-plot", "--set", "sim.duration_s=0.01"})
-              .code == app::kExitOk);
+  const pid_t pid = test::start_occsim(
+      {"run", kBelted, "--out", out.string(), "--no-plot", "--set", "sim.duration_s=0.01"});
+  REQUIRE(pid > 0);
+  REQUIRE(exit_code(test::wait_for_exit(pid)) == app::kExitOk);
 }
 
 TEST_CASE("SIGINT during the simulation exits with 130 and writes nothing") {

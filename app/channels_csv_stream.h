@@ -1,0 +1,72 @@
+// channels.csv of a run formatted while the run goes on. Each row the recorder samples is copied
+// and formatted on a thread of the stream's own (the second core, while the first simulates:
+// formatting frontal_belted's million numbers takes 60 ms, more than half its simulation); the
+// columns post-processing adds at the table's end after the run are formatted as the text is
+// written. The text is, byte for byte, what ChannelsCsvPieces makes of the final channels.
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "app/channels_csv.h"
+#include "channels/channels.h"
+
+namespace occsim::app {
+
+class ChannelsCsvStream {
+ public:
+  // Starts the formatting thread.
+  ChannelsCsvStream();
+  // Stops it (a run that ended by an exception may have left it waiting).
+  ~ChannelsCsvStream();
+  ChannelsCsvStream(const ChannelsCsvStream&) = delete;
+  ChannelsCsvStream& operator=(const ChannelsCsvStream&) = delete;
+  // Takes a copy of the row just sampled, `columns` values (engine::SimulationSettings::sampled;
+  // on the simulating thread).
+  void sampled(const double* row, std::size_t columns);
+  // Waits until every row taken is formatted and stops the thread.
+  void finish();
+  // After finish(): returns the next piece of channels.csv of `channels`, the header first, empty
+  // after the last; valid until the next call. `channels` are the rows taken, with columns
+  // perhaps added at their end since; other channels are formatted whole.
+  std::string_view next(const Channels& channels);
+
+ private:
+  // Rows taken together, and their text once formatted (each row ending in '\n').
+  struct Batch {
+    std::size_t columns = 0;
+    std::vector<double> values;
+    std::string text;
+    std::vector<std::size_t> row_end;  // offset in text just after each row's '\n'
+  };
+  // The thread's loop: formats handed-over batches in order until finish().
+  void run();
+  // Hands the rows being gathered over to the thread.
+  void hand_over();
+  // Returns true if `channels` start with the rows taken, column for column.
+  bool fits(const Channels& channels) const;
+
+  std::size_t columns_ = 0;        // of the rows being gathered (the simulating thread's)
+  std::vector<double> gathering_;  // rows taken, not yet handed over
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Batch> batches_;  // handed over (guarded by mutex_; elements stay where they are)
+  std::size_t formatted_ = 0;  // batches formatted (guarded)
+  bool finishing_ = false;     // guarded
+  std::thread thread_;
+  // Writing.
+  bool header_given_ = false;
+  std::string header_;
+  std::size_t next_batch_ = 0, next_row_ = 0;
+  std::string piece_;
+  std::unique_ptr<ChannelsCsvPieces> whole_;  // for channels that are not the rows taken
+};
+
+}  // namespace occsim::app
