@@ -166,20 +166,19 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   Probe* probe = &probe_state_[pair.first_probe];
   const double radius = bounding_radius_m_[k];
   const bool was_in_contact = pair.delta_m > 0;
-  // Farther from the face's rectangle than the segment reaches, with room for a step's motion:
-  // nothing to compute, and no state to keep. No probe can be in contact or behind the plane
-  // within the bounds, and the step that brings the segment back within reach finds it wholly
-  // in front of the plane, wholly behind it, or beside the rectangle: each probe's state is then
-  // set from its depth alone, whatever it was.
+  // Farther from the face's plane, or beyond one of its edges, than the segment reaches (with
+  // room for a step's motion), and not in contact: nothing to compute, and no state to keep.
+  // No probe can be in contact, nor behind the plane within the bounds; and the segment can come
+  // back within reach only through a band just inside these limits, where every probe is still
+  // wholly on one side of the plane (set below) or outside the bounds (set from its depth
+  // alone, whatever it was).
   const double reach_m = radius + kBesideMarginM;
   const bool known = probe[0].state != ProbeState::unknown;
   if (!was_in_contact && known && std::abs(depth_of_centre) > reach_m) return false;
   const Eigen::Vector3d v_W = f.normal_W.cross(f.u_W);
-  if (!was_in_contact && known && bounded(f)) {
-    const Eigen::Vector2d beside =
-        (in_plane(f, v_W, ls.p_WScm_m).cwiseAbs() - f.half_size_m).cwiseMax(0);
-    if (depth_of_centre * depth_of_centre + beside.squaredNorm() > reach_m * reach_m) return false;
-  }
+  if (!was_in_contact && known && bounded(f) &&
+      (in_plane(f, v_W, ls.p_WScm_m).cwiseAbs() - f.half_size_m).maxCoeff() > reach_m)
+    return false;
   // Wholly in front of the plane, or wholly behind it and not in contact: nothing to compute.
   if (depth_of_centre < -radius ||
       (depth_of_centre > radius && !was_in_contact && probe[0].state != ProbeState::unknown)) {
