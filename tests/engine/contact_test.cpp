@@ -146,6 +146,26 @@ TEST_CASE("a segment that crosses a panel's plane beside it feels nothing over t
   for (double x = 0.3; x > -0.05; x -= 0.001) REQUIRE(rig.force(c, {x, 0, -r + 0.01}).norm() == 0);
 }
 
+TEST_CASE("a segment that goes round a panel's corner far away and under it is not in contact") {
+  // Beyond the panel's reach the contact is not computed at all (engine/contact.cpp): what the
+  // segment does out there must not let it touch the panel from behind when it comes back.
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face(0.1));
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const double r = rig.radius(), far = 0.1 + r + 0.05;
+  rig.force(c, {0, 0, -r - 0.002});  // in front, over the panel
+  for (double x = 0; x < far; x += 0.001) REQUIRE(rig.force(c, {x, 0, -r - 0.002}).norm() == 0);
+  // Down beside it, through its plane, to behind it; back under it, then up to its plane.
+  for (double z = -r - 0.002; z < 0.8 * r; z += 0.001)
+    REQUIRE(rig.force(c, {far, 0, z}).norm() == 0);
+  for (double x = far; x > 0; x -= 0.001) REQUIRE(rig.force(c, {x, 0, 0.8 * r}).norm() == 0);
+  for (double z = 0.8 * r; z > -r + 0.005; z -= 0.001)
+    REQUIRE(rig.force(c, {0, 0, z}).norm() == 0);
+  // Out in front and pressed in from the front: in contact as ever.
+  rig.force(c, {0, 0, -r - 0.002});
+  CHECK(rig.force(c, {0, 0, -r + 0.005}).z() == doctest::Approx(-50));
+}
+
 TEST_CASE("a contact starts within one step's travel of the face") {
   Rig rig(body::Segment::r_hand);
   rig.add(floor_face(0.2));
