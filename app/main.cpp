@@ -10,8 +10,10 @@
 #include "app/failure_report.h"
 #include "app/interrupt.h"
 #include "io/output_file.h"
+#include "io/process_memory.h"
 
 int main(int argc, char** argv) {
+  occsim::io::keep_freed_memory_for_reuse();
   occsim::app::install_last_resort_handler();
   occsim::app::install_interrupt_handlers();
   occsim::io::fail_writes_past_file_size_limit();

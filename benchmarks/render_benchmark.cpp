@@ -7,6 +7,7 @@
 
 #include "app/run_painter.h"
 #include "engine/simulation.h"
+#include "io/process_memory.h"
 #include "render/png_writer.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
@@ -66,4 +67,11 @@ BENCHMARK(RenderRunFrames)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRea
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  occsim::io::keep_freed_memory_for_reuse();  // as occsim's main does
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -5,6 +5,7 @@ add_library(occsim_io
   input_file.cpp
   output_error.cpp
   output_file.cpp
+  process_memory.cpp
 )
 target_include_directories(occsim_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_io PRIVATE occsim_warnings)
