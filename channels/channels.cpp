@@ -2,6 +2,8 @@
 
 #include "channels/huge_pages.h"
 
+#include <cstring>
+
 namespace occsim {
 
 int Channels::column(const std::string& name) const {
@@ -20,16 +22,19 @@ std::vector<double> Channels::column_values(const std::string& name) const {
 
 void Channels::add_columns(
     const std::vector<std::pair<std::string, std::vector<double>>>& columns) {
-  const std::size_t n = rows(), width = names.size();
-  std::vector<double> widened;
-  widened.reserve(n * (width + columns.size()));
-  advise_huge_pages(widened.data(), widened.capacity() * sizeof(double));
-  for (std::size_t r = 0; r < n; ++r) {
-    widened.insert(widened.end(), values.begin() + static_cast<long>(r * width),
-                   values.begin() + static_cast<long>((r + 1) * width));
-    for (const auto& column : columns) widened.push_back(column.second[r]);
+  const std::size_t n = rows(), width = names.size(), wide = width + columns.size();
+  // Widened in place, back to front (within the capacity a recorder reserved, no new memory): a
+  // row moves to a place at or after its own, over rows already moved.
+  if (values.capacity() < n * wide) {
+    values.reserve(n * wide);
+    advise_huge_pages(values.data(), values.capacity() * sizeof(double));
   }
-  values = std::move(widened);
+  values.resize(n * wide);
+  for (std::size_t r = n; r-- > 0;) {
+    std::memmove(&values[r * wide], &values[r * width], width * sizeof(double));
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      values[r * wide + width + c] = columns[c].second[r];
+  }
   for (const auto& column : columns) names.push_back(column.first);
 }
 

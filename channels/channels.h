@@ -21,7 +21,8 @@ struct Channels {
   int column(const std::string& name) const;
   // Returns the named column's values (empty if there is no such column).
   std::vector<double> column_values(const std::string& name) const;
-  // Appends columns (one value per row each), rebuilding the table once.
+  // Appends columns (one value per row each), widening the table in place (in new memory only
+  // beyond its capacity).
   void add_columns(const std::vector<std::pair<std::string, std::vector<double>>>& columns);
 };
 

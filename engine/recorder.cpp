@@ -148,7 +148,10 @@ Eigen::Vector3d Recorder::landmark_W(const BodyState& s, const Landmark& l) cons
 }
 
 void Recorder::reserve(std::size_t samples) {
-  channels_.values.reserve(samples * channels_.names.size());
+  // With room for the channels post-processing derives and appends (a crash run's criteria
+  // inputs: 6 % more), which then widen the table where it is (Channels::add_columns).
+  const std::size_t width = channels_.names.size();
+  channels_.values.reserve(samples * (width + width / 8 + 8));
   advise_huge_pages(channels_.values.data(), channels_.values.capacity() * sizeof(double));
 }
 

@@ -50,7 +50,7 @@ class Recorder {
   Recorder(const Articulation& a, ChannelGroups groups,
            const std::vector<std::unique_ptr<ForceElement>>& elements,
            std::function<Eigen::Vector3d(double)> frame_accel_W_mps2, CrashSensors sensors);
-  // Reserves room for this many samples.
+  // Reserves room for this many samples (and for the columns post-processing appends).
   void reserve(std::size_t samples);
   // Appends one sample of state s, reached by the step `step`.
   void sample(const BodyState& s, const StepRecord& step);
