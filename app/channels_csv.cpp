@@ -16,9 +16,15 @@ ChannelsCsvPieces::ChannelsCsvPieces(const Channels& channels)
     : channels_(channels),
       rows_per_piece_(std::max<std::size_t>(
           1, kPieceBytes / (kCsvNumberChars * std::max<std::size_t>(1, columns())))) {
-  for (std::size_t c = 0; c < columns(); ++c) header_ += (c ? "," : "") + channels.names[c];
-  header_ += '\n';
+  header_ = channels_csv_header(channels);
   buffer_.resize(rows_per_piece_ * columns() * kCsvNumberChars);
+}
+
+std::string channels_csv_header(const Channels& channels) {
+  std::string header;
+  for (std::size_t c = 0; c < channels.names.size(); ++c)
+    header += (c ? "," : "") + channels.names[c];
+  return header + '\n';
 }
 
 char* format_csv_numbers(const double* v, std::size_t n, char* out) {

@@ -37,6 +37,9 @@ inline constexpr std::size_t kCsvNumberChars = 25;
 // the end of what it wrote (room for n * kCsvNumberChars chars must be at `out`).
 char* format_csv_numbers(const double* v, std::size_t n, char* out);
 
+// Returns the header line: the channels' names, comma-separated, and the line's end.
+std::string channels_csv_header(const Channels& channels);
+
 // Returns the whole text.
 std::string channels_csv(const Channels& channels);
 

@@ -95,9 +95,7 @@ std::string_view ChannelsCsvStream::next(const Channels& channels) {
       whole_ = std::make_unique<ChannelsCsvPieces>(channels);
       return whole_->next();
     }
-    for (std::size_t c = 0; c < channels.names.size(); ++c)
-      header_ += (c ? "," : "") + channels.names[c];
-    header_ += '\n';
+    header_ = channels_csv_header(channels);
     return header_;
   }
   if (whole_) return whole_->next();

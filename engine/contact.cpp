@@ -174,14 +174,14 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // alone, whatever it was).
   const double reach_m = radius + kBesideMarginM;
   const bool known = probe[0].state != ProbeState::unknown;
-  if (!was_in_contact && known && std::abs(depth_of_centre) > reach_m) return false;
+  const bool idle = !was_in_contact && known;
+  if (idle && std::abs(depth_of_centre) > reach_m) return false;
   const Eigen::Vector3d v_W = f.normal_W.cross(f.u_W);
-  if (!was_in_contact && known && bounded(f) &&
+  if (idle && bounded(f) &&
       (in_plane(f, v_W, ls.p_WScm_m).cwiseAbs() - f.half_size_m).maxCoeff() > reach_m)
     return false;
   // Wholly in front of the plane, or wholly behind it and not in contact: nothing to compute.
-  if (depth_of_centre < -radius ||
-      (depth_of_centre > radius && !was_in_contact && probe[0].state != ProbeState::unknown)) {
+  if (depth_of_centre < -radius || (depth_of_centre > radius && idle)) {
     const ProbeState all = depth_of_centre < 0 ? ProbeState::in_front : ProbeState::behind;
     std::fill(probe, probe + probes.size(), Probe{all, 0});
     pair.delta_m = 0;
