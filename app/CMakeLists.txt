@@ -10,6 +10,8 @@ add_library(occsim_app
   child_process.cpp
   cli.cpp
   compare_command.cpp
+  comparison_files.cpp
+  passive_moment_check.cpp
   curve_rating.cpp
   failure_report.cpp
   gltf_run.cpp

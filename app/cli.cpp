@@ -256,6 +256,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   validate_cmd->add_option("--set", validate_options.sets,
                            "Override a scene key in every case, e.g. --set occupant.model=huston17 "
                            "(repeatable)");
+  validate_cmd->add_flag("!--no-plot", validate_options.plot,
+                         "Write the tables and report.md without drawing plots");
 
   ExportOptions export_options;
   CLI::App* export_cmd =

@@ -1,18 +1,13 @@
 #include "app/compare_command.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "app/channels_csv.h"
+#include "app/comparison_files.h"
 #include "app/curve_rating.h"
 #include "app/exit_codes.h"
-#include "app/number_format.h"
 #include "app/plot.h"
-#include "io/output_file.h"
-#include "post/objective_rating.h"
 #include "scenes/input_error.h"
 #include "scenes/isomme_reader.h"
 #include "scenes/text_file.h"
@@ -98,8 +93,6 @@ std::vector<Pair> pairs_of(const CompareOptions& o, const std::map<std::string, 
   return pairs;
 }
 
-std::string number(double v) { return significant(v, 6); }
-
 }  // namespace
 
 int compare_run(const CompareOptions& o, std::ostream& out, std::ostream& err) {
@@ -109,43 +102,13 @@ int compare_run(const CompareOptions& o, std::ostream& out, std::ostream& err) {
       channels_path));
   const std::map<std::string, Curve> reference = read_reference(o.reference);
   const std::vector<Pair> pairs = pairs_of(o, run, reference);
-  const post::RatingConstants k;
-  std::string table =
-      "channel,reference,start_s,end_s,samples,shift_ms,corridor,phase,magnitude,slope,rating,"
-      "grade,inner_corridor,outer_corridor\n";
-  std::string curves = "channel,time_s,reference,simulation\n";
-  char line[160];
-  std::snprintf(line, sizeof line, "%-28s %-18s %8s %8s %8s %8s %8s %8s  %s\n", "channel",
-                "reference", "shift_ms", "corridor", "phase", "magnitude", "slope", "rating",
-                "grade");
-  std::string shown = line;
-  for (const Pair& p : pairs) {
-    const RatedCurve rated =
-        rate_curve(run.at(p.name), reference.at(p.reference), o.reference, p.reference, p.name);
-    const std::vector<double>& t = rated.t_s;
-    const std::vector<double>& sim = rated.simulation;
-    const std::vector<double>& ref = rated.reference;
-    const post::Rating& rating = rated.rating;
-    const double start = t.front(), end = t.back(), ref_max = rated.reference_peak;
-    const double shift_ms =
-        1e3 * rating.shift_samples * (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-    table += p.name + "," + p.reference + "," + number(start) + "," + number(end) + "," +
-             std::to_string(t.size()) + "," + number(shift_ms) + "," + number(rating.corridor) +
-             "," + number(rating.phase) + "," + number(rating.magnitude) + "," +
-             number(rating.slope) + "," + number(rating.overall) + "," + rating.grade + "," +
-             number(k.inner_corridor * ref_max) + "," + number(k.outer_corridor * ref_max) + "\n";
-    for (std::size_t i = 0; i < t.size(); ++i)
-      curves += p.name + "," + number(t[i]) + "," + number(ref[i]) + "," + number(sim[i]) + "\n";
-    std::snprintf(line, sizeof line, "%-28s %-18s %8.1f %8.3f %8.3f %8.3f %8.3f %8.3f  %s\n",
-                  p.name.c_str(), p.reference.c_str(), shift_ms, rating.corridor, rating.phase,
-                  rating.magnitude, rating.slope, rating.overall, rating.grade.c_str());
-    shown += line;
-  }
+  std::vector<ComparedChannel> compared;
+  for (const Pair& p : pairs)
+    compared.push_back(
+        {p.name, p.reference,
+         rate_curve(run.at(p.name), reference.at(p.reference), o.reference, p.reference, p.name)});
   const fs::path dir = o.out_dir.empty() ? fs::path(o.run_dir) / "compare" : fs::path(o.out_dir);
-  io::create_folders(dir.string());
-  io::write_file((dir / "compare.csv").string(), table);
-  io::write_file((dir / "compare_curves.csv").string(), curves);
-  out << shown;
+  out << write_comparison(dir.string(), compared);
   if (o.plot && make_plots("compare", dir.string(), err) == PlotOutcome::failed)
     return kExitNoPlots;
   out << (dir / "compare.csv").string() << ": " << pairs.size() << " channels rated\n";

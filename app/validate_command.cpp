@@ -6,46 +6,113 @@
 #include <map>
 #include <vector>
 
+#include "app/comparison_files.h"
 #include "app/exit_codes.h"
 #include "app/number_format.h"
+#include "app/passive_moment_check.h"
+#include "app/plot.h"
 #include "app/validation.h"
 #include "io/output_file.h"
 #include "scenes/input_error.h"
+#include "scenes/scene_file.h"
 
 namespace occsim::app {
 namespace {
 
+namespace fs = std::filesystem;
+
 std::string number(double v) { return significant(v, 4); }
+
+// The table validate.csv holds and report.md shows, one row per judged item.
+struct Row {
+  std::string case_name, kind, item, value, reference, score, verdict;
+};
+
+std::string csv_of(const std::vector<Row>& rows) {
+  std::string table = "case,kind,item,value,reference,score,verdict\n";
+  for (const Row& r : rows)
+    table += r.case_name + "," + r.kind + "," + r.item + "," + r.value + "," + r.reference + "," +
+             r.score + "," + r.verdict + "\n";
+  return table;
+}
+
+std::string markdown_of(const std::vector<Row>& rows) {
+  std::string table =
+      "| case | kind | item | occsim | published | score | verdict |\n"
+      "|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows)
+    table += "| " + r.case_name + " | " + r.kind + " | " + r.item + " | " + r.value + " | " +
+             r.reference + " | " + r.score + " | " + r.verdict + " |\n";
+  return table;
+}
+
+// Returns an onset's verdict: "inside" within kOnsetToleranceDeg of the published angle, "near"
+// within twice that, "outside", "missing" where either curve never reaches the onset moment.
+// 10 degrees: about one to two standard deviations of adults' ranges of motion at these joints,
+// the spread the published fit stands for.
+constexpr double kOnsetToleranceDeg = 10;
+std::string onset_verdict(double occsim_deg, double published_deg) {
+  if (std::isnan(occsim_deg) || std::isnan(published_deg)) return "missing";
+  const double off = std::abs(occsim_deg - published_deg);
+  return off <= kOnsetToleranceDeg ? "inside" : off <= 2 * kOnsetToleranceDeg ? "near" : "outside";
+}
+
+// Returns the report's image line for the plots a kind makes in `dir` (relative to `out`), or
+// nothing when they were not drawn.
+std::string images(const fs::path& out, const fs::path& dir,
+                   const std::vector<std::string>& names) {
+  std::string md;
+  for (const std::string& n : names)
+    if (fs::exists(dir / "plots" / n))
+      md += "![" + n + "](" + fs::relative(dir / "plots" / n, out).generic_string() + ")\n";
+  return md.empty() ? md : md + "\n";
+}
 
 }  // namespace
 
 int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err) {
-  if (!std::filesystem::is_directory(std::filesystem::path(o.root) / "scenes" / "validation"))
+  if (!fs::is_directory(fs::path(o.root) / "scenes" / "validation"))
     throw scenes::InputError({{"command line", 0, "--root",
                                "\"" + o.root +
                                    "\" has no scenes/validation (allowed: occsim's source tree, "
                                    "where the validation cases and their data are)"}});
-  std::string table = "case,kind,item,value,reference,score,verdict\n";
+  const fs::path out_dir(o.out_dir);
+  std::vector<Row> rows;
+  std::string sections;
+  bool plots_failed = false;
+  const auto plot = [&](const std::string& kind, const fs::path& dir) {
+    if (o.plot && make_plots(kind, dir.string(), err) == PlotOutcome::failed) plots_failed = true;
+  };
   std::map<std::string, CaseResult> results;
   char line[200];
   for (ValidationCase c : validation_cases(o.root)) {
     c.sets.insert(c.sets.end(), o.sets.begin(), o.sets.end());
     const CaseResult r = validate_case(c, err);
     out << c.name << "\n";
+    std::vector<ComparedChannel> compared;
+    std::vector<std::string> plots;
     for (const auto& [channel, rated] : r.curves) {
       std::snprintf(line, sizeof line, "  %-30s rating %.3f  %s\n", channel.c_str(),
                     rated.rating.overall, rated.rating.grade.c_str());
       out << line;
-      table += c.name + ",rating," + channel + ",,," + number(rated.rating.overall) + "," +
-               rated.rating.grade + "\n";
+      rows.push_back(
+          {c.name, "rating", channel, "", "", number(rated.rating.overall), rated.rating.grade});
+      compared.push_back({channel, c.name, rated});
+      plots.push_back("compare_" + channel + ".png");
+    }
+    if (!compared.empty()) {
+      const fs::path dir = out_dir / c.name;
+      write_comparison(dir.string(), compared);
+      plot("compare", dir);
+      sections += "## " + c.name + "\n\n" + images(out_dir, dir, plots);
     }
     for (const auto& [band, value] : r.bands) {
       const std::string verdict = band_verdict(band, value);
       std::snprintf(line, sizeof line, "  %-30s %8.3g  published %.3g +/- %.2g  %s\n",
                     band.key.c_str(), value, band.mean, band.sd, verdict.c_str());
       out << line;
-      table += c.name + ",band," + band.key + "," + number(value) + "," + number(band.mean) +
-               " +/- " + number(band.sd) + ",," + verdict + "\n";
+      rows.push_back({c.name, "band", band.key, number(value),
+                      number(band.mean) + " +/- " + number(band.sd), "", verdict});
     }
     results.emplace(c.name, r);
   }
@@ -57,14 +124,44 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
     std::snprintf(line, sizeof line, "  %-30s %s %.3g < %s %.3g  %s\n", t.key.c_str(),
                   t.lower.c_str(), lower, t.higher.c_str(), higher, verdict.c_str());
     out << line;
-    table += t.lower + " < " + t.higher + ",trend," + t.key + "," + number(lower) + "," +
-             number(higher) + ",," + verdict + "\n";
+    rows.push_back(
+        {t.lower + " < " + t.higher, "trend", t.key, number(lower), number(higher), "", verdict});
   }
-  io::create_folders(o.out_dir);
-  const std::string path = (std::filesystem::path(o.out_dir) / "validate.csv").string();
-  io::write_file(path, table);
-  out << path << ": " << results.size() << " cases\n";
-  return kExitOk;
+  // The passive joint moments of the defaults (with the overrides) against Anderson's curves.
+  out << "passive joint moments (onset at " << kOnsetMoment_Nm << " N m, deg)\n";
+  const std::vector<PassiveMomentCurve> moments =
+      passive_moment_curves(scenes::parse_scene("", "validate", o.sets).joints);
+  const fs::path moments_dir = out_dir / "joint_moments";
+  write_passive_moments(moments_dir.string(), moments);
+  std::vector<std::string> moment_plots;
+  for (const PassiveMomentCurve& m : moments) {
+    for (int end = 0; end < 2; ++end) {
+      const std::string item = m.joint + " " + m.axis + (end == 0 ? " low" : " high") + " onset";
+      const double mine = m.occsim_onset_deg[end], theirs = m.published_onset_deg[end];
+      const std::string verdict = onset_verdict(mine, theirs);
+      std::snprintf(line, sizeof line, "  %-30s %8.1f  published %6.1f  %s\n", item.c_str(), mine,
+                    theirs, verdict.c_str());
+      out << line;
+      rows.push_back(
+          {"passive joint moments", "onset", item, number(mine), number(theirs), "", verdict});
+    }
+    moment_plots.push_back("joint_moment_" + m.joint + "_" + m.axis + ".png");
+  }
+  plot("joint_moments", moments_dir);
+  sections += "## Passive joint moments\n\n" + images(out_dir, moments_dir, moment_plots);
+
+  io::create_folders(out_dir);
+  const std::string path = (out_dir / "validate.csv").string();
+  io::write_file(path, csv_of(rows));
+  std::string sets;
+  for (const std::string& s : o.sets) sets += " --set " + s;
+  io::write_file((out_dir / "report.md").string(),
+                 "# occsim validate" + sets + "\n\n" +
+                     "Verdicts and ISO/TS 18571 ratings of every validation case "
+                     "(docs/validation.md).\n\n" +
+                     markdown_of(rows) + "\n" + sections);
+  out << path << ": " << results.size() << " cases; " << (out_dir / "report.md").string() << "\n";
+  return plots_failed ? kExitNoPlots : kExitOk;
 }
 
 }  // namespace occsim::app

@@ -1,9 +1,13 @@
 // occsim validate: runs every shipped validation case (app/validation.h) and reports how the
 // occupant stands against the human data: each recorded channel's ISO/TS 18571 rating and
 // grade, each published band with the run's value (inside: within one SD of the mean; near:
-// within two), each published trend (holds or fails). Prints the table and writes
-// OUT/validate.csv (case, kind, item, value, reference, score, verdict). The verdicts are results,
-// not failures: it exits 0 when every case ran.
+// within two), each published trend (holds or fails), and the default joint resistance's passive
+// moments against Anderson's curves (app/passive_moment_check.h). Prints the table and writes
+// OUT/validate.csv (case, kind, item, value, reference, score, verdict), OUT/report.md (the table
+// and the plots), OUT/<case>/ (compare.csv, compare_curves.csv, plots/: each rated channel over its
+// record) and OUT/joint_moments/ (the curves, plots/: a moment-angle plot per joint axis). The
+// verdicts are results, not failures: it exits 0 when every case ran (kExitNoPlots when plots
+// failed).
 #pragma once
 
 #include <ostream>
@@ -18,6 +22,7 @@ struct ValidateOptions {
   // Overrides for every case, after its own (e.g. occupant.model=huston17: the same validation
   // of another body or parameter set).
   std::vector<std::string> sets;
+  bool plot = true;  // draw the overlay and moment-angle plots (needs matplotlib)
 };
 
 // Runs occsim validate; returns the exit code. Throws scenes::InputError for bad input.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Everything CI checks (.ci/run): installs the dependencies, builds the Release program and runs
-# the whole test suite, then the whole suite again in the checked build (AddressSanitizer,
+# the whole test suite and occsim validate, then the whole suite again in the checked build (AddressSanitizer,
 # UndefinedBehaviorSanitizer, leak checking), then each parser's fuzz target for a fixed budget.
 #   bash scripts/test.sh [fuzz seconds per target, default 30]
 # 22 min on a clean clone on 2 cores once the packages are installed; the Release suite alone is
@@ -10,5 +10,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install_test_tools.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+# The validation table (docs/validation.md), with its report and plots in build/validate.
+./build/occsim validate --out build/validate
 bash scripts/sanitize.sh
 bash scripts/fuzz.sh "${1:-30}"

@@ -57,6 +57,7 @@ occsim_test_suite(app_tests
   app/cli_test.cpp
   app/compare_test.cpp
   app/validate_test.cpp
+  app/passive_moment_check_test.cpp
   app/gltf_export_test.cpp
   app/run_command_test.cpp
   app/settle_test.cpp

@@ -4,6 +4,9 @@
     python3 occsim_plot.py sweep DIR   criteria against the swept value: DIR/sweep.csv -> DIR/plots/
     python3 occsim_plot.py compare DIR reference, simulation and ISO/TS 18571 corridors per
                                        channel: DIR/compare.csv, compare_curves.csv -> DIR/plots/
+    python3 occsim_plot.py joint_moments DIR  passive moment against angle per joint axis, occsim
+                                       and the published curve: DIR/joint_moments.csv,
+                                       joint_moment_onsets.csv -> DIR/plots/
 
 Uses matplotlib's Agg backend (no display). Units are in the channel names (SAE J211 axes).
 """
@@ -277,9 +280,43 @@ def compare_plots(directory):
     return ["compare_%s.png" % name for name in made]
 
 
+def joint_moment_plots(directory):
+    """One moment-angle plot per joint axis: occsim's passive moment and the published curve."""
+    _, c = read_columns(os.path.join(directory, "joint_moments.csv"))
+    _, onsets = read_columns(os.path.join(directory, "joint_moment_onsets.csv"))
+    out = os.path.join(directory, "plots")
+    os.makedirs(out, exist_ok=True)
+    made = []
+    for i in range(0, len(onsets["joint"]), 2):
+        joint, axis = onsets["joint"][i], onsets["axis"][i]
+        rows = [k for k in range(len(c["joint"])) if c["joint"][k] == joint and c["axis"][k] == axis]
+        angle = [c["angle_deg"][k] for k in rows]
+        fig, ax = new_figure(6.5, 4.2)
+        ax.set_title("%s %s: passive moment at rest" % (joint, axis))
+        ax.set_xlabel("%s angle (deg, occsim's anatomical angle)" % axis)
+        ax.set_ylabel("moment on the angle (N m)")
+        ax.grid(True, alpha=0.3)
+        ax.axhline(0, color="0.5", linewidth=0.8)
+        ax.plot(angle, [c["published_Nm"][k] for k in rows], color="black",
+                label="Anderson 1999 (published fit)")
+        ax.plot(angle, [c["occsim_Nm"][k] for k in rows], color="tab:red", label="occsim default")
+        ax.set_ylim(-100, 100)
+        ax.text(0.02, 0.05, "onset at 10 N m (deg): occsim %s / %s, published %s / %s" % tuple(
+            "%.0f" % v if v == v else "none" for v in (
+                onsets["occsim_deg"][i], onsets["occsim_deg"][i + 1],
+                onsets["published_deg"][i], onsets["published_deg"][i + 1])),
+            transform=ax.transAxes, fontsize=8, bbox=TEXT_BOX)
+        ax.legend(loc="upper right", fontsize=8)
+        name = "joint_moment_%s_%s.png" % (joint, axis)
+        save(fig, out, name)
+        made.append(name)
+    return made
+
+
 if __name__ == "__main__":
     kind, directory = sys.argv[1], sys.argv[2]
-    made = {"run": run_plots, "sweep": sweep_plots, "compare": compare_plots}[kind](directory)
+    made = {"run": run_plots, "sweep": sweep_plots, "compare": compare_plots,
+            "joint_moments": joint_moment_plots}[kind](directory)
     print("%s: %d plots" % (os.path.join(directory, "plots"), len(made)))
     # Every file is closed: skip the interpreter's teardown of matplotlib (a quarter second).
     sys.stdout.flush()

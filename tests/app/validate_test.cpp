@@ -1,9 +1,11 @@
-// occsim validate (app/validate_command.h): the verdict against a published band, and a source
-// root without the validation cases refused. The cases themselves run in
-// tests/scenes/nbdl_validation_test.cpp (NBDL) and tests/scenes/crash_test.cpp (Forman).
+// occsim validate (app/validate_command.h): the verdict against a published band, a source root
+// without the validation cases refused, and the report holding every judged item. The cases
+// themselves run in tests/scenes/nbdl_validation_test.cpp (NBDL) and tests/scenes/crash_test.cpp
+// (Forman).
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "app/exit_codes.h"
 #include "app/validation.h"
@@ -37,6 +39,34 @@ TEST_CASE("validate --set overrides a key in every case") {
                         "/tmp/occsim_test_validate_set", "--set", "occupant.subject=nobody"});
   CHECK(r.code == app::kExitBadInput);
   CHECK(r.err.find("occupant.subject: \"nobody\" is not a built-in subject") != std::string::npos);
+}
+
+TEST_CASE("validate's report shows every item of validate.csv, the joint moments included") {
+  const std::string out = "/tmp/occsim_test_validate_report";
+  std::filesystem::remove_all(out);
+  const test::Result r =
+      test::occsim_cli({"validate", "--root", OCCSIM_SOURCE_DIR, "--out", out, "--no-plot"});
+  REQUIRE(r.code == app::kExitOk);
+  const std::string report = test::read_text(out + "/report.md");
+  std::istringstream csv(test::read_text(out + "/validate.csv"));
+  std::string row;
+  std::getline(csv, row);  // the header
+  int rows = 0, moments = 0;
+  while (std::getline(csv, row)) {
+    // case,kind,item,... : the report's row starts "| case | kind | item |".
+    const std::size_t a = row.find(','), b = row.find(',', a + 1), c = row.find(',', b + 1);
+    const std::string md = "| " + row.substr(0, a) + " | " + row.substr(a + 1, b - a - 1) + " | " +
+                           row.substr(b + 1, c - b - 1) + " |";
+    CAPTURE(row);
+    CHECK(report.find(md) != std::string::npos);
+    ++rows;
+    if (row.rfind("passive joint moments,onset,", 0) == 0) ++moments;
+  }
+  // 7 NBDL tests x 6 channels, 2 Forman cases x 2 bands, 3 trends, 8 fitted joint axes x 2 ends.
+  CHECK(rows == 42 + 4 + 3 + 16);
+  CHECK(moments == 16);
+  CHECK(std::filesystem::exists(out + "/joint_moments/joint_moments.csv"));
+  CHECK(std::filesystem::exists(out + "/nbdl_1635/compare_curves.csv"));
 }
 
 }  // namespace

@@ -1,0 +1,98 @@
+#include "app/passive_moment_check.h"
+
+#include <cmath>
+#include <limits>
+
+#include "app/number_format.h"
+#include "body/units.h"
+#include "io/output_file.h"
+
+namespace occsim::app {
+namespace {
+
+constexpr double kStepDeg = 0.5;
+
+// One of Anderson's fits (the notes' table), with the sign s that maps it onto occsim's angle.
+struct AndersonFit {
+  const char* joint;
+  int axis;  // occsim's: 0 flexion, 1 abduction, 2 twist
+  double s;
+  double K1, K2, K3, K4, th1_rad, th2_rad;
+};
+
+constexpr AndersonFit kFits[] = {
+    {"r_hip", 0, 1, -2.44, 5.05, 1.51, -21.88, -0.6981, 1.81},
+    {"r_hip", 1, 1, -0.03, 14.94, 0.03, -14.94, -0.5, 0.5},
+    {"r_hip", 2, 1, -0.03, 14.94, 0.03, -14.94, -0.92, 0.92},
+    {"r_knee", 0, -1, -6.09, 33.94, 11.03, -11.33, -2.4, 0.13},
+    {"r_ankle", 0, 1, -2.03, 38.11, 0.18, -12.12, -0.74, 0.52},
+    {"lumbar", 0, -1, -0.35, 30.72, 0.25, -20.36, -0.5236, 0.17},
+    {"lumbar", 1, 1, -0.25, 20.36, 0.25, -20.36, -0.349, 0.349},
+    {"lumbar", 2, 1, -0.25, 20.36, 0.25, -20.36, -0.349, 0.349},
+};
+constexpr const char* kAxisNames[] = {"flexion", "abduction", "twist"};
+
+// Returns Anderson's moment in occsim's signs (N m) at occsim's angle a (rad).
+double anderson_Nm(const AndersonFit& f, double a_rad) {
+  const double q = f.s * a_rad;
+  return f.s * (f.K1 * std::exp(f.K2 * (q - f.th2_rad)) + f.K3 * std::exp(f.K4 * (q - f.th1_rad)));
+}
+
+// Returns the first angle (deg) from zero toward `direction` (+1, -1) where -direction * M
+// reaches kOnsetMoment_Nm, NaN if none within 180 degrees.
+template <class Moment>
+double onset_deg(const Moment& moment_Nm, int direction) {
+  for (double a = 0; a <= 180; a += kStepDeg)
+    if (-direction * moment_Nm(body::units::radians_from_degrees(direction * a)) >= kOnsetMoment_Nm)
+      return direction * a;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+std::vector<PassiveMomentCurve> passive_moment_curves(
+    const std::array<engine::JointResistance, body::kJointCount>& resistance) {
+  std::vector<PassiveMomentCurve> curves;
+  for (const AndersonFit& f : kFits) {
+    const engine::JointResistance& r =
+        resistance[static_cast<std::size_t>(static_cast<int>(*body::joint_named(f.joint)))];
+    const auto occsim_Nm = [&](double a_rad) {
+      Eigen::Vector3d a = Eigen::Vector3d::Zero();
+      a[f.axis] = a_rad;
+      return engine::anatomical_moment_Nm(r, a, Eigen::Vector3d::Zero())[f.axis];
+    };
+    const auto published_Nm = [&](double a_rad) { return anderson_Nm(f, a_rad); };
+    PassiveMomentCurve c{f.joint, kAxisNames[f.axis], {}, {}, {}, {}, {}};
+    for (double a = -180; a <= 180; a += kStepDeg) {
+      const double a_rad = body::units::radians_from_degrees(a);
+      const double mine = occsim_Nm(a_rad), theirs = published_Nm(a_rad);
+      if (std::abs(mine) > kSpanMoment_Nm && std::abs(theirs) > kSpanMoment_Nm) continue;
+      c.angle_deg.push_back(a);
+      c.occsim_Nm.push_back(mine);
+      c.published_Nm.push_back(theirs);
+    }
+    c.occsim_onset_deg = {onset_deg(occsim_Nm, -1), onset_deg(occsim_Nm, 1)};
+    c.published_onset_deg = {onset_deg(published_Nm, -1), onset_deg(published_Nm, 1)};
+    curves.push_back(std::move(c));
+  }
+  return curves;
+}
+
+void write_passive_moments(const std::string& dir, const std::vector<PassiveMomentCurve>& curves) {
+  std::string table = "joint,axis,angle_deg,occsim_Nm,published_Nm\n";
+  std::string onsets = "joint,axis,end,occsim_deg,published_deg\n";
+  for (const PassiveMomentCurve& c : curves) {
+    for (std::size_t i = 0; i < c.angle_deg.size(); ++i)
+      table += c.joint + "," + c.axis + "," + significant(c.angle_deg[i], 6) + "," +
+               significant(c.occsim_Nm[i], 6) + "," + significant(c.published_Nm[i], 6) + "\n";
+    for (int end = 0; end < 2; ++end)
+      onsets += c.joint + "," + c.axis + "," + (end == 0 ? "low" : "high") + "," +
+                significant(c.occsim_onset_deg[end], 4) + "," +
+                significant(c.published_onset_deg[end], 4) + "\n";
+  }
+  io::create_folders(dir);
+  io::write_file(dir + "/joint_moments.csv", table);
+  io::write_file(dir + "/joint_moment_onsets.csv", onsets);
+}
+
+}  // namespace occsim::app
