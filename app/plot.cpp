@@ -33,7 +33,8 @@ std::string source_hash(const std::string& kind, const fs::path& dir) {
       : kind == "compare" ? std::vector<const char*>{"compare.csv", "compare_curves.csv"}
       : kind == "joint_moments"
           ? std::vector<const char*>{"joint_moments.csv", "joint_moment_onsets.csv"}
-          : std::vector<const char*>{"sweep.csv"};
+      : kind == "regions" ? std::vector<const char*>{"regions.csv", "region_curves.csv"}
+                          : std::vector<const char*>{"sweep.csv"};
   for (const char* name : sources)
     h.add_field(io::read_own_file((dir / name).string()).value_or(""));
   char hex[17];

@@ -68,6 +68,25 @@ std::string images(const fs::path& out, const fs::path& dir,
   return md.empty() ? md : md + "\n";
 }
 
+// Writes DIR/regions.csv (each region with the run's point) and DIR/region_curves.csv (the run's
+// y against x, every 10th sample), which make_plots("regions") draws.
+void write_regions(const fs::path& dir, const std::vector<CaseResult::JudgedRegion>& regions) {
+  std::string table = "x_channel,y_channel,x_lo,x_hi,y_lo,y_hi,x_at,y_at,verdict\n";
+  std::string curves = "x_channel,y_channel,x,y\n";
+  for (const CaseResult::JudgedRegion& j : regions) {
+    const PublishedRegion& g = j.region;
+    table += g.x_channel + "," + g.y_channel + "," + number(g.x_lo) + "," + number(g.x_hi) + "," +
+             number(g.y_lo) + "," + number(g.y_hi) + "," + number(j.x_at) + "," + number(j.y_at) +
+             "," + region_verdict(g, j.x_at, j.y_at) + "\n";
+    for (std::size_t i = 0; i < j.x.size(); i += 10)
+      curves +=
+          g.x_channel + "," + g.y_channel + "," + number(j.x[i]) + "," + number(j.y[i]) + "\n";
+  }
+  io::create_folders(dir);
+  io::write_file((dir / "regions.csv").string(), table);
+  io::write_file((dir / "region_curves.csv").string(), curves);
+}
+
 }  // namespace
 
 int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err) {
@@ -113,6 +132,28 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
       out << line;
       rows.push_back({c.name, "band", band.key, number(value),
                       number(band.mean) + " +/- " + number(band.sd), "", verdict});
+    }
+    if (!r.regions.empty()) {
+      const fs::path dir = out_dir / c.name;
+      write_regions(dir, r.regions);
+      plot("regions", dir);
+      std::vector<std::string> names;
+      for (const CaseResult::JudgedRegion& j : r.regions)
+        names.push_back("region_" + j.region.y_channel + "_vs_" + j.region.x_channel + ".png");
+      sections += "## " + c.name + "\n\n" + images(out_dir, dir, names);
+    }
+    for (const CaseResult::JudgedRegion& j : r.regions) {
+      const PublishedRegion& g = j.region;
+      const std::string verdict = region_verdict(g, j.x_at, j.y_at);
+      const std::string item = g.y_channel + " at peak " + g.x_channel;
+      std::snprintf(line, sizeof line,
+                    "  %-30s %8.4g at %.4g  published %.4g-%.4g at %.4g-%.4g  %s\n", item.c_str(),
+                    j.y_at, j.x_at, g.y_lo, g.y_hi, g.x_lo, g.x_hi, verdict.c_str());
+      out << line;
+      rows.push_back(
+          {c.name, "region", item, number(j.y_at) + " at " + number(j.x_at),
+           number(g.y_lo) + "-" + number(g.y_hi) + " at " + number(g.x_lo) + "-" + number(g.x_hi),
+           "", verdict});
     }
     results.emplace(c.name, r);
   }

@@ -1,5 +1,6 @@
 #include "app/validation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -41,12 +42,22 @@ std::vector<ValidationCase> validation_cases(const std::string& root) {
                    root + "/scenes/validation/forman2009_standard_belt.toml",
                    {},
                    {},
-                   {{"shoulder_belt_upper_peak_kN", 7.8, 0.6}, {"chest_3ms_g", 44, 1.4}}});
+                   {{"shoulder_belt_upper_peak_kN", 7.8, 0.6}, {"chest_3ms_g", 44, 1.4}},
+                   {}});
   cases.push_back({"forman2009_limited_belt",
                    root + "/scenes/validation/forman2009_limited_belt.toml",
                    {},
                    {},
-                   {{"shoulder_belt_upper_peak_kN", 4.4, 0.13}, {"chest_3ms_g", 34, 3.8}}});
+                   {{"shoulder_belt_upper_peak_kN", 4.4, 0.13}, {"chest_3ms_g", 34, 3.8}},
+                   {}});
+  // Kent, Lessley and Sherwood 2004: the diagonal belt's force on the thorax against its
+  // deflection, the range of the PMHS tests (crash-reference.md).
+  cases.push_back({"kent2004_diagonal_belt",
+                   root + "/scenes/validation/kent2004_diagonal_belt.toml",
+                   {},
+                   {},
+                   {},
+                   {{"chest_deflection_mm", "belt_kent_on_body_N", 19, 58, 700, 2400}}});
   return cases;
 }
 
@@ -81,7 +92,28 @@ CaseResult validate_case(const ValidationCase& c, std::ostream& err) {
         rc.channel, rate_curve(simulated, recorded, rc.records, rc.column, rc.channel, rc.until_s));
   }
   for (const PublishedBand& b : c.bands) r.bands.emplace_back(b, summary_value(r, b.key));
+  for (const PublishedRegion& region : c.regions) {
+    CaseResult::JudgedRegion j{
+        region, channels.column_values(region.x_channel), channels.column_values(region.y_channel),
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+    if (j.x.empty() || j.y.empty())
+      throw scenes::InputError({{c.scene, 0, region.x_channel + ", " + region.y_channel,
+                                 "a channel is missing from the run (allowed: channels the "
+                                 "scene records)"}});
+    const auto peak = std::max_element(j.x.begin(), j.x.end());
+    j.x_at = *peak;
+    j.y_at = j.y[static_cast<std::size_t>(peak - j.x.begin())];
+    r.regions.push_back(std::move(j));
+  }
   return r;
+}
+
+std::string region_verdict(const PublishedRegion& r, double x, double y) {
+  if (std::isnan(x) || std::isnan(y)) return "missing";
+  // Distance from the centre in half-widths, the larger of the two axes.
+  const double off = std::max(std::abs(x - 0.5 * (r.x_lo + r.x_hi)) / (0.5 * (r.x_hi - r.x_lo)),
+                              std::abs(y - 0.5 * (r.y_lo + r.y_hi)) / (0.5 * (r.y_hi - r.y_lo)));
+  return off <= 1 ? "inside" : off <= 2 ? "near" : "outside";
 }
 
 std::string band_verdict(const PublishedBand& b, double value) {

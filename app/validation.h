@@ -5,6 +5,8 @@
 //     six channels against each test's own records over 0-200 ms;
 //   - published bands: a summary value against a mean +/- SD (Forman 2009's shoulder belt and
 //     mid-spine 3 ms, standard and force-limited belt);
+//   - published regions: one channel against another at the instant the first peaks (Kent 2004's
+//     belt force at the deepest chest deflection), inside the published ranges of both;
 //   - trends between two cases: a summary value that the published test saw fall or rise
 //     (Forman: the limiter lowers belt force and spine acceleration, turns the torso further).
 #pragma once
@@ -29,12 +31,20 @@ struct PublishedBand {
   double mean, sd;  // in the key's unit
 };
 
+// A published region of y against x: x_lo..x_hi by y_lo..y_hi, in the channels' units (a range
+// of tests, or a mean +/- SD of each). The run is judged at the instant x peaks.
+struct PublishedRegion {
+  std::string x_channel, y_channel;
+  double x_lo, x_hi, y_lo, y_hi;
+};
+
 struct ValidationCase {
   std::string name;
   std::string scene;              // below the source root
   std::vector<std::string> sets;  // --set overrides (paths below the source root)
   std::vector<RecordedChannel> curves;
   std::vector<PublishedBand> bands;
+  std::vector<PublishedRegion> regions;
 };
 
 struct PublishedTrend {
@@ -51,6 +61,12 @@ struct CaseResult {
   std::string name;
   std::vector<std::pair<std::string, RatedCurve>> curves;  // per recorded channel
   std::vector<std::pair<PublishedBand, double>> bands;     // with the run's value
+  struct JudgedRegion {
+    PublishedRegion region;
+    std::vector<double> x, y;  // the run's channels, to the end of the run
+    double x_at, y_at;         // at the instant x peaks
+  };
+  std::vector<JudgedRegion> regions;
   std::vector<std::pair<std::string, double>> summary;     // the run's summary values
 };
 
@@ -61,6 +77,10 @@ CaseResult validate_case(const ValidationCase& c, std::ostream& err);
 // Returns a value's verdict against a published band: "inside" one SD of the mean, "near"
 // (within two), "outside", or "missing" for NaN.
 std::string band_verdict(const PublishedBand& b, double value);
+
+// Returns a point's verdict against a published region: "inside" it, "near" (inside the region
+// doubled about its centre), "outside", or "missing" for NaN.
+std::string region_verdict(const PublishedRegion& r, double x, double y);
 
 // Returns the summary value `key` of a case result (NaN if it has none).
 double summary_value(const CaseResult& r, const std::string& key);

@@ -151,6 +151,14 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   post.filter_belts();
   const std::vector<double> femur_r = post.filtered("r_femur_fz_unfiltered_N", "r_femur_fz_N", 600);
   const std::vector<double> femur_l = post.filtered("l_femur_fz_unfiltered_N", "l_femur_fz_N", 600);
+  // Chest deflection, compression and the thorax's force (the belt's normal load at the
+  // sternum) at CFC 180, as the regulations filter chest deflection.
+  const std::vector<double> deflection =
+      post.filtered("chest_deflection_unfiltered_mm", "chest_deflection_mm", 180);
+  const std::vector<double> compression =
+      post.filtered("chest_compression_unfiltered", "chest_compression", 180);
+  const std::vector<double> chest_force =
+      post.filtered("chest_force_unfiltered_N", "chest_force_N", 180);
   post.commit();
 
   std::vector<SummaryValue> s;
@@ -225,16 +233,12 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
       for (double v : mm) most = std::max(most, v);
     s.push_back({"abdomen_penetration_max_mm", most});
   }
-  // Chest deflection and compression at CFC 180, as the regulations filter chest deflection.
-  const std::vector<double> deflection =
-      post.filtered("chest_deflection_unfiltered_mm", "chest_deflection_mm", 180);
   if (!deflection.empty()) {
-    const std::vector<double> compression =
-        post.filtered("chest_compression_unfiltered", "chest_compression", 180);
     std::vector<double> deflection_m(deflection.size());
     for (std::size_t i = 0; i < deflection.size(); ++i) deflection_m[i] = 1e-3 * deflection[i];
     s.push_back({"chest_deflection_max_mm", peak(deflection)});
     s.push_back({"viscous_criterion_max_mps", viscous_criterion_mps(deflection_m, compression, T)});
+    s.push_back({"chest_force_max_N", peak(chest_force)});
   }
   return s;
 }

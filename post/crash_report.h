@@ -2,12 +2,12 @@
 // from a run recorded with the crash channel group at 10 kHz or more.
 //
 // Filters (CFC): head and pelvis accelerations and neck/lumbar forces 1000, neck/lumbar moments
-// and femur forces 600, chest (upper torso) accelerations 180, belt forces and the vehicle
-// pulse 60. Accelerations are what accelerometers fixed in the segments would read (inertial,
-// segment axes, without the 1 g of gravity); section loads are what the proximal side exerts on
-// the head (upper neck) or on the body above the lumbar joint, in that segment's axes: Fz > 0 is
-// tension, My > 0 flexion. Femur forces are mid-shaft section loads along the thigh's axis, tension
-// positive (J211); femur_force_peak_kN is the peak compression.
+// and femur forces 600, chest (upper torso) accelerations, chest deflection and force 180, belt
+// forces and the vehicle pulse 60. Accelerations are what accelerometers fixed in the segments
+// would read (inertial, segment axes, without the 1 g of gravity); section loads are what the
+// proximal side exerts on the head (upper neck) or on the body above the lumbar joint, in that
+// segment's axes: Fz > 0 is tension, My > 0 flexion. Femur forces are mid-shaft section loads along
+// the thigh's axis, tension positive (J211); femur_force_peak_kN is the peak compression.
 #pragma once
 
 #include <vector>

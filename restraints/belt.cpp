@@ -296,7 +296,7 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
     }
     if (active == 1 || change_m < kSinkTolerance_m) break;
   }
-  for (Sink& sink : belt.sinks) sink.tissue.accept(sink.trial_m);
+  for (Sink& sink : belt.sinks) sink.tissue.accept(sink.trial_m, dt_s);
 }
 
 void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
@@ -365,6 +365,7 @@ void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
     Solution& s = belt.trial;
     for (std::size_t k = 1; k + 1 < points; ++k) belt.slid_m[k] += s.through_m[k];
     std::swap(belt.at, s);
+    belt.on_body_W_N.setZero();
     for (std::size_t i = 0; i + 1 < points; ++i) {
       // The span pulls each end toward the other.
       const double tension = belt.tension_N[i];
@@ -372,6 +373,7 @@ void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
            {std::pair{i, tension * g.e_W[i]}, std::pair{i + 1, -tension * g.e_W[i]}}) {
         const int link = b.points[k].link;
         if (link < 0) continue;
+        belt.on_body_W_N += f_W;
         loads.force_W_N[link] += f_W;
         loads.torque_W_Nm[link] += g.r_W[k].cross(f_W);
       }
@@ -411,6 +413,7 @@ std::vector<std::string> Belts::channel_names() const {
   std::vector<std::string> names;
   for (const Live& b : belts_) {
     for (const std::string& s : b.spec.span_names) names.push_back("belt_" + s + "_unfiltered_N");
+    names.push_back("belt_" + b.spec.name + "_on_body_unfiltered_N");
     if (b.retractor) names.push_back("belt_" + b.spec.name + "_payout_mm");
     if (b.spec.buckle_pretensioner.enabled)
       names.push_back("belt_" + b.spec.name + "_buckle_stroke_mm");
@@ -432,6 +435,7 @@ std::vector<std::string> Belts::channel_names() const {
   if (chest() != nullptr) {
     names.push_back("chest_deflection_unfiltered_mm");
     names.push_back("chest_compression_unfiltered");
+    names.push_back("chest_force_unfiltered_N");
   }
   return names;
 }
@@ -439,6 +443,7 @@ std::vector<std::string> Belts::channel_names() const {
 void Belts::channel_values(std::vector<double>& out) const {
   for (const Live& b : belts_) {
     out.insert(out.end(), b.tension_N.begin(), b.tension_N.end());
+    out.push_back(b.on_body_W_N.norm());
     if (b.retractor) out.push_back(1e3 * b.at.spool.payout_m());
     if (b.spec.buckle_pretensioner.enabled) out.push_back(1e3 * b.buckle_stroke_m);
     for (std::size_t k = 1; k + 1 < b.spec.points.size(); ++k)
@@ -457,6 +462,7 @@ void Belts::channel_values(std::vector<double>& out) const {
   if (const SoftTissue* c = chest(); c != nullptr) {
     out.push_back(1e3 * c->deflection_m());
     out.push_back(c->deflection_m() / c->spec().depth_m);
+    out.push_back(c->last_force_N());
   }
 }
 

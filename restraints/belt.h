@@ -95,7 +95,8 @@ class Belts : public engine::ForceElement {
   // Adds the span forces at the body points (nothing before t = 0).
   void add_loads(const engine::BodyState& state, engine::Loads& loads) override;
   // Channels: belt_<span>_unfiltered_N (tension of every span; crash_report adds the CFC 60
-  // belt_<span>_N), belt_<belt>_payout_mm (webbing off the retractor, - pulled in),
+  // belt_<span>_N), belt_<belt>_on_body_unfiltered_N (the magnitude of the resultant the webbing
+  // exerts on the body), belt_<belt>_payout_mm (webbing off the retractor, - pulled in),
   // belt_<belt>_buckle_stroke_mm (with a buckle pretensioner),
   // belt_<belt>_slid_<point>_mm (free length slid through each sliding point toward the last
   // end), for points on tracks belt_<belt>_<point>_track_mm (how far it rode) and, with a mark,
@@ -103,8 +104,9 @@ class Belts : public engine::ForceElement {
   // the segment's sagittal plane between the belt's line at the point, the sum of its two span
   // directions, and the track: 0 pulled along it, up the pelvis, 90 square to it, 180 down it),
   // for abdomen points belt_<belt>_<point>_abdomen_penetration_mm, and, with a chest point,
-  // chest_deflection_unfiltered_mm and chest_compression_unfiltered (deflection over chest
-  // depth; crash_report adds them at CFC 180).
+  // chest_deflection_unfiltered_mm, chest_compression_unfiltered (deflection over chest
+  // depth) and chest_force_unfiltered_N (the thorax's resistance; crash_report adds them at
+  // CFC 180).
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
   // Appends every belt's points (W) at the body's state, first end to last: rings where they are
@@ -165,6 +167,7 @@ class Belts : public engine::ForceElement {
     Solution at;                            // as of the last step
     std::vector<double> tension_N, slid_m;  // per span, per point
     double buckle_stroke_m = 0;             // the buckle pretensioner's so far
+    Eigen::Vector3d on_body_W_N = Eigen::Vector3d::Zero();  // resultant on the body, W
     std::vector<double> track_m;            // per point: how far along its track (m)
     Geometry g;                             // scratch
     Solution trial;                         // scratch

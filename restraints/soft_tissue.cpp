@@ -29,7 +29,8 @@ double SoftTissue::force_N(double d, double dt_s) const {
   return std::max(0.0, elastic + viscous);
 }
 
-void SoftTissue::accept(double d) {
+void SoftTissue::accept(double d, double dt_s) {
+  f_ = force_N(d, dt_s);
   d_ = d;
   d_max_ = std::max(d_max_, d);
 }

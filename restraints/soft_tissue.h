@@ -39,10 +39,12 @@ class SoftTissue {
   // Returns the resisting force (N) at deflection d (m) reached from the last accepted
   // deflection over dt (s; 0: no rate term).
   double force_N(double deflection_m, double dt_s) const;
-  // Accepts deflection d (m) as the state at the end of a step.
-  void accept(double deflection_m);
+  // Accepts deflection d (m), reached over dt (s), as the state at the end of a step.
+  void accept(double deflection_m, double dt_s);
   // Returns the last accepted deflection (m).
   double deflection_m() const { return d_; }
+  // Returns the resisting force (N) at the last accepted deflection: the belt's normal load.
+  double last_force_N() const { return f_; }
   const SoftTissueSpec& spec() const { return spec_; }
 
  private:
@@ -51,6 +53,7 @@ class SoftTissue {
   SoftTissueSpec spec_;
   double d_ = 0;      // last accepted deflection
   double d_max_ = 0;  // largest so far
+  double f_ = 0;      // force at d_
 };
 
 }  // namespace occsim::restraints

@@ -33,6 +33,7 @@ occsim_test_suite(scenes_tests
   scenes/lifting_test.cpp
   scenes/waiter_tray_test.cpp
   scenes/isomme_reader_test.cpp
+  scenes/kent_table_top_test.cpp
   scenes/nbdl_validation_test.cpp
   scenes/scene_file_test.cpp
   scenes/settled_state_file_test.cpp

@@ -7,6 +7,8 @@
     python3 occsim_plot.py joint_moments DIR  passive moment against angle per joint axis, occsim
                                        and the published curve: DIR/joint_moments.csv,
                                        joint_moment_onsets.csv -> DIR/plots/
+    python3 occsim_plot.py regions DIR one channel against another with the published region:
+                                       DIR/regions.csv, region_curves.csv -> DIR/plots/
 
 Uses matplotlib's Agg backend (no display). Units are in the channel names (SAE J211 axes).
 """
@@ -280,16 +282,27 @@ def compare_plots(directory):
     return ["compare_%s.png" % name for name in made]
 
 
-def joint_moment_plots(directory):
-    """One moment-angle plot per joint axis: occsim's passive moment and the published curve."""
-    _, c = read_columns(os.path.join(directory, "joint_moments.csv"))
-    _, onsets = read_columns(os.path.join(directory, "joint_moment_onsets.csv"))
+def table_and_curves(directory, table_name, curves_name):
+    """Returns the columns of a table and its curves in DIR, and DIR/plots (made)."""
+    _, table = read_columns(os.path.join(directory, table_name))
+    _, curves = read_columns(os.path.join(directory, curves_name))
     out = os.path.join(directory, "plots")
     os.makedirs(out, exist_ok=True)
+    return table, curves, out
+
+
+def rows_where(c, first, a, second, b):
+    """Returns the rows of columns c whose `first` is a and `second` is b."""
+    return [k for k in range(len(c[first])) if c[first][k] == a and c[second][k] == b]
+
+
+def joint_moment_plots(directory):
+    """One moment-angle plot per joint axis: occsim's passive moment and the published curve."""
+    onsets, c, out = table_and_curves(directory, "joint_moment_onsets.csv", "joint_moments.csv")
     made = []
     for i in range(0, len(onsets["joint"]), 2):
         joint, axis = onsets["joint"][i], onsets["axis"][i]
-        rows = [k for k in range(len(c["joint"])) if c["joint"][k] == joint and c["axis"][k] == axis]
+        rows = rows_where(c, "joint", joint, "axis", axis)
         angle = [c["angle_deg"][k] for k in rows]
         fig, ax = new_figure(6.5, 4.2)
         ax.set_title("%s %s: passive moment at rest" % (joint, axis))
@@ -313,10 +326,35 @@ def joint_moment_plots(directory):
     return made
 
 
+def region_plots(directory):
+    """y against x for each published region: the run's path, its point at peak x, the region."""
+    table, c, out = table_and_curves(directory, "regions.csv", "region_curves.csv")
+    made = []
+    for i, (xn, yn) in enumerate(zip(table["x_channel"], table["y_channel"])):
+        rows = rows_where(c, "x_channel", xn, "y_channel", yn)
+        x_lo, x_hi, y_lo, y_hi = (table[k][i] for k in ("x_lo", "x_hi", "y_lo", "y_hi"))
+        fig, ax = new_figure(6.5, 4.5)
+        ax.set_title("%s against %s\nat peak %s: %.4g, %.4g (%s)" % (
+            yn, xn, xn, table["x_at"][i], table["y_at"][i], table["verdict"][i]), fontsize=10)
+        ax.set_xlabel(xn)
+        ax.set_ylabel(yn)
+        ax.grid(True, alpha=0.3)
+        ax.fill([x_lo, x_hi, x_hi, x_lo], [y_lo, y_lo, y_hi, y_hi], color="0.8",
+                label="published")
+        ax.plot([c["x"][k] for k in rows], [c["y"][k] for k in rows], color="tab:red",
+                label="occsim")
+        ax.plot([table["x_at"][i]], [table["y_at"][i]], "o", color="tab:red")
+        ax.legend(loc="lower right", fontsize=8)
+        name = "region_%s_vs_%s.png" % (yn, xn)
+        save(fig, out, name)
+        made.append(name)
+    return made
+
+
 if __name__ == "__main__":
     kind, directory = sys.argv[1], sys.argv[2]
     made = {"run": run_plots, "sweep": sweep_plots, "compare": compare_plots,
-            "joint_moments": joint_moment_plots}[kind](directory)
+            "joint_moments": joint_moment_plots, "regions": region_plots}[kind](directory)
     print("%s: %d plots" % (os.path.join(directory, "plots"), len(made)))
     # Every file is closed: skip the interpreter's teardown of matplotlib (a quarter second).
     sys.stdout.flush()

@@ -23,6 +23,18 @@ TEST_CASE("a value is inside a published band within one SD, near within two") {
   CHECK(app::band_verdict(forman, std::nan("")) == "missing");
 }
 
+TEST_CASE("a point is inside a published region within both ranges, near within twice them") {
+  // Kent 2004's diagonal belt: 0.7-2.4 kN at 19-58 mm; centre (38.5 mm, 1.55 kN), half widths
+  // 19.5 mm and 0.85 kN.
+  const app::PublishedRegion kent{"chest_deflection_mm", "belt_N", 19, 58, 700, 2400};
+  CHECK(app::region_verdict(kent, 38.5, 1550) == "inside");
+  CHECK(app::region_verdict(kent, 58, 2400) == "inside");     // the corner belongs to it
+  CHECK(app::region_verdict(kent, 40, 3000) == "near");       // 1.7 half widths above the centre
+  CHECK(app::region_verdict(kent, 78.5, 1550) == "outside");  // 2.05 half widths to the right
+  CHECK(app::region_verdict(kent, 22, 13500) == "outside");
+  CHECK(app::region_verdict(kent, std::nan(""), 1000) == "missing");
+}
+
 TEST_CASE("validate refuses a root without scenes/validation") {
   const test::Result r = test::occsim_cli({"validate", "--root", "/nonexistent"});
   CHECK(r.code == app::kExitBadInput);
@@ -62,8 +74,9 @@ TEST_CASE("validate's report shows every item of validate.csv, the joint moments
     ++rows;
     if (row.rfind("passive joint moments,onset,", 0) == 0) ++moments;
   }
-  // 7 NBDL tests x 6 channels, 2 Forman cases x 2 bands, 3 trends, 8 fitted joint axes x 2 ends.
-  CHECK(rows == 42 + 4 + 3 + 16);
+  // 7 NBDL tests x 6 channels, 2 Forman cases x 2 bands, Kent's region, 3 trends, 8 fitted
+  // joint axes x 2 ends.
+  CHECK(rows == 42 + 4 + 1 + 3 + 16);
   CHECK(moments == 16);
   CHECK(std::filesystem::exists(out + "/joint_moments/joint_moments.csv"));
   CHECK(std::filesystem::exists(out + "/nbdl_1635/compare_curves.csv"));

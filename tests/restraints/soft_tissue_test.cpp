@@ -26,12 +26,12 @@ TEST_CASE("unloading along the steeper line dissipates 1 - 1/r of a linear loadi
   for (int i = 1; i <= n; ++i) {  // to 50 mm and back, by the trapezoid rule
     const double d0 = 0.05 * (i - 1) / n, d1 = 0.05 * i / n;
     loading_J += 0.5 * (chest.force_N(d0, 0) + chest.force_N(d1, 0)) * (d1 - d0);
-    chest.accept(d1);
+    chest.accept(d1, 0);
   }
   for (int i = n - 1; i >= 0; --i) {
     const double d0 = 0.05 * (i + 1) / n, d1 = 0.05 * i / n;
     unloading_J += 0.5 * (chest.force_N(d0, 0) + chest.force_N(d1, 0)) * (d0 - d1);
-    chest.accept(d1);
+    chest.accept(d1, 0);
   }
   CHECK(loading_J == doctest::Approx(0.5 * 2000 * 0.05).epsilon(1e-6));
   // The trapezoid rule is exact on the straight pieces: only the kink at the zero crossing
@@ -41,10 +41,18 @@ TEST_CASE("unloading along the steeper line dissipates 1 - 1/r of a linear loadi
 
 TEST_CASE("the thorax's resistance grows with the rate of deflection") {
   SoftTissue chest(chest_tissue());
-  chest.accept(0.01);
+  chest.accept(0.01, 0);
   const double c = chest_tissue().damping_Ns_per_m;
   // 1 mm in 0.1 ms is 10 m/s: c times 10 m/s above the quasi-static force.
   CHECK(chest.force_N(0.011, 1e-4) - chest.force_N(0.011, 0) == doctest::Approx(c * 10));
+}
+
+TEST_CASE("the tissue reports the force it balanced at its accepted deflection, rate included") {
+  SoftTissue chest(chest_tissue());
+  chest.accept(0.01, 0);
+  const double f = chest.force_N(0.011, 1e-4);
+  chest.accept(0.011, 1e-4);
+  CHECK(chest.last_force_N() == f);
 }
 
 TEST_CASE("the default chest meets the PMHS diagonal-belt band of Kent et al. 2004") {

@@ -23,8 +23,10 @@ namespace {
 // and chest channels; then the webbing rode on tracks across the body (the shoulder belt rolls
 // 10 mm toward the neck; HIC15 298.7, new track and above-ASIS channels); then the lap points'
 // angle to the pelvis and abdomen channels came, and tracked points ride before the step's
-// geometry is taken (not a step late; HIC15 298.68, chest deflection 25.79 mm).
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xd4808a71cd1de444ull;
+// geometry is taken (not a step late; HIC15 298.68, chest deflection 25.79 mm); then channels
+// only came (every earlier column byte-identical): the belt's resultant on the body, the chest's
+// force, and the CFC 180 chest channels that had been computed but not kept.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xdc42caf31d8ea0d4ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
