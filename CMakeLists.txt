@@ -46,6 +46,7 @@ find_package(CLI11 REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 # assimp 5.2.5 reports itself as 5.2.4.
 find_package(assimp 5.2 REQUIRED)
 find_package(Threads REQUIRED)

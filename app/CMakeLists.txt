@@ -7,6 +7,8 @@ add_library(occsim_app
   body_report.cpp
   channels_csv.cpp
   channels_csv_stream.cpp
+  channels_npz.cpp
+  run_channels.cpp
   child_process.cpp
   cli.cpp
   compare_command.cpp
@@ -44,11 +46,12 @@ add_library(occsim_app
 )
 target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_app PUBLIC occsim_io occsim_scenes occsim_body occsim_post occsim_render
-                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json occsim_warnings)
+                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB occsim_warnings)
 
-# The readers of states.csv, sweep.plan and channels.csv, and the ISO-MME writer, are code the
-# fuzz targets reach.
-set_source_files_properties(states_file.cpp sweep_plan.cpp channels_csv.cpp isomme_writer.cpp
+# The readers of states.csv, sweep.plan, channels.csv and channels.npz, and the ISO-MME writer,
+# are code the fuzz targets reach.
+set_source_files_properties(states_file.cpp sweep_plan.cpp channels_csv.cpp channels_npz.cpp
+                            isomme_writer.cpp
                             PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")
 
 add_executable(occsim main.cpp)

@@ -8,6 +8,7 @@
 #include "app/curve_rating.h"
 #include "app/exit_codes.h"
 #include "app/plot.h"
+#include "app/run_channels.h"
 #include "scenes/input_error.h"
 #include "scenes/isomme_reader.h"
 #include "scenes/text_file.h"
@@ -96,10 +97,7 @@ std::vector<Pair> pairs_of(const CompareOptions& o, const std::map<std::string, 
 }  // namespace
 
 int compare_run(const CompareOptions& o, std::ostream& out, std::ostream& err) {
-  const std::string channels_path = (fs::path(o.run_dir) / "channels.csv").string();
-  const std::map<std::string, Curve> run = curves_of(read_channels_csv(
-      scenes::read_input_file(channels_path, "a channels.csv written by occsim run"),
-      channels_path));
+  const std::map<std::string, Curve> run = curves_of(read_run_channels(o.run_dir));
   const std::map<std::string, Curve> reference = read_reference(o.reference);
   const std::vector<Pair> pairs = pairs_of(o, run, reference);
   std::vector<ComparedChannel> compared;

@@ -29,7 +29,7 @@ std::string source_hash(const std::string& kind, const fs::path& dir) {
   io::ContentHash h;
   h.add_field(kPlotScript).add_field(kind);
   const std::vector<const char*> sources =
-      kind == "run"       ? std::vector<const char*>{"channels.csv", "summary.json"}
+      kind == "run"       ? std::vector<const char*>{"channels.csv", "channels.npz", "summary.json"}
       : kind == "compare" ? std::vector<const char*>{"compare.csv", "compare_curves.csv"}
       : kind == "joint_moments"
           ? std::vector<const char*>{"joint_moments.csv", "joint_moment_onsets.csv"}
@@ -93,14 +93,15 @@ PlotOutcome make_plots(const std::string& kind, const std::string& dir, std::ost
 
 int plot_directory(const std::string& dir, std::ostream& out, std::ostream& err) {
   const fs::path d(dir);
-  const char* kind = fs::exists(d / "sweep.csv")      ? "sweep"
-                     : fs::exists(d / "channels.csv") ? "run"
-                     : fs::exists(d / "compare.csv")  ? "compare"
-                                                      : nullptr;
+  const char* kind = fs::exists(d / "sweep.csv")                                        ? "sweep"
+                     : fs::exists(d / "channels.csv") || fs::exists(d / "channels.npz") ? "run"
+                     : fs::exists(d / "compare.csv")                                    ? "compare"
+                                                                                        : nullptr;
   if (kind == nullptr)
-    throw scenes::InputError({{dir, 0, "dir",
-                               "holds neither channels.csv, sweep.csv nor compare.csv (allowed: "
-                               "a run, sweep or compare directory)"}});
+    throw scenes::InputError(
+        {{dir, 0, "dir",
+          "holds neither channels.csv (or .npz), sweep.csv nor compare.csv (allowed: "
+          "a run, sweep or compare directory)"}});
   switch (make_plots(kind, dir, err)) {
     case PlotOutcome::no_matplotlib:
       err << "occsim: no plots: " << kPython

@@ -9,12 +9,14 @@
 #include <thread>
 
 #include "app/channels_csv.h"
+#include "app/channels_npz.h"
 #include "app/exit_codes.h"
 #include "app/gltf_run.h"
 #include "app/interrupt.h"
 #include "app/isomme_export.h"
 #include "app/isomme_writer.h"
 #include "app/plot.h"
+#include "app/run_channels.h"
 #include "app/run_directory.h"
 #include "app/run_log.h"
 #include "app/run_painter.h"
@@ -61,8 +63,9 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   // channels.csv formatted as the rows come, on a second thread, if the run has one.
   const unsigned threads =
       o.threads > 0 ? static_cast<unsigned>(o.threads) : std::thread::hardware_concurrency();
+  const bool npz = read.channels_format == "npz";
   std::optional<ChannelsCsvStream> streamed;
-  if (threads >= 2) streamed.emplace();
+  if (threads >= 2 && !npz) streamed.emplace();
   SimulatedScene simulated =
       simulate_scene(std::move(read), interrupt_requested, err, streamed ? &*streamed : nullptr);
   throw_if_interrupted();
@@ -83,7 +86,10 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       throw dir.shown_as_final(e);
     }
   }
-  if (streamed) {
+  if (npz) {
+    ChannelsNpzPieces pieces(run.channels);
+    dir.write("channels.npz", [&] { return pieces.next(); });
+  } else if (streamed) {
     dir.write("channels.csv", [&] { return streamed->next(run.channels); });
   } else {
     ChannelsCsvPieces pieces(run.channels);
@@ -144,16 +150,13 @@ FinishedRun read_finished_run(const std::filesystem::path& dir) {
 
 }  // namespace
 
-// occsim export --format isomme: the run's channels.csv and summary.json as a data set.
+// occsim export --format isomme: the run's channels and summary.json as a data set.
 int export_isomme(const ExportOptions& o, std::ostream& out) {
   const std::filesystem::path dir(o.run_dir);
   const std::string scene_path = (dir / "scene.resolved.toml").string();
-  const std::string channels_path = (dir / "channels.csv").string();
   const std::string summary_path = (dir / "summary.json").string();
   const scenes::Scene scene = scenes::read_scene_file(scene_path, {});
-  const Channels channels = read_channels_csv(
-      scenes::read_input_file(channels_path, "a channels.csv written by occsim run"),
-      channels_path);
+  const Channels channels = read_run_channels(o.run_dir);
   std::vector<SummaryValue> summary;
   const nlohmann::json json = nlohmann::json::parse(
       scenes::read_input_file(summary_path, "a summary.json written by occsim run"), nullptr,

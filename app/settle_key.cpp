@@ -78,6 +78,7 @@ std::string settle_key(const scenes::Scene& scene) {
   s.sim.sample_rate_hz = defaults.sim.sample_rate_hz;
   s.output = defaults.output;
   s.isomme = defaults.isomme;
+  s.channels_format = defaults.channels_format;
   s.occupant.seat_position = defaults.occupant.seat_position;
   s.render = defaults.render;
   s.meshes.clear();

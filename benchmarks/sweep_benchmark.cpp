@@ -4,8 +4,9 @@
 //   2. a 100-case speed sweep (--jobs 2, --render none, --no-plot) against the ideal on 2 cores,
 //      the cases' simulation times / 2 + one settling (target 1.2);
 //   3. the 12-case sweep's speedup from --jobs 1 to --jobs 2 (target 1.8 on 2 cores).
-// Each sweep starts from an empty settle cache (it settles once). Prints the figures; run from
-// the build tree after building occsim.
+// 1 and 2 with the default channels.csv and with output.channels_format = "npz" (NumPy's archive,
+// copied instead of formatted: app/channels_npz.h). Each sweep starts from an empty settle cache
+// (it settles once). Prints the figures; run from the build tree after building occsim.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -40,11 +41,13 @@ struct Sweep {
   int cases = 0;
 };
 
-Sweep sweep(const std::string& values, int jobs, const fs::path& dir) {
+// Returns a sweep over speed of `values` with --jobs `jobs` and further --param options `more`.
+Sweep sweep(const std::string& values, int jobs, const fs::path& dir,
+            const std::string& more = "") {
   fs::remove_all(dir);
   Sweep s;
   s.wall_s = seconds(std::string(OCCSIM_BINARY) + " sweep " + kScene + " --param pulse.speed_kmh=" +
-                         values + " --render none --no-plot --jobs " + std::to_string(jobs) +
+                         values + more + " --render none --no-plot --jobs " + std::to_string(jobs) +
                          " --out " + (dir / "sweep").string(),
                      dir / "cache");
   for (const auto& e : fs::directory_iterator(dir / "sweep" / "cases")) {
@@ -60,29 +63,35 @@ Sweep sweep(const std::string& values, int jobs, const fs::path& dir) {
 int main() {
   const fs::path dir = fs::temp_directory_path() / "occsim_sweep_benchmark";
   fs::remove_all(dir);
-  // 1. One run as a process, its settled state already cached (the first run settles).
-  const std::string run = std::string(OCCSIM_BINARY) + " run " + kScene +
-                          " --no-render --no-plot --out " + (dir / "run").string();
-  const double settling_run_s = seconds(run, dir / "cache");
-  const double settle_event_s = simulated_s(dir / "run");
-  double best_process = 1e9, best_ratio = 0, event_s = 0;
-  for (int i = 0; i < 3; ++i) {
-    const double p = seconds(run, dir / "cache");
-    if (p < best_process) best_process = p, event_s = simulated_s(dir / "run");
+  for (const char* format : {"csv", "npz"}) {
+    std::printf("channels.%s:\n", format);
+    const std::string set = std::string(" output.channels_format=") + format;
+    // 1. One run as a process, its settled state already cached (the first run settles).
+    const std::string run = std::string(OCCSIM_BINARY) + " run " + kScene + " --set" + set +
+                            " --no-render --no-plot --out " + (dir / "run").string();
+    const double settling_run_s = seconds(run, dir / "cache");
+    const double settle_event_s = simulated_s(dir / "run");
+    double best_process = 1e9, event_s = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double p = seconds(run, dir / "cache");
+      if (p < best_process) best_process = p, event_s = simulated_s(dir / "run");
+    }
+    std::printf(
+        "  one run: process %.3f s, simulation %.3f s (from the settle cache): %.2f "
+        "(target 1.3)\n",
+        best_process, event_s, best_process / event_s);
+    const double settle_s = settle_event_s - event_s;
+    std::printf("  settling once: %.3f s (the first run: process %.3f s, simulation %.3f s)\n",
+                settle_s, settling_run_s, settle_event_s);
+    // 2. 100 cases on 2 cores against the ideal.
+    const Sweep hundred = sweep("15.5:65:0.5", 2, dir / "hundred", " --param" + set);
+    const double ideal = (hundred.simulated_s - settle_s) / 2 + settle_s;
+    std::printf(
+        "  %d-case sweep, --jobs 2: %.2f s; ideal (simulations / 2 + one settling) "
+        "%.2f s: %.2f (target 1.2)\n",
+        hundred.cases, hundred.wall_s, ideal, hundred.wall_s / ideal);
+    fs::remove_all(dir / "cache");
   }
-  best_ratio = best_process / event_s;
-  std::printf("one run: process %.3f s, simulation %.3f s (from the settle cache): %.2f (target "
-              "1.3)\n",
-              best_process, event_s, best_ratio);
-  const double settle_s = settle_event_s - event_s;
-  std::printf("settling once: %.3f s (the first run: process %.3f s, simulation %.3f s)\n",
-              settle_s, settling_run_s, settle_event_s);
-  // 2. 100 cases on 2 cores against the ideal.
-  const Sweep hundred = sweep("15.5:65:0.5", 2, dir / "hundred");
-  const double ideal = (hundred.simulated_s - settle_s) / 2 + settle_s;
-  std::printf("%d-case sweep, --jobs 2: %.2f s; ideal (simulations / 2 + one settling) %.2f s: "
-              "%.2f (target 1.2)\n",
-              hundred.cases, hundred.wall_s, ideal, hundred.wall_s / ideal);
   // 3. The speedup of two jobs over one.
   const Sweep one = sweep("20:64:4", 1, dir / "one"), two = sweep("20:64:4", 2, dir / "two");
   std::printf("%d-case sweep: --jobs 1 %.2f s, --jobs 2 %.2f s, speedup %.2f (target 1.8)\n",

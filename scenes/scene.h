@@ -223,6 +223,9 @@ struct Scene {
   RenderSpec render;
   engine::ChannelGroups output;
   bool isomme = false;  // output.isomme: also write the run as an ISO-MME data set (DIR/isomme)
+  // output.channels_format: "csv" (channels.csv) or "npz" (channels.npz, NumPy's archive of
+  // arrays: app/channels_npz.h)
+  std::string channels_format = "csv";
 };
 
 }  // namespace occsim::scenes

@@ -344,13 +344,15 @@ toml::table tissue_table(const restraints::SoftTissueSpec& t) {
                      {"damping_Ns_per_m", t.damping_Ns_per_m}};
 }
 
-toml::table output_table(const engine::ChannelGroups& g, bool isomme) {
+toml::table output_table(const engine::ChannelGroups& g, bool isomme,
+                         const std::string& channels_format) {
   toml::array channels;
   if (g.segments) channels.push_back("segments");
   if (g.joints) channels.push_back("joints");
   if (g.whole_body) channels.push_back("whole_body");
   if (g.crash) channels.push_back("crash");
-  return toml::table{{"channels", std::move(channels)}, {"isomme", isomme}};
+  return toml::table{
+      {"channels", std::move(channels)}, {"isomme", isomme}, {"channels_format", channels_format}};
 }
 
 }  // namespace
@@ -382,7 +384,7 @@ std::string resolved_scene_toml(const Scene& scene) {
                              {"camera_position_m", array3(scene.render.camera_position_m)},
                              {"camera_target_m", array3(scene.render.camera_target_m)},
                              {"fov_deg", scene.render.fov_deg}}},
-      {"output", output_table(scene.output, scene.isomme)}};
+      {"output", output_table(scene.output, scene.isomme, scene.channels_format)}};
   std::ostringstream out;
   out << "# Resolved scene: every key of " << scene.file
       << " with the defaults filled in (docs/scenes.md).\n"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of the checked build (clang, address and undefined-behaviour
 # sanitizers) for a fixed budget on a seed corpus from the shipped scenes, subjects, pulses and
-# bad-input fixtures, and a states.csv, sweep.plan, settled state, channels.csv and ISO-MME data
-# set as occsim writes them.
+# bad-input fixtures, and a states.csv, sweep.plan, settled state, channels.csv, channels.npz and
+# ISO-MME data set as occsim writes them.
 # Fails on any crash, hang, leak or sanitizer report; prints each target's executions. Targets
 # run side by side, one per core.
 #   bash scripts/fuzz.sh [seconds per target, default 30]
@@ -25,6 +25,9 @@ pulses=$(seed pulse_table assets/pulses/*.csv)
   --no-plot --set sim.duration_s=0.002 --set output.isomme=true > /dev/null
 states=$(seed states build-checked/corpus/run/states.csv)
 channels=$(seed channels_csv build-checked/corpus/run/channels.csv)
+./build-checked/occsim run scenes/frontal_belted.toml --out build-checked/corpus/run_npz \
+  --no-render --no-plot --set sim.duration_s=0.002 --set output.channels_format=npz > /dev/null
+archives=$(seed channels_npz build-checked/corpus/run_npz/channels.npz)
 data_set=build-checked/corpus/run/isomme
 isomme=$(seed isomme "$data_set"/*.mme "$data_set"/Channel/*.chn "$data_set"/Channel/*.00[1-3] \
   "$data_set"/Channel/*.05[0-9])
@@ -49,7 +52,8 @@ export -f fuzz_one
 export seconds
 targets=(scene_fuzzer "$scenes" set_fuzzer "$overrides" anthropometry_fuzzer "$subjects"
          pulse_table_fuzzer "$pulses" states_fuzzer "$states" sweep_plan_fuzzer "$plans"
-         settled_state_fuzzer "$settled" isomme_fuzzer "$isomme" channels_csv_fuzzer "$channels")
+         settled_state_fuzzer "$settled" isomme_fuzzer "$isomme" channels_csv_fuzzer "$channels"
+         channels_npz_fuzzer "$archives")
 printf '%s\0' "${targets[@]}" | xargs -0 -n 2 -P "$(nproc)" bash -c 'fuzz_one "$@"' _
 for ((i = 0; i < ${#targets[@]}; i += 2)); do
   executed=$(grep -E "stat::number_of_executed_units" "build-checked/${targets[i]}.log")

@@ -1,6 +1,6 @@
 """occsim's plots, run by `occsim plot DIR` (and by occsim run / sweep) with Debian's Python.
 
-    python3 occsim_plot.py run DIR     time histories of a run: DIR/channels.csv -> DIR/plots/
+    python3 occsim_plot.py run DIR     time histories of a run: DIR/channels.csv or .npz -> DIR/plots/
     python3 occsim_plot.py sweep DIR   criteria against the swept value: DIR/sweep.csv -> DIR/plots/
     python3 occsim_plot.py compare DIR reference, simulation and ISO/TS 18571 corridors per
                                        channel: DIR/compare.csv, compare_curves.csv -> DIR/plots/
@@ -71,8 +71,18 @@ def figure(title, ylabel):
     return fig, ax
 
 
+def read_run_channels(directory):
+    """Returns the names and columns of a run's channels.npz (NumPy's archive) or channels.csv."""
+    npz = os.path.join(directory, "channels.npz")
+    if not os.path.exists(npz):
+        return read_columns(os.path.join(directory, "channels.csv"))
+    import numpy  # matplotlib's own dependency: present wherever the plots can be drawn
+    with numpy.load(npz) as z:
+        return list(z.files), {name: z[name].tolist() for name in z.files}
+
+
 def run_plots(directory):
-    header, c = read_columns(os.path.join(directory, "channels.csv"))
+    header, c = read_run_channels(directory)
     summary = json.load(open(os.path.join(directory, "summary.json")))
     out = os.path.join(directory, "plots")
     os.makedirs(out, exist_ok=True)

@@ -210,7 +210,8 @@ TEST_CASE(
       {{"sweep", "--merge", missing},
        missing + "/sweep.plan: scene: missing (allowed: a sweep.plan written by occsim sweep)\n"},
       {{"plot", missing},
-       missing + ": dir: holds neither channels.csv, sweep.csv nor compare.csv (allowed: a run, "
+       missing + ": dir: holds neither channels.csv (or .npz), sweep.csv nor compare.csv (allowed: "
+                 "a run, "
                  "sweep or compare directory)\n"},
   };
   for (const Case& c : cases) {
