@@ -61,7 +61,8 @@ const char* const kSceneFiles[] = {"scenes/frontal_belted.toml",
                                    "scenes/frontal_belted_airbag.toml",
                                    "scenes/frontal_unbelted_airbag.toml",
                                    "scenes/driver_belted_airbag.toml",
-                                   "scenes/validation/nbdl_15g_frontal.toml"};
+                                   "scenes/validation/nbdl_15g_frontal.toml",
+                                   "scenes/validation/kent2004_diagonal_belt.toml"};
 constexpr std::size_t kScenes = std::size(kSceneFiles);
 
 // Runs the cases described by (file, sets) on every core at once; returns them in order. The
@@ -281,18 +282,28 @@ TEST_CASE("every contact starts at the face it meets, from its front") {
 
 TEST_CASE("halving the time step changes the criteria by less than 5 %") {
   // 1e-4 s is the step the crash scenes need: at 5e-5 s every criterion below moves by less
-  // than the 5 % (by 1.5 % at most when this was written).
+  // than the 5 % (by 1.5 % at most when this was written), or by less than a floor where
+  // a scene barely moves (Kent's table-top body: its head travels 10 mm, HIC15 0.09): 2 mm for
+  // an excursion (below what film analysis of sled tests resolves), 1 for HIC (1/700 of
+  // FMVSS 208's HIC15 limit).
   for (std::size_t i = 0; i < kScenes; ++i) {
     const Case& coarse = shipped(i);
     const Case& fine = shipped_at_half_step(i);
     for (const char* k :
          {"hic15", "chest_3ms_g", "head_excursion_x_mm", "shoulder_belt_upper_peak_kN",
-          "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN", "lap_belt_inboard_peak_kN"}) {
+          "shoulder_belt_lower_peak_kN", "lap_belt_peak_kN", "lap_belt_inboard_peak_kN",
+          "chest_deflection_max_mm"}) {
       if (!coarse.summary.count(k)) continue;
       const std::string key(k);
+      const double floor = key.find("excursion") != std::string::npos ? 2.0
+                           : key == "hic15"                           ? 1.0
+                                                                      : 0.0;
+      const double a = coarse.summary.at(k), b = fine.summary.at(k);
       CAPTURE(coarse.label);
       CAPTURE(key);
-      CHECK(fine.summary.at(k) == doctest::Approx(coarse.summary.at(k)).epsilon(0.05));
+      CAPTURE(a);
+      CAPTURE(b);
+      CHECK(std::abs(b - a) <= std::max(0.05 * std::abs(a), floor));
     }
   }
 }
