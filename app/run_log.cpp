@@ -1,10 +1,13 @@
 #include "app/run_log.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "app/output_memory.h"
 #include "engine/contact.h"
+#include "engine/joint_angles.h"
+#include "engine/joint_resistance.h"
 #include "engine/seated_pose.h"
 
 namespace occsim::app {
@@ -40,6 +43,26 @@ void log_seated_pose(std::ostream& log, const scenes::Assembly& a, const engine:
   log << '\n';
 }
 
+// Returns " joint axis, ..." for the joint axes whose stops' tissue damping, at its stiffest,
+// the scene's time step caps (engine/joint_resistance.h), or "".
+std::string capped_stop_damping(const scenes::Scene& scene, const body::BodyModel& model) {
+  const auto capped = engine::with_stop_damping_caps(scene.joints, model, scene.sim.time_step_s);
+  std::string list;
+  for (const body::JointModel& jm : model.joints) {
+    const engine::JointResistance& r = capped[static_cast<std::size_t>(body::index_of(jm.joint))];
+    for (int axis = 0; axis < 3; ++axis)
+      for (const engine::StopEnd& end : r.axes[axis].stop)
+        if (r.stop_damping_time_s *
+                engine::stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, INFINITY) >
+            r.axes[axis].stop_damping_cap_Nms_per_rad) {
+          list += (list.empty() ? " " : ", ") + std::string(body::name_of(jm.joint)) + " " +
+                  engine::anatomical_axis_name(axis);
+          break;
+        }
+  }
+  return list;
+}
+
 }  // namespace
 
 std::string run_log(const std::string& scene_path, const std::vector<std::string>& sets,
@@ -71,6 +94,9 @@ std::string run_log(const std::string& scene_path, const std::vector<std::string
   log << 1e6 * wall_s / static_cast<double>(std::max(1L, stepped)) << " us per step, "
       << (settled_from.empty() ? "settling included" : "settled state read, not settled")
       << ")\n";
+  if (const std::string capped = capped_stop_damping(scene, a.model); !capped.empty())
+    log << "stop damping capped where an explicit step would overshoot "
+        << "(engine/joint_resistance.h), about:" << capped << '\n';
   log << "outputs in memory: about "
       << bytes_text(estimate_outputs(a, scene.output.crash).bytes) << " (estimated before the run, "
       << "against " << bytes_text(memory_limit_bytes()) << " this process may use)\n";

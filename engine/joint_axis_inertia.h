@@ -11,6 +11,12 @@
 
 namespace occsim::engine {
 
+// Explicit viscous torque c w on a segment of inertia I is stable while c dt / I < 2, and an
+// explicit spring k while k dt^2 / I < 4; a segment between two joints sees both, so each joint
+// may use half of the first, a quarter of the second (of the inertia this returns).
+inline constexpr double kDampingStabilityLimit = 1.0;    // c dt / I
+inline constexpr double kStiffnessStabilityLimit = 1.0;  // k dt^2 / I
+
 // Returns the smaller segment inertia (kg m^2, a terminal child's doubled) about anatomical axis
 // `axis` (kFlexion, kAbduction, kTwist) of joint j through the joint centre.
 double joint_axis_inertia_kg_m2(const body::BodyModel& model, body::Joint j, int axis);

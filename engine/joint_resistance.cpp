@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/joint_angles.h"
+#include "engine/joint_axis_inertia.h"
 
 namespace occsim::engine {
 namespace {
@@ -39,8 +40,10 @@ Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vect
     // Past a limit the stop pushes back toward the range: e and its rate measured into the stop.
     auto stop = [&](const StopEnd& end, double e, double e_dot) {
       const double elastic = stop_moment_Nm(end, r.stop_max_moment_Nm, e);
-      const double viscous =
-          r.stop_damping_time_s * stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, e) * e_dot;
+      const double damping_Nms_per_rad =
+          std::min(r.stop_damping_time_s * stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, e),
+                   ax.stop_damping_cap_Nms_per_rad);
+      const double viscous = damping_Nms_per_rad * e_dot;
       return std::max(0.0, elastic + viscous);
     };
     if (a > ax.max_rad) m -= stop(ax.stop[1], a - ax.max_rad, a_dot_rad_s[i]);
@@ -70,6 +73,18 @@ Eigen::Vector3d resistance_torque_child_Nm(body::Joint j, const JointResistance&
 
 double effective_damping_Nms_per_rad(const JointResistance& r) {
   return r.damping_Nms_per_rad + r.friction_Nm / r.friction_speed_rad_per_s;
+}
+
+std::array<JointResistance, body::kJointCount> with_stop_damping_caps(
+    std::array<JointResistance, body::kJointCount> r, const body::BodyModel& model, double dt_s) {
+  for (const body::JointModel& jm : model.joints) {
+    JointResistance& j = r[static_cast<std::size_t>(body::index_of(jm.joint))];
+    for (int axis = 0; axis < 3; ++axis)
+      j.axes[axis].stop_damping_cap_Nms_per_rad = std::max(
+          0.0, kDampingStabilityLimit * joint_axis_inertia_kg_m2(model, jm.joint, axis) / dt_s -
+                   j.damping_Nms_per_rad);
+  }
+  return r;
 }
 
 }  // namespace occsim::engine

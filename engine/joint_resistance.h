@@ -11,15 +11,21 @@
 // V(a) = sum_i (k_i (a_i - n_i)^2 / 2 + integral of S), so its torque on the child, in the
 // child's frame, is -M^-T P^T dV/da (exactly conservative; a = P q, omega = M dq/dt, see
 // joint_angles.h). Inside a stop the tissue is also
-// viscous (Kelvin-Voigt): the stop's moment is max(0, S(e) + tau S'(e) de/dt), tau the stop's
-// damping time, so a stop dissipates in proportion to how hard it is pressed and never pulls.
+// viscous (Kelvin-Voigt): the stop's moment is max(0, S(e) + min(tau S'(e), c_cap) de/dt), tau
+// the stop's damping time, so a stop dissipates in proportion to how hard it is pressed and never
+// pulls. c_cap = I / dt - c (I the axis's inertia, dt the step, c the joint's damping) caps the
+// tissue damping where an explicit step would overshoot; there the stop is already damped
+// 1 / (2 w dt) times critically (w = sqrt(S' / I) the stop's frequency: about 5 for a shank's
+// twist at 1e-4 s), and more damping would change its motion little.
 // Added to all of it: -c w - f w / sqrt(|w|^2 + w_s^2) with w the child's angular velocity
 // relative to the parent in the child frame.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 
+#include "body/body_model.h"
 #include "body/segment.h"
 
 namespace occsim::engine {
@@ -36,6 +42,10 @@ struct AxisResistance {
   double neutral_rad = 0;           // angle of zero elastic torque
   double stiffness_Nm_per_rad = 0;  // elastic stiffness about the neutral angle
   std::array<StopEnd, 2> stop;      // at min, at max
+  // The most tissue damping tau S'(e) the stops may have about this axis (N m s/rad): what an
+  // explicit step holds for the axis's inertia (joint_axis_inertia.h), set with the body and the
+  // time step (stop_damping_caps); unbounded by default.
+  double stop_damping_cap_Nms_per_rad = std::numeric_limits<double>::infinity();
 };
 
 struct JointResistance {
@@ -56,6 +66,11 @@ double stop_stiffness_Nm_per_rad(const StopEnd& end, double max_moment_Nm, doubl
 // moment -k (a - n) plus each stop's moment, damping included.
 Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vector3d& a_rad,
                                      const Eigen::Vector3d& a_dot_rad_s);
+
+// Returns the joints' resistance with each axis's stop damping capped for explicit steps of
+// dt (s): c_cap = I / dt - damping, I that axis's inertia (joint_axis_inertia.h), not below 0.
+std::array<JointResistance, body::kJointCount> with_stop_damping_caps(
+    std::array<JointResistance, body::kJointCount> r, const body::BodyModel& model, double dt_s);
 
 // Returns the resistance torque on the child segment, in the child frame (N m), for joint
 // coordinates q and relative angular velocity omega (child frame, rad/s).

@@ -207,8 +207,9 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
     for (body::Joint j : body::all_joints())
       for (int axis = 0; axis < 3; ++axis)
         joints[body::index_of(j)].axes[axis].neutral_rad = angles[body::index_of(j)][axis];
-  a->elements.push_back(
-      std::make_unique<engine::PassiveJoints>(a->articulation, joints, a->motion));
+  a->elements.push_back(std::make_unique<engine::PassiveJoints>(
+      a->articulation, engine::with_stop_damping_caps(joints, a->model, scene.sim.time_step_s),
+      a->motion));
   std::vector<engine::ContactSurface> surfaces;
   for (const SurfaceSpec& s : scene.surfaces)
     surfaces.push_back(contact_surface(surface_on_track(scene, s)));

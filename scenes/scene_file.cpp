@@ -54,12 +54,8 @@ const Range kDragCoefficient{0, 10, "(dimensionless)"};
 // The crash channels' lowest sample rate (SAE J211: 10 kHz for CFC 1000).
 constexpr double kCrashSampleRateHz = 10000;
 
-// Explicit viscous torque c w on a segment of inertia I is stable while c dt / I < 2, and an
-// explicit spring k while k dt^2 / I < 4; a segment between two joints sees both, so each joint
-// may use half of the first, a quarter of the second; a terminal segment (hand, foot) sees one
-// joint, which may use twice that share of its inertia.
-constexpr double kDampingStabilityLimit = 1.0;
-constexpr double kStiffnessStabilityLimit = 1.0;
+using engine::kDampingStabilityLimit;  // engine/joint_axis_inertia.h
+using engine::kStiffnessStabilityLimit;
 
 std::string segment_list(body::ModelKind model) {
   std::string list;
@@ -537,9 +533,9 @@ class SceneReader {
     check_stop_stability(root, s, model, damping_stable);
   }
 
-  // Rejects end-of-range stops whose stiffest (linear) part, or its tissue damping, explicit
-  // integration cannot hold at the scene's time step about that axis (for joints whose own
-  // damping passed its check: one problem, one message).
+  // Rejects end-of-range stops whose stiffest (linear) part explicit integration cannot hold at
+  // the scene's time step about that axis (for joints whose own damping passed its check: one
+  // problem, one message). Their tissue damping is capped instead (engine/joint_resistance.h).
   void check_stop_stability(const toml::table& root, const Scene& s, const body::BodyModel& model,
                             const std::array<bool, body::kJointCount>& damping_stable) {
     const double dt = s.sim.time_step_s;
@@ -557,43 +553,25 @@ class SceneReader {
         for (const engine::StopEnd& end : r.axes[axis].stop) {
           // The linear part's slope: the stiffest the stop gets.
           const double k = engine::stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, INFINITY);
-          const double c = r.stop_damping_time_s * k + r.damping_Nms_per_rad;
+          if (k * dt * dt / inertia <= kStiffnessStabilityLimit) continue;
           std::ostringstream problem;
-          std::string key;
-          if (k * dt * dt / inertia > kStiffnessStabilityLimit) {
-            key = ak + ".stop_growth_deg";
-            problem << "the stop stiffens to " << k
-                    << " N m/rad beyond stop_max_moment_Nm = " << r.stop_max_moment_Nm
-                    << " N m, more than explicit integration holds at "
-                    << "sim.time_step_s = " << dt << " s about this axis (allowed: up to "
-                    << kStiffnessStabilityLimit * inertia / (dt * dt) << " N m/rad for the "
-                    << "limiting inertia " << inertia << " kg m^2, the lighter segment's about "
-                    << "this axis, a hand's or foot's counted twice: a larger growth angle, a "
-                    << "smaller stop_max_moment_Nm or a smaller time step)";
-          } else if (c * dt / inertia > kDampingStabilityLimit) {
-            key = jk + ".stop_damping_time_s";
-            problem << "the stop's damping reaches " << c << " N m s/rad (stop_damping_time_s "
-                    << "times the stop's " << k << " N m/rad, plus damping_Nms_per_rad), more "
-                    << "than explicit integration holds at sim.time_step_s = " << dt << " s "
-                    << "about " << engine::anatomical_axis_name(axis) << " (allowed: "
-                    << "stop_damping_time_s up to "
-                    << std::max(0.0,
-                                (kDampingStabilityLimit * inertia / dt - r.damping_Nms_per_rad) / k)
-                    << " s, or a smaller time step)";
-          } else {
-            continue;
-          }
+          problem << "the stop stiffens to " << k
+                  << " N m/rad beyond stop_max_moment_Nm = " << r.stop_max_moment_Nm
+                  << " N m, more than explicit integration holds at "
+                  << "sim.time_step_s = " << dt << " s about this axis (allowed: up to "
+                  << kStiffnessStabilityLimit * inertia / (dt * dt) << " N m/rad for the "
+                  << "limiting inertia " << inertia << " kg m^2, the lighter segment's about "
+                  << "this axis, a hand's or foot's counted twice: a larger growth angle, a "
+                  << "smaller stop_max_moment_Nm or a smaller time step)";
           const toml::node* here = nullptr;
           if (jt) {
             const toml::node* axis_table = jt->get(engine::anatomical_axis_name(axis));
-            here = key.find("stop_damping_time_s") != std::string::npos
-                       ? jt->get("stop_damping_time_s")
-                       : (axis_table && axis_table->as_table()
-                              ? axis_table->as_table()->get("stop_growth_deg")
-                              : nullptr);
+            here = axis_table && axis_table->as_table()
+                       ? axis_table->as_table()->get("stop_growth_deg")
+                       : nullptr;
             if (!here) here = jt;
           }
-          in_.error(here, key, problem.str());
+          in_.error(here, ak + ".stop_growth_deg", problem.str());
           break;
         }
       }

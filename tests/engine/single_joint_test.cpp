@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "engine/joint_angles.h"
+#include "engine/joint_axis_inertia.h"
 #include "engine/passive_joints.h"
 #include "engine/uniform_field.h"
 #include "engine/world.h"
@@ -184,6 +185,48 @@ TEST_CASE("the elbow's range-of-motion stop holds the forearm against gravity at
   const double gravity_moment =
       rig.forearm().mass_kg * kG * rig.forearm().pivot_in_child_m.norm() * std::cos(e);
   // After 3 s (40 damping time constants) the residual motion is far below 0.1 %.
+  CHECK(stop == doctest::Approx(gravity_moment).epsilon(1e-3));
+}
+
+TEST_CASE("a stop damped beyond what the time step holds is capped and still comes to rest") {
+  Rig rig;
+  // The elbow's bony stop as above, its tissue damping time a thousand times the default's
+  // 5 ms: 5 s. At its rest depth (1 degree in) the stop's stiffness is 2 / g exp(e / g) =
+  // 120 N m/rad, so its damping would be 600 N m s/rad: c dt / I = 2.2 for the forearm (I about
+  // the elbow 0.028 kg m^2), past explicit Euler's limit of 2 (the velocity would flip and grow
+  // each step).
+  std::array<JointResistance, body::kJointCount> joints{};
+  JointResistance& r = joints[body::index_of(Joint::r_elbow)];
+  r.axes[kFlexion] = {0, 150 * M_PI / 180, 0, 0, {StopEnd{2, 1.7 * M_PI / 180}, StopEnd{}}};
+  r.damping_Nms_per_rad = 0.3;
+  r.stop_damping_time_s = 5;
+  const double k =
+      stop_stiffness_Nm_per_rad(r.axes[kFlexion].stop[0], r.stop_max_moment_Nm, 1 * M_PI / 180);
+  CHECK(r.stop_damping_time_s * k * kDt / rig.inertia_about_elbow() > 2);
+  const JointResistance capped =
+      with_stop_damping_caps(joints, rig.model, kDt)[body::index_of(Joint::r_elbow)];
+  CHECK(capped.axes[kFlexion].stop_damping_cap_Nms_per_rad * kDt /
+            joint_axis_inertia_kg_m2(rig.model, Joint::r_elbow, kFlexion) ==
+        doctest::Approx(1 -
+                        0.3 * kDt / joint_axis_inertia_kg_m2(rig.model, Joint::r_elbow, kFlexion)));
+  const Eigen::Matrix3d forward = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).matrix();
+  double final_flexion = 0, most_out_after_entry = -1;
+  bool entered = false;
+  run(rig, forward, {0, 0, 0}, {0, 0, kG}, capped, 20.0, [&](const BodyState& s) {
+    final_flexion = flexion_rad(s);
+    entered = entered || final_flexion < -0.5 * M_PI / 180;
+    if (entered) most_out_after_entry = std::max(most_out_after_entry, final_flexion);
+  });
+  // Capped at about I / dt = 280 N m s/rad, the stop is still overdamped (1 / (2 w dt) = 76 times
+  // critically at 1 degree): once half a degree in, the forearm never comes back out of it ...
+  CHECK(entered);
+  CHECK(most_out_after_entry < 0);
+  // ... and creeps to rest where the stop balances gravity, as the lightly damped stop does: after
+  // 20 s, 9 of its creep's time constants c / k = 2.3 s, within 1e-3.
+  const double e = -final_flexion;
+  const double stop = stop_moment_Nm(r.axes[kFlexion].stop[0], r.stop_max_moment_Nm, e);
+  const double gravity_moment =
+      rig.forearm().mass_kg * kG * rig.forearm().pivot_in_child_m.norm() * std::cos(e);
   CHECK(stop == doctest::Approx(gravity_moment).epsilon(1e-3));
 }
 

@@ -311,5 +311,22 @@ TEST_CASE("frontal_belted's channels hash to the value pinned for this build con
 #endif
 }
 
+TEST_CASE("small subjects run the frontal crash to the end: a 1.50 m, 45 kg body and Huston's f5") {
+  // Their limbs' twist inertias are small enough that the default 5 ms stop damping would exceed
+  // what the 1e-4 s step holds about the shoulders' and knees' twist: it is capped there
+  // (engine/joint_resistance.h), as run.log says, instead of the scene being refused.
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{"occupant.stature_m=1.50", "occupant.mass_kg=45"},
+        std::vector<std::string>{"occupant.model=huston17", "occupant.subject=f5"}}) {
+    CAPTURE(sets.back());
+    const std::map<std::string, double> summary =
+        test::crash_summary("scenes/frontal_belted.toml", sets);
+    REQUIRE(!summary.empty());  // complete: the run did not go unstable
+    // Belted: the head moves forward, less than an unbelted occupant's half metre.
+    CHECK(summary.at("head_excursion_x_mm") > 100);
+    CHECK(summary.at("head_excursion_x_mm") < 500);
+  }
+}
+
 }  // namespace
 }  // namespace occsim
