@@ -11,6 +11,7 @@
 #include "app/number_format.h"
 #include "app/passive_moment_check.h"
 #include "app/plot.h"
+#include "app/run_directory.h"
 #include "app/validation.h"
 #include "io/output_file.h"
 #include "scenes/input_error.h"
@@ -95,7 +96,9 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
                                "\"" + o.root +
                                    "\" has no scenes/validation (allowed: occsim's source tree, "
                                    "where the validation cases and their data are)"}});
-  const fs::path out_dir(o.out_dir);
+  // Written whole or not at all: into a temporary folder that replaces OUT once complete.
+  RunDirectory folder(o.out_dir);
+  const fs::path out_dir = folder.temporary_path();
   std::vector<Row> rows;
   std::string sections;
   bool plots_failed = false;
@@ -191,17 +194,16 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
   plot("joint_moments", moments_dir);
   sections += "## Passive joint moments\n\n" + images(out_dir, moments_dir, moment_plots);
 
-  io::create_folders(out_dir);
-  const std::string path = (out_dir / "validate.csv").string();
-  io::write_file(path, csv_of(rows));
+  folder.write("validate.csv", csv_of(rows));
   std::string sets;
   for (const std::string& s : o.sets) sets += " --set " + s;
-  io::write_file((out_dir / "report.md").string(),
-                 "# occsim validate" + sets + "\n\n" +
-                     "Verdicts and ISO/TS 18571 ratings of every validation case "
-                     "(docs/validation.md).\n\n" +
-                     markdown_of(rows) + "\n" + sections);
-  out << path << ": " << results.size() << " cases; " << (out_dir / "report.md").string() << "\n";
+  folder.write("report.md", "# occsim validate" + sets + "\n\n" +
+                                "Verdicts and ISO/TS 18571 ratings of every validation case "
+                                "(docs/validation.md).\n\n" +
+                                markdown_of(rows) + "\n" + sections);
+  folder.commit();
+  out << (folder.final_path() / "validate.csv").string() << ": " << results.size() << " cases; "
+      << (folder.final_path() / "report.md").string() << "\n";
   return plots_failed ? kExitNoPlots : kExitOk;
 }
 

@@ -22,10 +22,10 @@
 #include <sstream>
 #include <thread>
 
-#include "app/channels_csv.h"
 #include "app/cli.h"
 #include "app/isomme_export.h"
 #include "app/isomme_writer.h"
+#include "app/run_channels.h"
 #include "app/run_command.h"
 #include "app/simulated_scene.h"
 #include "io/input_file.h"
@@ -152,8 +152,7 @@ Run run_into(const std::string& scene_path, const std::vector<std::string>& sets
   const std::filesystem::path dir(out);
   Run r;
   r.scene = scenes::read_scene_file((dir / "scene.resolved.toml").string(), {});
-  r.channels = app::read_channels_csv(
-      io::read_own_file((dir / "channels.csv").string()).value_or(""), out + "/channels.csv");
+  r.channels = app::read_run_channels(out);  // channels.csv or channels.npz
   const py::dict summary = py::module_::import("json").attr("loads")(
       io::read_own_file((dir / "summary.json").string()).value_or("{}"));
   // The results after the run's facts (scene ... wall_time_s), as simulate() gives them.

@@ -48,6 +48,20 @@ def test_a_run_written_to_a_folder_gives_what_the_run_in_memory_gives(tmp_path):
     assert np.array_equal(written.channels["neck_fz_N"], alone.channels["neck_fz_N"])
 
 
+def test_a_run_written_as_channels_npz_reads_back_as_numpy_and_the_module_read_it(tmp_path):
+    # output.channels_format = "npz": the module reads the archive back, and numpy.load gives
+    # the same columns under the same names.
+    written = occsim.run(SCENE, set={**SHORT, "output.channels_format": "npz"},
+                         out=str(tmp_path / "run"))
+    alone = occsim.run(SCENE, set=SHORT)
+    assert not (tmp_path / "run" / "channels.csv").exists()
+    with np.load(tmp_path / "run" / "channels.npz") as z:
+        assert z.files == list(alone.channels.keys())
+        for name in z.files:
+            assert np.array_equal(z[name], alone.channels[name]), name
+    assert np.array_equal(written.channels["neck_fz_N"], alone.channels["neck_fz_N"])
+
+
 def test_channels_are_read_only_views_of_one_buffer_that_keep_the_run_alive():
     run = occsim.run(SCENE, set=SHORT)
     head, chest = run.channels["head_ax_g"], run.channels["chest_ax_g"]
