@@ -52,8 +52,8 @@ TEST_CASE("a joint shaped like Anderson's hip reaches his onsets") {
   flexion.max_rad = 1.81;
   flexion.stop = {engine::StopEnd{1.51, 1 / 21.88}, engine::StopEnd{2.44, 1 / 5.05}};
   joints[static_cast<std::size_t>(static_cast<int>(body::Joint::r_hip))].stop_max_moment_Nm = 1e4;
-  const app::PassiveMomentCurve& hip =
-      curve_of(app::passive_moment_curves(joints), "r_hip", "flexion");
+  const std::vector<app::PassiveMomentCurve> curves = app::passive_moment_curves(joints);
+  const app::PassiveMomentCurve& hip = curve_of(curves, "r_hip", "flexion");
   // Both onsets lie on the grid, each within one step past its crossing.
   const double shift_low_deg = degrees_from_radians(std::log(11.51 / 10) / 21.88);
   const double shift_high_deg = degrees_from_radians(std::log(12.44 / 10) / 5.05);
