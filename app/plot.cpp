@@ -34,6 +34,7 @@ std::string source_hash(const std::string& kind, const fs::path& dir) {
       : kind == "joint_moments"
           ? std::vector<const char*>{"joint_moments.csv", "joint_moment_onsets.csv"}
       : kind == "regions" ? std::vector<const char*>{"regions.csv", "region_curves.csv"}
+      : kind == "bands"   ? std::vector<const char*>{"bands.csv"}
                           : std::vector<const char*>{"sweep.csv"};
   for (const char* name : sources)
     h.add_field(io::read_own_file((dir / name).string()).value_or(""));

@@ -106,6 +106,8 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
     if (o.plot && make_plots(kind, dir.string(), err) == PlotOutcome::failed) plots_failed = true;
   };
   std::map<std::string, CaseResult> results;
+  // Every published band with the run's value, for one plot of them all (plot kind "bands").
+  std::string bands = "case,key,value,mean,sd,verdict\n";
   char line[200];
   for (ValidationCase c : validation_cases(o.root)) {
     c.sets.insert(c.sets.end(), o.sets.begin(), o.sets.end());
@@ -135,6 +137,8 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
       out << line;
       rows.push_back({c.name, "band", band.key, number(value),
                       number(band.mean) + " +/- " + number(band.sd), "", verdict});
+      bands += c.name + "," + band.key + "," + number(value) + "," + number(band.mean) + "," +
+               number(band.sd) + "," + verdict + "\n";
     }
     if (!r.regions.empty()) {
       const fs::path dir = out_dir / c.name;
@@ -171,6 +175,11 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
     rows.push_back(
         {t.lower + " < " + t.higher, "trend", t.key, number(lower), number(higher), "", verdict});
   }
+  const fs::path bands_dir = out_dir / "bands";
+  io::create_folders(bands_dir);
+  io::write_file((bands_dir / "bands.csv").string(), bands);
+  plot("bands", bands_dir);
+  sections += "## Published bands\n\n" + images(out_dir, bands_dir, {"bands.png"});
   // The passive joint moments of the defaults (with the overrides) against Anderson's curves.
   out << "passive joint moments (onset at " << kOnsetMoment_Nm << " N m, deg)\n";
   const std::vector<PassiveMomentCurve> moments =

@@ -5,7 +5,8 @@
 // moments against Anderson's curves (app/passive_moment_check.h). Prints the table and writes
 // OUT/validate.csv (case, kind, item, value, reference, score, verdict), OUT/report.md (the table
 // and the plots), OUT/<case>/ (compare.csv, compare_curves.csv, plots/: each rated channel over its
-// record) and OUT/joint_moments/ (the curves, plots/: a moment-angle plot per joint axis), all
+// record), OUT/bands/ (bands.csv, plots/bands.png: every published band with the run's value) and
+// OUT/joint_moments/ (the curves, plots/: a moment-angle plot per joint axis), all
 // into a temporary folder that replaces OUT only once complete (app/run_directory.h). The
 // verdicts are results, not failures: it exits 0 when every case ran (kExitNoPlots when plots
 // failed).

@@ -9,6 +9,8 @@
                                        joint_moment_onsets.csv -> DIR/plots/
     python3 occsim_plot.py regions DIR one channel against another with the published region:
                                        DIR/regions.csv, region_curves.csv -> DIR/plots/
+    python3 occsim_plot.py bands DIR   each published mean +/- SD with occsim's value, in SDs:
+                                       DIR/bands.csv -> DIR/plots/bands.png
 
 Uses matplotlib's Agg backend (no display). Units are in the channel names (SAE J211 axes).
 """
@@ -361,10 +363,38 @@ def region_plots(directory):
     return made
 
 
+def band_plots(directory):
+    """One chart of every published band: occsim's value in SDs from the published mean."""
+    _, b = read_columns(os.path.join(directory, "bands.csv"))
+    out = os.path.join(directory, "plots")
+    os.makedirs(out, exist_ok=True)
+    n = len(b["key"])
+    fig, ax = new_figure(7.5, 0.6 * n + 1.5)
+    ax.axvspan(-2, 2, color="0.9", label="near: within 2 SD")
+    ax.axvspan(-1, 1, color="0.75", label="inside: within 1 SD")
+    ax.axvline(0, color="black", linewidth=0.8)
+    for i in range(n):
+        z = (b["value"][i] - b["mean"][i]) / b["sd"][i]
+        ax.plot([max(-6.0, min(6.0, z))], [i], "o", color="tab:red")
+        ax.text(6.2, i, "%.3g (%.3g +/- %.2g)" % (b["value"][i], b["mean"][i], b["sd"][i]),
+                va="center", fontsize=8)
+    ax.set_yticks(range(n))
+    ax.set_yticklabels(["%s: %s" % (c, k) for c, k in zip(b["case"], b["key"])], fontsize=8)
+    ax.set_xlim(-6, 6)
+    ax.set_ylim(-0.7, n - 0.3)
+    ax.invert_yaxis()
+    ax.set_xlabel("occsim's value: SDs from the published mean (clipped at 6)")
+    ax.set_title("published bands")
+    ax.legend(loc="upper right", fontsize=8)
+    save(fig, out, "bands.png")
+    return ["bands.png"]
+
+
 if __name__ == "__main__":
     kind, directory = sys.argv[1], sys.argv[2]
     made = {"run": run_plots, "sweep": sweep_plots, "compare": compare_plots,
-            "joint_moments": joint_moment_plots, "regions": region_plots}[kind](directory)
+            "joint_moments": joint_moment_plots, "regions": region_plots,
+            "bands": band_plots}[kind](directory)
     print("%s: %d plots" % (os.path.join(directory, "plots"), len(made)))
     # Every file is closed: skip the interpreter's teardown of matplotlib (a quarter second).
     sys.stdout.flush()

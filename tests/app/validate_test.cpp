@@ -79,6 +79,7 @@ TEST_CASE("validate's report shows every item of validate.csv, the joint moments
   CHECK(rows == 42 + 4 + 1 + 3 + 16);
   CHECK(moments == 16);
   CHECK(std::filesystem::exists(out + "/joint_moments/joint_moments.csv"));
+  CHECK(std::filesystem::exists(out + "/bands/bands.csv"));
   CHECK(std::filesystem::exists(out + "/nbdl_1635/compare_curves.csv"));
 }
 
