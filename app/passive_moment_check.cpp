@@ -5,6 +5,7 @@
 
 #include "app/number_format.h"
 #include "body/units.h"
+#include "engine/joint_angles.h"
 #include "io/output_file.h"
 
 namespace occsim::app {
@@ -30,7 +31,6 @@ constexpr AndersonFit kFits[] = {
     {"lumbar", 1, 1, -0.25, 20.36, 0.25, -20.36, -0.349, 0.349},
     {"lumbar", 2, 1, -0.25, 20.36, 0.25, -20.36, -0.349, 0.349},
 };
-constexpr const char* kAxisNames[] = {"flexion", "abduction", "twist"};
 
 // Returns Anderson's moment in occsim's signs (N m) at occsim's angle a (rad).
 double anderson_Nm(const AndersonFit& f, double a_rad) {
@@ -55,14 +55,14 @@ std::vector<PassiveMomentCurve> passive_moment_curves(
   std::vector<PassiveMomentCurve> curves;
   for (const AndersonFit& f : kFits) {
     const engine::JointResistance& r =
-        resistance[static_cast<std::size_t>(static_cast<int>(*body::joint_named(f.joint)))];
+        resistance[static_cast<std::size_t>(body::index_of(*body::joint_named(f.joint)))];
     const auto occsim_Nm = [&](double a_rad) {
       Eigen::Vector3d a = Eigen::Vector3d::Zero();
       a[f.axis] = a_rad;
       return engine::anatomical_moment_Nm(r, a, Eigen::Vector3d::Zero())[f.axis];
     };
     const auto published_Nm = [&](double a_rad) { return anderson_Nm(f, a_rad); };
-    PassiveMomentCurve c{f.joint, kAxisNames[f.axis], {}, {}, {}, {}, {}};
+    PassiveMomentCurve c{f.joint, engine::anatomical_axis_name(f.axis), {}, {}, {}, {}, {}};
     for (double a = -180; a <= 180; a += kStepDeg) {
       const double a_rad = body::units::radians_from_degrees(a);
       const double mine = occsim_Nm(a_rad), theirs = published_Nm(a_rad);

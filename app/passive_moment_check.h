@@ -36,8 +36,8 @@ struct PassiveMomentCurve {
   std::array<double, 2> occsim_onset_deg, published_onset_deg;
 };
 
-// Returns the curves of every joint axis Anderson fitted, for the joints of `model` in
-// `resistance` (indexed by body::Joint).
+// Returns the curves of every joint axis Anderson fitted, from the joints' `resistance` (indexed
+// by body::Joint).
 std::vector<PassiveMomentCurve> passive_moment_curves(
     const std::array<engine::JointResistance, body::kJointCount>& resistance);
 

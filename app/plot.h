@@ -19,9 +19,9 @@ enum class PlotOutcome {
 // Writes DIR/plots/*.png for a run directory (kind "run": channels.csv or channels.npz, and
 // summary.json), a sweep directory (kind "sweep": sweep.csv) or a comparison (kind "compare":
 // compare.csv and compare_curves.csv of occsim compare), passive joint moments (kind
-// "joint_moments": joint_moments.csv, joint_moment_onsets.csv of occsim validate) or published
-// regions (kind "regions": regions.csv, region_curves.csv of occsim validate) unless they are up to
-// date; returns what happened.
+// "joint_moments": joint_moments.csv, joint_moment_onsets.csv of occsim validate), published
+// regions (kind "regions": regions.csv, region_curves.csv of occsim validate) or published bands
+// (kind "bands": bands.csv of occsim validate) unless they are up to date; returns what happened.
 PlotOutcome make_plots(const std::string& kind, const std::string& dir, std::ostream& err);
 
 // occsim plot DIR: plots a sweep (DIR/sweep.csv) or a run (DIR/channels.csv or .npz); returns the

@@ -53,9 +53,7 @@ std::string markdown_of(const std::vector<Row>& rows) {
 // the spread the published fit stands for.
 constexpr double kOnsetToleranceDeg = 10;
 std::string onset_verdict(double occsim_deg, double published_deg) {
-  if (std::isnan(occsim_deg) || std::isnan(published_deg)) return "missing";
-  const double off = std::abs(occsim_deg - published_deg);
-  return off <= kOnsetToleranceDeg ? "inside" : off <= 2 * kOnsetToleranceDeg ? "near" : "outside";
+  return verdict_of_widths(std::abs(occsim_deg - published_deg) / kOnsetToleranceDeg);
 }
 
 // Returns the report's image line for the plots a kind makes in `dir` (relative to `out`), or

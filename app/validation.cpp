@@ -109,17 +109,20 @@ CaseResult validate_case(const ValidationCase& c, std::ostream& err) {
 }
 
 std::string region_verdict(const PublishedRegion& r, double x, double y) {
-  if (std::isnan(x) || std::isnan(y)) return "missing";
+  if (std::isnan(x) || std::isnan(y)) return "missing";  // std::max would drop a NaN y
   // Distance from the centre in half-widths, the larger of the two axes.
-  const double off = std::max(std::abs(x - 0.5 * (r.x_lo + r.x_hi)) / (0.5 * (r.x_hi - r.x_lo)),
-                              std::abs(y - 0.5 * (r.y_lo + r.y_hi)) / (0.5 * (r.y_hi - r.y_lo)));
+  return verdict_of_widths(
+      std::max(std::abs(x - 0.5 * (r.x_lo + r.x_hi)) / (0.5 * (r.x_hi - r.x_lo)),
+               std::abs(y - 0.5 * (r.y_lo + r.y_hi)) / (0.5 * (r.y_hi - r.y_lo))));
+}
+
+std::string verdict_of_widths(double off) {
+  if (std::isnan(off)) return "missing";
   return off <= 1 ? "inside" : off <= 2 ? "near" : "outside";
 }
 
 std::string band_verdict(const PublishedBand& b, double value) {
-  const double off = std::abs(value - b.mean);
-  if (std::isnan(value)) return "missing";
-  return off <= b.sd ? "inside" : off <= 2 * b.sd ? "near" : "outside";
+  return verdict_of_widths(std::abs(value - b.mean) / b.sd);
 }
 
 double summary_value(const CaseResult& r, const std::string& key) {

@@ -74,6 +74,10 @@ struct CaseResult {
 // scenes::InputError for a scene or records file that cannot be read.
 CaseResult validate_case(const ValidationCase& c, std::ostream& err);
 
+// Returns the verdict of a distance from a published reference in its half widths (or SDs, or
+// tolerances): "inside" within 1, "near" within 2, "outside" beyond, "missing" for NaN.
+std::string verdict_of_widths(double off);
+
 // Returns a value's verdict against a published band: "inside" one SD of the mean, "near"
 // (within two), "outside", or "missing" for NaN.
 std::string band_verdict(const PublishedBand& b, double value);

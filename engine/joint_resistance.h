@@ -44,7 +44,7 @@ struct AxisResistance {
   std::array<StopEnd, 2> stop;      // at min, at max
   // The most tissue damping tau S'(e) the stops may have about this axis (N m s/rad): what an
   // explicit step holds for the axis's inertia (joint_axis_inertia.h), set with the body and the
-  // time step (stop_damping_caps); unbounded by default.
+  // time step (with_stop_damping_caps); unbounded by default.
   double stop_damping_cap_Nms_per_rad = std::numeric_limits<double>::infinity();
 };
 

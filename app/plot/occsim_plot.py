@@ -64,13 +64,21 @@ def new_figure(width_in, height_in):
     return fig, fig.add_subplot()
 
 
-def figure(title, ylabel):
-    fig, ax = new_figure(8, 4.5)
+def figure(title, ylabel, xlabel="time (ms)", size_in=(8, 4.5)):
+    """Returns a titled, labelled and gridded figure and its axes (a time history by default)."""
+    fig, ax = new_figure(*size_in)
     ax.set_title(title)
-    ax.set_xlabel("time (ms)")
+    ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.grid(True, alpha=0.3)
     return fig, ax
+
+
+def plots_folder(directory):
+    """Returns DIR/plots, made if missing."""
+    out = os.path.join(directory, "plots")
+    os.makedirs(out, exist_ok=True)
+    return out
 
 
 def read_run_channels(directory):
@@ -86,8 +94,7 @@ def read_run_channels(directory):
 def run_plots(directory):
     header, c = read_run_channels(directory)
     summary = json.load(open(os.path.join(directory, "summary.json")))
-    out = os.path.join(directory, "plots")
-    os.makedirs(out, exist_ok=True)
+    out = plots_folder(directory)
     t = [1000.0 * x for x in c["time_s"]]
     made = []
     if "head_ar_g" in c:
@@ -248,8 +255,7 @@ def sweep_plots(directory):
     criteria = [n for n in header[status + 1:] if n not in RUN_FACTS and
                 all(isinstance(v, float) or v == "" for v in c[n])]
     ok = [i for i, s in enumerate(c["status"]) if s == "ok"]
-    out = os.path.join(directory, "plots")
-    os.makedirs(out, exist_ok=True)
+    out = plots_folder(directory)
     groups = {}
     for i in ok:
         key = c[params[1]][i] if len(params) > 1 else None
@@ -268,8 +274,7 @@ def compare_plots(directory):
     _, table = read_columns(os.path.join(directory, "compare.csv"))
     with open(os.path.join(directory, "compare_curves.csv"), newline="") as f:
         rows = list(csv.reader(f))[1:]
-    out = os.path.join(directory, "plots")
-    os.makedirs(out, exist_ok=True)
+    out = plots_folder(directory)
     made = []
     for i, name in enumerate(table["channel"]):
         mine = [r for r in rows if r[0] == name]
@@ -298,9 +303,7 @@ def table_and_curves(directory, table_name, curves_name):
     """Returns the columns of a table and its curves in DIR, and DIR/plots (made)."""
     _, table = read_columns(os.path.join(directory, table_name))
     _, curves = read_columns(os.path.join(directory, curves_name))
-    out = os.path.join(directory, "plots")
-    os.makedirs(out, exist_ok=True)
-    return table, curves, out
+    return table, curves, plots_folder(directory)
 
 
 def rows_where(c, first, a, second, b):
@@ -316,11 +319,9 @@ def joint_moment_plots(directory):
         joint, axis = onsets["joint"][i], onsets["axis"][i]
         rows = rows_where(c, "joint", joint, "axis", axis)
         angle = [c["angle_deg"][k] for k in rows]
-        fig, ax = new_figure(6.5, 4.2)
-        ax.set_title("%s %s: passive moment at rest" % (joint, axis))
-        ax.set_xlabel("%s angle (deg, occsim's anatomical angle)" % axis)
-        ax.set_ylabel("moment on the angle (N m)")
-        ax.grid(True, alpha=0.3)
+        fig, ax = figure("%s %s: passive moment at rest" % (joint, axis),
+                         "moment on the angle (N m)",
+                         "%s angle (deg, occsim's anatomical angle)" % axis, (6.5, 4.2))
         ax.axhline(0, color="0.5", linewidth=0.8)
         ax.plot(angle, [c["published_Nm"][k] for k in rows], color="black",
                 label="Anderson 1999 (published fit)")
@@ -345,12 +346,10 @@ def region_plots(directory):
     for i, (xn, yn) in enumerate(zip(table["x_channel"], table["y_channel"])):
         rows = rows_where(c, "x_channel", xn, "y_channel", yn)
         x_lo, x_hi, y_lo, y_hi = (table[k][i] for k in ("x_lo", "x_hi", "y_lo", "y_hi"))
-        fig, ax = new_figure(6.5, 4.5)
-        ax.set_title("%s against %s\nat peak %s: %.4g, %.4g (%s)" % (
-            yn, xn, xn, table["x_at"][i], table["y_at"][i], table["verdict"][i]), fontsize=10)
-        ax.set_xlabel(xn)
-        ax.set_ylabel(yn)
-        ax.grid(True, alpha=0.3)
+        fig, ax = figure("%s against %s\nat peak %s: %.4g, %.4g (%s)" % (
+            yn, xn, xn, table["x_at"][i], table["y_at"][i], table["verdict"][i]), yn, xn,
+            (6.5, 4.5))
+        ax.title.set_fontsize(10)
         ax.fill([x_lo, x_hi, x_hi, x_lo], [y_lo, y_lo, y_hi, y_hi], color="0.8",
                 label="published")
         ax.plot([c["x"][k] for k in rows], [c["y"][k] for k in rows], color="tab:red",
@@ -366,8 +365,7 @@ def region_plots(directory):
 def band_plots(directory):
     """One chart of every published band: occsim's value in SDs from the published mean."""
     _, b = read_columns(os.path.join(directory, "bands.csv"))
-    out = os.path.join(directory, "plots")
-    os.makedirs(out, exist_ok=True)
+    out = plots_folder(directory)
     n = len(b["key"])
     fig, ax = new_figure(7.5, 0.6 * n + 1.5)
     ax.axvspan(-2, 2, color="0.9", label="near: within 2 SD")
