@@ -6,6 +6,7 @@
 #include "app/settled_start.h"
 #include "engine/erect_stance.h"
 #include "engine/maneuver_summary.h"
+#include "engine/walking_ground.h"
 #include "post/crash_report.h"
 #include "post/head_response.h"
 #include "scenes/occupant_model.h"
@@ -55,6 +56,11 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
   // Feet held to the ground: the ground's reaction as Huston reports his lift (15.3).
   for (SummaryValue& v : engine::reaction_summary(s.run.channels, s.assembly->model))
     s.values.push_back(std::move(v));
+  // A walker: the vertical forces at its hips, knees and ankles, and the stride's peaks (15.4).
+  if (const engine::GaitTable& gait = s.scene.motion.gait; gait.stride_s > 0)
+    for (SummaryValue& v : engine::add_walking_channels(s.run.channels, s.assembly->model, gait,
+                                                        s.scene.sim.gravity_mps2.norm()))
+      s.values.push_back(std::move(v));
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

@@ -6,6 +6,7 @@ add_library(occsim_engine
   csv_table.cpp
   fluid_drag.cpp
   fluid_drag_field.cpp
+  gait_cycle.cpp
   joint_drive.cpp
   initial_pose.cpp
   joint_angles.cpp
@@ -15,6 +16,7 @@ add_library(occsim_engine
   link_drive.cpp
   maneuver.cpp
   passive_joints.cpp
+  periodic_spline.cpp
   pulse.cpp
   recorder.cpp
   maneuver_summary.cpp
@@ -27,6 +29,8 @@ add_library(occsim_engine
   so3.cpp
   solid_support.cpp
   uniform_field.cpp
+  walk_plan.cpp
+  walking_ground.cpp
   whole_body_motion.cpp
   world.cpp
 )

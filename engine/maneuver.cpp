@@ -80,6 +80,11 @@ std::vector<ManeuverProblem> find_maneuver_problems(
                                 " (allowed: phases of one joint one after another)"});
       angles = apply_targets(angles, p);
     }
+    if (m.gait.stride_s > 0 && is_gait_joint(j) && !idx.empty())
+      problems.push_back({idx.front(), "joints",
+                          std::string(body::name_of(j)) +
+                              " walks with the gait (allowed: phases of joints other than the "
+                              "hips, knees and ankles)"});
     const bool cyclic = m.repeat > 1 || m.reverse;
     if (cyclic && !idx.empty() &&
         (angles - initial_angles_rad[body::index_of(j)]).cwiseAbs().maxCoeff() >
@@ -109,6 +114,12 @@ PrescribedMotion::PrescribedMotion(
     }
     driven_[body::index_of(j)] = m.hold_other_joints || !moves_[body::index_of(j)].empty();
   }
+  if (m.gait.stride_s > 0) {
+    gait_ = GaitCycle(m.gait);
+    walks_ = true;
+    for (body::Joint j : body::all_joints())
+      if (is_gait_joint(j)) driven_[body::index_of(j)] = true;
+  }
 }
 
 JointTarget PrescribedMotion::forward_target(body::Joint j, double t_cycle_s) const {
@@ -125,6 +136,13 @@ JointTarget PrescribedMotion::forward_target(body::Joint j, double t_cycle_s) co
 }
 
 JointTarget PrescribedMotion::target(body::Joint j, double t_s) const {
+  if (walks_ && is_gait_joint(j)) {
+    JointTarget walking{initial_rad_[body::index_of(j)], Eigen::Vector3d::Zero()};
+    const auto [flexion_rad, rate_rad_s] = gait_.flexion(j, t_s, walking.angles_rad.x());
+    walking.angles_rad.x() = flexion_rad;
+    walking.rates_rad_s.x() = rate_rad_s;
+    return walking;
+  }
   if (period_s_ <= 0) return forward_target(j, 0);
   const double cycle = std::floor(t_s / period_s_);
   // After the last cycle the joint holds the pose in which the cycles end.

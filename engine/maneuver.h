@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "body/segment.h"
+#include "engine/gait_cycle.h"
 
 namespace occsim::engine {
 
@@ -26,6 +27,7 @@ struct Maneuver {
   bool reverse = false;             // run every cycle backwards in time
   double period_s = 0;              // cycle length; 0 means the last phase's end
   bool hold_other_joints = false;   // joints without phases are held at their initial angles
+  GaitTable gait;                   // hips, knees and ankles walking (engine/gait_cycle.h)
 };
 
 // A problem with a maneuver, naming the phase (index into phases; -1 for the whole maneuver).
@@ -36,7 +38,8 @@ struct ManeuverProblem {
 };
 
 // Returns every problem: non-increasing times, overlapping phases of a joint, a period shorter
-// than the phases, and (for repeat > 1 or reverse) a joint that does not end where it started.
+// than the phases, (for repeat > 1 or reverse) a joint that does not end where it started, and
+// a phase of a joint the gait drives.
 // initial_angles_rad[j] are the joint angles at t = 0.
 std::vector<ManeuverProblem> find_maneuver_problems(
     const Maneuver& m, const std::array<Eigen::Vector3d, body::kJointCount>& initial_angles_rad);
@@ -68,6 +71,8 @@ class PrescribedMotion {
   JointTarget forward_target(body::Joint j, double t_cycle_s) const;
 
   std::array<bool, body::kJointCount> driven_{};
+  GaitCycle gait_;
+  bool walks_ = false;
   std::array<Eigen::Vector3d, body::kJointCount> initial_rad_{};
   // Per joint, its phases in time order with the angles each starts from.
   struct Move {

@@ -22,6 +22,7 @@ add_library(occsim_scenes
   belt_landmarks.cpp
   builtin_subjects.cpp
   embedded_assets.cpp
+  gait_file.cpp
   input_error.cpp
   isomme_data_set.cpp
   isomme_reader.cpp

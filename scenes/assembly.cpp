@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "body/hanavan_design.h"
@@ -18,6 +19,7 @@
 #include "engine/self_contact.h"
 #include "engine/solid_support.h"
 #include "engine/uniform_field.h"
+#include "engine/walking_ground.h"
 #include "restraints/airbag.h"
 #include "restraints/belt.h"
 #include "restraints/grip.h"
@@ -168,6 +170,18 @@ void seat(const Scene& scene, Assembly& assembly,
   }
 }
 
+// Returns the walk's plan settings: the gait's, the floor's height, the run's length.
+engine::WalkPlanSpec walk_plan_spec(const Scene& scene) {
+  engine::WalkPlanSpec spec;
+  spec.stride_s = scene.motion.gait.stride_s;
+  spec.toe_off_fraction = scene.motion.gait.toe_off_fraction;
+  for (const SurfaceSpec& s : scene.surfaces)
+    if (s.name == scene.gait.floor) spec.floor_z_W_m = s.point_m.z();
+  spec.duration_s = scene.sim.duration_s;
+  spec.gravity_W_mps2 = scene.sim.gravity_mps2;
+  return spec;
+}
+
 }  // namespace
 
 std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated) {
@@ -191,6 +205,13 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   if (!seated) seat(scene, *a, angles, R_W_base);
   a->seated = {angles, a->pose.p_W_base_m};
   a->motion = engine::PrescribedMotion(scene.motion, angles);
+  std::optional<engine::WalkPlan> walk;
+  if (scene.motion.gait.stride_s > 0) {
+    // The walker's lower torso starts where the plan has it: its feet on the floor.
+    walk = engine::plan_walk(a->model, a->articulation, a->motion, angles, R_W_base,
+                             a->pose.p_W_base_m, walk_plan_spec(scene));
+    a->pose.p_W_base_m = walk->samples.front().p_base_W_m;
+  }
   a->world = std::make_unique<engine::World>(a->model, a->articulation, a->pose,
                                              scene.sim.time_step_s, scene.sim.colliders);
   a->pulse = engine::Pulse(scene.pulse.spec);
@@ -212,7 +233,8 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
       a->motion));
   std::vector<engine::ContactSurface> surfaces;
   for (const SurfaceSpec& s : scene.surfaces)
-    surfaces.push_back(contact_surface(surface_on_track(scene, s)));
+    if (!walk || s.name != scene.gait.floor)  // a walker's floor reacts as the motion asks
+      surfaces.push_back(contact_surface(surface_on_track(scene, s)));
   if (scene.occupant.self_contact)
     for (engine::ContactSurface& s : engine::self_contact_surfaces(a->model, a->articulation))
       surfaces.push_back(std::move(s));
@@ -250,6 +272,9 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   }
   if (scene.occupant.held_erect)
     a->elements.push_back(std::make_unique<engine::ErectStance>(a->model, a->articulation));
+  if (walk)
+    a->elements.push_back(std::make_unique<engine::WalkingGround>(
+        a->articulation, *std::move(walk), a->model.mass_kg * scene.sim.gravity_mps2.norm()));
   a->elements.push_back(
       std::make_unique<engine::JointDrives>(a->articulation, a->motion, scene.sim.time_step_s));
   if (scene.drag.enabled)

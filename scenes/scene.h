@@ -113,6 +113,7 @@ struct PulseFileSpec {
   engine::PulseSpec spec;  // table samples filled from `table` when given
   std::string table;       // CSV file as written in the scene ("" for an analytic shape)
   std::string table_path;  // resolved against the scene's folder
+  std::string floor;       // the [[surface]] walked on: its plane, not its contact law
 };
 
 // [t1_motion]: T1 driven along a test's measured motion (engine/link_drive.h) from t = 0.
@@ -134,6 +135,16 @@ struct SurfaceSpec {
   bool drawn = true;   // drawn in frames (false when a mesh shows it)
   engine::ContactCharacteristic characteristic;
   int column = -1;  // index into Scene::columns of the collapsing column it sits on, or -1
+};
+
+// [gait]: the hips, knees and ankles walk through a stride's table (scenes/gait_file.h); the
+// walker's lower torso follows the path its feet set and the floor's reaction follows from the
+// motion (engine/walking_ground.h).
+struct GaitFileSpec {
+  std::string table;            // CSV file as written in the scene ("" for no gait)
+  std::string table_path;       // resolved against the scene's folder
+  std::string floor = "floor";  // the [[surface]] walked on: its plane, not its contact law
+  double toe_off_percent = 60;  // as written (motion.gait has it as a fraction)
 };
 
 struct SettleSpec {
@@ -208,6 +219,7 @@ struct Scene {
   DragSpec drag;
   PulseFileSpec pulse;
   T1MotionFileSpec t1_motion;
+  GaitFileSpec gait;  // its stride's table in motion.gait
   SettleSpec settle;
   std::vector<engine::CollapsingColumn> columns;  // [[column]]: steering columns
   // [[grip]]: hands holding the wheel where they were posed (link and rim point set by assembly)

@@ -17,6 +17,7 @@
 #include "scenes/assembly.h"
 #include "scenes/belt_file.h"
 #include "scenes/embedded_assets.h"
+#include "scenes/gait_file.h"
 #include "scenes/occupant_model.h"
 #include "scenes/scene_overrides.h"
 #include "scenes/text_file.h"
@@ -103,9 +104,9 @@ class SceneReader {
     Scene s;
     s.file = file_;
     in_.check_keys(root, "",
-                   {"scene", "occupant", "sim", "joints", "motion", "drag", "pulse", "t1_motion",
-                    "settle", "column", "grip", "surface", "belt", "airbag", "chest", "abdomen",
-                    "mesh", "render", "output"});
+                   {"scene",     "occupant", "sim",     "joints", "motion", "drag",    "pulse",
+                    "t1_motion", "gait",     "settle",  "column", "grip",   "surface", "belt",
+                    "airbag",    "chest",    "abdomen", "mesh",   "render", "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base", "extend"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -119,6 +120,7 @@ class SceneReader {
     drag(in_.table(root, "", "drag"), s.drag);
     read_pulse(in_, in_.table(root, "", "pulse"), file_, s.pulse);
     read_t1_motion(in_, in_.table(root, "", "t1_motion"), file_, s.t1_motion);
+    read_gait(in_, in_.table(root, "", "gait"), file_, s.gait, s.motion.gait);
     read_settle(in_, in_.table(root, "", "settle"), s.settle);
     read_columns(in_, root.get("column"), s);
     read_grips(in_, root.get("grip"), s);
@@ -484,6 +486,7 @@ class SceneReader {
                       "\" is not a [[surface]] name (allowed: the names of the scene's surfaces, " +
                       when + ")");
     }
+    check_gait(root, s);
     if (!body::named_posture(s.occupant.posture, model)) {
       in_.error(occ.get("posture"), "occupant.posture",
                 "\"" + s.occupant.posture +
@@ -531,6 +534,32 @@ class SceneReader {
                 problem.str());
     }
     check_stop_stability(root, s, model, damping_stable);
+  }
+
+  // A walker walks on a level floor of the scene's, every joint's motion prescribed
+  // (engine/walk_plan.h).
+  void check_gait(const toml::table& root, const Scene& s) {
+    if (s.motion.gait.stride_s <= 0) return;
+    const toml::table* gait = root["gait"].as_table();
+    const SurfaceSpec* floor = nullptr;
+    for (const SurfaceSpec& surface : s.surfaces)
+      if (surface.name == s.gait.floor) floor = &surface;
+    if (!floor)
+      in_.error(gait->get("floor") ? gait->get("floor") : gait, "gait.floor",
+                "\"" + s.gait.floor +
+                    "\" is not a [[surface]] name (allowed: the name of the scene's level floor)");
+    else if (floor->normal.normalized().dot(Eigen::Vector3d(0, 0, -1)) < 1 - 1e-9 ||
+             floor->tilt_deg != 0)
+      in_.error(gait->get("floor") ? gait->get("floor") : gait, "gait.floor",
+                "\"" + s.gait.floor +
+                    "\" is not level (allowed: a surface with normal = [0, 0, -1] and no tilt: "
+                    "the walker's floor)");
+    if (!s.motion.hold_other_joints)
+      in_.error(
+          root["motion"].as_table() ? root["motion"].as_table()->get("hold_other_joints") : gait,
+          "motion.hold_other_joints",
+          "is false with a [gait] (allowed: true: a walker's every joint follows its "
+          "prescribed motion, the floor's reaction follows from it)");
   }
 
   // Rejects end-of-range stops whose stiffest (linear) part explicit integration cannot hold at

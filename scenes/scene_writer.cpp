@@ -137,6 +137,14 @@ std::string absolute(const std::string& path) {
   return path.empty() ? path : std::filesystem::absolute(path).string();
 }
 
+toml::table gait_table(const Scene& scene) {
+  if (scene.gait.table.empty()) return {};
+  return toml::table{{"table", absolute(scene.gait.table_path)},
+                     {"stride_s", scene.motion.gait.stride_s},
+                     {"toe_off_percent", scene.gait.toe_off_percent},
+                     {"floor", scene.gait.floor}};
+}
+
 const char* shape_name(engine::PulseShape s) {
   switch (s) {
     case engine::PulseShape::half_sine:
@@ -367,6 +375,7 @@ std::string resolved_scene_toml(const Scene& scene) {
       {"drag", drag_table(scene.drag, scene.occupant.model)},
       {"pulse", pulse_table(scene.pulse)},
       {"t1_motion", toml::table{{"table", absolute(scene.t1_motion.table_path)}}},
+      {"gait", gait_table(scene)},
       {"settle", toml::table{{"max_s", scene.settle.max_s}, {"energy_J", scene.settle.energy_J}}},
       {"column", columns_array(scene.columns)},
       {"grip", grips_array(scene.grips)},

@@ -10,6 +10,7 @@
 #include "engine/csv_table.h"
 #include "io/input_file.h"
 #include "scenes/isomme_reader.h"
+#include "scenes/text_file.h"
 #include "scenes/vehicle_ranges.h"
 
 namespace occsim::scenes {
@@ -27,28 +28,6 @@ const Range kDeflection{0, 1, "m"};
 const Range kForce{0, 1e7, "N"};
 const Range kStiffness{0, 1e9, "N/m"};
 const Range kDampingRamp{1e-4, 1, "m"};
-
-std::string resolve(const std::string& scene_file, const std::string& path) {
-  const std::filesystem::path p(path);
-  return p.is_absolute() ? p.string()
-                         : (std::filesystem::path(scene_file).parent_path() / p).string();
-}
-
-// Returns the contents of the table file `name` given at key `key` (`node` where it is written):
-// one named on the command line is relative to the working folder, one in a file to the file's
-// folder; sets `path`; reports a missing or unreadable file (`allowed` says what it should be).
-std::optional<std::string> table_file(TomlReader& in, const toml::node* node,
-                                      const std::string& key, const std::string& name,
-                                      const std::string& scene_file, const std::string& allowed,
-                                      std::string& path) {
-  path = in.override_of(key) ? name : resolve(scene_file, name);
-  io::InputFile text = io::read_input_file(path);
-  if (!text.bytes)
-    in.error(node, key,
-             "\"" + name + "\" " + text.problem + " (looked for " + path + "; allowed: " + allowed +
-                 ", relative to the scene's folder)");
-  return std::move(text.bytes);
-}
 
 void read_characteristic(TomlReader& in, const toml::table& t, const std::string& k,
                          engine::ContactCharacteristic& c) {

@@ -32,6 +32,7 @@ occsim_test_suite(scenes_tests
   scenes/huston17_scenes_test.cpp
   scenes/lifting_test.cpp
   scenes/waiter_tray_test.cpp
+  scenes/walking_test.cpp
   scenes/isomme_reader_test.cpp
   scenes/kent_table_top_test.cpp
   scenes/nbdl_validation_test.cpp
@@ -86,10 +87,12 @@ occsim_test_suite(engine_tests
   engine/joint_loads_test.cpp
   engine/link_drive_test.cpp
   engine/maneuver_test.cpp
+  engine/periodic_spline_test.cpp
   engine/pulse_test.cpp
   engine/single_joint_test.cpp
   engine/smith_kane_test.cpp
   engine/so3_test.cpp
+  engine/walk_plan_test.cpp
   engine/world_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE occsim_engine occsim_scenes)

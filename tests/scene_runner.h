@@ -7,6 +7,7 @@
 
 #include "engine/erect_stance.h"
 #include "engine/maneuver_summary.h"
+#include "engine/walking_ground.h"
 #include "post/crash_report.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
@@ -29,6 +30,10 @@ inline SceneRun run_scene_file(const std::string& relative_path,
     if (v.value) run.summary[v.name] = *v.value;
   for (const SummaryValue& v : engine::reaction_summary(run.result.channels, a->model))
     if (v.value) run.summary[v.name] = *v.value;
+  if (scene.motion.gait.stride_s > 0)
+    for (const SummaryValue& v : engine::add_walking_channels(
+             run.result.channels, a->model, scene.motion.gait, scene.sim.gravity_mps2.norm()))
+      if (v.value) run.summary[v.name] = *v.value;
   return run;
 }
 

@@ -171,6 +171,33 @@ def run_plots(directory):
             ax.grid(True, alpha=0.3)
         save(fig, out, "reaction.png")
         made.append("reaction.png")
+    if "r_foot_vertical_bw" in c and summary.get("stride_time_s"):
+        # Huston's figures 15.12-15.14: vertical foot, knee and hip forces over the last stride,
+        # in body weights, against the percent of the cycle (right heel strike at 0 %).
+        stride = summary["stride_time_s"]
+        time_s = c["time_s"]
+        start = time_s[-1] - stride
+        rows = [i for i, v in enumerate(time_s) if v >= start - 1e-9]
+        percent = [100.0 * (time_s[i] - start) / stride for i in rows]
+        fig = Figure(figsize=(8, 9))
+        FigureCanvasAgg(fig)
+        panels = (("foot", "foot (the floor's push)"), ("knee", "knee"), ("hip", "hip"))
+        for n, (joint, label) in enumerate(panels):
+            ax = fig.add_subplot(3, 1, n + 1)
+            for side, style in (("r", "-"), ("l", "--")):
+                name = "%s_%s_vertical_bw" % (side, joint)
+                if name in c:
+                    ax.plot(percent, [c[name][i] for i in rows], style,
+                            label="right" if side == "r" else "left")
+            ax.set_ylabel("%s (body weights)" % label)
+            ax.set_xlim(0, 100)
+            ax.set_ylim(-0.3, 1.4)
+            ax.grid(True, alpha=0.3)
+            ax.legend(loc="upper right")
+        fig.axes[0].set_title("Walking: weight-normalised vertical forces (Huston 15.12-15.14)")
+        fig.axes[-1].set_xlabel("percent of the stride (right heel strike at 0)")
+        save(fig, out, "walking.png")
+        made.append("walking.png")
     if summary.get("tray_stress_ratio") is not None:
         # Huston's waitron: the statics' joint moments against what the held body carries.
         fig, ax = new_figure(8, 4.5)
