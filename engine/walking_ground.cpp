@@ -105,10 +105,10 @@ std::vector<SummaryValue> add_walking_channels(Channels& c, const body::BodyMode
     }
     added.emplace_back(joint + "_vertical_bw", std::move(vertical));
   }
-  // The last whole stride: [t0, t0 + stride).
+  // The last whole stride: [t0, t1], from a right heel strike to the next.
   const double strides = std::floor(time.back() / stride_s + 1e-9);
-  const double t0 = (strides - 1) * stride_s;
-  auto in_stride = [&](std::size_t i) { return time[i] >= t0 - 1e-9; };
+  const double t0 = (strides - 1) * stride_s, t1 = strides * stride_s;
+  auto in_stride = [&](std::size_t i) { return time[i] >= t0 - 1e-9 && time[i] <= t1 + 1e-9; };
   auto peak_of = [&](const std::vector<double>& a, const std::vector<double>& b) {
     double p = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < time.size(); ++i)
@@ -146,6 +146,7 @@ std::vector<SummaryValue> add_walking_channels(Channels& c, const body::BodyMode
   for (std::size_t i = first; i <= second; ++i) valley = std::min(valley, right_foot[i]);
   summary.push_back({"foot_vertical_valley_bw", valley});
   summary.push_back({"stride_time_s", stride_s});
+  summary.push_back({"stride_start_s", t0});
   double residual = 0;
   const std::vector<double> hold = c.column_values("pelvis_hold_vertical_bw");
   for (std::size_t i = 0; i < time.size(); ++i)
@@ -153,13 +154,13 @@ std::vector<SummaryValue> add_walking_channels(Channels& c, const body::BodyMode
   summary.push_back({"pelvis_hold_peak_bw", residual});
   const std::vector<double> x = c.column_values("lower_torso_x_m");
   if (!x.empty()) {
-    double x0 = 0;
+    std::size_t i0 = 0, i1 = 0;
     for (std::size_t i = 0; i < time.size(); ++i)
       if (in_stride(i)) {
-        x0 = x[i];
-        break;
+        if (i0 == 0) i0 = i;
+        i1 = i;
       }
-    const double length = x.back() - x0;
+    const double length = x[i1] - x[i0];
     summary.push_back({"stride_length_m", length});
     summary.push_back({"walking_speed_mps", length / stride_s});
   }

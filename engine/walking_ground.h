@@ -56,12 +56,11 @@ class WalkingGround : public ForceElement {
 // Adds, for each hip, knee and ankle, <joint>_vertical_bw: the upward component of the force
 // that the distal side of the joint carries (what the proximal side pushes down on it with,
 // W z down), in body weights (the model's mass under gravity_mps2), from the joint-load and
-// segment channels; returns the walk's summary over the gait's last whole stride:
-// foot_vertical_peak_bw,
-// knee_vertical_peak_bw, hip_vertical_peak_bw (the largest of either side), foot_vertical_valley_bw
-// (the right foot's least between its two stance peaks), pelvis_hold_peak_bw (the residual's
-// largest vertical part), stride_time_s, stride_length_m and walking_speed_mps. None without
-// walking channels.
+// segment channels. Returns the walk's summary over the gait's last whole stride (none without
+// walking channels): foot_vertical_peak_bw, knee_vertical_peak_bw, hip_vertical_peak_bw (the
+// larger of either side), foot_vertical_valley_bw (the right foot's least between its two
+// stance peaks), pelvis_hold_peak_bw (the residual's largest vertical part), stride_time_s,
+// stride_start_s (that stride's first right heel strike), stride_length_m, walking_speed_mps.
 std::vector<SummaryValue> add_walking_channels(Channels& c, const body::BodyModel& model,
                                                const GaitTable& gait, double gravity_mps2);
 

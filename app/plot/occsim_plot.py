@@ -175,9 +175,9 @@ def run_plots(directory):
         # Huston's figures 15.12-15.14: vertical foot, knee and hip forces over the last stride,
         # in body weights, against the percent of the cycle (right heel strike at 0 %).
         stride = summary["stride_time_s"]
+        start = summary["stride_start_s"]
         time_s = c["time_s"]
-        start = time_s[-1] - stride
-        rows = [i for i, v in enumerate(time_s) if v >= start - 1e-9]
+        rows = [i for i, v in enumerate(time_s) if start - 1e-9 <= v <= start + stride + 1e-9]
         percent = [100.0 * (time_s[i] - start) / stride for i in rows]
         fig = Figure(figsize=(8, 9))
         FigureCanvasAgg(fig)

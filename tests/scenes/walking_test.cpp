@@ -115,5 +115,24 @@ TEST_CASE("walking: the engine's dynamics agree with the plan (the lower torso's
   CHECK(worst < 1.0);
 }
 
+TEST_CASE("walking: a faster cadence raises the stance peaks and deepens the valley") {
+  // Measured gait: the vertical force's peaks rise and its valley falls with walking speed
+  // (Keller et al., Clin Biomech 11, 1996; Winter 2009), the stride length here being the
+  // legs' own (the same angles), so speed goes with cadence.
+  const test::SceneRun fast = test::run_scene_file("scenes/walking.toml", {"gait.stride_s=1.0"});
+  const test::SceneRun slow = test::run_scene_file("scenes/walking.toml", {"gait.stride_s=1.2"});
+  REQUIRE(fast.result.complete);
+  REQUIRE(slow.result.complete);
+  const std::map<std::string, double>& normal = walk().summary;
+  CHECK(fast.summary.at("walking_speed_mps") > normal.at("walking_speed_mps"));
+  CHECK(slow.summary.at("walking_speed_mps") < normal.at("walking_speed_mps"));
+  CHECK(fast.summary.at("foot_vertical_peak_bw") > normal.at("foot_vertical_peak_bw"));
+  CHECK(slow.summary.at("foot_vertical_peak_bw") < normal.at("foot_vertical_peak_bw"));
+  CHECK(fast.summary.at("foot_vertical_valley_bw") < normal.at("foot_vertical_valley_bw"));
+  CHECK(slow.summary.at("foot_vertical_valley_bw") > normal.at("foot_vertical_valley_bw"));
+  // The same angles, the same stride length: to the sampling of the stride's ends (1 mm).
+  CHECK(std::abs(fast.summary.at("stride_length_m") - normal.at("stride_length_m")) < 1e-3);
+}
+
 }  // namespace
 }  // namespace occsim
