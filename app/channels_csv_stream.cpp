@@ -8,6 +8,19 @@ namespace {
 // Rows handed over at a time: about 130 kB of frontal_belted's numbers.
 constexpr std::size_t kRowsPerBatch = 32;
 
+// Returns a hash of n values' bit patterns, in order (a multiply-xor chain: any changed value
+// or order changes it but with odds of 2^-64).
+std::uint64_t values_hash(const double* v, std::size_t n) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v[i], sizeof bits);
+    h = (h ^ bits) * 0xff51afd7ed558ccdull;
+    h ^= h >> 32;
+  }
+  return h;
+}
+
 }  // namespace
 
 ChannelsCsvStream::ChannelsCsvStream() : thread_([this] { run(); }) {}
@@ -28,10 +41,15 @@ void ChannelsCsvStream::hand_over() {
   if (gathering_.empty()) return;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    batches_.push_back(Batch{columns_, std::move(gathering_), {}, {}});
+    batches_.push_back(Batch{columns_, std::move(gathering_), 0, 0, {}, 0, {}});
+    gathering_ = {};
+    if (!spare_.empty()) {
+      gathering_ = std::move(spare_.back());
+      spare_.pop_back();
+      gathering_.clear();
+    }
   }
   wake_.notify_one();
-  gathering_ = {};
   gathering_.reserve(kRowsPerBatch * columns_);
 }
 
@@ -44,16 +62,20 @@ void ChannelsCsvStream::run() {
     const std::size_t columns = b.columns;
     lock.unlock();
     const std::size_t rows = b.values.size() / columns;
-    b.text.resize(b.values.size() * kCsvNumberChars);
-    char* const start = b.text.data();
+    b.text.reset(new char[b.values.size() * kCsvNumberChars]);
+    char* const start = b.text.get();
     char* p = start;
     for (std::size_t r = 0; r < rows; ++r) {
       p = format_csv_numbers(&b.values[r * columns], columns, p);
       *p++ = '\n';
       b.row_end.push_back(static_cast<std::size_t>(p - start));
     }
-    b.text.resize(static_cast<std::size_t>(p - start));
+    b.text_size = static_cast<std::size_t>(p - start);
+    b.rows = rows;
+    b.hash = values_hash(b.values.data(), b.values.size());
     lock.lock();
+    spare_.push_back(std::move(b.values));
+    b.values = {};
     ++formatted_;
   }
 }
@@ -75,16 +97,19 @@ bool ChannelsCsvStream::fits(const Channels& channels) const {
   std::size_t rows = 0;
   for (const Batch& b : batches_) {
     if (b.columns != columns) return false;
-    rows += b.values.size() / columns;
+    rows += b.rows;
   }
   if (rows != channels.rows() || columns > channels.names.size()) return false;
   // The rows taken must be the table's first columns (columns added after them, not inserted).
+  const std::size_t width = channels.names.size();
+  std::vector<double> taken(kRowsPerBatch * columns);
   std::size_t r = 0;
-  for (const Batch& b : batches_)
-    for (std::size_t i = 0; i < b.values.size(); i += columns, ++r)
-      if (std::memcmp(&b.values[i], &channels.values[r * channels.names.size()],
-                      columns * sizeof(double)) != 0)
-        return false;
+  for (const Batch& b : batches_) {
+    taken.resize(b.rows * columns);
+    for (std::size_t i = 0; i < b.rows; ++i, ++r)
+      std::memcpy(&taken[i * columns], &channels.values[r * width], columns * sizeof(double));
+    if (values_hash(taken.data(), taken.size()) != b.hash) return false;
+  }
   return true;
 }
 
@@ -105,15 +130,15 @@ std::string_view ChannelsCsvStream::next(const Channels& channels) {
   ++next_batch_;
   next_row_ += b.row_end.size();
   const std::size_t width = channels.names.size(), added = width - b.columns;
-  if (added == 0) return b.text;
+  if (added == 0) return {b.text.get(), b.text_size};
   // Each row's text, its '\n' turned into a comma, then the columns added since.
-  piece_.resize(b.text.size() + b.row_end.size() * added * kCsvNumberChars);
+  piece_.resize(b.text_size + b.row_end.size() * added * kCsvNumberChars);
   char* const start = piece_.data();
   char* p = start;
   std::size_t begin = 0;
   for (std::size_t r = 0; r < b.row_end.size(); ++r) {
     const std::size_t length = b.row_end[r] - begin;
-    std::memcpy(p, b.text.data() + begin, length);
+    std::memcpy(p, b.text.get() + begin, length);
     p += length;
     p[-1] = ',';
     p = format_csv_numbers(&channels.values[(first_row + r) * width + b.columns], added, p);

@@ -7,6 +7,7 @@
 
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -39,11 +40,19 @@ class ChannelsCsvStream {
   std::string_view next(const Channels& channels);
 
  private:
-  // Rows taken together, and their text once formatted (each row ending in '\n').
+  // Rows taken together, and their text once formatted (each row ending in '\n'). Once
+  // formatted, the values go back to be filled again (fresh memory for every batch cost the
+  // simulating thread a page fault every 4 kB: a fifth of frontal_belted's run) and only their
+  // hash stays, to check the final channels against.
   struct Batch {
     std::size_t columns = 0;
-    std::vector<double> values;
-    std::string text;
+    std::vector<double> values;  // until formatted
+    std::size_t rows = 0;
+    std::uint64_t hash = 0;  // values_hash of the values
+    // Room for the widest text, left uninitialised (zeroing the room a row could take, four
+    // times what it does take, cost a tenth of a frontal_belted run in memset and page faults).
+    std::unique_ptr<char[]> text;
+    std::size_t text_size = 0;
     std::vector<std::size_t> row_end;  // offset in text just after each row's '\n'
   };
   // The thread's loop: formats handed-over batches in order until finish().
@@ -58,6 +67,7 @@ class ChannelsCsvStream {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Batch> batches_;  // handed over (guarded by mutex_; elements stay where they are)
+  std::vector<std::vector<double>> spare_;  // formatted batches' values, to fill again (guarded)
   std::size_t formatted_ = 0;  // batches formatted (guarded)
   bool finishing_ = false;     // guarded
   std::thread thread_;
