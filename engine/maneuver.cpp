@@ -141,6 +141,11 @@ JointTarget PrescribedMotion::target(body::Joint j, double t_s) const {
     const auto [flexion_rad, rate_rad_s] = gait_.flexion(j, t_s, walking.angles_rad.x());
     walking.angles_rad.x() = flexion_rad;
     walking.rates_rad_s.x() = rate_rad_s;
+    if (j == body::Joint::r_hip || j == body::Joint::l_hip) {
+      const auto [abduction_rad, abduction_rate] = gait_.abduction(j, t_s, walking.angles_rad.y());
+      walking.angles_rad.y() = abduction_rad;
+      walking.rates_rad_s.y() = abduction_rate;
+    }
     return walking;
   }
   if (period_s_ <= 0) return forward_target(j, 0);

@@ -65,6 +65,8 @@ class PrescribedMotion {
   double period_s() const { return period_s_; }
   // Returns the time at which the last cycle ends (s).
   double end_s() const { return period_s_ * repeat_; }
+  // Returns the gait the hips, knees and ankles walk with, if any.
+  const GaitCycle* gait() const { return walks_ ? &gait_ : nullptr; }
 
  private:
   // Returns the target at time t within one forward cycle.

@@ -41,6 +41,7 @@ struct RelativePose {
   std::vector<Matrix3d> R_WS;          // per link
   std::array<Vector3d, 2> lowest_W_m;  // each foot's lowest point
   std::array<Vector3d, 2> lowest_S_m;  // the same point in the foot's frame
+  std::array<double, 2> heel_x_m{}, toe_x_m{};  // the sole's ends: its end rims' lowest points
 };
 
 RelativePose relative_pose(const body::BodyModel& model, const Articulation& a,
@@ -58,6 +59,14 @@ RelativePose relative_pose(const body::BodyModel& model, const Articulation& a,
     r.lowest_S_m[i] =
         support_point_m(model.segment(kFeet[i]).solid, foot.R_WS.transpose() * Vector3d::UnitZ());
     r.lowest_W_m[i] = foot.p_WScm_m + foot.R_WS * r.lowest_S_m[i];
+    const body::Solid& solid = model.segment(kFeet[i]).solid;
+    const std::vector<ContactProbe> probes = contact_probes(solid);
+    const Vector3d down_S = foot.R_WS.transpose() * Vector3d::UnitZ();
+    const auto end_x = [&](const ContactProbe& rim) {
+      return (foot.p_WScm_m + foot.R_WS * probe_support_m(solid, rim, down_S)).x();
+    };
+    r.heel_x_m[i] = std::min(end_x(probes.front()), end_x(probes.back()));
+    r.toe_x_m[i] = std::max(end_x(probes.front()), end_x(probes.back()));
   }
   return r;
 }
@@ -120,6 +129,52 @@ std::array<double, 2> stance_shares(double t_s, double stride_s, double toe_off_
   return trail == 0 ? std::array{s_trail, 1 - s_trail} : std::array{1 - s_trail, s_trail};
 }
 
+GaitTable swaying_gait(GaitTable gait, const body::BodyModel& model, const Articulation& a,
+                       const std::array<Vector3d, body::kJointCount>& standing_angles_rad,
+                       const Matrix3d& R_W_base, const WalkPlanSpec& spec, std::size_t samples) {
+  const RelativePose standing = relative_pose(model, a, standing_angles_rad, R_W_base);
+  Vector3d com = Vector3d::Zero();
+  double mass = 0;
+  for (std::size_t k = 0; k < a.links.size(); ++k) {
+    com += a.links[k].mass_kg * standing.p_m[k];
+    mass += a.links[k].mass_kg;
+  }
+  com /= mass;
+  const double sole_z = std::max(standing.lowest_W_m[0].z(), standing.lowest_W_m[1].z());
+  const double h = sole_z - com.z();  // W z points down
+  const BodyState s =
+      posed_state(a, initial_pose_from_angles(a, standing_angles_rad, R_W_base, Vector3d::Zero()));
+  gait.leg_length_m = sole_z - joint_centre_W_m(a, s, a.link_of(body::Joint::r_hip)).z();
+  // p over the stride, in its periodic regime (the third stride), and its Fourier series.
+  const std::size_t n = samples;
+  std::vector<double> p(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = spec.stride_s * (2 + static_cast<double>(k) / static_cast<double>(n));
+    const std::array<double, 2> share = stance_shares(t, spec.stride_s, spec.toe_off_fraction);
+    p[k] = share[0] * (standing.lowest_W_m[0].y() - com.y()) +
+           share[1] * (standing.lowest_W_m[1].y() - com.y());
+  }
+  const double g = spec.gravity_W_mps2.norm();
+  gait.sway_m.assign(n, 0);
+  for (std::size_t m = 0; m <= n / 2; ++m) {
+    // P_m by the discrete Fourier transform; the harmonic's share of u, both signs of m.
+    double re = 0, im = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double phase = 2 * M_PI * static_cast<double>(m * k) / static_cast<double>(n);
+      re += p[k] * std::cos(phase);
+      im -= p[k] * std::sin(phase);
+    }
+    const double w = 2 * M_PI * static_cast<double>(m) / spec.stride_s;
+    const double gain = 1 / (1 + h / g * w * w);
+    const double weight = (m == 0 || 2 * m == n ? 1.0 : 2.0) / static_cast<double>(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double phase = 2 * M_PI * static_cast<double>(m * k) / static_cast<double>(n);
+      gait.sway_m[k] += weight * gain * (re * std::cos(phase) - im * std::sin(phase));
+    }
+  }
+  return gait;
+}
+
 WalkPlan plan_walk(const body::BodyModel& model, const Articulation& a,
                    const PrescribedMotion& motion,
                    const std::array<Vector3d, body::kJointCount>& initial_angles_rad,
@@ -153,7 +208,9 @@ WalkPlan plan_walk(const body::BodyModel& model, const Articulation& a,
     }
   x_rate.front() = x_rate[1];
   x_rate.back() = x_rate[m - 2];
+  const GaitCycle* gait = motion.gait();
   for (std::size_t j = 0; j < m; ++j) {
+    if (gait) base[j].y() = p_W_base_start_m.y() + gait->sway(time(j))[0];
     base[j].z() = spec.floor_z_W_m - share[j][0] * rel[j].lowest_W_m[0].z() -
                   share[j][1] * rel[j].lowest_W_m[1].z();
     // The run starts at t = 0 (j = 2): x is x_0 there.
@@ -212,10 +269,24 @@ WalkPlan plan_walk(const body::BodyModel& model, const Articulation& a,
       cy = (M.x() + zf * F.y()) / F.z();
       tau = M.z() - (cx * F.y() - cy * F.x());
     }
+    // Each foot's centre of pressure under its sole: first the whole-body one shifted onto each
+    // foot from its lowest point, then what clamping to the soles left over moved onto the feet
+    // that have room, the more loaded first.
+    std::array<double, 2> x, heel, toe;
+    for (std::size_t i = 0; i < 2; ++i) {
+      heel[i] = rel[j].heel_x_m[i] + base[j].x();
+      toe[i] = rel[j].toe_x_m[i] + base[j].x();
+      x[i] = std::clamp(lowest[i].x() + cx - x_mean, heel[i], toe[i]);
+    }
+    const std::size_t first = share[j][0] >= share[j][1] ? 0 : 1;
+    for (std::size_t i : {first, 1 - first}) {
+      const double left_over = cx - share[j][0] * x[0] - share[j][1] * x[1];
+      if (share[j][i] > 0) x[i] = std::clamp(x[i] + left_over / share[j][i], heel[i], toe[i]);
+    }
     for (std::size_t i = 0; i < 2; ++i) {
       s.force_W_N[i] = share[j][i] * F;
       s.free_moment_Nm[i] = share[j][i] * tau;
-      s.cop_W_m[i] = Vector3d(lowest[i].x() + cx - x_mean, lowest[i].y(), zf);
+      s.cop_W_m[i] = Vector3d(x[i], lowest[i].y(), zf);
     }
     plan.samples.push_back(s);
   }

@@ -18,7 +18,8 @@
 // the lower torso. The lower torso's centre of mass then follows
 //   z(t) = z_floor - sum_i s_i z_i(t)           (the stance feet on the floor),
 //   dx/dt = -sum_i s_i u_i,x(t), x(0) = x_0     (their contact points do not slide forward),
-// y and the orientation held. Where the gait is not consistent with two feet on the floor (in
+//   y(t) = y_0 + r(t / T) u(t / T)               (the gait's sideways sway, engine/gait_cycle.h),
+// the orientation held. Where the gait is not consistent with two feet on the floor (in
 // double support the two cannot both be still), the shares weigh what each foot asks. A rigid
 // foot whose lowest point jumps (from the heel to the forefoot as it rolls flat) would kink the
 // path; the path is smoothed by a Gaussian of path_smoothing_s, as soft tissue and a shoe do.
@@ -30,10 +31,21 @@
 // one force through the centre of pressure c on the floor (c_z = z_floor) with a free moment
 // tau about W z:  c_x = (z_floor F_x - M_y) / F_z,  c_y = (M_x + z_floor F_y) / F_z,
 // tau = M_z - (c_x F_y - c_y F_x). Foot i carries s_i F and s_i tau at c_i = (x_i + dx, y_i,
-// z_floor), (x_i, y_i) its lowest point, dx = c_x - sum_i s_i x_i: in single support the stance
-// foot's centre of pressure is c (forward), under the foot sideways. The sideways moment that
-// a sagittal gait without sway leaves (the body's centre of mass is not over the stance foot)
-// is what holding the lower torso upright supplies (engine/walking_ground.h).
+// z_floor), (x_i, y_i) its lowest point, dx = c_x - sum_i s_i x_i, x kept between the ends of
+// the foot's sole (the lowest points of its heel and toe rims), and what that clamp leaves of
+// c_x - sum_i s_i x moved onto the feet that have room, the more loaded first: in single
+// support the stance foot's centre of pressure is c (forward) where c is under the foot, under
+// the foot sideways.
+// What moment is left (c beyond the sole; c_y not at sum_i s_i y_i) the lower torso's upright
+// hold supplies (engine/walking_ground.h), as the residual moments of inverse-dynamics gait
+// analysis do (the prescribed motion asks for more than the feet can give).
+//
+// Sway. A walker keeps his balance sideways by swaying over the stance foot. The sway u is the
+// periodic solution of the linear inverted pendulum (Kajita et al., IROS 2001),
+//   u - (h / g) d2u/dt2 = p(t) = sum_i s_i(t) y_i,
+// h the standing centre of mass's height above the floor and y_i each foot's sideways place
+// relative to it: its centre of pressure then runs under the stance foot. Over a stride's
+// Fourier series, U_k = P_k / (1 + (h / g) w_k^2), w_k = 2 pi k / T.
 #pragma once
 
 #include <Eigen/Core>
@@ -79,6 +91,14 @@ struct WalkPlan {
 // Returns each foot's share (right, left) of the floor's reaction at t (s): the stance rule
 // above; before t = 0 the feet share the weight equally.
 std::array<double, 2> stance_shares(double t_s, double stride_s, double toe_off_fraction);
+
+// Returns the gait with the sway that keeps its centre of pressure under its feet (above, at
+// `samples` fractions of the stride) and the standing legs' length (hip joint to sole), for the
+// body standing at `standing_angles_rad` with its lower torso at orientation R_W_base.
+GaitTable swaying_gait(GaitTable gait, const body::BodyModel& model, const Articulation& a,
+                       const std::array<Eigen::Vector3d, body::kJointCount>& standing_angles_rad,
+                       const Eigen::Matrix3d& R_W_base, const WalkPlanSpec& spec,
+                       std::size_t samples = 200);
 
 // Returns the plan of a body walking with `motion` (its driven joints at their targets, the
 // others at initial_angles_rad), its lower torso at orientation R_W_base, starting with its

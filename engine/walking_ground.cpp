@@ -147,11 +147,16 @@ std::vector<SummaryValue> add_walking_channels(Channels& c, const body::BodyMode
   summary.push_back({"foot_vertical_valley_bw", valley});
   summary.push_back({"stride_time_s", stride_s});
   summary.push_back({"stride_start_s", t0});
-  double residual = 0;
+  double residual = 0, pitch = 0;
   const std::vector<double> hold = c.column_values("pelvis_hold_vertical_bw");
+  const std::vector<double> hold_pitch = c.column_values("pelvis_hold_pitch_Nm");
   for (std::size_t i = 0; i < time.size(); ++i)
-    if (in_stride(i)) residual = std::max(residual, std::abs(hold[i]));
+    if (in_stride(i)) {
+      residual = std::max(residual, std::abs(hold[i]));
+      pitch = std::max(pitch, std::abs(hold_pitch[i]));
+    }
   summary.push_back({"pelvis_hold_peak_bw", residual});
+  summary.push_back({"pelvis_hold_pitch_peak_Nm", pitch});
   const std::vector<double> x = c.column_values("lower_torso_x_m");
   if (!x.empty()) {
     std::size_t i0 = 0, i1 = 0;

@@ -59,7 +59,8 @@ class WalkingGround : public ForceElement {
 // segment channels. Returns the walk's summary over the gait's last whole stride (none without
 // walking channels): foot_vertical_peak_bw, knee_vertical_peak_bw, hip_vertical_peak_bw (the
 // larger of either side), foot_vertical_valley_bw (the right foot's least between its two
-// stance peaks), pelvis_hold_peak_bw (the residual's largest vertical part), stride_time_s,
+// stance peaks), pelvis_hold_peak_bw (the residual's largest vertical part),
+// pelvis_hold_pitch_peak_Nm (its largest moment about W y), stride_time_s,
 // stride_start_s (that stride's first right heel strike), stride_length_m, walking_speed_mps.
 std::vector<SummaryValue> add_walking_channels(Channels& c, const body::BodyModel& model,
                                                const GaitTable& gait, double gravity_mps2);

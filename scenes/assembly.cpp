@@ -204,7 +204,12 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
       a->articulation, angles, R_W_base, seated ? seated->p_W_base_m : scene.occupant.position_m);
   if (!seated) seat(scene, *a, angles, R_W_base);
   a->seated = {angles, a->pose.p_W_base_m};
-  a->motion = engine::PrescribedMotion(scene.motion, angles);
+  engine::Maneuver maneuver = scene.motion;
+  // A walker sways over its stance foot (engine/walk_plan.h).
+  if (maneuver.gait.stride_s > 0)
+    maneuver.gait = engine::swaying_gait(maneuver.gait, a->model, a->articulation, angles, R_W_base,
+                                         walk_plan_spec(scene));
+  a->motion = engine::PrescribedMotion(maneuver, angles);
   std::optional<engine::WalkPlan> walk;
   if (scene.motion.gait.stride_s > 0) {
     // The walker's lower torso starts where the plan has it: its feet on the floor.

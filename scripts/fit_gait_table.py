@@ -15,8 +15,14 @@ torso's height from the stance feet):
   - in double support both feet's lowest points are level (within LEVEL_M) and their contact
     points move together (the two feet slide apart by at most SLIP_M);
   - in single support the swing foot is above the floor, by CLEARANCE_M in mid-swing;
-  - the lower torso's vertical acceleration stays within ACCEL_G (whole-body centre of mass in
-    normal walking: +-0.3 g; Winter 2009, ch. 5).
+  - the lower torso's vertical and forward accelerations stay within ACCEL_G (whole-body
+    centre of mass in normal walking: +-0.3 g; Winter 2009, ch. 5): its forward speed follows
+    from the stance feet's contact points held still, and a gait whose contact points jump or
+    whose hips swing unevenly would brake and push the body by a body weight;
+  - in single support the centre of pressure that the forward acceleration asks for lies under
+    the stance foot, between its heel and its toe: the linear inverted pendulum's
+    c = x - (h / g) a, x the lower torso's place, h = COM_HEIGHT_M (a walker brakes while his
+    centre of mass is behind the foot and speeds up once it is ahead of it).
 
 The hip rows are measured relative to the pelvis, which tilts forward by about PELVIS_TILT_DEG
 while walking; occsim's walker keeps its pelvis at the standing orientation, so they are taken
@@ -47,6 +53,7 @@ SLIP_M = 0.005
 CLEARANCE_M = 0.010
 ACCEL_G = 0.3
 SAMPLES = 220
+COM_HEIGHT_M = 0.95
 
 
 def leg(occsim):
@@ -96,6 +103,15 @@ def lowest_point(geometry, pose):
     return (px, pz), rotate(-phi, px - ax, pz - az)
 
 
+def sole_ends(geometry, pose):
+    """Returns the x of the foot's heel and toe rims' lowest points (ahead of the hip)."""
+    _, _, heel, toe, depth, r_heel, r_toe = geometry
+    ax, _, phi = pose
+    ends = [ax + rotate(phi, s, depth)[0] + r * np.sin(phi) for s, r in ((heel, r_heel),
+                                                                          (toe, r_toe))]
+    return min(ends), max(ends)
+
+
 def material_point(pose, q):
     ax, az, phi = pose
     dx, dz = rotate(phi, *q)
@@ -136,24 +152,33 @@ def stride(geometry, rows, n=SAMPLES):
         return [foot_pose(geometry, *q) for q in zip(*(np.radians(c(at % 1)) for c in curves))]
 
     now, before, after = poses(f), poses(f - h), poses(f + h)
-    reach, speed = np.zeros(n), np.zeros(n)
+    reach, speed, heel_x, toe_x = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
     for i in range(n):
         (_, reach[i]), q = lowest_point(geometry, now[i])
         speed[i] = (material_point(after[i], q)[0] - material_point(before[i], q)[0]) / (2 * h)
+        heel_x[i], toe_x[i] = sole_ends(geometry, now[i])
     s, double = shares(f)
-    return f, reach, speed, s, double
+    return f, reach, speed, s, double, heel_x, toe_x
 
 
 def cost(p, geometry, base, free):
     rows = base.copy()
     rows[free] = p
-    f, reach, speed, s, double = stride(geometry, rows)
+    f, reach, speed, s, double, heel_x, toe_x = stride(geometry, rows)
     half = len(f) // 2
     reach_l, speed_l = np.roll(reach, -half), np.roll(speed, -half)
     height = s * reach + (1 - s) * reach_l
     stance_r = f < TOE_OFF
     dt = STRIDE_S / len(f)
     accel_g = (np.roll(height, -1) - 2 * height + np.roll(height, 1)) / dt ** 2 / 9.80665
+    # The lower torso's forward speed (m/s) and acceleration: the contact points held still.
+    forward = -(s * speed + (1 - s) * speed_l) / STRIDE_S
+    forward_g = (np.roll(forward, -1) - np.roll(forward, 1)) / (2 * dt) / 9.80665
+    # The pendulum's centre of pressure ahead of the hip in the right foot's single support,
+    # against the right sole's ends (ahead of the hip too).
+    cop = -COM_HEIGHT_M * forward_g
+    single_r = stance_r & ~double
+    beyond = (np.maximum(0, heel_x - cop) + np.maximum(0, cop - toe_x))[single_r] / 0.01
     level = (reach - reach_l)[double] / LEVEL_M
     # The swing foot's height above the floor in single support (the right foot's swing here;
     # the left's is the same half a stride later).
@@ -170,8 +195,27 @@ def cost(p, geometry, base, free):
         slip[i] = slip[i - 1] + rel[i] if double[i] and double[i - 1] else 0
     return (np.sum(level ** 2) + np.sum(clearance ** 2) + np.sum(into_floor ** 2) +
             np.sum((np.maximum(0, np.abs(accel_g) - ACCEL_G) / 0.02) ** 2) +
+            np.sum((np.maximum(0, np.abs(forward_g) - ACCEL_G) / 0.02) ** 2) +
+            np.sum(beyond ** 2) +
             np.sum((slip[double] / SLIP_M) ** 2) +
             np.sum(((p - base[free]) / SIGMA_DEG) ** 2))
+
+
+def write_table(base, free, x, cost_value, out=sys.stdout):
+    """Prints the fitted table (rows base with the free entries x) as the asset's CSV."""
+    rows = base.copy()
+    rows[free] = x
+    lines = [
+        '# Sagittal joint angles of normal adult gait over one stride of the right leg, heel',
+        '# strike at 0 % (the left leg the same half a stride later), fitted to occsim\'s leg by',
+        '# scripts/fit_gait_table.py (its docstring says how) from the common textbook curves',
+        '# (Winter, Biomechanics and Motor Control of Human Movement, 4th ed., 2009, ch. 4;',
+        '# Perry and Burnfield, Gait Analysis, 2nd ed., 2010; docs/huston17.md): hip relative to',
+        '# an upright pelvis, knee flexion, ankle dorsiflexion, in deg. Largest change from the',
+        '# textbook rows: %.1f deg (cost %.1f).' % (np.max(np.abs(x - base[free])), cost_value),
+        'percent,hip_flexion_deg,knee_flexion_deg,ankle_dorsiflexion_deg']
+    lines += ['%g,%.2f,%.2f,%.2f' % tuple(r) for r in rows]
+    out.write('\n'.join(lines) + '\n')
 
 
 def main():
@@ -180,22 +224,11 @@ def main():
     base[:, 1] -= PELVIS_TILT_DEG
     free = np.zeros(base.shape, dtype=bool)
     free[:, 1:] = True
-    # Quasi-Newton on numerical gradients: about 6 minutes on one core.
+    # Quasi-Newton on numerical gradients, 1000 iterations (13 minutes on one core; the cost
+    # still falls, by 0.3 % per 10 iterations).
     fit = minimize(cost, base[free], args=(geometry, base, free), method='L-BFGS-B',
-                   options={'maxiter': 3000, 'maxfun': 10 ** 6, 'ftol': 1e-6})
-    rows = base.copy()
-    rows[free] = fit.x
-    print('# Sagittal joint angles of normal adult gait over one stride of the right leg, heel')
-    print('# strike at 0 % (the left leg the same half a stride later), fitted to occsim\'s leg by')
-    print('# scripts/fit_gait_table.py (its docstring says how) from the common textbook curves')
-    print('# (Winter, Biomechanics and Motor Control of Human Movement, 4th ed., 2009, ch. 4;')
-    print('# Perry and Burnfield, Gait Analysis, 2nd ed., 2010; docs/huston17.md): hip relative to')
-    print('# an upright pelvis, knee flexion, ankle dorsiflexion, in deg. Largest change from the')
-    print('# textbook rows: %.1f deg (cost %.1f).' %
-          (np.max(np.abs(fit.x - base[free])), fit.fun))
-    print('percent,hip_flexion_deg,knee_flexion_deg,ankle_dorsiflexion_deg')
-    for r in rows:
-        print('%g,%.2f,%.2f,%.2f' % tuple(r))
+                   options={'maxiter': 1000, 'maxfun': 10 ** 6, 'ftol': 1e-6})
+    write_table(base, free, fit.x, fit.fun)
 
 
 if __name__ == '__main__':

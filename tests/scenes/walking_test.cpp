@@ -105,14 +105,40 @@ TEST_CASE("walking: each joint carries the floor's force less the leg below it, 
 
 TEST_CASE("walking: the engine's dynamics agree with the plan (the lower torso's hold is idle)") {
   // The hold carries the plan's residual: the vertical part within 5 % of the weight (measured:
-  // 3 %, a brief ring of the servos where a foot's contact point jumps from its heel to its
-  // ball at heel-off), its position error below a millimetre.
+  // 3.9 %, where it also carries the pitch the soles cannot give after a heel strike: the
+  // servos' tracking under it), its position error below a millimetre.
   CHECK(walk().summary.at("pelvis_hold_peak_bw") < 0.05);
   const std::vector<double> t = column("time_s"), e = column("pelvis_hold_error_mm");
   double worst = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
     if (t[i] > 0) worst = std::max(worst, e[i]);
   CHECK(worst < 1.0);
+}
+
+TEST_CASE("walking: the body sways over its stance foot and keeps its balance sideways") {
+  // The linear inverted pendulum's sway (engine/walk_plan.h) moves the lower torso a few
+  // centimetres toward each stance foot, as a walker's centre of mass does (about 4 cm peak to
+  // peak at this speed; Orendurff et al., J Rehabil Res Dev 41, 2004). With it the hips carry
+  // the frontal-plane balance, and what is left for the upright hold is the pendulum's
+  // approximation (the legs' and arms' own motion): without sway it is the whole balance, 84 N m.
+  const std::vector<double> t = column("time_s"), y = column("lower_torso_y_m");
+  const std::vector<double> roll = column("pelvis_hold_roll_Nm");
+  const std::vector<double> hip = column("r_hip_Mx_Nm");
+  double y_min = 1, y_max = -1, roll_peak = 0, hip_peak = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!in_last_stride(t[i])) continue;
+    y_min = std::min(y_min, y[i]);
+    y_max = std::max(y_max, y[i]);
+    roll_peak = std::max(roll_peak, std::abs(roll[i]));
+    hip_peak = std::max(hip_peak, std::abs(hip[i]));
+  }
+  CHECK(y_max - y_min > 0.03);
+  CHECK(y_max - y_min < 0.06);
+  CHECK(roll_peak < 40);
+  // The hip's abduction moment in stance: about 0.6-0.9 N m per kg of body mass (Winter 2009).
+  const double mass_kg = test::huston_model("m50").mass_kg;
+  CHECK(hip_peak / mass_kg > 0.4);
+  CHECK(hip_peak / mass_kg < 1.0);
 }
 
 TEST_CASE("walking: a faster cadence raises the stance peaks and deepens the valley") {
