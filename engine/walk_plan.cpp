@@ -7,6 +7,7 @@
 #include "engine/initial_pose.h"
 #include "engine/so3.h"
 #include "engine/solid_support.h"
+#include "engine/whole_body_motion.h"
 
 namespace occsim::engine {
 namespace {
@@ -133,17 +134,11 @@ GaitTable swaying_gait(GaitTable gait, const body::BodyModel& model, const Artic
                        const std::array<Vector3d, body::kJointCount>& standing_angles_rad,
                        const Matrix3d& R_W_base, const WalkPlanSpec& spec, std::size_t samples) {
   const RelativePose standing = relative_pose(model, a, standing_angles_rad, R_W_base);
-  Vector3d com = Vector3d::Zero();
-  double mass = 0;
-  for (std::size_t k = 0; k < a.links.size(); ++k) {
-    com += a.links[k].mass_kg * standing.p_m[k];
-    mass += a.links[k].mass_kg;
-  }
-  com /= mass;
-  const double sole_z = std::max(standing.lowest_W_m[0].z(), standing.lowest_W_m[1].z());
-  const double h = sole_z - com.z();  // W z points down
   const BodyState s =
       posed_state(a, initial_pose_from_angles(a, standing_angles_rad, R_W_base, Vector3d::Zero()));
+  const Vector3d com = whole_body_motion(a, s).p_WCm_m;
+  const double sole_z = std::max(standing.lowest_W_m[0].z(), standing.lowest_W_m[1].z());
+  const double h = sole_z - com.z();  // W z points down
   gait.leg_length_m = sole_z - joint_centre_W_m(a, s, a.link_of(body::Joint::r_hip)).z();
   // p over the stride, in its periodic regime (the third stride), and its Fourier series.
   const std::size_t n = samples;

@@ -170,7 +170,8 @@ void seat(const Scene& scene, Assembly& assembly,
   }
 }
 
-// Returns the walk's plan settings: the gait's, the floor's height, the run's length.
+}  // namespace
+
 engine::WalkPlanSpec walk_plan_spec(const Scene& scene) {
   engine::WalkPlanSpec spec;
   spec.stride_s = scene.motion.gait.stride_s;
@@ -181,8 +182,6 @@ engine::WalkPlanSpec walk_plan_spec(const Scene& scene) {
   spec.gravity_W_mps2 = scene.sim.gravity_mps2;
   return spec;
 }
-
-}  // namespace
 
 std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated) {
   auto a = std::make_unique<Assembly>();

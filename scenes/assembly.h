@@ -13,6 +13,7 @@
 #include "engine/force_element.h"
 #include "engine/maneuver.h"
 #include "engine/simulation.h"
+#include "engine/walk_plan.h"
 #include "engine/world.h"
 #include "restraints/belt.h"
 #include "scenes/anthropometry_file.h"
@@ -30,6 +31,10 @@ AnthropometryFile occupant_anthropometry(const OccupantSpec& o, const std::strin
 // replaced where the scene sets occupant.joint_angles_deg. The posture must exist.
 std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
     const body::BodyModel& model, const OccupantSpec& o);
+
+// Returns a walking scene's plan settings (engine/walk_plan.h): its gait's stride and toe-off,
+// its [gait] floor's height (W z, m), the run's length and gravity.
+engine::WalkPlanSpec walk_plan_spec(const Scene& scene);
 
 // Returns the orientation of B in W for (roll, pitch, yaw) in rad: Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Matrix3d orientation_from_roll_pitch_yaw(const Eigen::Vector3d& roll_pitch_yaw_rad);

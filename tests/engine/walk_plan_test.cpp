@@ -23,15 +23,7 @@ struct Walker {
   scenes::Scene scene =
       scenes::read_scene_file(std::string(OCCSIM_SOURCE_DIR) + "/scenes/walking.toml", {});
   std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
-  WalkPlanSpec spec() const {
-    WalkPlanSpec s;
-    s.stride_s = scene.motion.gait.stride_s;
-    s.toe_off_fraction = scene.motion.gait.toe_off_fraction;
-    s.floor_z_W_m = scene.surfaces.front().point_m.z();
-    s.duration_s = scene.sim.duration_s;
-    s.gravity_W_mps2 = scene.sim.gravity_mps2;
-    return s;
-  }
+  WalkPlanSpec spec() const { return scenes::walk_plan_spec(scene); }
   WalkPlan plan(const PrescribedMotion& motion) const {
     return plan_walk(a->model, a->articulation, motion, a->seated.joint_angles_rad,
                      Eigen::Matrix3d::Identity(), a->pose.p_W_base_m, spec());
