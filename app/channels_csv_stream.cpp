@@ -1,6 +1,10 @@
 #include "app/channels_csv_stream.h"
 
+#include <algorithm>
 #include <cstring>
+#include <new>
+
+#include "channels/huge_pages.h"
 
 namespace occsim::app {
 namespace {
@@ -41,7 +45,7 @@ void ChannelsCsvStream::hand_over() {
   if (gathering_.empty()) return;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    batches_.push_back(Batch{columns_, std::move(gathering_), 0, 0, {}, 0, {}});
+    batches_.push_back(Batch{columns_, std::move(gathering_), 0, 0, nullptr, 0, {}});
     gathering_ = {};
     if (!spare_.empty()) {
       gathering_ = std::move(spare_.back());
@@ -62,15 +66,16 @@ void ChannelsCsvStream::run() {
     const std::size_t columns = b.columns;
     lock.unlock();
     const std::size_t rows = b.values.size() / columns;
-    b.text.reset(new char[b.values.size() * kCsvNumberChars]);
-    char* const start = b.text.get();
+    char* const start = text_room(b.values.size() * kCsvNumberChars);
     char* p = start;
     for (std::size_t r = 0; r < rows; ++r) {
       p = format_csv_numbers(&b.values[r * columns], columns, p);
       *p++ = '\n';
       b.row_end.push_back(static_cast<std::size_t>(p - start));
     }
+    b.text = start;
     b.text_size = static_cast<std::size_t>(p - start);
+    text_end_ = p;
     b.rows = rows;
     b.hash = values_hash(b.values.data(), b.values.size());
     lock.lock();
@@ -78,6 +83,19 @@ void ChannelsCsvStream::run() {
     b.values = {};
     ++formatted_;
   }
+}
+
+char* ChannelsCsvStream::text_room(std::size_t bytes) {
+  if (static_cast<std::size_t>(text_chunk_end_ - text_end_) < bytes) {
+    constexpr std::size_t kHugePage = std::size_t{1} << 21;
+    const std::size_t size = (std::max(bytes, 8 * kHugePage) + kHugePage - 1) & ~(kHugePage - 1);
+    text_chunks_.emplace_back(static_cast<char*>(std::aligned_alloc(kHugePage, size)));
+    if (!text_chunks_.back()) throw std::bad_alloc();
+    advise_huge_pages(text_chunks_.back().get(), size);
+    text_end_ = text_chunks_.back().get();
+    text_chunk_end_ = text_end_ + size;
+  }
+  return text_end_;
 }
 
 void ChannelsCsvStream::finish() {
@@ -130,7 +148,7 @@ std::string_view ChannelsCsvStream::next(const Channels& channels) {
   ++next_batch_;
   next_row_ += b.row_end.size();
   const std::size_t width = channels.names.size(), added = width - b.columns;
-  if (added == 0) return {b.text.get(), b.text_size};
+  if (added == 0) return {b.text, b.text_size};
   // Each row's text, its '\n' turned into a comma, then the columns added since.
   piece_.resize(b.text_size + b.row_end.size() * added * kCsvNumberChars);
   char* const start = piece_.data();
@@ -138,7 +156,7 @@ std::string_view ChannelsCsvStream::next(const Channels& channels) {
   std::size_t begin = 0;
   for (std::size_t r = 0; r < b.row_end.size(); ++r) {
     const std::size_t length = b.row_end[r] - begin;
-    std::memcpy(p, b.text.get() + begin, length);
+    std::memcpy(p, b.text + begin, length);
     p += length;
     p[-1] = ',';
     p = format_csv_numbers(&channels.values[(first_row + r) * width + b.columns], added, p);

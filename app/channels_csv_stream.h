@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -49,9 +50,7 @@ class ChannelsCsvStream {
     std::vector<double> values;  // until formatted
     std::size_t rows = 0;
     std::uint64_t hash = 0;  // values_hash of the values
-    // Room for the widest text, left uninitialised (zeroing the room a row could take, four
-    // times what it does take, cost a tenth of a frontal_belted run in memset and page faults).
-    std::unique_ptr<char[]> text;
+    const char* text = nullptr;  // in text_chunks_
     std::size_t text_size = 0;
     std::vector<std::size_t> row_end;  // offset in text just after each row's '\n'
   };
@@ -61,6 +60,8 @@ class ChannelsCsvStream {
   void hand_over();
   // Returns true if `channels` start with the rows taken, column for column.
   bool fits(const Channels& channels) const;
+  // Returns room for `bytes` of text after the text formatted so far (the thread's).
+  char* text_room(std::size_t bytes);
 
   std::size_t columns_ = 0;        // of the rows being gathered (the simulating thread's)
   std::vector<double> gathering_;  // rows taken, not yet handed over
@@ -70,6 +71,18 @@ class ChannelsCsvStream {
   std::vector<std::vector<double>> spare_;  // formatted batches' values, to fill again (guarded)
   std::size_t formatted_ = 0;  // batches formatted (guarded)
   bool finishing_ = false;     // guarded
+  // The formatted text, batch after batch, in chunks of 16 MiB or more on 2 MiB boundaries, left
+  // uninitialised
+  // (zeroing the room a row could take, four times what it does take, cost a tenth of a
+  // frontal_belted run in memset and page faults) and on huge pages where the kernel grants
+  // them: frontal_belted's 20 MB of text faulted in 4 KiB pages cost the thread 15 ms, longer
+  // than the simulation it keeps pace with (the thread's).
+  struct Free {
+    void operator()(char* p) const { std::free(p); }
+  };
+  std::vector<std::unique_ptr<char[], Free>> text_chunks_;
+  char* text_end_ = nullptr;        // just after the last batch's text
+  char* text_chunk_end_ = nullptr;  // of the last chunk
   std::thread thread_;
   // Writing.
   bool header_given_ = false;
