@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -75,26 +76,51 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   const std::vector<SummaryValue>& values = simulated.values;
   const double wall_s = simulated.wall_s;
 
-  dir.write("states.csv", states_csv(a->articulation, run.poses));
-  int frames = 0;
-  if (o.render && scene.render.enabled) {
-    try {
-      frames = render_frames(scene, mesh_assets, a->model, a->articulation, run.poses,
-                             (dir.temporary_path() / "frames").string(), scene.render.width,
-                             scene.render.height, scene.render.camera);
-    } catch (const io::OutputError& e) {
-      throw dir.shown_as_final(e);
+  const bool draws_frames = o.render && scene.render.enabled;
+  const auto write_frames_and_channels = [&] {
+    int frames = 0;
+    if (draws_frames) {
+      try {
+        frames = render_frames(scene, mesh_assets, a->model, a->articulation, run.poses,
+                               (dir.temporary_path() / "frames").string(), scene.render.width,
+                               scene.render.height, scene.render.camera);
+      } catch (const io::OutputError& e) {
+        throw dir.shown_as_final(e);
+      }
     }
+    if (npz) {
+      ChannelsNpzPieces pieces(run.channels);
+      dir.write("channels.npz", [&] { return pieces.next(); });
+    } else if (streamed) {
+      dir.write("channels.csv", [&] { return streamed->next(run.channels); });
+    } else {
+      ChannelsCsvPieces pieces(run.channels);
+      dir.write("channels.csv", [&] { return pieces.next(); });
+    }
+    return frames;
+  };
+  // states.csv on a second thread if the run has one and draws no frames, while this one writes
+  // the channels (frontal_belted: 4 ms beside 9; beside frames, which take seconds, it would
+  // not count, and a thread started before OSMesa is loaded made LeakSanitizer's tracer crash
+  // at the exit of a checked test process); a failure to write it is reported first, as it is
+  // written first without the thread.
+  const auto write_states = [&] {
+    dir.write("states.csv", states_csv(a->articulation, run.poses));
+  };
+  std::future<void> states;
+  if (threads >= 2 && !draws_frames)
+    states = std::async(std::launch::async, write_states);
+  else
+    write_states();
+  int frames = 0;
+  std::exception_ptr failure;
+  try {
+    frames = write_frames_and_channels();
+  } catch (...) {
+    failure = std::current_exception();
   }
-  if (npz) {
-    ChannelsNpzPieces pieces(run.channels);
-    dir.write("channels.npz", [&] { return pieces.next(); });
-  } else if (streamed) {
-    dir.write("channels.csv", [&] { return streamed->next(run.channels); });
-  } else {
-    ChannelsCsvPieces pieces(run.channels);
-    dir.write("channels.csv", [&] { return pieces.next(); });
-  }
+  if (states.valid()) states.get();
+  if (failure) std::rethrow_exception(failure);
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log", run_log(o.scene_path, o.sets, scene, simulated.subject, *a, run, wall_s,
