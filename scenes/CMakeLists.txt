@@ -19,6 +19,7 @@ add_library(occsim_scenes
   assembly.cpp
   airbag_file.cpp
   belt_file.cpp
+  base64.cpp
   belt_landmarks.cpp
   builtin_subjects.cpp
   embedded_assets.cpp
@@ -27,6 +28,7 @@ add_library(occsim_scenes
   isomme_data_set.cpp
   isomme_reader.cpp
   occupant_model.cpp
+  packed_words.cpp
   scene_file.cpp
   scene_overrides.cpp
   scene_writer.cpp
@@ -41,11 +43,11 @@ add_library(occsim_scenes
 target_include_directories(occsim_scenes PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_scenes PUBLIC occsim_body occsim_engine occsim_restraints occsim_io
                       tomlplusplus::tomlplusplus
-                      PRIVATE occsim_warnings)
+                      PRIVATE ZLIB::ZLIB occsim_warnings)
 # The readers the fuzz targets reach get libFuzzer coverage; the assembly and seating search do
 # not (instrumented, the seating search alone took most of a checked run's time).
-set_source_files_properties(airbag_file.cpp anthropometry_file.cpp belt_file.cpp
-                            builtin_subjects.cpp input_error.cpp isomme_reader.cpp scene_file.cpp
-                            scene_overrides.cpp settled_state_file.cpp
+set_source_files_properties(airbag_file.cpp anthropometry_file.cpp base64.cpp belt_file.cpp
+                            builtin_subjects.cpp input_error.cpp isomme_reader.cpp packed_words.cpp
+                            scene_file.cpp scene_overrides.cpp settled_state_file.cpp
                             text_file.cpp toml_reader.cpp vehicle_file.cpp
                             PROPERTIES COMPILE_OPTIONS "${OCCSIM_FUZZ_COVERAGE}")

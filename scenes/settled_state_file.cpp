@@ -6,13 +6,17 @@
 #include <cstdio>
 #include <sstream>
 
+#include "scenes/packed_words.h"
 #include "scenes/text_file.h"
 #include "scenes/toml_reader.h"
 
 namespace occsim::scenes {
 namespace {
 
-constexpr std::string_view kFormat = "occsim settled state 1";
+// Format 2 keeps the elements' words packed (scenes/packed_words.h; written since), format 1 as
+// arrays of numbers (read still).
+constexpr std::string_view kFormat = "occsim settled state 2";
+constexpr std::string_view kFormatWithArrays = "occsim settled state 1";
 // A stored quaternion is one Bullet normalized: its norm is 1 to round-off.
 constexpr double kUnitTolerance = 1e-9;
 const Range kAnyNumber{-1e300, 1e300, ""};
@@ -53,13 +57,6 @@ std::string array_text(const V& v) {
   return text + "]";
 }
 
-std::string words_text(const std::vector<double>& words) {
-  std::string text = "[";
-  for (std::size_t i = 0; i < words.size(); ++i)
-    text += (i == 0 ? "" : i % 8 == 0 ? ",\n  " : ", ") + exact(words[i]);
-  return text + "]";
-}
-
 bool hex_key(const std::string& k) {
   return k.size() == 16 && k.find_first_not_of("0123456789abcdef") == std::string::npos;
 }
@@ -72,10 +69,11 @@ class Parser {
     in_.check_keys(root, "",
                    {"format", "scene", "settle_key", "settle_steps", "kinetic_energy_J", "base",
                     "joints", "elements", "seated"});
-    if (const std::string format = in_.text(root, "", "format", ""); format != kFormat)
+    if (const std::string format = in_.text(root, "", "format", "");
+        format != kFormat && format != kFormatWithArrays)
       in_.error(root.get("format"), "format",
                 "\"" + format + "\" is not a settled-state file (allowed: \"" +
-                    std::string(kFormat) + "\")");
+                    std::string(kFormat) + "\", \"" + std::string(kFormatWithArrays) + "\")");
     SettledStateFile f;
     f.scene = in_.text(root, "", "scene", "");
     f.settle_key = in_.text(root, "", "settle_key", "");
@@ -187,12 +185,31 @@ class Parser {
     for (std::size_t i = 0; i < elements->size(); ++i) {
       const toml::table& t = *elements->get(i)->as_table();
       const std::string prefix = "elements." + std::to_string(i + 1);
-      in_.check_keys(t, prefix, {"kind", "words"});
+      in_.check_keys(t, prefix, {"kind", "word_count", "words_packed", "words"});
       engine::ElementState e;
       e.kind = in_.text(t, prefix, "kind", "");
       if (e.kind.empty())
         in_.error(&t, prefix + ".kind", "is missing (allowed: e.g. \"contacts\")");
-      e.words = in_.numbers(t, prefix, "words", {}, kAnyNumber);
+      if (const toml::node* packed = t.get("words_packed")) {
+        if (t.get("words") != nullptr)
+          in_.error(t.get("words"), prefix + ".words",
+                    "given with words_packed (allowed: one of them)");
+        const int count = in_.integer(t, prefix, "word_count", -1, {0, 1e8, "words"});
+        if (count < 0 && t.get("word_count") == nullptr)
+          in_.error(&t, prefix + ".word_count", "is missing (allowed: the number of words packed)");
+        const std::optional<std::vector<double>> words =
+            count < 0 ? std::nullopt
+                      : unpacked_words(in_.text(t, prefix, "words_packed", ""),
+                                       static_cast<std::size_t>(count));
+        if (count >= 0 && !words)
+          in_.error(packed, prefix + ".words_packed",
+                    "is not " + std::to_string(count) +
+                        " packed words (allowed: base64 of a zlib stream of their little-endian "
+                        "IEEE-754 bits, as occsim settle writes it)");
+        if (words) e.words = *words;
+      } else {
+        e.words = in_.numbers(t, prefix, "words", {}, kAnyNumber);
+      }
       s.elements.push_back(std::move(e));
     }
   }
@@ -224,8 +241,8 @@ std::string settled_state_toml(const SettledStateFile& f, const engine::Articula
         << "qdot_rad_s = " << array_text(s.world.qdot_rad_s[k]) << '\n'
         << "angles_rad = " << array_text(s.world.angles_rad[k]) << '\n';
   for (const engine::ElementState& e : s.elements)
-    out << "\n[[elements]]\nkind = " << quoted(e.kind) << "\nwords = " << words_text(e.words)
-        << '\n';
+    out << "\n[[elements]]\nkind = " << quoted(e.kind) << "\nword_count = " << e.words.size()
+        << "\nwords_packed = \"" << packed_words(e.words) << "\"\n";
   if (f.seated) {
     out << "\n[seated]  # where seating put the occupant: base position, anatomical angles\n"
         << "p_W_base_m = " << array_text(f.seated->p_W_base_m) << '\n'

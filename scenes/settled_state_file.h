@@ -1,8 +1,9 @@
 // The settled-state file (occsim settle; occupant.initial_state): engine::SettledState as TOML,
-// every number written so that reading it back gives the same double (shortest round trip), so
-// a run started from the file goes on bit for bit as the run that settled.
+// every number written so that reading it back gives the same double (shortest round trip; the
+// elements' thousands of words packed, their bits compressed: scenes/packed_words.h), so a run
+// started from the file goes on bit for bit as the run that settled.
 //
-//   format = "occsim settled state 1"
+//   format = "occsim settled state 2"
 //   scene = "frontal_belted"            # the scene that settled
 //   settle_key = "5c1f0e2a9b7d3c41"     # hash of everything settling depends on (app/settle_key)
 //   settle_steps = 6000
@@ -12,7 +13,8 @@
 //   [joints.NAME]                       # every joint, by name
 //   q_xyzw, qdot_rad_s, angles_rad
 //   [[elements]]                        # the force elements that carry state, in order
-//   kind = "contacts", words = [...]
+//   kind = "contacts", word_count = 6432, words_packed = "eJz..."  # format 1's words = [...]
+//                                                                   # is read too
 #pragma once
 
 #include <optional>

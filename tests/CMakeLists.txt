@@ -25,6 +25,8 @@ target_link_libraries(body_tests PRIVATE occsim_body occsim_scenes)
 
 occsim_test_suite(scenes_tests
   scenes/anthropometry_file_test.cpp
+  scenes/base64_test.cpp
+  scenes/packed_words_test.cpp
   scenes/bad_input_test.cpp
   scenes/airbag_scene_test.cpp
   scenes/crash_test.cpp

@@ -101,7 +101,7 @@ TEST_CASE("occsim settle writes the state that occupant.initial_state starts a r
       occsim({"settle", kFrontal, "--out", state, "--set", kShort}, "off", dir);
   REQUIRE(r.exit_code == 0);
   const std::string text = test::read_text(state);
-  CHECK(text.find("format = \"occsim settled state 1\"") != std::string::npos);
+  CHECK(text.find("format = \"occsim settled state 2\"") != std::string::npos);
   CHECK(text.find("[joints.r_knee]") != std::string::npos);
   CHECK(text.find("kind = \"contacts\"") != std::string::npos);
   run(dir, "settled", "off");

@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <charconv>
 #include <cstring>
 #include <random>
 
@@ -60,6 +61,24 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text.replace(at, from.size(), to);
 }
 
+// Returns the file's text as format 1 wrote it: the elements' words as TOML numbers (shortest
+// round trip, always with a point or an exponent so that they read as floats).
+std::string with_word_numbers(std::string text, const scenes::SettledStateFile& f) {
+  text = replaced(text, "occsim settled state 2", "occsim settled state 1");
+  for (const engine::ElementState& e : f.state.elements) {
+    std::string numbers = "words = [";
+    for (std::size_t i = 0; i < e.words.size(); ++i) {
+      char digits[32];
+      std::string number(digits, std::to_chars(digits, digits + 32, e.words[i]).ptr);
+      if (number.find_first_of(".e") == std::string::npos) number += ".0";
+      numbers += (i ? ", " : "") + number;
+    }
+    const std::size_t at = text.find("word_count = ");
+    text.replace(at, text.find('\n', text.find("words_packed = ", at)) - at, numbers + "]");
+  }
+  return text;
+}
+
 TEST_CASE("a settled state written and read back has every number bit for bit") {
   const scenes::SettledStateFile f = random_state();
   const std::string text = scenes::settled_state_toml(f, p50());
@@ -95,6 +114,17 @@ TEST_CASE("a settled state written and read back has every number bit for bit") 
   CHECK_FALSE(scenes::parse_settled_state(old_file, "old.toml", p50()).seated);
 }
 
+TEST_CASE("a settled-state file of format 1, its words as numbers, still reads bit for bit") {
+  const scenes::SettledStateFile f = random_state();
+  const std::string old_file = with_word_numbers(scenes::settled_state_toml(f, p50()), f);
+  REQUIRE(old_file.find("words = [1.0, 0.0, 0.001, -0.05,") != std::string::npos);
+  const scenes::SettledStateFile g = scenes::parse_settled_state(old_file, "old.toml", p50());
+  REQUIRE(g.state.elements.size() == 1);
+  REQUIRE(g.state.elements[0].words.size() == f.state.elements[0].words.size());
+  for (std::size_t i = 0; i < f.state.elements[0].words.size(); ++i)
+    CHECK(same_bits(g.state.elements[0].words[i], f.state.elements[0].words[i]));
+}
+
 TEST_CASE("a settled-state file that is not one of this body is refused with its line") {
   const std::string good = scenes::settled_state_toml(random_state(), p50());
   struct Bad {
@@ -103,9 +133,9 @@ TEST_CASE("a settled-state file that is not one of this body is refused with its
   };
   const std::string q_line = good.substr(good.find("q_base_W_xyzw"));
   const std::vector<Bad> bad = {
-      {replaced(good, "occsim settled state 1", "occsim settled state 0"),
+      {replaced(good, "occsim settled state 2", "occsim settled state 0"),
        "s.toml:3: format: \"occsim settled state 0\" is not a settled-state file (allowed: "
-       "\"occsim settled state 1\")"},
+       "\"occsim settled state 2\", \"occsim settled state 1\")"},
       {replaced(good, "0123456789abcdef", "0123"),
        "s.toml:5: settle_key: \"0123\" is not a settle key (allowed: 16 hex digits)"},
       {replaced(good, q_line.substr(0, q_line.find('\n')), "q_base_W_xyzw = [0, 0, 0, 2]"),
@@ -117,12 +147,20 @@ TEST_CASE("a settled-state file that is not one of this body is refused with its
       {replaced(good, "settle_steps = 6000", "settle_steps = -1"),
        "s.toml:6: settle_steps: -1 is not an integer in the allowed range (allowed: 0 to "
        "1000000000 steps)"},
-      {replaced(good, "words = [1.0,", "words = [nan,"),
+      {replaced(with_word_numbers(good, random_state()), "words = [1.0,", "words = [nan,"),
        "s.toml:87: elements.1.words: element 1 = nan is not a number in the allowed range "
        "(allowed: -1e+300 to 1e+300)"},
+      {replaced(good, "word_count = 10", "word_count = 11"),
+       "s.toml:88: elements.1.words_packed: is not 11 packed words (allowed: base64 of a zlib "
+       "stream of their little-endian IEEE-754 bits, as occsim settle writes it)"},
+      {replaced(good, "word_count = 10\n", ""),
+       "s.toml:85: elements.1.word_count: is missing (allowed: the number of words packed)"},
+      {replaced(good, "words_packed = ", "words = [1.0]\nwords_packed = "),
+       "s.toml:88: elements.1.words: given with words_packed (allowed: one of them)"},
       {replaced(good, "kind = \"contacts\"", "kin = \"contacts\""),
        "s.toml:85: elements.1.kind: is missing (allowed: e.g. \"contacts\")\n"
-       "s.toml:86: elements.1.kin: unknown key (allowed: kind, words; did you mean kind?)"},
+       "s.toml:86: elements.1.kin: unknown key (allowed: kind, word_count, words_packed, words; "
+       "did you mean kind?)"},
       {"format = \"occsim settled state 1\"\n[base\n",
        "s.toml:2: syntax: Error while parsing table header: expected ']', saw '\\n' (allowed: "
        "TOML 1.0)"},
