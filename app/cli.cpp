@@ -1,6 +1,9 @@
 #include "app/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
+#include <iostream>
 #include <sstream>
 
 #include "app/body_report.h"
@@ -330,6 +333,19 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     return kExitOk;
   } catch (...) {
     return report_failure(std::current_exception(), err);
+  }
+}
+
+int run_program_main(int argc, const char* const* argv) {
+  try {
+    const int code = run(argc, argv, std::cout, std::cerr);
+    if (!std::cout.flush()) {
+      std::cerr << "occsim: standard output: cannot write: " << std::strerror(errno) << '\n';
+      return kExitOutputFailed;
+    }
+    return code;
+  } catch (...) {
+    return report_failure(std::current_exception(), std::cerr);
   }
 }
 

@@ -1,12 +1,8 @@
 // occsim: the command-line front end. All logic lives in cli.cpp so that tests can run it; here
-// are the process-wide settings and the last-resort handlers, so that no exception ever leaves
-// main and a failure to write standard output is an error too (occsim guide > /dev/full).
-#include <cerrno>
-#include <cstring>
-#include <iostream>
-
+// are the process-wide settings and the last-resort handlers (app::run_program_main: no
+// exception ever leaves main, and a failure to write standard output is an error too: occsim
+// guide > /dev/full).
 #include "app/cli.h"
-#include "app/exit_codes.h"
 #include "app/failure_report.h"
 #include "app/interrupt.h"
 #include "io/output_file.h"
@@ -17,14 +13,5 @@ int main(int argc, char** argv) {
   occsim::app::install_last_resort_handler();
   occsim::app::install_interrupt_handlers();
   occsim::io::fail_writes_past_file_size_limit();
-  try {
-    const int code = occsim::app::run(argc, argv, std::cout, std::cerr);
-    if (!std::cout.flush()) {
-      std::cerr << "occsim: standard output: cannot write: " << std::strerror(errno) << '\n';
-      return occsim::app::kExitOutputFailed;
-    }
-    return code;
-  } catch (...) {
-    return occsim::app::report_failure(std::current_exception(), std::cerr);
-  }
+  return occsim::app::run_program_main(argc, argv);
 }

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "app/child_process.h"
+#include "app/cli.h"
 #include "app/exit_codes.h"
 #include "app/interrupt.h"
 #include "app/plot.h"
@@ -127,9 +128,15 @@ struct Child {
   std::size_t index;
 };
 
+// How a case's occsim run is started.
+enum class CaseStart {
+  kCopy,     // in a copy of this process (fork: nothing to load anew, 11 ms a case)
+  kProgram,  // as the occsim program anew (MPI ranks: an MPI process must not fork)
+};
+
 // `threads`: the case's share of the cores.
 pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
-                 unsigned threads) {
+                 unsigned threads, CaseStart how) {
   std::vector<std::string> args = {"/proc/self/exe",
                                    "run",
                                    plan.scene_path,
@@ -144,8 +151,17 @@ pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir,
     args.push_back(s);
   }
   const std::string log = (dir / "cases" / (c.id + ".log")).string();
-  const pid_t pid = start_program(std::move(args), "/dev/null", log);
-  // The program is this one (/proc/self/exe): what fails is opening the case's log.
+  const pid_t pid = how == CaseStart::kProgram
+                        ? start_program(args, "/dev/null", log)
+                        : start_copy(
+                              [&args] {
+                                std::vector<const char*> argv;
+                                for (const std::string& a : args) argv.push_back(a.c_str());
+                                return run_program_main(static_cast<int>(argv.size()), argv.data());
+                              },
+                              "/dev/null", log);
+  // The program is this one (/proc/self/exe): what fails is opening the case's log, or the
+  // system's room for another process.
   if (pid < 0) throw io::OutputError(log, "start the case with this log", io::last_os_error());
   return pid;
 }
@@ -221,7 +237,7 @@ int output_failed(const SweepCase& c, const fs::path& dir, std::ostream& err) {
 CaseOutcome run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
                      std::ostream& err) {
   // One case per MPI rank, one rank per core: the case has its core.
-  const std::vector<Child> child = {{spawn_case(plan, c, dir, render, 1), 0}};
+  const std::vector<Child> child = {{spawn_case(plan, c, dir, render, 1, CaseStart::kProgram), 0}};
   int status = 0;
   while (::waitpid(child.front().pid, &status, 0) < 0)
     if (interrupt_requested()) stop_cases(child, err);
@@ -322,9 +338,10 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
         return groups.may_start(cases[k], k);
       });
       if (i == pending.end()) break;  // the rest wait for a case that is settling
-      running.push_back({spawn_case(plan, cases[*i], dir, renders(o, *i),
-                                    std::max(1u, cores / static_cast<unsigned>(jobs))),
-                         *i});
+      running.push_back(
+          {spawn_case(plan, cases[*i], dir, renders(o, *i),
+                      std::max(1u, cores / static_cast<unsigned>(jobs)), CaseStart::kCopy),
+           *i});
       pending.erase(i);
     }
     if (interrupt_requested()) stop_cases(running, err);
