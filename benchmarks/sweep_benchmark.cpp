@@ -7,6 +7,11 @@
 // 1 and 2 with the default channels.csv and with output.channels_format = "npz" (NumPy's archive,
 // copied instead of formatted: app/channels_npz.h). Each sweep starts from an empty settle cache
 // (it settles once). Prints the figures; run from the build tree after building occsim.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +19,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -21,13 +29,26 @@ namespace {
 
 const std::string kScene = std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml";
 
-// Returns the wall time (s) of a shell command run with the settle cache `cache`.
-double seconds(const std::string& command, const fs::path& cache) {
-  const std::string line =
-      "OCCSIM_SETTLE_CACHE=" + cache.string() + " " + command + " 2>/dev/null >/dev/null";
+// Returns the wall time (s) of the occsim program run with `args` and the settle cache `cache`,
+// started as the program alone (posix_spawn, no shell), its output thrown away.
+double seconds(const std::vector<std::string>& args, const fs::path& cache) {
+  ::setenv("OCCSIM_SETTLE_CACHE", cache.c_str(), 1);
+  std::vector<char*> argv = {const_cast<char*>(OCCSIM_BINARY)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  for (const int fd : {STDOUT_FILENO, STDERR_FILENO})
+    posix_spawn_file_actions_addopen(&files, fd, "/dev/null", O_WRONLY, 0);
   const auto start = std::chrono::steady_clock::now();
-  if (std::system(line.c_str()) != 0) std::fprintf(stderr, "failed: %s\n", line.c_str());
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  pid_t pid = 0;
+  int status = 0;
+  if (posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ) != 0 ||
+      waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    std::fprintf(stderr, "failed: occsim %s\n", args.front().c_str());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  posix_spawn_file_actions_destroy(&files);
+  return s;
 }
 
 double simulated_s(const fs::path& run) {
@@ -43,13 +64,22 @@ struct Sweep {
 
 // Returns a sweep over speed of `values` with --jobs `jobs` and further --param options `more`.
 Sweep sweep(const std::string& values, int jobs, const fs::path& dir,
-            const std::string& more = "") {
+            const std::vector<std::string>& more = {}) {
   fs::remove_all(dir);
   Sweep s;
-  s.wall_s = seconds(std::string(OCCSIM_BINARY) + " sweep " + kScene + " --param pulse.speed_kmh=" +
-                         values + more + " --render none --no-plot --jobs " + std::to_string(jobs) +
-                         " --out " + (dir / "sweep").string(),
-                     dir / "cache");
+  std::vector<std::string> args = {"sweep",
+                                   kScene,
+                                   "--param",
+                                   "pulse.speed_kmh=" + values,
+                                   "--render",
+                                   "none",
+                                   "--no-plot",
+                                   "--jobs",
+                                   std::to_string(jobs),
+                                   "--out",
+                                   (dir / "sweep").string()};
+  args.insert(args.end(), more.begin(), more.end());
+  s.wall_s = seconds(args, dir / "cache");
   for (const auto& e : fs::directory_iterator(dir / "sweep" / "cases")) {
     if (!fs::exists(e.path() / "summary.json")) continue;
     s.simulated_s += simulated_s(e.path());
@@ -65,10 +95,10 @@ int main() {
   fs::remove_all(dir);
   for (const char* format : {"csv", "npz"}) {
     std::printf("channels.%s:\n", format);
-    const std::string set = std::string(" output.channels_format=") + format;
+    const std::string set = std::string("output.channels_format=") + format;
     // 1. One run as a process, its settled state already cached (the first run settles).
-    const std::string run = std::string(OCCSIM_BINARY) + " run " + kScene + " --set" + set +
-                            " --no-render --no-plot --out " + (dir / "run").string();
+    const std::vector<std::string> run = {
+        "run", kScene, "--set", set, "--no-render", "--no-plot", "--out", (dir / "run").string()};
     const double settling_run_s = seconds(run, dir / "cache");
     const double settle_event_s = simulated_s(dir / "run");
     double best_process = 1e9, event_s = 0;
@@ -84,7 +114,7 @@ int main() {
     std::printf("  settling once: %.3f s (the first run: process %.3f s, simulation %.3f s)\n",
                 settle_s, settling_run_s, settle_event_s);
     // 2. 100 cases on 2 cores against the ideal.
-    const Sweep hundred = sweep("15.5:65:0.5", 2, dir / "hundred", " --param" + set);
+    const Sweep hundred = sweep("15.5:65:0.5", 2, dir / "hundred", {"--param", set});
     const double ideal = (hundred.simulated_s - settle_s) / 2 + settle_s;
     std::printf(
         "  %d-case sweep, --jobs 2: %.2f s; ideal (simulations / 2 + one settling) "
