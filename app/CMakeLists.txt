@@ -61,8 +61,14 @@ set_target_properties(occsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINAR
 
 # Distributed sweeps when OpenMPI is installed (mpirun -np K occsim sweep ...).
 find_package(MPI COMPONENTS CXX QUIET)
+# OpenMPI is loaded only by sweeps under mpirun: the MPI code is a module (app/mpi_module.h).
 if(MPI_CXX_FOUND)
+  add_library(occsim_mpi MODULE mpi_module.cpp)
+  target_include_directories(occsim_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(occsim_mpi PRIVATE MPI::MPI_CXX occsim_warnings)
+  add_dependencies(occsim_app occsim_mpi)
   target_sources(occsim_app PRIVATE sweep_mpi.cpp)
   target_compile_definitions(occsim_app PRIVATE OCCSIM_WITH_MPI)
-  target_link_libraries(occsim_app PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(sweep_mpi.cpp PROPERTIES COMPILE_DEFINITIONS
+                              OCCSIM_MPI_MODULE="$<TARGET_FILE:occsim_mpi>")
 endif()

@@ -1,11 +1,10 @@
-#include "app/sweep_mpi.h"
+// The MPI module's sweep (app/mpi_module.h): dynamic scheduling, one case at a time.
+#include "app/mpi_module.h"
 
 #include <mpi.h>
 
 #include <cstdlib>
-#include <string>
 
-namespace occsim::app {
 namespace {
 
 constexpr int kAskTag = 1;   // a worker asks for a case (payload: the case it finished, or -1)
@@ -13,13 +12,8 @@ constexpr int kCaseTag = 2;  // rank 0 answers with a case index, or -1 to stop
 
 }  // namespace
 
-bool mpi_launched() {
-  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
-  return size != nullptr && std::atoi(size) > 1;
-}
-
-int mpi_sweep(const std::vector<std::size_t>& todo,
-              const std::function<void(std::size_t)>& run_case) {
+int occsim_mpi_sweep(const std::vector<std::size_t>& todo,
+                     const std::function<void(std::size_t)>& run_case) {
   MPI_Init(nullptr, nullptr);
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -54,9 +48,7 @@ int mpi_sweep(const std::vector<std::size_t>& todo,
   return rank;
 }
 
-void mpi_abort(int code) {
+void occsim_mpi_abort(int code) {
   MPI_Abort(MPI_COMM_WORLD, code);
-  std::_Exit(code);  // MPI_Abort does not return; this satisfies [[noreturn]]
+  std::_Exit(code);  // MPI_Abort does not return
 }
-
-}  // namespace occsim::app

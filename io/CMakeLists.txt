@@ -6,7 +6,8 @@ add_library(occsim_io
   output_error.cpp
   output_file.cpp
   process_memory.cpp
+  shared_library.cpp
 )
 target_include_directories(occsim_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(occsim_io PRIVATE occsim_warnings)
+target_link_libraries(occsim_io PRIVATE ${CMAKE_DL_LIBS} occsim_warnings)
 target_compile_options(occsim_io PRIVATE ${OCCSIM_FUZZ_COVERAGE})

@@ -1,16 +1,17 @@
-#include "render/gltf_export.h"
-
+// The assimp module's glTF encoding (render/assimp_module.h): the parts as an aiScene, then
+// assimp's glb2 exporter, in memory.
 #include <assimp/material.h>
 #include <assimp/scene.h>
 
 #include <assimp/Exporter.hpp>
-#include <stdexcept>
-#include <string_view>
 
-#include "io/output_file.h"
+#include "render/assimp_module.h"
 
-namespace occsim::render {
 namespace {
+
+using occsim::render::GltfMaterial;
+using occsim::render::GltfPart;
+using occsim::render::Mesh;
 
 aiMesh* to_ai(const Mesh& m, unsigned material) {
   auto* a = new aiMesh;
@@ -80,8 +81,10 @@ aiNodeAnim* animation_of(const GltfPart& p, const std::vector<double>& times_s) 
 
 }  // namespace
 
-void export_glb(const std::string& path, const std::vector<GltfMaterial>& materials,
-                const std::vector<GltfPart>& parts, const std::vector<double>& times_s) {
+bool occsim_assimp_encode_glb(const std::vector<GltfMaterial>& materials,
+                              const std::vector<GltfPart>& parts,
+                              const std::vector<double>& times_s, std::string& glb,
+                              std::string& error) {
   // Everything is allocated with new: the aiScene frees it.
   auto* scene = new aiScene;
   scene->mNumMaterials = static_cast<unsigned>(materials.size());
@@ -118,14 +121,13 @@ void export_glb(const std::string& path, const std::vector<GltfMaterial>& materi
     scene->mNumAnimations = 1;
     scene->mAnimations = new aiAnimation* [1] { animation };
   }
-  // Encoded in memory, then written by io::write_file: a failure to write reports the path and
-  // the OS's reason, and no partial file stays.
   Assimp::Exporter exporter;
   const aiExportDataBlob* blob = exporter.ExportToBlob(scene, "glb2");
   delete scene;
-  if (blob == nullptr)
-    throw std::runtime_error(std::string("glTF export failed: ") + exporter.GetErrorString());
-  io::write_file(path, std::string_view(static_cast<const char*>(blob->data), blob->size));
+  if (blob == nullptr) {
+    error = exporter.GetErrorString();
+    return false;
+  }
+  glb.assign(static_cast<const char*>(blob->data), blob->size);
+  return true;
 }
-
-}  // namespace occsim::render

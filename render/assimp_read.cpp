@@ -1,22 +1,22 @@
-#include "render/mesh_file.h"
-
+// The assimp module's reading of mesh files (render/assimp_module.h): triangulated, with smooth
+// normals, every node's transform applied.
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <stdexcept>
 
-namespace occsim::render {
+#include "render/assimp_module.h"
 
-Mesh load_mesh_file(const std::string& path) {
+bool occsim_assimp_read_mesh(const std::string& path, occsim::render::Mesh& m, std::string& error) {
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                                   aiProcess_PreTransformVertices | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mNumMeshes == 0)
-    throw std::runtime_error(scene == nullptr ? importer.GetErrorString()
-                                              : "the file holds no mesh");
-  Mesh m;
+  if (scene == nullptr || scene->mNumMeshes == 0) {
+    error = scene == nullptr ? importer.GetErrorString() : "the file holds no mesh";
+    return false;
+  }
+  m = {};
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
     const aiMesh* part = scene->mMeshes[i];
     const std::uint32_t base = static_cast<std::uint32_t>(m.positions.size());
@@ -32,7 +32,5 @@ Mesh load_mesh_file(const std::string& path) {
       for (unsigned k = 0; k < 3; ++k) m.indices.push_back(base + face.mIndices[k]);
     }
   }
-  return m;
+  return true;
 }
-
-}  // namespace occsim::render
