@@ -58,6 +58,7 @@ set_tests_properties(${kinematic_sanity} PROPERTIES PROCESSORS 2)
 
 occsim_test_suite(app_tests
   app/channels_csv_stream_test.cpp
+  app/child_process_test.cpp
   app/channels_npz_test.cpp
   app/cli_test.cpp
   app/compare_test.cpp
@@ -76,6 +77,11 @@ target_link_libraries(app_tests PRIVATE occsim_app nlohmann_json::nlohmann_json 
 # The sweep tests run the occsim program itself, as a user does.
 add_dependencies(app_tests occsim)
 target_compile_definitions(app_tests PRIVATE OCCSIM_BINARY="$<TARGET_FILE:occsim>")
+
+occsim_test_suite(io_tests
+  io/shared_library_test.cpp
+)
+target_link_libraries(io_tests PRIVATE occsim_io ZLIB::ZLIB)
 
 occsim_test_suite(platform_tests
   engine/bullet_platform_test.cpp
