@@ -38,7 +38,6 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
         start = std::chrono::steady_clock::now();
       },
       err);
-  if (csv) csv->finish();
   s.assembly = std::move(r.assembly);
   s.run = std::move(r.run);
   s.settled_from = std::move(r.source);
@@ -61,6 +60,9 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
     for (SummaryValue& v : engine::add_walking_channels(s.run.channels, s.assembly->model, gait,
                                                         s.scene.sim.gravity_mps2.norm()))
       s.values.push_back(std::move(v));
+  // channels.csv's formatter finishes its last rows while the post-processing above runs (it
+  // formats copies of the rows; the channels widen meanwhile).
+  if (csv) csv->finish();
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }
