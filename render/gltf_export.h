@@ -3,7 +3,7 @@
 // plastic), and one animation with translation, rotation and scale tracks for the parts that
 // move, keyed at every recorded state. glTF is Y-up; the file keeps occsim's SAE axes (x
 // forward, y right, z down) under a root node turned by +90 degrees about x, so that viewers
-// show the scene upright.
+// show the scene upright. assimp is the module render/assimp_module.h loads at the first call.
 #pragma once
 
 #include <Eigen/Core>

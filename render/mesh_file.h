@@ -1,5 +1,6 @@
 // Meshes read from asset files through assimp (OBJ, glTF/GLB, STL, PLY and the rest assimp 5.2
-// imports), triangulated, with smooth normals, every node's transform applied.
+// imports), triangulated, with smooth normals, every node's transform applied; assimp is the
+// module render/assimp_module.h loads at the first call.
 #pragma once
 
 #include <string>
