@@ -45,7 +45,22 @@ struct RelativePose {
   std::array<double, 2> heel_x_m{}, toe_x_m{};  // the sole's ends: its end rims' lowest points
 };
 
-RelativePose relative_pose(const body::BodyModel& model, const Articulation& a,
+// The feet's solids and their contact probes, whose end rims' lowest points end the soles.
+struct Feet {
+  std::array<const body::Solid*, 2> solid{};
+  std::array<std::vector<ContactProbe>, 2> probes;
+};
+
+Feet feet_of(const body::BodyModel& model) {
+  Feet f;
+  for (int i = 0; i < 2; ++i) {
+    f.solid[i] = &model.segment(kFeet[i]).solid;
+    f.probes[i] = contact_probes(*f.solid[i]);
+  }
+  return f;
+}
+
+RelativePose relative_pose(const Feet& feet, const Articulation& a,
                            const std::array<Vector3d, body::kJointCount>& angles,
                            const Matrix3d& R_W_base) {
   const BodyState s =
@@ -57,12 +72,11 @@ RelativePose relative_pose(const body::BodyModel& model, const Articulation& a,
   }
   for (int i = 0; i < 2; ++i) {
     const LinkState& foot = s.links[static_cast<std::size_t>(a.link_of(kFeet[i]))];
-    r.lowest_S_m[i] =
-        support_point_m(model.segment(kFeet[i]).solid, foot.R_WS.transpose() * Vector3d::UnitZ());
-    r.lowest_W_m[i] = foot.p_WScm_m + foot.R_WS * r.lowest_S_m[i];
-    const body::Solid& solid = model.segment(kFeet[i]).solid;
-    const std::vector<ContactProbe> probes = contact_probes(solid);
+    const body::Solid& solid = *feet.solid[i];
+    const std::vector<ContactProbe>& probes = feet.probes[i];
     const Vector3d down_S = foot.R_WS.transpose() * Vector3d::UnitZ();
+    r.lowest_S_m[i] = support_point_m(solid, down_S);
+    r.lowest_W_m[i] = foot.p_WScm_m + foot.R_WS * r.lowest_S_m[i];
     const auto end_x = [&](const ContactProbe& rim) {
       return (foot.p_WScm_m + foot.R_WS * probe_support_m(solid, rim, down_S)).x();
     };
@@ -133,7 +147,7 @@ std::array<double, 2> stance_shares(double t_s, double stride_s, double toe_off_
 GaitTable swaying_gait(GaitTable gait, const body::BodyModel& model, const Articulation& a,
                        const std::array<Vector3d, body::kJointCount>& standing_angles_rad,
                        const Matrix3d& R_W_base, const WalkPlanSpec& spec, std::size_t samples) {
-  const RelativePose standing = relative_pose(model, a, standing_angles_rad, R_W_base);
+  const RelativePose standing = relative_pose(feet_of(model), a, standing_angles_rad, R_W_base);
   const BodyState s =
       posed_state(a, initial_pose_from_angles(a, standing_angles_rad, R_W_base, Vector3d::Zero()));
   const Vector3d com = whole_body_motion(a, s).p_WCm_m;
@@ -181,11 +195,11 @@ WalkPlan plan_walk(const body::BodyModel& model, const Articulation& a,
   // Kinematics at t_j = (j - 2) dt, two samples beyond each end for the central differences.
   const std::size_t m = n + 4;
   auto time = [dt](std::size_t j) { return (static_cast<double>(j) - 2) * dt; };
+  const Feet feet = feet_of(model);
   std::vector<RelativePose> rel;
   std::vector<std::array<double, 2>> share;
   for (std::size_t j = 0; j < m; ++j) {
-    rel.push_back(
-        relative_pose(model, a, angles_at(motion, initial_angles_rad, time(j)), R_W_base));
+    rel.push_back(relative_pose(feet, a, angles_at(motion, initial_angles_rad, time(j)), R_W_base));
     share.push_back(stance_shares(time(j), spec.stride_s, spec.toe_off_fraction));
   }
   // The lower torso's path: z from the stance feet, x from their contact points held.
