@@ -71,12 +71,11 @@ class ChannelsCsvStream {
   std::vector<std::vector<double>> spare_;  // formatted batches' values, to fill again (guarded)
   std::size_t formatted_ = 0;  // batches formatted (guarded)
   bool finishing_ = false;     // guarded
-  // The formatted text, batch after batch, in chunks of 16 MiB or more on 2 MiB boundaries, left
-  // uninitialised
-  // (zeroing the room a row could take, four times what it does take, cost a tenth of a
-  // frontal_belted run in memset and page faults) and on huge pages where the kernel grants
-  // them: frontal_belted's 20 MB of text faulted in 4 KiB pages cost the thread 15 ms, longer
-  // than the simulation it keeps pace with (the thread's).
+  // The formatted text, batch after batch (the thread's), in chunks of 16 MiB or more on 2 MiB
+  // boundaries: left uninitialised (zeroing the room a row could take, four times what it does
+  // take, cost a tenth of a frontal_belted run in memset and page faults), and on huge pages
+  // where the kernel grants them (frontal_belted's 20 MB of text faulted in 4 KiB pages cost the
+  // thread 15 ms, longer than the simulation it keeps pace with).
   struct Free {
     void operator()(char* p) const { std::free(p); }
   };

@@ -179,6 +179,27 @@ class Parser {
     return seated;
   }
 
+  // Returns the words of an element written packed (format 2), none where they are not.
+  std::vector<double> packed_words_of(const toml::table& t, const std::string& prefix) {
+    if (t.get("words") != nullptr)
+      in_.error(t.get("words"), prefix + ".words",
+                "given with words_packed (allowed: one of them)");
+    const int count = in_.integer(t, prefix, "word_count", -1, {0, 1e8, "words"});
+    if (count < 0) {
+      if (t.get("word_count") == nullptr)
+        in_.error(&t, prefix + ".word_count", "is missing (allowed: the number of words packed)");
+      return {};
+    }
+    std::optional<std::vector<double>> words =
+        unpacked_words(in_.text(t, prefix, "words_packed", ""), static_cast<std::size_t>(count));
+    if (!words)
+      in_.error(t.get("words_packed"), prefix + ".words_packed",
+                "is not " + std::to_string(count) +
+                    " packed words (allowed: base64 of a zlib stream of their little-endian "
+                    "IEEE-754 bits, as occsim settle writes it)");
+    return words ? std::move(*words) : std::vector<double>();
+  }
+
   void read_elements(const toml::table& root, engine::SettledState& s) {
     const toml::array* elements = in_.tables(root.get("elements"), "elements");
     if (elements == nullptr) return;
@@ -190,26 +211,8 @@ class Parser {
       e.kind = in_.text(t, prefix, "kind", "");
       if (e.kind.empty())
         in_.error(&t, prefix + ".kind", "is missing (allowed: e.g. \"contacts\")");
-      if (const toml::node* packed = t.get("words_packed")) {
-        if (t.get("words") != nullptr)
-          in_.error(t.get("words"), prefix + ".words",
-                    "given with words_packed (allowed: one of them)");
-        const int count = in_.integer(t, prefix, "word_count", -1, {0, 1e8, "words"});
-        if (count < 0 && t.get("word_count") == nullptr)
-          in_.error(&t, prefix + ".word_count", "is missing (allowed: the number of words packed)");
-        const std::optional<std::vector<double>> words =
-            count < 0 ? std::nullopt
-                      : unpacked_words(in_.text(t, prefix, "words_packed", ""),
-                                       static_cast<std::size_t>(count));
-        if (count >= 0 && !words)
-          in_.error(packed, prefix + ".words_packed",
-                    "is not " + std::to_string(count) +
-                        " packed words (allowed: base64 of a zlib stream of their little-endian "
-                        "IEEE-754 bits, as occsim settle writes it)");
-        if (words) e.words = *words;
-      } else {
-        e.words = in_.numbers(t, prefix, "words", {}, kAnyNumber);
-      }
+      e.words = t.get("words_packed") != nullptr ? packed_words_of(t, prefix)
+                                                 : in_.numbers(t, prefix, "words", {}, kAnyNumber);
       s.elements.push_back(std::move(e));
     }
   }
