@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -259,10 +260,13 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
       const std::size_t k = sink.point;
       // The belt's push into the tissue falls as the point sinks (its spans shorten and turn
       // less), the tissue's resistance rises: their difference falls with the deflection.
-      const auto unbalance = [&](double d) {
+      // Leaves the belt solved at deflection d (m) and returns the push minus the resistance.
+      double solved_at = NAN;
+      const auto solve_at = [&](double d) {
         g.deflect(j, k, d);
         solve(belt, t_s);
         span_tensions(belt, dt_s, belt.tension_N);
+        solved_at = d;
         const std::vector<double>& T = belt.tension_N;
         // The webbing's normal load on the tissue: its mean tension times its turn at the point
         // (the capstan's integral of T d(theta)); the spans' tension difference is friction,
@@ -271,6 +275,16 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
         // stick and slip: halving the step moved Forman's chest 3 ms by 10 %.)
         const double push = 0.5 * (T[k] + T[k - 1]) * (g.e_W[k] - g.e_W[k - 1]).dot(g.sink_W[j]);
         return push - sink.tissue.force_N(d, dt_s);
+      };
+      // The same, remembering its last two values: the bracket's ends are asked for again by
+      // the root's search (a solve is a pure function of d within this sweep).
+      std::array<std::pair<double, double>, 2> known{{{NAN, 0.0}, {NAN, 0.0}}};
+      const auto unbalance = [&](double d) {
+        for (const auto& [x, f] : known)
+          if (x == d) return f;
+        known[1] = known[0];
+        known[0] = {d, solve_at(d)};
+        return known[0].second;
       };
       // Bracket the root from the last deflection outward (1 mm, doubling), then close it.
       const double most = sink.most_m;
@@ -290,7 +304,7 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
         } while (lo > 0 && unbalance(lo) <= 0);
       }
       const double d = decreasing_root(unbalance, lo, hi, 1e-9);
-      unbalance(d);
+      if (d != solved_at) solve_at(d);
       change_m = std::max(change_m, std::abs(d - sink.trial_m));
       sink.trial_m = d;
     }
