@@ -31,6 +31,15 @@ Eigen::Vector2d in_plane(const ContactFace& f, const Eigen::Vector3d& p_W) {
 
 bool bounded(const ContactFace& f) { return f.half_size_m.x() > 0; }
 
+// In-plane coordinates of the points of a segment relative to a face's centre: q(r_S) = q_c +
+// P r_S for r_S from the segment's centre of mass in its frame, P's rows u and v_W = n x u taken
+// into that frame (two dot products a point instead of a rotation into W and two).
+struct SegmentInPlane {
+  Eigen::Vector2d q_c;            // the centre of mass's
+  Eigen::Matrix<double, 2, 3> P;  // from the segment frame
+  Eigen::Vector2d operator()(const Eigen::Vector3d& r_S) const { return q_c + P * r_S; }
+};
+
 // Returns the edge fade w of a point of a face's plane (in-plane coordinates q): 1 inside the
 // edge band, falling to 0 at the edges, negative outside.
 double edge_weight(const ContactFace& f, const Eigen::Vector2d& q) {
@@ -158,6 +167,23 @@ double Contacts::inverse_mass(std::size_t k, const LinkState& ls, const Eigen::V
   return 1 / mass_kg_[k] + rt_S.dot(inertia_kg_m2_[k].cwiseInverse().cwiseProduct(rt_S));
 }
 
+bool Contacts::beyond_reach(std::size_t k, const ContactFace& f, const Pair& pair,
+                            const LinkState& ls) const {
+  // Farther from the face's plane, or beyond one of its edges, than the segment reaches (with
+  // room for a step's motion), and not in contact: nothing to compute, and no state to keep.
+  // No probe can be in contact, nor behind the plane within the bounds; and the segment can come
+  // back within reach only through a band just inside these limits, where every probe is still
+  // wholly on one side of the plane (set by touch) or outside the bounds (set from its depth
+  // alone, whatever it was).
+  if (pair.delta_m > 0 || probe_state_[pair.first_probe].state == ProbeState::unknown) return false;
+  const double reach_m = bounding_radius_m_[k] + kBesideMarginM;
+  const Eigen::Vector3d d_W = ls.p_WScm_m - f.point_W_m;
+  if (std::abs(f.normal_W.dot(d_W)) > reach_m) return true;
+  if (!bounded(f)) return false;
+  const Eigen::Vector2d q(d_W.dot(f.u_W), d_W.dot(f.normal_W.cross(f.u_W)));
+  return (q.cwiseAbs() - f.half_size_m).maxCoeff() > reach_m;
+}
+
 bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& pair,
                      const LinkState& ls, const LinkState* carrier, double time_s, Hit& hit) {
   const Eigen::Vector3d& n = f.normal_W;
@@ -166,20 +192,10 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   Probe* probe = &probe_state_[pair.first_probe];
   const double radius = bounding_radius_m_[k];
   const bool was_in_contact = pair.delta_m > 0;
-  // Farther from the face's plane, or beyond one of its edges, than the segment reaches (with
-  // room for a step's motion), and not in contact: nothing to compute, and no state to keep.
-  // No probe can be in contact, nor behind the plane within the bounds; and the segment can come
-  // back within reach only through a band just inside these limits, where every probe is still
-  // wholly on one side of the plane (set below) or outside the bounds (set from its depth
-  // alone, whatever it was).
-  const double reach_m = radius + kBesideMarginM;
-  const bool known = probe[0].state != ProbeState::unknown;
-  const bool idle = !was_in_contact && known;
-  if (idle && std::abs(depth_of_centre) > reach_m) return false;
+  const bool idle = !was_in_contact && probe[0].state != ProbeState::unknown;
   const Eigen::Vector3d v_W = f.normal_W.cross(f.u_W);
-  if (idle && bounded(f) &&
-      (in_plane(f, v_W, ls.p_WScm_m).cwiseAbs() - f.half_size_m).maxCoeff() > reach_m)
-    return false;
+  SegmentInPlane plane;
+  plane.q_c = in_plane(f, v_W, ls.p_WScm_m);
   // Wholly in front of the plane, or wholly behind it and not in contact: nothing to compute.
   if (depth_of_centre < -radius || (depth_of_centre > radius && idle)) {
     const ProbeState all = depth_of_centre < 0 ? ProbeState::in_front : ProbeState::behind;
@@ -188,6 +204,21 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
     return false;
   }
   const Eigen::Vector3d n_S = ls.R_WS.transpose() * n;
+  // The same judged on the solid itself, tighter than its bounding sphere for a long segment (a
+  // thigh along a seat's side face): wholly in front when its deepest point is (every probe
+  // goes in front), and, idle with every probe behind, still so when its shallowest point is
+  // behind (none can start a contact: that takes a probe coming from the front).
+  if (depth_of_centre - n_S.dot(support_point_m(solids_[k], -n_S)) <= 0) {
+    std::fill(probe, probe + probes.size(), Probe{ProbeState::in_front, 0});
+    pair.delta_m = 0;
+    return false;
+  }
+  if (idle && depth_of_centre - n_S.dot(support_point_m(solids_[k], n_S)) > 0 &&
+      std::all_of(probe, probe + probes.size(),
+                  [](const Probe& p) { return p.state == ProbeState::behind; }))
+    return false;
+  plane.P.row(0) = (ls.R_WS.transpose() * f.u_W).transpose();
+  plane.P.row(1) = (ls.R_WS.transpose() * v_W).transpose();
   const ContactCharacteristic& c = surfaces_[s].characteristic;
   // Each probe's deepest point q_S (segment frame): its depth d and its place q in the face's
   // plane; the edge weight w of those in contact.
@@ -202,7 +233,7 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   for (std::size_t i = 0; i < probes.size(); ++i) {
     q_S[i] = probe_support_m(solids_[k], probes[i], -n_S);
     d[i] = depth_of_centre - n_S.dot(q_S[i]);
-    q[i] = in_plane(f, v_W, ls.p_WScm_m + ls.R_WS * q_S[i]);
+    q[i] = plane(q_S[i]);
     Probe& p = probe[i];
     const ProbeState before = p.state;
     if (d[i] <= 0) {
@@ -303,7 +334,7 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
     add(q_S[i], d[i], w[i]);
     for (const Eigen::Vector3d& r : probes[i].rim_m) {
       const double depth = depth_of_centre - n_S.dot(r);
-      if (depth > 0) add(r, depth, edge_weight(f, in_plane(f, v_W, ls.p_WScm_m + ls.R_WS * r)));
+      if (depth > 0) add(r, depth, edge_weight(f, plane(r)));
     }
   }
   const Eigen::Vector3d r_W = ls.R_WS * (weighted / total);
@@ -361,10 +392,11 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
       const LinkState* carrier = c >= 0 ? &state.links[c] : nullptr;
       const bool meet = meets(s, k);
       for (const ContactFace& f : faces_W_[s]) {
+        Pair& pair = pairs_[k * faces + face++];
         Hit hit;
-        if (meet && touch(k, s, f, pairs_[k * faces + face], ls, carrier, state.time_s, hit))
+        if (meet && !beyond_reach(k, f, pair, ls) &&
+            touch(k, s, f, pair, ls, carrier, state.time_s, hit))
           hits_.push_back(hit);
-        ++face;
       }
     }
     if (hits_.empty()) continue;

@@ -186,8 +186,13 @@ class Contacts : public ForceElement {
     Eigen::Vector3d normal_W, r_W, v_W;  // v_W relative to the surface
   };
 
-  // Updates the probes of link k against face f (in W) of surface s; returns true with the hit
-  // if the segment is in contact with the face. `carrier` is the carrying link's state, if any.
+  // Returns true if link k, not in contact with face f (W) and past the first step, is farther
+  // from it than it reaches in a step: touch() would change nothing.
+  bool beyond_reach(std::size_t k, const ContactFace& f, const Pair& pair,
+                    const LinkState& ls) const;
+  // Updates the probes of link k against face f (in W) of surface s, within its reach; returns
+  // true with the hit if the segment is in contact with the face. `carrier` is the carrying
+  // link's state, if any.
   bool touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& pair, const LinkState& ls,
              const LinkState* carrier, double time_s, Hit& hit);
   // Returns true if surface s meets link k.
