@@ -18,6 +18,9 @@ struct JointState {
   Eigen::Matrix3d R_PC;                 // child frame to parent frame
   Eigen::Vector3d q_rad;                // joint coordinates from the joint's zero (joint_angles.h)
   Eigen::Vector3d w_PC_in_child_rad_s;  // child's angular velocity relative to the parent
+  // M(q)^-1 (joint_angles.h): the coordinates' rates dq/dt = q_rate_from_w * w_PC_in_child
+  // (rad/s); the identity at q = 0.
+  Eigen::Matrix3d q_rate_from_w = Eigen::Matrix3d::Identity();
 };
 
 struct BodyState {

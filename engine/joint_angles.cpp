@@ -66,6 +66,10 @@ const JointAxes& axes_of(Joint j) {
 
 bool is_ankle(Joint j) { return j == Joint::r_ankle || j == Joint::l_ankle; }
 
+// Below this cosine of the swing (about 154 degrees) 1 / (1 + cos) loses digits: the swing's
+// rotation is made from its angle instead.
+constexpr double kSwingClosedFormMinCos = -0.9;
+
 }  // namespace
 
 const char* anatomical_axis_name(int axis) { return kAxisNames[axis]; }
@@ -87,15 +91,39 @@ Eigen::Matrix3d anatomical_from_joint_coordinates(Joint j) {
   return P;
 }
 
-Eigen::Vector3d joint_coordinates_rad(const Eigen::Matrix3d& R) {
+JointCoordinates joint_coordinates(const Eigen::Matrix3d& R) {
   // The swing takes z to the child's axis a = R z along the great circle: about z x a.
   const Eigen::Vector3d a = R.col(2);
   const double planar = std::hypot(a.x(), a.y());
   const double angle = std::atan2(planar, a.z());
-  Eigen::Vector3d swing = Eigen::Vector3d::Zero();
-  if (planar > 0) swing = angle / planar * Eigen::Vector3d(-a.y(), a.x(), 0);
-  const Eigen::Matrix3d twist = rotation_from_vector(swing).transpose() * R;  // about z
-  return {swing.x(), swing.y(), std::atan2(twist(1, 0), twist(0, 0))};
+  JointCoordinates c;
+  if (planar > 0) c.q_rad.head<2>() = angle / planar * Eigen::Vector2d(-a.y(), a.x());
+  c.cos_swing = a.z();  // a is a unit vector: cos and sin of the swing's angle
+  c.sin_swing = planar;
+  // The twist about z is what the swing leaves of R: Rz(t) = S^T R, S = exp(swing^). Short of
+  // a half turn S is the rotation taking z to a, S = I + [m] + [m]^2 / (1 + a_z) with m = z x a
+  // (Rodrigues' formula with sin = |m| and 1 - cos = |m|^2 / (1 + cos)): no trigonometry.
+  Eigen::Matrix3d S;
+  if (a.z() > kSwingClosedFormMinCos) {
+    const Eigen::Matrix3d m = skew(Eigen::Vector3d(-a.y(), a.x(), 0));
+    S = Eigen::Matrix3d::Identity() + m + m * m / (1 + a.z());
+  } else {
+    S = rotation_from_vector(c.q_rad);
+  }
+  const Eigen::Vector3d x_twisted = S.transpose() * R.col(0);  // Rz(t) e_x
+  c.q_rad.z() = std::atan2(x_twisted.y(), x_twisted.x());
+  c.cos_twist = x_twisted.x();  // a unit vector in the x-y plane: (cos t, sin t)
+  c.sin_twist = x_twisted.y();
+  return c;
+}
+
+JointCoordinates joint_coordinates_at(const Eigen::Vector3d& q_rad) {
+  const double swing = q_rad.head<2>().norm();
+  return {q_rad, std::cos(swing), std::sin(swing), std::cos(q_rad.z()), std::sin(q_rad.z())};
+}
+
+Eigen::Vector3d joint_coordinates_rad(const Eigen::Matrix3d& R) {
+  return joint_coordinates(R).q_rad;
 }
 
 Eigen::Matrix3d rotation_from_joint_coordinates(const Eigen::Vector3d& q_rad) {
@@ -103,14 +131,19 @@ Eigen::Matrix3d rotation_from_joint_coordinates(const Eigen::Vector3d& q_rad) {
          Eigen::AngleAxisd(q_rad.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-Eigen::Matrix3d joint_velocity_map(const Eigen::Vector3d& q_rad) {
+Eigen::Matrix3d joint_velocity_map(const JointCoordinates& c) {
   // R = exp(s) Rz(t): omega = Rz(t)^T J_r(s) ds/dt + z dt/dt, in the child frame.
-  const Eigen::Matrix3d J =
-      Eigen::AngleAxisd(-q_rad.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-      right_jacobian(Eigen::Vector3d(q_rad.x(), q_rad.y(), 0));
+  Eigen::Matrix3d Rz_inverse;
+  Rz_inverse << c.cos_twist, c.sin_twist, 0, -c.sin_twist, c.cos_twist, 0, 0, 0, 1;
+  const Eigen::Vector3d s(c.q_rad.x(), c.q_rad.y(), 0);
+  const Eigen::Matrix3d J = Rz_inverse * right_jacobian(s, c.cos_swing, c.sin_swing);
   Eigen::Matrix3d M;
   M << J.col(0), J.col(1), Eigen::Vector3d::UnitZ();
   return M;
+}
+
+Eigen::Matrix3d joint_velocity_map(const Eigen::Vector3d& q_rad) {
+  return joint_velocity_map(joint_coordinates_at(q_rad));
 }
 
 Eigen::Vector3d anatomical_angles_rad(Joint j, const Eigen::Matrix3d& R_PC) {

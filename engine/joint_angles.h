@@ -42,14 +42,27 @@ Eigen::Matrix3d zero_rotation(body::Joint j);
 // Returns the signed permutation P with anatomical angles a = P * q (q the joint coordinates).
 Eigen::Matrix3d anatomical_from_joint_coordinates(body::Joint j);
 
+// Joint coordinates with the cosines and sines of the swing's angle |s| and of the twist t, from
+// which the velocity map is made without trigonometry of its own.
+struct JointCoordinates {
+  Eigen::Vector3d q_rad = Eigen::Vector3d::Zero();
+  double cos_swing = 1, sin_swing = 0;
+  double cos_twist = 1, sin_twist = 0;
+};
+
 // Returns the joint coordinates q = (s_x, s_y, t) (rad) of a rotation R from the zero pose.
 Eigen::Vector3d joint_coordinates_rad(const Eigen::Matrix3d& R);
+// Returns the same with their cosines and sines.
+JointCoordinates joint_coordinates(const Eigen::Matrix3d& R);
+// Returns the coordinates q (rad) with their cosines and sines.
+JointCoordinates joint_coordinates_at(const Eigen::Vector3d& q_rad);
 
 // Returns the rotation from the zero pose with joint coordinates q (rad).
 Eigen::Matrix3d rotation_from_joint_coordinates(const Eigen::Vector3d& q_rad);
 
 // Returns M(q): the relative angular velocity (child frame) is M dq/dt.
 Eigen::Matrix3d joint_velocity_map(const Eigen::Vector3d& q_rad);
+Eigen::Matrix3d joint_velocity_map(const JointCoordinates& c);
 
 // Returns the anatomical angles (rad) of a child-to-parent rotation.
 Eigen::Vector3d anatomical_angles_rad(body::Joint j, const Eigen::Matrix3d& R_PC);

@@ -55,10 +55,11 @@ Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vect
 
 Eigen::Vector3d resistance_torque_child_Nm(body::Joint j, const JointResistance& r,
                                            const Eigen::Vector3d& q_rad,
+                                           const Eigen::Matrix3d& q_rate_from_w,
                                            const Eigen::Vector3d& omega_rel_child_rad_s) {
   const Eigen::Matrix3d P = anatomical_from_joint_coordinates(j);
   // omega = M dq/dt, a = P q; by power balance tau . omega = Q . da/dt, so tau = M^-T P^T Q.
-  const Eigen::Matrix3d M_inv = joint_velocity_map(q_rad).inverse();
+  const Eigen::Matrix3d& M_inv = q_rate_from_w;
   const Eigen::Vector3d a_dot = P * (M_inv * omega_rel_child_rad_s);
   const Eigen::Vector3d generalized = P.transpose() * anatomical_moment_Nm(r, P * q_rad, a_dot);
   Eigen::Vector3d torque = M_inv.transpose() * generalized;

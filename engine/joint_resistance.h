@@ -73,9 +73,11 @@ std::array<JointResistance, body::kJointCount> with_stop_damping_caps(
     std::array<JointResistance, body::kJointCount> r, const body::BodyModel& model, double dt_s);
 
 // Returns the resistance torque on the child segment, in the child frame (N m), for joint
-// coordinates q and relative angular velocity omega (child frame, rad/s).
+// coordinates q, their rates' map M(q)^-1 (JointState::q_rate_from_w) and relative angular
+// velocity omega (child frame, rad/s).
 Eigen::Vector3d resistance_torque_child_Nm(body::Joint j, const JointResistance& r,
                                            const Eigen::Vector3d& q_rad,
+                                           const Eigen::Matrix3d& q_rate_from_w,
                                            const Eigen::Vector3d& omega_rel_child_rad_s);
 
 // Returns the largest viscous coefficient (N m s/rad) the joint presents to the integrator

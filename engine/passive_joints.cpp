@@ -14,8 +14,8 @@ PassiveJoints::PassiveJoints(const Articulation& a,
 void PassiveJoints::add_loads(const BodyState& state, Loads& loads) {
   for (const Passive& p : joints_) {
     const JointState& js = state.joints[p.link];
-    loads.joint_torque_C_Nm[p.link] +=
-        resistance_torque_child_Nm(p.joint, p.resistance, js.q_rad, js.w_PC_in_child_rad_s);
+    loads.joint_torque_C_Nm[p.link] += resistance_torque_child_Nm(
+        p.joint, p.resistance, js.q_rad, js.q_rate_from_w, js.w_PC_in_child_rad_s);
   }
 }
 

@@ -34,12 +34,17 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R) {
 
 Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& phi_rad) {
   const double theta = phi_rad.norm();
+  return right_jacobian(phi_rad, std::cos(theta), std::sin(theta));
+}
+
+Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& phi_rad, double cos_theta, double sin_theta) {
+  const double theta = phi_rad.norm();
   const Eigen::Matrix3d k = skew(phi_rad);
   double a = 0.5;        // (1 - cos t) / t^2
   double b = 1.0 / 6.0;  // (t - sin t) / t^3
   if (theta >= kSmallAngleRad) {
-    a = (1.0 - std::cos(theta)) / (theta * theta);
-    b = (theta - std::sin(theta)) / (theta * theta * theta);
+    a = (1.0 - cos_theta) / (theta * theta);
+    b = (theta - sin_theta) / (theta * theta * theta);
   }
   return Eigen::Matrix3d::Identity() - a * k + b * k * k;
 }

@@ -16,6 +16,8 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R);
 
 // Returns the right Jacobian J_r(phi): body angular velocity = J_r * dphi/dt.
 Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& phi_rad);
+// Returns the same from the cosine and sine of |phi|, when the caller has them.
+Eigen::Matrix3d right_jacobian(const Eigen::Vector3d& phi_rad, double cos_theta, double sin_theta);
 
 // Returns the skew-symmetric matrix v^ with v^ w = v x w.
 Eigen::Matrix3d skew(const Eigen::Vector3d& v);

@@ -7,6 +7,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include "engine/collider_shape.h"
 #include "engine/joint_angles.h"
@@ -14,6 +15,26 @@
 
 namespace occsim::engine {
 namespace {
+
+// The swing's axis flips as a limb swings past 180 degrees, and the twist jumps from +pi to -pi
+// as it turns past 180: returns the coordinates c continued from the previous state's q, with
+// the equivalent swing s - 2 pi s/|s| (the same rotation; the sine of its angle 2 pi - |s|
+// changes sign) where it lies nearer and the twist's nearest 2 pi turn, so that joint angles
+// (and the stops that act on them) stay continuous beyond.
+JointCoordinates continued(JointCoordinates c, const Eigen::Vector3d& previous_q_rad) {
+  Eigen::Vector3d& q = c.q_rad;
+  const Eigen::Vector2d swing = q.head<2>();
+  const double angle = swing.norm();
+  if (angle > 0) {
+    const Eigen::Vector2d other = swing - (2 * M_PI / angle) * swing;
+    if ((other - previous_q_rad.head<2>()).norm() < (swing - previous_q_rad.head<2>()).norm()) {
+      q.head<2>() = other;
+      c.sin_swing = -c.sin_swing;
+    }
+  }
+  q.z() += 2 * M_PI * std::round((previous_q_rad.z() - q.z()) / (2 * M_PI));
+  return c;
+}
 
 // Collision groups: body colliders only meet environment objects (issue 4's interior), never
 // each other; Bullet's contact is not occsim's contact model.
@@ -193,7 +214,12 @@ void World::restore(const WorldSnapshot& w, double t_s) {
   set_time(t_s);
   refresh_state();
   // The branch of each joint angle is the one the snapshot's run had reached.
-  for (std::size_t k = 1; k < n; ++k) state_.joints[k].q_rad = w.angles_rad[k];
+  for (std::size_t k = 1; k < n; ++k) {
+    JointState& j = state_.joints[k];
+    const Eigen::Matrix3d R = zero_rotation(*articulation_.links[k].joint).transpose() * j.R_PC;
+    j.q_rad = w.angles_rad[k];
+    j.q_rate_from_w = joint_velocity_map(continued(joint_coordinates(R), j.q_rad)).inverse();
+  }
 }
 
 void World::refresh_state() {
@@ -214,22 +240,10 @@ void World::refresh_state() {
     const LinkState& child = state_.links[k];
     JointState& j = state_.joints[k];
     j.R_PC = parent.R_WS.transpose() * child.R_WS;
-    // The swing's axis flips as a limb swings past 180 degrees, and the twist jumps from +pi to
-    // -pi as it turns past 180: the equivalent swing s - 2 pi s/|s| (the same rotation) and the
-    // twist's nearest 2 pi turn continue the previous state, so joint angles (and the stops that
-    // act on them) stay continuous beyond.
-    Eigen::Vector3d q = joint_coordinates_rad(zero_rotation(*l.joint).transpose() * j.R_PC);
-    if (has_state_) {
-      const Eigen::Vector2d swing = q.head<2>();
-      const double angle = swing.norm();
-      if (angle > 0) {
-        const Eigen::Vector2d other = swing - (2 * M_PI / angle) * swing;
-        if ((other - j.q_rad.head<2>()).norm() < (swing - j.q_rad.head<2>()).norm())
-          q.head<2>() = other;
-      }
-      q.z() += 2 * M_PI * std::round((j.q_rad.z() - q.z()) / (2 * M_PI));
-    }
-    j.q_rad = q;
+    JointCoordinates c = joint_coordinates(zero_rotation(*l.joint).transpose() * j.R_PC);
+    if (has_state_) c = continued(c, j.q_rad);
+    j.q_rad = c.q_rad;
+    j.q_rate_from_w = joint_velocity_map(c).inverse();
     j.w_PC_in_child_rad_s = child.R_WS.transpose() * (child.w_WS_rad_s - parent.w_WS_rad_s);
   }
   has_state_ = true;

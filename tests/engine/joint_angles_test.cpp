@@ -109,5 +109,30 @@ TEST_CASE("the joint velocity map turns coordinate rates into the relative angul
   }
 }
 
+TEST_CASE("joint coordinates read back from swings of every size short of a half turn") {
+  // Below a swing of about 154 degrees the twist is found without trigonometry, above it from the
+  // swing's angle: both must give back the coordinates, also across that limit. The tolerance
+  // is the closed form's round-off, 1e-16 / (1 + cos(179 deg)) ~ 1e-12, with margin.
+  for (double swing_deg = 0; swing_deg < 179.5; swing_deg += 0.5)
+    for (const double direction : {0.3, 2.0, -2.6})
+      for (const double twist : {-3.0, -0.4, 0.0, 1.1, 3.1}) {
+        const double s = swing_deg * M_PI / 180;
+        const Eigen::Vector3d q(s * std::cos(direction), s * std::sin(direction), twist);
+        CAPTURE(q.transpose());
+        CHECK((joint_coordinates_rad(rotation_from_joint_coordinates(q)) - q).norm() < 1e-9);
+      }
+}
+
+TEST_CASE("the velocity map made from a rotation's own cosines equals the one from its angles") {
+  // joint_coordinates(R) hands the velocity map the cosines and sines it read off R (no
+  // trigonometry); they are those of q's angles to round-off (1e-15, with margin).
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.3, -0.2, 0.5), Eigen::Vector3d(1.4, 0.6, -2),
+                                   Eigen::Vector3d(-2.5, 0.4, 3), Eigen::Vector3d(2e-5, 0, 0.1)}) {
+    CAPTURE(q.transpose());
+    const JointCoordinates c = joint_coordinates(rotation_from_joint_coordinates(q));
+    CHECK((joint_velocity_map(c) - joint_velocity_map(q)).norm() < 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace occsim::engine

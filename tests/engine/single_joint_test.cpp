@@ -96,7 +96,8 @@ TEST_CASE("the joint's elastic and viscous torques follow the configured law") {
   // A pure flexion of 0.4 rad at 2 rad/s: torque about flexion = -4 (0.4 - 0.1) - 0.5 * 2.
   const Eigen::Vector3d q = P.transpose() * Eigen::Vector3d(0.4, 0, 0);
   const Eigen::Vector3d omega = P.transpose() * Eigen::Vector3d(2.0, 0, 0);
-  const Eigen::Vector3d torque = P * resistance_torque_child_Nm(Joint::r_elbow, r, q, omega);
+  const Eigen::Vector3d torque =
+      P * resistance_torque_child_Nm(Joint::r_elbow, r, q, joint_velocity_map(q).inverse(), omega);
   CHECK(torque[kFlexion] == doctest::Approx(-4 * 0.3 - 1.0));
   CHECK(std::abs(torque[kAbduction]) + std::abs(torque[kTwist]) < 1e-15);
 }
