@@ -41,6 +41,40 @@ constexpr double kAbdomenBand_m = 0.02;
 constexpr double kSinkTolerance_m = 1e-9;
 constexpr int kSinkSweeps = 8;
 
+// Returns the tension T (N) at which a span group's free length material(T) (m, falling with T)
+// is U (m) < material(0) = slack_m: bracketed from the last step's tension (`last_N`, 0 for
+// none) outward, 1 % or 1 N first and doubling, then closed to kTensionTolerance_N.
+template <class Material>
+double group_tension_N(const Material& material, double U, double slack_m, double last_N) {
+  const auto excess = [&](double T) { return material(T) - U; };  // falls with T
+  double lo = 0, hi = std::max(last_N, 0.0);
+  double f_lo = slack_m - U, f_hi = hi > 0 ? excess(hi) : f_lo;
+  double step = std::max(1.0, 0.01 * hi);
+  if (f_hi > 0) {  // the root is above: step up
+    do {
+      lo = hi;
+      f_lo = f_hi;
+      hi = lo + step;
+      step *= 2;
+      f_hi = excess(hi);
+    } while (f_hi > 0 && hi < 1e9);
+  } else {  // below: step down toward 0, where the excess is positive
+    while (hi - step > 0) {
+      const double x = hi - step;
+      const double f_x = excess(x);
+      step *= 2;
+      if (f_x > 0) {
+        lo = x;
+        f_lo = f_x;
+        break;
+      }
+      hi = x;
+      f_hi = f_x;
+    }
+  }
+  return decreasing_root(excess, lo, hi, f_lo, f_hi, kTensionTolerance_N);
+}
+
 // Returns a body point's place in its segment frame after riding `along_m` along its track.
 Eigen::Vector3d track_point_m(const BeltPoint& p, double along_m) {
   if (!p.tracked) return p.p_m;
@@ -139,9 +173,8 @@ void Belts::solve(Live& belt, double t_s) {
       const double slack_length = material(0);
       double T = 0;
       if (U < slack_length) {
-        double hi = 1e3;
-        while (material(hi) > U && hi < 1e9) hi *= 2;
-        T = decreasing_root([&](double x) { return material(x) - U; }, 0, hi, kTensionTolerance_N);
+        const double last_N = first < at.elastic_N.size() ? at.elastic_N[first] : 0.0;
+        T = group_tension_N(material, U, slack_length, last_N);
       }
       if (T > 0) {
         // Free lengths at that tension, scaled to hold U exactly (webbing is conserved).

@@ -10,9 +10,15 @@ namespace occsim::restraints {
 // f(lo) <= 0, hi if f(hi) >= 0.
 template <class F>
 double decreasing_root(F&& f, double lo, double hi, double tolerance) {
-  double f_lo = f(lo);
+  const double f_lo = f(lo);
   if (f_lo <= 0) return lo;
-  double f_hi = f(hi);
+  return decreasing_root(f, lo, hi, f_lo, f(hi), tolerance);
+}
+
+// The same with f's values at the ends already known (f_lo = f(lo), f_hi = f(hi)).
+template <class F>
+double decreasing_root(F&& f, double lo, double hi, double f_lo, double f_hi, double tolerance) {
+  if (f_lo <= 0) return lo;
   if (f_hi >= 0) return hi;
   int side = 0;  // which end moved last (Illinois: halve the other's value when it repeats)
   // 200 iterations: far beyond what the bracket needs (Illinois converges superlinearly).

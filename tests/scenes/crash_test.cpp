@@ -25,8 +25,13 @@ namespace {
 // angle to the pelvis and abdomen channels came, and tracked points ride before the step's
 // geometry is taken (not a step late; HIC15 298.68, chest deflection 25.79 mm); then channels
 // only came (every earlier column byte-identical): the belt's resultant on the body, the chest's
-// force, and the CFC 180 chest channels that had been computed but not kept.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xdc42caf31d8ea0d4ull;
+// force, and the CFC 180 chest channels that had been computed but not kept; then the step got
+// faster with the same laws, in other orders of operations (contacts' in-plane coordinates in
+// the segment frame, the swing's rotation without trigonometry, belt tensions bracketed from the
+// last step's): every channel within 2e-6 of its peak (chest force) and the criteria within
+// 2e-8 (HIC15 298.68, chest deflection 25.79 mm), except that the shoulder belt's point, on the
+// slack belt before the pulse, rides its 5.7 mm toward the neck at 0.7 ms instead of 0.9 ms.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x92898347ad507417ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
