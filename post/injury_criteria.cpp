@@ -12,13 +12,23 @@ HicResult hic(const std::vector<double>& t, const std::vector<double>& a, double
   std::vector<double> integral(n, 0.0);
   for (std::size_t i = 1; i < n; ++i)
     integral[i] = integral[i - 1] + 0.5 * (a[i] + a[i - 1]) * (t[i] - t[i - 1]);
+  // A window of integral S over dt beats the best HIC B only if dt (S / dt)^2.5 > B, that is
+  // S^5 > B^2 dt^3 (both sides positive): judged so, without a division or root, before its
+  // value is computed.
+  double best_squared = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n && t[j] - t[i] <= max_window_s + 1e-12; ++j) {
+      const double S = integral[j] - integral[i];
+      if (S <= 0) continue;
       const double dt = t[j] - t[i];
-      const double mean = (integral[j] - integral[i]) / dt;
-      if (mean <= 0) continue;
+      const double S2 = S * S;
+      if (S2 * S2 * S <= best_squared * dt * dt * dt) continue;
+      const double mean = S / dt;
       const double value = dt * mean * mean * std::sqrt(mean);  // dt mean^2.5
-      if (value > best.value) best = {value, t[i], t[j]};
+      if (value > best.value) {
+        best = {value, t[i], t[j]};
+        best_squared = value * value;
+      }
     }
   }
   return best;
