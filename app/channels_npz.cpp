@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "scenes/input_error.h"
@@ -72,29 +73,41 @@ void put_entry_fields(std::string& out, std::uint32_t crc, std::uint32_t size,
 
 }  // namespace
 
-ChannelsNpzPieces::ChannelsNpzPieces(const Channels& channels) : channels_(channels) {}
+ChannelsNpzPieces::ChannelsNpzPieces(const Channels& channels)
+    : channels_(channels), npy_header_(npy_header(channels.rows())) {}
 
 std::string_view ChannelsNpzPieces::next() {
   const std::size_t columns = channels_.names.size(), rows = channels_.rows();
   if (next_column_ < columns) {
     const std::size_t c = next_column_++;
-    const std::string name = channels_.names[c] + ".npy";
-    std::string entry = npy_header(rows);
-    const std::size_t data_at = entry.size();
-    entry.resize(data_at + rows * sizeof(double));
-    for (std::size_t r = 0; r < rows; ++r) {
-      const double v = channels_.values[r * columns + c];
-      std::memcpy(entry.data() + data_at + r * sizeof(double), &v, sizeof(double));
+    if (c >= block_first_ + block_width_) {
+      block_first_ = c;
+      block_width_ = std::min(kBlockColumns, columns - c);
+      block_.resize(block_width_ * rows);
+      for (std::size_t r = 0; r < rows; ++r) {
+        const double* row = channels_.values.data() + r * columns + c;
+        for (std::size_t w = 0; w < block_width_; ++w) block_[w * rows + r] = row[w];
+      }
     }
-    const std::uint32_t crc = static_cast<std::uint32_t>(
-        crc32(0, reinterpret_cast<const Bytef*>(entry.data()), static_cast<uInt>(entry.size())));
-    const std::uint32_t size = static_cast<std::uint32_t>(entry.size());
+    const std::string name = channels_.names[c] + ".npy";
+    const std::uint32_t size =
+        static_cast<std::uint32_t>(npy_header_.size() + rows * sizeof(double));
     buffer_.clear();
     put32(buffer_, kLocalHeader);
-    put_entry_fields(buffer_, crc, size, name);
+    const std::size_t crc_at = buffer_.size() + 10;  // after version, flags, method, time, date
+    put_entry_fields(buffer_, 0, size, name);
     put16(buffer_, 0);  // extra field length
     buffer_ += name;
-    buffer_ += entry;
+    const std::size_t entry_at = buffer_.size();
+    buffer_ += npy_header_;
+    buffer_.resize(entry_at + size);
+    std::memcpy(buffer_.data() + entry_at + npy_header_.size(),
+                block_.data() + (c - block_first_) * rows, rows * sizeof(double));
+    const std::uint32_t crc = static_cast<std::uint32_t>(crc32(
+        0, reinterpret_cast<const Bytef*>(buffer_.data() + entry_at), static_cast<uInt>(size)));
+    std::string crc_bytes;
+    put32(crc_bytes, crc);
+    buffer_.replace(crc_at, 4, crc_bytes);
     put32(directory_, kCentralHeader);
     put16(directory_, kVersion);  // made by
     put_entry_fields(directory_, crc, size, name);

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "channels/channels.h"
 
@@ -26,7 +27,13 @@ class ChannelsNpzPieces {
   std::string_view next();
 
  private:
+  // Columns taken out of the row-major values this many at a time, each row's run of them read
+  // at once (one column at a time would touch every row's cache line and page per column).
+  static constexpr std::size_t kBlockColumns = 16;
   const Channels& channels_;
+  std::string npy_header_;     // every entry's (they have one length)
+  std::vector<double> block_;  // columns block_first_... of every row, column after column
+  std::size_t block_first_ = 0, block_width_ = 0;
   std::size_t next_column_ = 0;
   bool directory_given_ = false;
   std::uint32_t offset_ = 0;  // of the next entry's local header
