@@ -132,6 +132,8 @@ Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
       probe_state_.resize(probe_state_.size() + probes_[k].size());
     }
   surface_force_.assign(surfaces_.size(), Eigen::Vector3d::Zero());
+  reach_budget_m_.assign(a.links.size() * surfaces_.size(), 0.0);
+  last_centre_W_m_.resize(a.links.size());
 }
 
 bool Contacts::meets(std::size_t s, std::size_t k) const {
@@ -167,21 +169,23 @@ double Contacts::inverse_mass(std::size_t k, const LinkState& ls, const Eigen::V
   return 1 / mass_kg_[k] + rt_S.dot(inertia_kg_m2_[k].cwiseInverse().cwiseProduct(rt_S));
 }
 
-bool Contacts::beyond_reach(std::size_t k, const ContactFace& f, const Pair& pair,
-                            const LinkState& ls) const {
+double Contacts::reach_margin_m(std::size_t k, const ContactFace& f, const Pair& pair,
+                                const LinkState& ls) const {
   // Farther from the face's plane, or beyond one of its edges, than the segment reaches (with
   // room for a step's motion), and not in contact: nothing to compute, and no state to keep.
   // No probe can be in contact, nor behind the plane within the bounds; and the segment can come
   // back within reach only through a band just inside these limits, where every probe is still
   // wholly on one side of the plane (set by touch) or outside the bounds (set from its depth
   // alone, whatever it was).
-  if (pair.delta_m > 0 || probe_state_[pair.first_probe].state == ProbeState::unknown) return false;
+  if (pair.delta_m > 0 || probe_state_[pair.first_probe].state == ProbeState::unknown) return 0;
   const double reach_m = bounding_radius_m_[k] + kBesideMarginM;
   const Eigen::Vector3d d_W = ls.p_WScm_m - f.point_W_m;
-  if (std::abs(f.normal_W.dot(d_W)) > reach_m) return true;
-  if (!bounded(f)) return false;
-  const Eigen::Vector2d q(d_W.dot(f.u_W), d_W.dot(f.normal_W.cross(f.u_W)));
-  return (q.cwiseAbs() - f.half_size_m).maxCoeff() > reach_m;
+  double margin = std::abs(f.normal_W.dot(d_W)) - reach_m;
+  if (bounded(f)) {
+    const Eigen::Vector2d q(d_W.dot(f.u_W), d_W.dot(f.normal_W.cross(f.u_W)));
+    margin = std::max(margin, (q.cwiseAbs() - f.half_size_m).maxCoeff() - reach_m);
+  }
+  return std::max(margin, 0.0);
 }
 
 bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& pair,
@@ -385,19 +389,36 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
   const std::size_t faces = face_surface_.size();
   for (std::size_t k = 0; k < solids_.size(); ++k) {
     const LinkState& ls = state.links[k];
+    // How far the segment's centre moved since the last step: a face's reach margin shrinks by
+    // no more (its distance to the plane and its in-plane coordinates change by at most that).
+    const double moved_m =
+        has_last_centres_ ? (ls.p_WScm_m - last_centre_W_m_[k]).norm() : INFINITY;
+    last_centre_W_m_[k] = ls.p_WScm_m;
     hits_.clear();
     std::size_t face = 0;
     for (std::size_t s = 0; s < surfaces_.size(); ++s) {
+      const std::size_t first_face = face;
+      face += faces_W_[s].size();
+      if (!meets(s, k)) continue;
+      // Every face of a fixed surface beyond the segment's reach by more than it has moved
+      // since they were judged: each would be judged so again.
+      double& budget = reach_budget_m_[k * surfaces_.size() + s];
+      budget -= moved_m;
+      if (budget > 0) continue;
       const int c = surfaces_[s].carrier;
       const LinkState* carrier = c >= 0 ? &state.links[c] : nullptr;
-      const bool meet = meets(s, k);
-      for (const ContactFace& f : faces_W_[s]) {
-        Pair& pair = pairs_[k * faces + face++];
+      double least_margin = INFINITY;
+      for (std::size_t i = 0; i < faces_W_[s].size(); ++i) {
+        const ContactFace& f = faces_W_[s][i];
+        Pair& pair = pairs_[k * faces + first_face + i];
+        const double margin = reach_margin_m(k, f, pair, ls);
+        least_margin = std::min(least_margin, margin);
         Hit hit;
-        if (meet && !beyond_reach(k, f, pair, ls) &&
-            touch(k, s, f, pair, ls, carrier, state.time_s, hit))
+        if (margin <= 0 && touch(k, s, f, pair, ls, carrier, state.time_s, hit))
           hits_.push_back(hit);
       }
+      const bool fixed = c < 0 && surfaces_[s].column < 0;
+      budget = fixed ? least_margin : 0;
     }
     if (hits_.empty()) continue;
     const double shares = static_cast<double>(hits_.size());
@@ -431,6 +452,7 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
       }
     }
   }
+  has_last_centres_ = true;
   // The columns yield to the push their surfaces took this step (the reaction of the forces on
   // the body, along the axis).
   for (ColumnState& c : column_state_) c.push_N = 0;
@@ -515,6 +537,7 @@ bool Contacts::restore_state_words(const std::vector<double>& w) {
     c = {w[i], w[i + 1], w[i + 2]};
     i += 3;
   }
+  has_last_centres_ = false;  // every face judged again at the next step
   return true;
 }
 

@@ -186,10 +186,11 @@ class Contacts : public ForceElement {
     Eigen::Vector3d normal_W, r_W, v_W;  // v_W relative to the surface
   };
 
-  // Returns true if link k, not in contact with face f (W) and past the first step, is farther
-  // from it than it reaches in a step: touch() would change nothing.
-  bool beyond_reach(std::size_t k, const ContactFace& f, const Pair& pair,
-                    const LinkState& ls) const;
+  // Returns how far (m) link k, not in contact with face f (W) and past the first step, is
+  // beyond its reach of the face (its distance to the plane, or beyond an edge, less its
+  // bounding radius and a step's room); 0 if within it or in contact: touch() has work only then.
+  double reach_margin_m(std::size_t k, const ContactFace& f, const Pair& pair,
+                        const LinkState& ls) const;
   // Updates the probes of link k against face f (in W) of surface s, within its reach; returns
   // true with the hit if the segment is in contact with the face. `carrier` is the carrying
   // link's state, if any.
@@ -226,6 +227,12 @@ class Contacts : public ForceElement {
   std::vector<Probe> probe_state_;
   std::vector<Eigen::Vector3d> surface_force_;
   std::vector<Hit> hits_;  // scratch
+  // [link * surfaces + surface]: for a surface fixed in the vehicle (no carrier, no column), the
+  // least reach margin of its faces when last judged, less how far the link has moved since; the
+  // faces are judged again when it is spent (0 for other surfaces: judged every step).
+  std::vector<double> reach_budget_m_;
+  std::vector<Eigen::Vector3d> last_centre_W_m_;  // per link, at the last add_loads
+  bool has_last_centres_ = false;
   Onset deepest_onset_;
   std::vector<StartPenetration> start_penetrations_;
   bool started_ = false;

@@ -178,6 +178,30 @@ TEST_CASE("a contact starts within one step's travel of the face") {
   CHECK(c.deepest_onset().depth_m <= speed * kDt);
 }
 
+TEST_CASE("a segment coming from far beyond a face's reach meets it as one that started near") {
+  // Faces beyond a segment's reach are judged again only once it has moved as far as its margin
+  // (Contacts::reach_margin_m): one falling from 1 m above a box and one placed 5 mm above it
+  // must start the contact at the same depth, within a step's travel, and press alike.
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face(0.2), 0.1);
+  Contacts far(rig.model, rig.a, rig.surfaces, kDt);
+  Contacts near(rig.model, rig.a, rig.surfaces, kDt);
+  const double r = rig.radius();
+  const double speed = 10;  // 1 mm a step
+  std::vector<double> far_N, near_N;
+  for (double z = -r - 1.0; z < -r + 0.01; z += speed * kDt) {
+    const double f = rig.force(far, {0, 0, z}, {0, 0, speed}).z();
+    if (z > -r - 0.005) {
+      far_N.push_back(f);
+      near_N.push_back(rig.force(near, {0, 0, z}, {0, 0, speed}).z());
+    }
+  }
+  CHECK(far.deepest_onset().depth_m > 0);
+  CHECK(far.deepest_onset().depth_m == near.deepest_onset().depth_m);
+  CHECK(far_N == near_N);
+  CHECK(far_N.back() < -90);  // pressed 9-10 mm deep: 90-100 N on the curve (100 N at 10 mm)
+}
+
 TEST_CASE("a long segment keeps its contact while any part of it presses the face") {
   // A shank lying along x, tilted 5 degrees so that its distal end is deepest, over a support
   // whose edge passes under it: it slides out along +x in 1 mm steps.
