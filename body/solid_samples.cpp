@@ -147,6 +147,22 @@ bool solid_contains(const Solid& solid, const Eigen::Vector3d& p_m) {
   return std::visit(InsideVisitor{p_m}, solid);
 }
 
+// Returns the groups of kSampleGroup consecutive samples, each with the sphere about its points'
+// mean that holds them.
+template <class Sample>
+std::vector<SampleGroup> sample_groups(const std::vector<Sample>& samples) {
+  std::vector<SampleGroup> groups;
+  for (std::size_t first = 0; first < samples.size(); first += kSampleGroup) {
+    SampleGroup g{first, std::min(kSampleGroup, samples.size() - first)};
+    for (std::size_t i = first; i < first + g.count; ++i) g.centre_m += samples[i].p_m;
+    g.centre_m /= static_cast<double>(g.count);
+    for (std::size_t i = first; i < first + g.count; ++i)
+      g.radius_m = std::max(g.radius_m, (samples[i].p_m - g.centre_m).norm());
+    groups.push_back(g);
+  }
+  return groups;
+}
+
 SolidSamples solid_samples(const Solid& solid, double patch_spacing_m, double cell_spacing_m) {
   SolidSamples out;
   std::visit(SurfaceVisitor{patch_spacing_m, out.surface}, solid);
@@ -164,6 +180,8 @@ SolidSamples solid_samples(const Solid& solid, double patch_spacing_m, double ce
   double sum = 0;
   for (const VolumeCell& c : out.volume) sum += c.volume_m3;
   for (VolumeCell& c : out.volume) c.volume_m3 *= volume_m3(solid) / sum;
+  out.surface_groups = sample_groups(out.surface);
+  out.volume_groups = sample_groups(out.volume);
   return out;
 }
 

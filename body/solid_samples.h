@@ -23,9 +23,19 @@ struct VolumeCell {
   double volume_m3 = 0;
 };
 
+// A run of consecutive samples (kSampleGroup of them, fewer at the end) and a sphere holding
+// their points: what lies wholly outside a region can be passed over group by group.
+struct SampleGroup {
+  std::size_t first = 0, count = 0;
+  Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+  double radius_m = 0;
+};
+inline constexpr std::size_t kSampleGroup = 32;
+
 struct SolidSamples {
   std::vector<SurfacePatch> surface;
   std::vector<VolumeCell> volume;
+  std::vector<SampleGroup> surface_groups, volume_groups;  // over surface and volume, in order
 };
 
 // Returns whether point p (solid frame, m) lies inside or on the solid.

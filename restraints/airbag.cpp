@@ -37,30 +37,48 @@ BagOverlap bag_overlap(const AirbagEllipsoid& e, const body::SolidSamples& sampl
   const Eigen::Vector3d b = inv_axes.asDiagonal() * (e.R_WB.transpose() * (p_WS_m - e.centre_W_m));
   // |D^-1 q| <= |q| / a_min, so a sample with |q|^2 - 1 >= band |q| / a_min lies half a band
   // outside (weight 0) and one with 1 - |q|^2 >= band |q| / a_min half a band inside (weight 1):
-  // both decided without the distance's root and division.
+  // both decided without the distance's root and division, and compared squared (both sides
+  // are positive there), without the root of |q| either.
   const double band_q = kAirbagBandM / e.semi_axes_m.minCoeff();
+  const double band_q2 = band_q * band_q;
   const auto weight = [&](const Eigen::Vector3d& q) {
     const double q2 = q.squaredNorm();
-    const double margin = band_q * std::sqrt(q2);
-    if (q2 - 1 >= margin) return 0.0;
-    if (1 - q2 >= margin) return 1.0;
+    const double off = q2 - 1;  // + outside the unit sphere
+    if (off * off >= band_q2 * q2) return off > 0 ? 0.0 : 1.0;
     return weight_of_depth(depth_inside_m(q, e.semi_axes_m));
   };
+  // A group of samples within r of its centre q_c lies within r / a_min of it in q: wholly
+  // where every weight is 0 (|q| >= q_out, the root of q^2 - 1 = band q) when |q_c| - r / a_min
+  // is past q_out, with room for round-off.
+  const double q_out = 0.5 * (band_q + std::sqrt(band_q2 + 4)) + 1e-9;
+  const double inv_a_min = inv_axes.maxCoeff();
+  const auto outside = [&](const body::SampleGroup& g) {
+    return (A * g.centre_m + b).norm() - g.radius_m * inv_a_min >= q_out;
+  };
   BagOverlap o;
-  for (const body::VolumeCell& c : samples.volume)
-    o.volume_m3 += weight(A * c.p_m + b) * c.volume_m3;
+  for (const body::SampleGroup& g : samples.volume_groups) {
+    if (outside(g)) continue;
+    for (std::size_t i = g.first; i < g.first + g.count; ++i) {
+      const body::VolumeCell& c = samples.volume[i];
+      o.volume_m3 += weight(A * c.p_m + b) * c.volume_m3;
+    }
+  }
   Eigen::Vector3d area_S = Eigen::Vector3d::Zero(), moment_S = Eigen::Vector3d::Zero();
-  for (const body::SurfacePatch& p : samples.surface) {
-    const Eigen::Vector3d q = A * p.p_m + b;
-    double w = weight(q);
-    if (w == 0) continue;
-    const Eigen::Vector3d out_B = q.cwiseProduct(inv_axes);
-    const double norm = out_B.norm();
-    if (norm > 1e-12) w *= facing_weight((M * p.normal).dot(out_B) / norm);
-    if (w == 0) continue;
-    const Eigen::Vector3d a = w * p.area_m2 * p.normal;
-    area_S += a;
-    moment_S += p.p_m.cross(a);
+  for (const body::SampleGroup& g : samples.surface_groups) {
+    if (outside(g)) continue;
+    for (std::size_t i = g.first; i < g.first + g.count; ++i) {
+      const body::SurfacePatch& p = samples.surface[i];
+      const Eigen::Vector3d q = A * p.p_m + b;
+      double w = weight(q);
+      if (w == 0) continue;
+      const Eigen::Vector3d out_B = q.cwiseProduct(inv_axes);
+      const double norm = out_B.norm();
+      if (norm > 1e-12) w *= facing_weight((M * p.normal).dot(out_B) / norm);
+      if (w == 0) continue;
+      const Eigen::Vector3d a = w * p.area_m2 * p.normal;
+      area_S += a;
+      moment_S += p.p_m.cross(a);
+    }
   }
   o.area_W_m2 = R_WS * area_S;
   o.moment_W_m3 = R_WS * moment_S;

@@ -38,6 +38,27 @@ TEST_CASE("the sampled surfaces of the solids have their exact areas") {
   CHECK(sum.norm() < 1e-9);
 }
 
+TEST_CASE("the samples' groups cover them in order and each sphere holds its group's points") {
+  // The bag passes over a group whose sphere lies wholly outside it: that is exact only if every
+  // sample is in exactly one group and inside its sphere (to round-off, 1e-12 m).
+  const body::SolidSamples s =
+      body::solid_samples(body::EllipticalCylinder{0.1, 0.15, 0.3}, 0.02, 0.04);
+  const auto check = [](const auto& samples, const std::vector<body::SampleGroup>& groups) {
+    std::size_t next = 0;
+    for (const body::SampleGroup& g : groups) {
+      CHECK(g.first == next);
+      CHECK(g.count > 0);
+      CHECK(g.count <= body::kSampleGroup);
+      for (std::size_t i = g.first; i < g.first + g.count; ++i)
+        CHECK((samples[i].p_m - g.centre_m).norm() <= g.radius_m + 1e-12);
+      next += g.count;
+    }
+    CHECK(next == samples.size());
+  };
+  check(s.surface, s.surface_groups);
+  check(s.volume, s.volume_groups);
+}
+
 TEST_CASE("the bag unfolds from its module to its full ellipsoid") {
   AirbagShapeSpec spec;
   spec.module_W_m = {0.5, 0, -0.4};
