@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <utility>
 
@@ -47,32 +46,11 @@ constexpr int kSinkSweeps = 8;
 template <class Material>
 double group_tension_N(const Material& material, double U, double slack_m, double last_N) {
   const auto excess = [&](double T) { return material(T) - U; };  // falls with T
-  double lo = 0, hi = std::max(last_N, 0.0);
-  double f_lo = slack_m - U, f_hi = hi > 0 ? excess(hi) : f_lo;
-  double step = std::max(1.0, 0.01 * hi);
-  if (f_hi > 0) {  // the root is above: step up
-    do {
-      lo = hi;
-      f_lo = f_hi;
-      hi = lo + step;
-      step *= 2;
-      f_hi = excess(hi);
-    } while (f_hi > 0 && hi < 1e9);
-  } else {  // below: step down toward 0, where the excess is positive
-    while (hi - step > 0) {
-      const double x = hi - step;
-      const double f_x = excess(x);
-      step *= 2;
-      if (f_x > 0) {
-        lo = x;
-        f_lo = f_x;
-        break;
-      }
-      hi = x;
-      f_hi = f_x;
-    }
-  }
-  return decreasing_root(excess, lo, hi, f_lo, f_hi, kTensionTolerance_N);
+  const double from_N = std::max(last_N, 0.0);
+  const DecreasingBracket b =
+      bracket_decreasing(excess, from_N, from_N > 0 ? excess(from_N) : slack_m - U,
+                         std::max(1.0, 0.01 * from_N), 0.0, 1e9);
+  return decreasing_root(excess, b.lo, b.hi, b.f_lo, b.f_hi, kTensionTolerance_N);
 }
 
 // Returns a body point's place in its segment frame after riding `along_m` along its track.
@@ -292,10 +270,11 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
       if (sink.most_m <= 0) continue;
       const std::size_t k = sink.point;
       // The belt's push into the tissue falls as the point sinks (its spans shorten and turn
-      // less), the tissue's resistance rises: their difference falls with the deflection.
-      // Leaves the belt solved at deflection d (m) and returns the push minus the resistance.
+      // less), the tissue's resistance rises: their difference falls with the deflection. Leaves
+      // the belt solved at deflection d (m); each d is solved once (the bracket hands its ends'
+      // values to the root's search), and again at the root only if the search did not end there.
       double solved_at = NAN;
-      const auto solve_at = [&](double d) {
+      const auto unbalance = [&](double d) {
         g.deflect(j, k, d);
         solve(belt, t_s);
         span_tensions(belt, dt_s, belt.tension_N);
@@ -309,35 +288,11 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
         const double push = 0.5 * (T[k] + T[k - 1]) * (g.e_W[k] - g.e_W[k - 1]).dot(g.sink_W[j]);
         return push - sink.tissue.force_N(d, dt_s);
       };
-      // The same, remembering its last two values: the bracket's ends are asked for again by
-      // the root's search (a solve is a pure function of d within this sweep).
-      std::array<std::pair<double, double>, 2> known{{{NAN, 0.0}, {NAN, 0.0}}};
-      const auto unbalance = [&](double d) {
-        for (const auto& [x, f] : known)
-          if (x == d) return f;
-        known[1] = known[0];
-        known[0] = {d, solve_at(d)};
-        return known[0].second;
-      };
       // Bracket the root from the last deflection outward (1 mm, doubling), then close it.
-      const double most = sink.most_m;
-      double lo = sink.trial_m, hi = lo;
-      double step = 1e-3;
-      if (unbalance(lo) > 0) {
-        do {
-          lo = hi;
-          hi = std::min(most, hi + step);
-          step *= 2;
-        } while (hi < most && unbalance(hi) > 0);
-      } else {
-        do {
-          hi = lo;
-          lo = std::max(0.0, lo - step);
-          step *= 2;
-        } while (lo > 0 && unbalance(lo) <= 0);
-      }
-      const double d = decreasing_root(unbalance, lo, hi, 1e-9);
-      if (d != solved_at) solve_at(d);
+      const DecreasingBracket b = bracket_decreasing(
+          unbalance, sink.trial_m, unbalance(sink.trial_m), 1e-3, 0.0, sink.most_m);
+      const double d = decreasing_root(unbalance, b.lo, b.hi, b.f_lo, b.f_hi, 1e-9);
+      if (d != solved_at) unbalance(d);
       change_m = std::max(change_m, std::abs(d - sink.trial_m));
       sink.trial_m = d;
     }

@@ -4,7 +4,44 @@
 // method can. The solver of the belt's tension, retractor and chest balances (restraints/belt.h).
 #pragma once
 
+#include <algorithm>
+
 namespace occsim::restraints {
+
+// An interval [lo, hi] with f's values at its ends: where a non-increasing f changes sign
+// (f_lo > 0 >= f_hi), or one that ends at a limit where it does not.
+struct DecreasingBracket {
+  double lo, hi, f_lo, f_hi;
+};
+
+// Returns the bracket of a non-increasing f's root found from x0 (f0 = f(x0)) outward within
+// [lo_limit, hi_limit]: steps of `step`, doubling, toward larger x while f > 0 and toward smaller
+// x while f <= 0, f evaluated once at each new end (at a limit too, if reached).
+template <class F>
+DecreasingBracket bracket_decreasing(F&& f, double x0, double f0, double step, double lo_limit,
+                                     double hi_limit) {
+  DecreasingBracket b{x0, x0, f0, f0};
+  if (f0 > 0) {
+    while (b.hi < hi_limit) {
+      b.lo = b.hi;
+      b.f_lo = b.f_hi;
+      b.hi = std::min(hi_limit, b.hi + step);
+      step *= 2;
+      b.f_hi = f(b.hi);
+      if (b.f_hi <= 0) break;
+    }
+  } else {
+    while (b.lo > lo_limit) {
+      b.hi = b.lo;
+      b.f_hi = b.f_lo;
+      b.lo = std::max(lo_limit, b.lo - step);
+      step *= 2;
+      b.f_lo = f(b.lo);
+      if (b.f_lo > 0) break;
+    }
+  }
+  return b;
+}
 
 // Returns x in [lo, hi] where f (non-increasing) changes sign, to within tolerance (in x): lo if
 // f(lo) <= 0, hi if f(hi) >= 0.
