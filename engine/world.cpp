@@ -212,14 +212,11 @@ void World::restore(const WorldSnapshot& w, double t_s) {
     mb.setJointVelMultiDof(i, vel);
   }
   set_time(t_s);
+  // The branch of each joint angle is the one the snapshot's run had reached: the state
+  // continues from it (the angles come out as the snapshot has them, with their rates' map).
+  for (std::size_t k = 1; k < n; ++k) state_.joints[k].q_rad = w.angles_rad[k];
+  has_state_ = true;
   refresh_state();
-  // The branch of each joint angle is the one the snapshot's run had reached.
-  for (std::size_t k = 1; k < n; ++k) {
-    JointState& j = state_.joints[k];
-    const Eigen::Matrix3d R = zero_rotation(*articulation_.links[k].joint).transpose() * j.R_PC;
-    j.q_rad = w.angles_rad[k];
-    j.q_rate_from_w = joint_velocity_map(continued(joint_coordinates(R), j.q_rad)).inverse();
-  }
 }
 
 void World::refresh_state() {

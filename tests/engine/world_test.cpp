@@ -5,6 +5,7 @@
 
 #include "body/named_postures.h"
 #include "body/whole_body.h"
+#include "engine/joint_angles.h"
 #include "engine/world.h"
 #include "scenes/assembly.h"
 #include "tests/test_support.h"
@@ -99,6 +100,33 @@ TEST_CASE("a force applied for one step changes the momentum by force times step
   for (int i = 0; i < 10; ++i) world.step(loads);
   // Free steps keep it to the same order; a force left applied would add 0.1 N s per step.
   CHECK((momentum() - Eigen::Vector3d(0.1, 0, 0)).norm() < 10 * tolerance_Ns);
+}
+
+TEST_CASE("a world restored from a snapshot keeps each joint angle's branch, bit for bit") {
+  // Joint angles continue past a half turn on the branch a run reached (World::refresh_state):
+  // the same rotation read on another branch (the twist a turn on, the swing the other way
+  // round) must come back from a snapshot exactly as stored, with its own rates' map.
+  const body::BodyModel model = test::composite_model("p50");
+  const Articulation a = full_body_articulation(model);
+  const InitialPose pose =
+      posture_pose(model, a, "guide_1", Eigen::Matrix3d::Identity(), {0, 0, 0});
+  World world(model, a, pose, 1e-3, false);
+  WorldSnapshot snapshot = world.snapshot();
+  for (std::size_t k = 1; k < a.links.size(); ++k) {
+    Eigen::Vector3d& q = snapshot.angles_rad[k];
+    const double swing = q.head<2>().norm();
+    if (swing > 0) q.head<2>() = q.head<2>() - (2 * M_PI / swing) * q.head<2>();
+    q.z() += 2 * M_PI;
+  }
+  World restored(model, a, pose, 1e-3, false);
+  restored.restore(snapshot, 0);
+  for (std::size_t k = 1; k < a.links.size(); ++k) {
+    const JointState& j = restored.state().joints[k];
+    CAPTURE(k);
+    CHECK(j.q_rad == snapshot.angles_rad[k]);
+    // The map's round-off: the cosines read off R_PC against those of the angles (1e-12).
+    CHECK((j.q_rate_from_w - joint_velocity_map(j.q_rad).inverse()).norm() < 1e-12);
+  }
 }
 
 }  // namespace
