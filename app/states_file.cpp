@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "app/channels_csv.h"
 #include "scenes/input_error.h"
 #include "scenes/toml_reader.h"
 
@@ -15,12 +16,6 @@ namespace {
 constexpr double kQuaternionNormTolerance = 1e-3;
 
 constexpr const char* kPoseColumns[] = {"px_m", "py_m", "pz_m", "qw", "qx", "qy", "qz"};
-
-void number(std::string& out, double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v == 0 ? 0.0 : v);
-  out.append(buffer, r.ptr);
-}
 
 std::vector<int> segment_order(const engine::Articulation& a) {
   std::vector<int> order;
@@ -44,24 +39,28 @@ std::string header(const engine::Articulation& a, std::size_t drawn_points) {
 
 std::string states_csv(const engine::Articulation& a, const std::vector<engine::PoseFrame>& poses) {
   const std::size_t drawn = poses.empty() ? 0 : poses.front().drawn_points_W.size();
-  std::string out = header(a, drawn) + "\n";
+  const std::vector<int> order = segment_order(a);
+  const std::string head = header(a, drawn) + "\n";
+  // Each row's numbers gathered, then formatted as channels.csv's are, into room made for the
+  // longest (the text is cut to what they took).
+  std::vector<double> row;
+  row.reserve(1 + 7 * order.size() + 3 * drawn);
+  std::string out;
+  out.reserve(head.size() + poses.size() * (row.capacity() * kCsvNumberChars + 1));
+  out = head;
   for (const engine::PoseFrame& f : poses) {
-    number(out, f.time_s);
-    for (const int k : segment_order(a)) {
+    row.assign(1, f.time_s);
+    for (const int k : order) {
       const Eigen::Vector3d& p = f.p_WScm_m[k];
       const Eigen::Quaterniond& q = f.q_WS[k];
-      for (double v : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) {
-        out += ',';
-        number(out, v);
-      }
+      row.insert(row.end(), {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()});
     }
-    for (const Eigen::Vector3d& p : f.drawn_points_W) {
-      for (double v : {p.x(), p.y(), p.z()}) {
-        out += ',';
-        number(out, v);
-      }
-    }
-    out += '\n';
+    for (const Eigen::Vector3d& p : f.drawn_points_W) row.insert(row.end(), {p.x(), p.y(), p.z()});
+    const std::size_t at = out.size();
+    out.resize(at + row.size() * kCsvNumberChars + 1);
+    char* end = format_csv_numbers(row.data(), row.size(), &out[at]);
+    *end++ = '\n';
+    out.resize(static_cast<std::size_t>(end - out.data()));
   }
   return out;
 }
