@@ -87,9 +87,11 @@ std::string settle_key(const scenes::Scene& scene) {
   std::string subject;
   if (!scene.occupant.anthropometry.empty())
     subject = io::read_input_file(scene.occupant.anthropometry_path).bytes.value_or("");
+  const std::uint64_t scene_hash = scenes::resolved_scene_hash(s);
   const std::uint64_t h = io::ContentHash()
                               .add_field(build_id())
-                              .add_field(scenes::resolved_scene_toml(s))
+                              .add_field(std::string_view(
+                                  reinterpret_cast<const char*>(&scene_hash), sizeof scene_hash))
                               .add_field(has_pulse ? "pulse" : "no pulse")
                               .add_field(subject)
                               .value();

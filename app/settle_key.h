@@ -1,10 +1,11 @@
 // The settle key: a 64-bit FNV-1a hash of everything a scene's settled state depends on, so
 // that runs whose settling is the same share one (occsim run and sweep cache settled states by
 // it, app/settle_cache.h). Hashed: this program's build (its GNU build ID: other code settles
-// differently), the resolved scene without what acts only from t = 0 or only on outputs
-// (pulse, duration, sample rate, channel groups, ISO-MME output, rendering, meshes, name,
-// description, occupant.initial_state and seat_position, a label), whether a pulse exists at
-// all (it adds a force element), and the anthropometry file's contents.
+// differently), the resolved scene (scenes::resolved_scene_hash) without what acts only from
+// t = 0 or only on outputs (pulse, duration, sample rate, channel groups, ISO-MME output,
+// rendering, meshes, name, description, occupant.initial_state and seat_position, a label),
+// whether a pulse exists at all (it adds a force element), and the anthropometry file's
+// contents.
 #pragma once
 
 #include <string>

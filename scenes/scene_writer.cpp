@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/joint_angles.h"
+#include "io/content_hash.h"
 
 namespace occsim::scenes {
 namespace {
@@ -363,10 +364,8 @@ toml::table output_table(const engine::ChannelGroups& g, bool isomme,
       {"channels", std::move(channels)}, {"isomme", isomme}, {"channels_format", channels_format}};
 }
 
-}  // namespace
-
-std::string resolved_scene_toml(const Scene& scene) {
-  const toml::table root{
+toml::table resolved_table(const Scene& scene) {
+  return toml::table{
       {"scene", toml::table{{"name", scene.name}, {"description", scene.description}}},
       {"occupant", occupant_table(scene.occupant)},
       {"sim", sim_table(scene.sim)},
@@ -394,11 +393,54 @@ std::string resolved_scene_toml(const Scene& scene) {
                              {"camera_target_m", array3(scene.render.camera_target_m)},
                              {"fov_deg", scene.render.fov_deg}}},
       {"output", output_table(scene.output, scene.isomme, scene.channels_format)}};
+}
+
+// Feeds a TOML node to h: its kind, then its value (a number's bits, a text's bytes) or its
+// elements in order (a table's keys, each with its value).
+void add_node(io::ContentHash& h, const toml::node& node) {
+  node.visit([&h](const auto& n) {
+    using Node = std::decay_t<decltype(n)>;
+    if constexpr (toml::is_table<Node>) {
+      h.add_field("table").add_field(std::to_string(n.size()));
+      for (const auto& [key, value] : n) {
+        h.add_field(key.str());
+        add_node(h, value);
+      }
+    } else if constexpr (toml::is_array<Node>) {
+      h.add_field("array").add_field(std::to_string(n.size()));
+      for (const toml::node& element : n) add_node(h, element);
+    } else if constexpr (toml::is_string<Node>) {
+      h.add_field("string").add_field(n.get());
+    } else if constexpr (toml::is_floating_point<Node> || toml::is_integer<Node> ||
+                         toml::is_boolean<Node>) {
+      const auto v = n.get();
+      h.add_field(toml::is_floating_point<Node> ? "float"
+                  : toml::is_integer<Node>      ? "integer"
+                                                : "boolean")
+          .add_field(std::string_view(reinterpret_cast<const char*>(&v), sizeof v));
+    } else {  // a date or time: its TOML text
+      std::ostringstream text;
+      text << n;
+      h.add_field("date").add_field(text.str());
+    }
+  });
+}
+
+}  // namespace
+
+std::string resolved_scene_toml(const Scene& scene) {
+  const toml::table root = resolved_table(scene);
   std::ostringstream out;
   out << "# Resolved scene: every key of " << scene.file
       << " with the defaults filled in (docs/scenes.md).\n"
       << toml::toml_formatter(root) << '\n';
   return out.str();
+}
+
+std::uint64_t resolved_scene_hash(const Scene& scene) {
+  io::ContentHash h;
+  add_node(h, resolved_table(scene));
+  return h.value();
 }
 
 }  // namespace occsim::scenes

@@ -74,6 +74,28 @@ TEST_CASE("the resolved scene reads back to the same scene") {
   }
 }
 
+TEST_CASE("the resolved scene's hash is alike for scenes that resolve alike, else it differs") {
+  for (const char* path : kShippedScenes) {
+    CAPTURE(path);
+    const scenes::Scene s = scenes::parse_scene(test::read_source_file(path), path, {});
+    const scenes::Scene again = scenes::parse_scene(scenes::resolved_scene_toml(s), path, {});
+    CHECK(scenes::resolved_scene_hash(again) == scenes::resolved_scene_hash(s));
+  }
+  const std::string path = "scenes/frontal_belted.toml";
+  const std::string text = test::read_source_file(path);
+  const auto hash = [&](const std::vector<std::string>& sets) {
+    return scenes::resolved_scene_hash(scenes::parse_scene(text, path, sets));
+  };
+  const std::uint64_t base = hash({});
+  // The value the file has, given again (an integer where it writes 56.0): the same document.
+  CHECK(hash({"pulse.speed_kmh=56"}) == base);
+  // A number one unit in its last place away, a text, a flag, an array's element: each differs.
+  CHECK(hash({"pulse.speed_kmh=56.00000000000001"}) != base);
+  CHECK(hash({"scene.name=other"}) != base);
+  CHECK(hash({"render.enabled=false"}) != base);
+  CHECK(hash({"occupant.position_m=[0.0, 0.0, -0.21]"}) != base);
+}
+
 TEST_CASE("overrides set numbers, strings without quotes, arrays and array elements") {
   const std::string text = test::read_source_file("scenes/spacewalk_roll.toml");
   const scenes::Scene s = scenes::parse_scene(
