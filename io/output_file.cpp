@@ -39,6 +39,14 @@ bool write_all(int fd, std::string_view bytes) {
   return true;
 }
 
+// Pieces shorter than kGatherBelowBytes are gathered, up to kGatherBytes, and written together:
+// a write that ends inside a page the file did not have yet makes the kernel clear the rest of
+// that page first (channels.npz's 516 entries of 16 kB written one by one: 2 MB cleared, 2 ms
+// of a run). The gathering stays within the cache (gathering 1 MB was slower than none). Longer
+// pieces go as they are (no copy).
+constexpr std::size_t kGatherBelowBytes = std::size_t{64} << 10;
+constexpr std::size_t kGatherBytes = std::size_t{128} << 10;
+
 }  // namespace
 
 void write_file(const std::filesystem::path& path, std::string_view bytes) {
@@ -56,8 +64,22 @@ void write_file(const std::filesystem::path& path,
   if (fd < 0) throw OutputError(path.string(), "write", last_os_error());
   bool written = true;
   try {
-    for (std::string_view piece = next_piece(); written && !piece.empty(); piece = next_piece())
-      written = write_all(fd, piece);
+    std::string gathered;
+    for (std::string_view piece = next_piece(); written && !piece.empty(); piece = next_piece()) {
+      if (!gathered.empty() &&
+          (piece.size() >= kGatherBelowBytes || gathered.size() + piece.size() > kGatherBytes)) {
+        written = write_all(fd, gathered);
+        gathered.clear();
+      }
+      if (!written) break;
+      if (piece.size() >= kGatherBelowBytes) {
+        written = write_all(fd, piece);
+      } else {
+        if (gathered.capacity() == 0) gathered.reserve(kGatherBytes);
+        gathered += piece;
+      }
+    }
+    if (written && !gathered.empty()) written = write_all(fd, gathered);
   } catch (...) {
     ::close(fd);
     ::unlink(partial.c_str());

@@ -79,6 +79,7 @@ add_dependencies(app_tests occsim)
 target_compile_definitions(app_tests PRIVATE OCCSIM_BINARY="$<TARGET_FILE:occsim>")
 
 occsim_test_suite(io_tests
+  io/output_file_test.cpp
   io/shared_library_test.cpp
 )
 target_link_libraries(io_tests PRIVATE occsim_io ZLIB::ZLIB)
