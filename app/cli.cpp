@@ -337,13 +337,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 }
 
 int run_program_main(int argc, const char* const* argv) {
-  return run_program_main(
-      [&](std::ostream& out, std::ostream& err) { return run(argc, argv, out, err); });
-}
-
-int run_program_main(const std::function<int(std::ostream& out, std::ostream& err)>& command) {
   try {
-    const int code = command(std::cout, std::cerr);
+    const int code = run(argc, argv, std::cout, std::cerr);
     if (!std::cout.flush()) {
       std::cerr << "occsim: standard output: cannot write: " << std::strerror(errno) << '\n';
       return kExitOutputFailed;

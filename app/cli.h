@@ -1,7 +1,6 @@
 // The occsim command line: subcommands, their options and exit codes.
 #pragma once
 
-#include <functional>
 #include <ostream>
 
 namespace occsim::app {
@@ -14,9 +13,5 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 // or kExitOutputFailed if standard output cannot be written, or report_failure's code for an
 // exception; none escapes (main, and sweep cases run in a fork of the sweep).
 int run_program_main(int argc, const char* const* argv);
-
-// Runs `command` on std::cout and std::cerr as run_program_main runs the command line, with the
-// same exit codes and reports (a sweep's case run in a copy of the sweep's process).
-int run_program_main(const std::function<int(std::ostream& out, std::ostream& err)>& command);
 
 }  // namespace occsim::app

@@ -55,7 +55,7 @@ std::string summary_json(const scenes::Scene& scene, const engine::RunResult& ru
 }  // namespace
 
 int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
-  scenes::Scene read = o.read ? o.read->scene : scenes::read_scene_file(o.scene_path, o.sets);
+  scenes::Scene read = scenes::read_scene_file(o.scene_path, o.sets);
   // Mesh files are read before simulating: one assimp cannot read is bad input up front.
   const std::vector<render::Mesh> mesh_assets = load_scene_meshes(read);
   // The run's folder is made before simulating, so that one that cannot be written fails now,
@@ -68,8 +68,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   std::optional<ChannelsCsvStream> streamed;
   if (threads >= 2 && !npz) streamed.emplace();
   SimulatedScene simulated =
-      simulate_scene(std::move(read), interrupt_requested, err, streamed ? &*streamed : nullptr,
-                     o.read ? &o.read->settle_key : nullptr);
+      simulate_scene(std::move(read), interrupt_requested, err, streamed ? &*streamed : nullptr);
   throw_if_interrupted();
   const scenes::Scene& scene = simulated.scene;
   const scenes::Assembly* a = simulated.assembly.get();
@@ -145,17 +144,6 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   out << dir.final_path().string() << ": " << run.statistics.steps << " steps in " << wall_s
       << " s, " << frames << " frames\n";
   return kExitOk;
-}
-
-std::vector<std::string> run_arguments(const RunOptions& o) {
-  std::vector<std::string> args = {"run", o.scene_path};
-  if (!o.out_dir.empty()) args.insert(args.end(), {"--out", o.out_dir});
-  if (!o.render) args.push_back("--no-render");
-  if (o.video) args.push_back("--video");
-  if (!o.plot) args.push_back("--no-plot");
-  if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
-  for (const std::string& s : o.sets) args.insert(args.end(), {"--set", s});
-  return args;
 }
 
 namespace {

@@ -6,16 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scenes/scene.h"
-
 namespace occsim::app {
-
-// A scene read from its file with the run's --set values, and its settle key (app/settle_key.h;
-// empty where the run does not settle): occsim sweep reads each case's to schedule it.
-struct ReadScene {
-  scenes::Scene scene;
-  std::string settle_key;
-};
 
 struct RunOptions {
   std::string scene_path;
@@ -27,14 +18,7 @@ struct RunOptions {
   // Threads the run may use: 2 or more formats channels.csv on a second thread while it
   // simulates; 0 is one per core (occsim sweep gives its cases their share of the cores).
   int threads = 0;
-  // The scene and its settle key already read from scene_path with sets (a sweep's case run in
-  // a copy of the sweep's process, which read them to schedule it); null: the run reads them.
-  const ReadScene* read = nullptr;
 };
-
-// Returns the occsim command line that runs as `o` does (its read scene aside): "run", the
-// scene, and the options.
-std::vector<std::string> run_arguments(const RunOptions& o);
 
 struct RenderOptions {
   std::string run_dir;

@@ -12,19 +12,13 @@ const std::string& SettleGroups::key_of(const SweepCase& c, std::size_t index) {
   std::string key;
   if (settle_cache_folder()) {
     try {
-      scenes::Scene scene = scenes::read_scene_file(scene_path_, c.sets);
+      const scenes::Scene scene = scenes::read_scene_file(scene_path_, c.sets);
       if (scene.settle.max_s > 0 && scene.occupant.initial_state.empty()) key = settle_key(scene);
-      read_[index] = {std::move(scene), key};
     } catch (const scenes::InputError&) {
       // The case fails on its own when it runs.
     }
   }
   return keys_[index] = key;
-}
-
-const ReadScene* SettleGroups::read(std::size_t index) const {
-  const auto found = read_.find(index);
-  return found == read_.end() ? nullptr : &found->second;
 }
 
 bool SettleGroups::may_start(const SweepCase& c, std::size_t index) {
@@ -41,7 +35,6 @@ bool SettleGroups::may_start(const SweepCase& c, std::size_t index) {
 void SettleGroups::finished(std::size_t index) {
   settling_.erase(index);
   keys_.erase(index);
-  read_.erase(index);
 }
 
 }  // namespace occsim::app

@@ -34,7 +34,7 @@ std::unique_ptr<scenes::Assembly> assembled(const scenes::Scene& scene,
 
 SettledRun simulate_settled(const scenes::Scene& scene,
                             const std::function<void(scenes::Assembly&)>& prepare,
-                            std::ostream& err, const std::string* known_key) {
+                            std::ostream& err) {
   SettledRun r;
   const scenes::OccupantSpec& o = scene.occupant;
   // The articulation a settled-state file is read for: the body's, before assembling it (made
@@ -62,7 +62,7 @@ SettledRun simulate_settled(const scenes::Scene& scene,
     r.run = engine::simulate(*r.assembly->world, r.assembly->elements, r.assembly->settings);
     return r;
   }
-  const std::string key = known_key ? *known_key : settle_key(scene);
+  const std::string key = settle_key(scene);
   const engine::Articulation body = articulation();
   if (const auto cached = cached_settled_state(key, body)) {
     r.assembly = assembled(scene, &*cached, prepare);

@@ -24,12 +24,11 @@ struct SettledRun {
 };
 
 // Returns the scene assembled and run, started as above; `prepare` adjusts each assembly before
-// it runs (settings, checks); `known_key`, if given, is the scene's settle key, already computed.
-// Warnings (a cache that cannot be written) go to err. Throws InputError at
-// occupant.initial_state if that state does not fit.
+// it runs (settings, checks). Warnings (a cache that cannot be written) go to err. Throws
+// InputError at occupant.initial_state if that state does not fit.
 SettledRun simulate_settled(const scenes::Scene& scene,
                             const std::function<void(scenes::Assembly&)>& prepare,
-                            std::ostream& err, const std::string* known_key = nullptr);
+                            std::ostream& err);
 
 // Returns the settled-state file of a run that settled (or started from a settled state).
 scenes::SettledStateFile settled_state_file(const scenes::Scene& scene, const scenes::Assembly& a,

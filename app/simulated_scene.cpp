@@ -15,8 +15,7 @@
 namespace occsim::app {
 
 SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& stop_requested,
-                              std::ostream& err, ChannelsCsvStream* csv,
-                              const std::string* settle_key) {
+                              std::ostream& err, ChannelsCsvStream* csv) {
   SimulatedScene s;
   s.scene = std::move(scene);
   if (s.scene.occupant.model == body::ModelKind::huston17)
@@ -38,7 +37,7 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
           };
         start = std::chrono::steady_clock::now();
       },
-      err, settle_key);
+      err);
   s.assembly = std::move(r.assembly);
   s.run = std::move(r.run);
   s.settled_from = std::move(r.source);

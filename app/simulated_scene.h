@@ -31,11 +31,9 @@ struct SimulatedScene {
 
 // Returns the scene simulated; warnings (subject, settle cache) go to `err`; the run stops early
 // when `stop_requested` says so; `csv`, if given, takes every row as it is recorded and is
-// finished before post-processing; `settle_key`, if given, is the scene's (app/settle_key.h),
-// already computed. Throws scenes::InputError for a scene that cannot be assembled or whose
-// outputs would not fit in memory.
+// finished before post-processing. Throws scenes::InputError for a scene that cannot be
+// assembled or whose outputs would not fit in memory.
 SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& stop_requested,
-                              std::ostream& err, ChannelsCsvStream* csv = nullptr,
-                              const std::string* settle_key = nullptr);
+                              std::ostream& err, ChannelsCsvStream* csv = nullptr);
 
 }  // namespace occsim::app

@@ -20,7 +20,6 @@
 #include "app/exit_codes.h"
 #include "app/interrupt.h"
 #include "app/plot.h"
-#include "app/run_command.h"
 #include "app/settle_groups.h"
 #include "app/sweep_mpi.h"
 #include "app/sweep_plan.h"
@@ -135,28 +134,30 @@ enum class CaseStart {
   kProgram,  // as the occsim program anew (MPI ranks: an MPI process must not fork)
 };
 
-// `threads`: the case's share of the cores; `read`: its scene as the sweep read it, if it did
-// (a copy of this process runs from it instead of reading it again).
+// `threads`: the case's share of the cores.
 pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
-                 unsigned threads, CaseStart how, const ReadScene* read = nullptr) {
-  RunOptions o;
-  o.scene_path = plan.scene_path;
-  o.out_dir = (dir / "cases" / c.id).string();
-  o.sets = c.sets;
-  o.render = render;
-  o.plot = false;
-  o.threads = static_cast<int>(threads);
-  o.read = read;
+                 unsigned threads, CaseStart how) {
+  std::vector<std::string> args = {"/proc/self/exe",
+                                   "run",
+                                   plan.scene_path,
+                                   "--out",
+                                   (dir / "cases" / c.id).string(),
+                                   "--no-plot",
+                                   "--threads",
+                                   std::to_string(threads)};
+  if (!render) args.push_back("--no-render");
+  for (const std::string& s : c.sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
   const std::string log = (dir / "cases" / (c.id + ".log")).string();
-  std::vector<std::string> args = run_arguments(o);
-  args.insert(args.begin(), "/proc/self/exe");
   const pid_t pid = how == CaseStart::kProgram
                         ? start_program(args, "/dev/null", log)
                         : start_copy(
-                              [&o] {
-                                return run_program_main([&o](std::ostream& out, std::ostream& err) {
-                                  return run_scene(o, out, err);
-                                });
+                              [&args] {
+                                std::vector<const char*> argv;
+                                for (const std::string& a : args) argv.push_back(a.c_str());
+                                return run_program_main(static_cast<int>(argv.size()), argv.data());
                               },
                               "/dev/null", log);
   // The program is this one (/proc/self/exe): what fails is opening the case's log, or the
@@ -337,10 +338,10 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
         return groups.may_start(cases[k], k);
       });
       if (i == pending.end()) break;  // the rest wait for a case that is settling
-      running.push_back({spawn_case(plan, cases[*i], dir, renders(o, *i),
-                                    std::max(1u, cores / static_cast<unsigned>(jobs)),
-                                    CaseStart::kCopy, groups.read(*i)),
-                         *i});
+      running.push_back(
+          {spawn_case(plan, cases[*i], dir, renders(o, *i),
+                      std::max(1u, cores / static_cast<unsigned>(jobs)), CaseStart::kCopy),
+           *i});
       pending.erase(i);
     }
     if (interrupt_requested()) stop_cases(running, err);

@@ -105,20 +105,6 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("a sweep's case writes, byte for byte, what occsim run writes for its values") {
-  // The sweep reads each case's scene to schedule it, and its copy runs from what was read.
-  const fs::path dir = scratch("as_run");
-  REQUIRE(sh(kOccsim + " sweep " + kScene + " --param pulse.speed_kmh=30,44 --jobs 2 --out " +
-             (dir / "sweep").string()) == 0);
-  REQUIRE(sh(kOccsim + " run " + kScene + " --set pulse.speed_kmh=44 --no-render --no-plot --out " +
-             (dir / "run").string()) == 0);
-  const fs::path case_dir = dir / "sweep" / "cases" / "pulse.speed_kmh=44";
-  for (const char* file : {"channels.csv", "states.csv", "scene.resolved.toml"}) {
-    CAPTURE(file);
-    CHECK(read(case_dir / file) == read(dir / "run" / file));
-  }
-}
-
 TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinished cases") {
   const std::string uninterrupted = sweep("whole", "--jobs 2");
   const fs::path dir = scratch("killed");
