@@ -105,6 +105,21 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("a sweep's case writes, byte for byte, what occsim run writes for its values") {
+  // The case runs in a copy of the sweep's process, on one of two jobs' cores (channels.csv
+  // formatted after the run), the run on two (formatted as it runs): the same bytes.
+  const fs::path dir = scratch("as_run");
+  REQUIRE(sh(kOccsim + " sweep " + kScene + " --param pulse.speed_kmh=30,44 --jobs 2 --out " +
+             (dir / "sweep").string()) == 0);
+  REQUIRE(sh(kOccsim + " run " + kScene + " --set pulse.speed_kmh=44 --no-render --no-plot --out " +
+             (dir / "run").string()) == 0);
+  const fs::path case_dir = dir / "sweep" / "cases" / "pulse.speed_kmh=44";
+  for (const char* file : {"channels.csv", "states.csv", "scene.resolved.toml"}) {
+    CAPTURE(file);
+    CHECK(read(case_dir / file) == read(dir / "run" / file));
+  }
+}
+
 TEST_CASE("a sweep killed half way finishes when rerun, redoing only the unfinished cases") {
   const std::string uninterrupted = sweep("whole", "--jobs 2");
   const fs::path dir = scratch("killed");
