@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <utility>
 
 #include "io/output_file.h"
@@ -11,8 +14,20 @@
 namespace occsim::app {
 namespace {
 
+// Returns true if process `pid` has ended: it no longer exists, or it is a zombie (ended, not yet
+// reaped: a sweep's case killed with its sweep waits for the system to reap it, and a rerun of the
+// sweep may come first).
+bool ended(pid_t pid) {
+  if (::kill(pid, 0) != 0) return errno == ESRCH;
+  // /proc/PID/stat: "PID (NAME) STATE ...", NAME perhaps with spaces or parentheses.
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  const std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t name_end = stat.rfind(')');
+  return name_end != std::string::npos && name_end + 2 < stat.size() && stat[name_end + 2] == 'Z';
+}
+
 // Removes the folders that runs into `final_path` killed outright (SIGKILL, power loss) left
-// beside it: FINAL.partial-PID and FINAL.previous-PID whose process no longer exists.
+// beside it: FINAL.partial-PID and FINAL.previous-PID whose process has ended.
 void remove_abandoned_siblings(const std::filesystem::path& final_path) {
   const std::filesystem::path parent =
       final_path.has_parent_path() ? final_path.parent_path() : std::filesystem::path(".");
@@ -27,7 +42,7 @@ void remove_abandoned_siblings(const std::filesystem::path& final_path) {
       if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos)
         continue;
       const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
-      if (::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove_all(entry.path(), error);
+      if (ended(pid)) std::filesystem::remove_all(entry.path(), error);
     }
   }
 }
