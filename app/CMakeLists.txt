@@ -9,6 +9,7 @@ add_library(occsim_app
   channels_csv_stream.cpp
   channels_npz.cpp
   run_channels.cpp
+  case_worker.cpp
   child_process.cpp
   cli.cpp
   compare_command.cpp

@@ -6,12 +6,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
-
-#include "app/exit_codes.h"
 
 extern char** environ;
 
@@ -35,49 +31,6 @@ pid_t start_program(std::vector<std::string> args, const std::string& stdout_pat
   posix_spawn_file_actions_destroy(&files);
   if (r != 0) errno = r;
   return r == 0 ? pid : -1;
-}
-
-pid_t start_copy(const std::function<int()>& body, const std::string& stdout_path,
-                 const std::string& stderr_path) {
-  // Opened here, so that a file that cannot be opened is this process's error to report.
-  constexpr int kInherited = -2;
-  const auto open_output = [](const std::string& path) {
-    return path.empty() ? kInherited
-                        : ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  };
-  const int out = open_output(stdout_path);
-  const int err = out == -1 ? kInherited : open_output(stderr_path);
-  const auto close_outputs = [&] {
-    const int reason = errno;
-    for (const int fd : {out, err})
-      if (fd >= 0) ::close(fd);
-    errno = reason;
-  };
-  if (out == -1 || err == -1) {
-    close_outputs();
-    return -1;
-  }
-  // What this process has buffered is written once, by this process, not by the copy as well.
-  std::cout.flush();
-  std::cerr.flush();
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (out >= 0) ::dup2(out, STDOUT_FILENO);
-    if (err >= 0) ::dup2(err, STDERR_FILENO);
-    int code = kExitFailed;
-    try {
-      code = body();
-    } catch (...) {
-      // body reports its own failures; nothing may unwind into the copied caller
-    }
-    std::cout.flush();
-    std::cerr.flush();
-    std::fflush(nullptr);
-    ::_exit(code);
-  }
-  close_outputs();
-  return pid;
 }
 
 int run_program(std::vector<std::string> args, const std::string& stdout_path,

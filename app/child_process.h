@@ -1,10 +1,9 @@
-// Other programs occsim starts (its own `occsim run` for sweep cases, Python for plots, ffmpeg
-// for videos), with their output sent to files.
+// Other programs occsim starts (its own `occsim run` for an MPI sweep's cases, Python for plots,
+// ffmpeg for videos), with their output sent to files.
 #pragma once
 
 #include <sys/types.h>
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,14 +14,6 @@ namespace occsim::app {
 // with errno set to the reason if it cannot be started (or an output file cannot be opened).
 pid_t start_program(std::vector<std::string> args, const std::string& stdout_path = "",
                     const std::string& stderr_path = "");
-
-// Starts a copy of this process (fork) that runs `body` and exits with what it returns, its stdout
-// written to stdout_path and its stderr to stderr_path (empty: inherited), without loading a
-// program anew (occsim's libraries take 11 ms to load and relocate); returns its process id, or
-// -1 with errno set to the reason if an output file cannot be opened or the copy cannot be made.
-// Only for a process running one thread: the copy has the calling thread alone.
-pid_t start_copy(const std::function<int()>& body, const std::string& stdout_path,
-                 const std::string& stderr_path);
 
 // Returns the exit code of a program run to completion as start_program starts it, or -1 if it
 // could not start or did not exit normally.

@@ -1,5 +1,6 @@
 #include "app/sweep.h"
 
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,11 +11,13 @@
 #include <filesystem>
 #include <list>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <thread>
 
+#include "app/case_worker.h"
 #include "app/child_process.h"
 #include "app/cli.h"
 #include "app/exit_codes.h"
@@ -128,42 +131,60 @@ struct Child {
   std::size_t index;
 };
 
-// How a case's occsim run is started.
-enum class CaseStart {
-  kCopy,     // in a copy of this process (fork: nothing to load anew, 11 ms a case)
-  kProgram,  // as the occsim program anew (MPI ranks: an MPI process must not fork)
-};
-
-// `threads`: the case's share of the cores.
-pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
-                 unsigned threads, CaseStart how) {
-  std::vector<std::string> args = {"/proc/self/exe",
-                                   "run",
-                                   plan.scene_path,
-                                   "--out",
-                                   (dir / "cases" / c.id).string(),
-                                   "--no-plot",
-                                   "--threads",
-                                   std::to_string(threads)};
+// Returns the occsim run command line of a case (after the program's name); `threads`: the
+// case's share of the cores.
+std::vector<std::string> case_arguments(const SweepPlan& plan, const SweepCase& c,
+                                        const fs::path& dir, bool render, unsigned threads) {
+  std::vector<std::string> args = {
+      "run",       plan.scene_path,        "--out", (dir / "cases" / c.id).string(), "--no-plot",
+      "--threads", std::to_string(threads)};
   if (!render) args.push_back("--no-render");
   for (const std::string& s : c.sets) {
     args.push_back("--set");
     args.push_back(s);
   }
-  const std::string log = (dir / "cases" / (c.id + ".log")).string();
-  const pid_t pid = how == CaseStart::kProgram
-                        ? start_program(args, "/dev/null", log)
-                        : start_copy(
-                              [&args] {
-                                std::vector<const char*> argv;
-                                for (const std::string& a : args) argv.push_back(a.c_str());
-                                return run_program_main(static_cast<int>(argv.size()), argv.data());
-                              },
-                              "/dev/null", log);
+  return args;
+}
+
+// Returns the path of a case's log (its stderr).
+std::string case_log(const SweepCase& c, const fs::path& dir) {
+  return (dir / "cases" / (c.id + ".log")).string();
+}
+
+// Starts a case as the occsim program (MPI ranks: an MPI process must not fork), on its core.
+pid_t spawn_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render) {
+  std::vector<std::string> args = case_arguments(plan, c, dir, render, 1);
+  args.insert(args.begin(), "/proc/self/exe");
+  const std::string log = case_log(c, dir);
+  const pid_t pid = start_program(args, "/dev/null", log);
   // The program is this one (/proc/self/exe): what fails is opening the case's log, or the
   // system's room for another process.
   if (pid < 0) throw io::OutputError(log, "start the case with this log", io::last_os_error());
   return pid;
+}
+
+// Runs a case's occsim run command line (without the program's name) as the program would.
+int run_case_arguments(const std::vector<std::string>& args) {
+  std::vector<const char*> argv = {"occsim"};
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  return run_program_main(static_cast<int>(argv.size()), argv.data());
+}
+
+// A job of the sweep: the copy of this process that runs its cases, and the case it runs.
+struct Job {
+  std::unique_ptr<CaseWorker> worker;
+  std::optional<std::size_t> index;
+};
+
+// Gives a case to the job, starting its copy if it has none (or it is gone).
+void start_case(Job& job, const SweepPlan& plan, const SweepCase& c, std::size_t index,
+                const fs::path& dir, bool render, unsigned threads) {
+  if (!job.worker || !job.worker->alive())
+    job.worker = std::make_unique<CaseWorker>(run_case_arguments);
+  const std::string log = case_log(c, dir);
+  if (!job.worker->give(case_arguments(plan, c, dir, render, threads), "/dev/null", log))
+    throw io::OutputError(log, "start the case with this log", io::last_os_error());
+  job.index = index;
 }
 
 // How a case ended.
@@ -211,13 +232,26 @@ void end_cases(const std::vector<Child>& running) {
   for (const Child& c : running) ::waitpid(c.pid, nullptr, 0);
 }
 
-// Stops the running cases and throws Interrupted; the cases complete so far stay, and rerunning
-// the sweep finishes it.
-[[noreturn]] void stop_cases(const std::vector<Child>& running, std::ostream& err) {
-  end_cases(running);
-  err << "\noccsim sweep: stopped " << running.size()
+// Stops the jobs' running cases (SIGTERM: each removes its unfinished folder) and their copies,
+// and waits for them.
+void end_jobs(std::vector<Job>& jobs) {
+  for (const Job& j : jobs)
+    if (j.index && j.worker->alive()) ::kill(j.worker->pid(), SIGTERM);
+  jobs.clear();
+}
+
+// Reports the stop of `running` cases and throws Interrupted; the cases complete so far stay,
+// and rerunning the sweep finishes it.
+[[noreturn]] void report_stop(std::size_t running, std::ostream& err) {
+  err << "\noccsim sweep: stopped " << running
       << " running cases; rerun the same command to finish the sweep\n";
   throw Interrupted(interrupt_signal());
+}
+
+// Stops the running cases and throws Interrupted.
+[[noreturn]] void stop_cases(const std::vector<Child>& running, std::ostream& err) {
+  end_cases(running);
+  report_stop(running.size(), err);
 }
 
 // Reports, in one line, a case that could not write its outputs (the sweep stops: the cases
@@ -237,7 +271,7 @@ int output_failed(const SweepCase& c, const fs::path& dir, std::ostream& err) {
 CaseOutcome run_case(const SweepPlan& plan, const SweepCase& c, const fs::path& dir, bool render,
                      std::ostream& err) {
   // One case per MPI rank, one rank per core: the case has its core.
-  const std::vector<Child> child = {{spawn_case(plan, c, dir, render, 1, CaseStart::kProgram), 0}};
+  const std::vector<Child> child = {{spawn_case(plan, c, dir, render), 0}};
   int status = 0;
   while (::waitpid(child.front().pid, &status, 0) < 0)
     if (interrupt_requested()) stop_cases(child, err);
@@ -329,40 +363,53 @@ int run_sweep(const SweepOptions& o, std::ostream& out, std::ostream& err) {
   };
   // A case killed with its sweep left CASE.partial-PID; the case's rerun removes it (RunDirectory
   // clears the abandoned folders beside the one it writes), here and under MPI alike.
-  std::vector<Child> running;
+  std::vector<Job> running_jobs(jobs);
+  const auto busy = [&] {
+    return static_cast<std::size_t>(std::count_if(running_jobs.begin(), running_jobs.end(),
+                                                  [](const Job& j) { return j.index; }));
+  };
   std::list<std::size_t> pending(todo.begin(), todo.end());
   SettleGroups groups(plan.scene_path);
-  while (!pending.empty() || !running.empty()) {
-    while (running.size() < jobs) {
+  const unsigned threads = std::max(1u, cores / static_cast<unsigned>(jobs));
+  while (!pending.empty() || busy() > 0) {
+    for (Job& job : running_jobs) {
+      if (job.index) continue;
       const auto i = std::find_if(pending.begin(), pending.end(), [&](std::size_t k) {
         return groups.may_start(cases[k], k);
       });
       if (i == pending.end()) break;  // the rest wait for a case that is settling
-      running.push_back(
-          {spawn_case(plan, cases[*i], dir, renders(o, *i),
-                      std::max(1u, cores / static_cast<unsigned>(jobs)), CaseStart::kCopy),
-           *i});
+      start_case(job, plan, cases[*i], *i, dir, renders(o, *i), threads);
       pending.erase(i);
     }
-    if (interrupt_requested()) stop_cases(running, err);
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);  // returns early (EINTR) on SIGINT or SIGTERM
-    for (std::size_t k = 0; k < running.size(); ++k) {
-      if (running[k].pid != pid) continue;
-      const SweepCase& c = cases[running[k].index];
-      const CaseOutcome outcome = record(c, dir, status);
-      groups.finished(running[k].index);
-      running.erase(running.begin() + static_cast<long>(k));
+    if (interrupt_requested()) {
+      const std::size_t stopped = busy();
+      end_jobs(running_jobs);
+      report_stop(stopped, err);
+    }
+    std::vector<pollfd> ended;
+    for (const Job& j : running_jobs)
+      if (j.index) ended.push_back({j.worker->ended_fd(), POLLIN, 0});
+    if (::poll(ended.data(), ended.size(), -1) < 0) continue;  // EINTR on SIGINT or SIGTERM
+    for (Job& job : running_jobs) {
+      if (!job.index || std::none_of(ended.begin(), ended.end(), [&](const pollfd& p) {
+            return p.fd == job.worker->ended_fd() && p.revents != 0;
+          }))
+        continue;
+      const std::size_t index = *job.index;
+      const SweepCase& c = cases[index];
+      const CaseOutcome outcome = record(c, dir, job.worker->ended());
+      groups.finished(index);
+      job.index.reset();
       if (outcome == CaseOutcome::kOutputFailed) {
-        end_cases(running);
+        end_jobs(running_jobs);
         return output_failed(c, dir, err);
       }
       if (outcome != CaseOutcome::kComplete) ++failures;
       ++done;
       progress();
-      break;
     }
   }
+  running_jobs.clear();  // the copies end
   if (terminal) err << "\n";
   if (shard.count == 1) io::write_file(dir / "sweep.csv", sweep_table(plan, dir));
   if (shard.count == 1 && o.plot) make_plots("sweep", dir.string(), err);

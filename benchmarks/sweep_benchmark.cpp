@@ -3,7 +3,9 @@
 //      simulation's wall time (summary.json wall_time_s, settled from the cache; target 1.3);
 //   2. a 100-case speed sweep (--jobs 2, --render none, --no-plot) against the ideal on 2 cores,
 //      the cases' simulation times / 2 + one settling (target 1.2);
-//   3. the 12-case sweep's speedup from --jobs 1 to --jobs 2 (target 1.8 on 2 cores).
+//   3. the 12-case sweep's speedup from --jobs 1 to --jobs 2, with the default channels.csv (no
+//      target: one job already formats each case's channels.csv on the second core while it
+//      simulates, two jobs format theirs after; and both settle first, alone).
 // 1 and 2 with the default channels.csv and with output.channels_format = "npz" (NumPy's archive,
 // copied instead of formatted: app/channels_npz.h). Each sweep starts from an empty settle cache
 // (it settles once). Prints the figures; run from the build tree after building occsim.
@@ -124,7 +126,7 @@ int main() {
   }
   // 3. The speedup of two jobs over one.
   const Sweep one = sweep("20:64:4", 1, dir / "one"), two = sweep("20:64:4", 2, dir / "two");
-  std::printf("%d-case sweep: --jobs 1 %.2f s, --jobs 2 %.2f s, speedup %.2f (target 1.8)\n",
-              one.cases, one.wall_s, two.wall_s, one.wall_s / two.wall_s);
+  std::printf("%d-case sweep: --jobs 1 %.2f s, --jobs 2 %.2f s, speedup %.2f\n", one.cases,
+              one.wall_s, two.wall_s, one.wall_s / two.wall_s);
   fs::remove_all(dir);
 }

@@ -58,7 +58,7 @@ set_tests_properties(${kinematic_sanity} PROPERTIES PROCESSORS 2)
 
 occsim_test_suite(app_tests
   app/channels_csv_stream_test.cpp
-  app/child_process_test.cpp
+  app/case_worker_test.cpp
   app/channels_npz_test.cpp
   app/cli_test.cpp
   app/compare_test.cpp
