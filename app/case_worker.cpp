@@ -39,13 +39,13 @@ bool send_all(int fd, const void* bytes, std::size_t n) {
   return true;
 }
 
-// Receives exactly n bytes; returns false at the end of the stream, on an error, or, in a wait
-// broken by SIGINT or SIGTERM, once a stop is requested.
-bool receive_all(int fd, void* bytes, std::size_t n) {
+// Receives exactly n bytes; returns false at the end of the stream, on an error, or, if
+// `until_stop`, in a wait broken by SIGINT or SIGTERM once a stop is requested.
+bool receive_all(int fd, void* bytes, std::size_t n, bool until_stop) {
   char* p = static_cast<char*>(bytes);
   while (n > 0) {
     const ssize_t got = ::recv(fd, p, n, 0);
-    if (got < 0 && errno == EINTR && !interrupt_requested()) continue;
+    if (got < 0 && errno == EINTR && !(until_stop && interrupt_requested())) continue;
     if (got <= 0) return false;
     p += got;
     n -= static_cast<std::size_t>(got);
@@ -70,9 +70,9 @@ std::vector<std::string> fields(const std::string& message) {
   for (;;) {
     std::uint32_t size = 0;
     std::string message;
-    if (!receive_all(in, &size, sizeof size)) ::_exit(kExitOk);
+    if (!receive_all(in, &size, sizeof size, true)) ::_exit(kExitOk);
     message.resize(size);
-    if (!receive_all(in, message.data(), size)) ::_exit(kExitOk);
+    if (!receive_all(in, message.data(), size, true)) ::_exit(kExitOk);
     const std::vector<std::string> f = fields(message);
     std::int32_t code = kExitOutputFailed;
     const int out = ::open(f[0].c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
@@ -119,14 +119,14 @@ CaseWorker::CaseWorker(const Run& run) {
     ::close(ends[0]);
     throw std::system_error(reason, std::generic_category(), "fork");
   }
-  to_copy_ = from_copy_ = ends[0];
-  own_ends().push_back(ends[0]);
+  socket_ = ends[0];
+  own_ends().push_back(socket_);
 }
 
 CaseWorker::~CaseWorker() {
-  if (from_copy_ >= 0) {
-    own_ends().erase(std::find(own_ends().begin(), own_ends().end(), from_copy_));
-    ::close(from_copy_);
+  if (socket_ >= 0) {
+    own_ends().erase(std::find(own_ends().begin(), own_ends().end(), socket_));
+    ::close(socket_);
   }
   if (pid_ > 0)
     while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
@@ -143,21 +143,13 @@ bool CaseWorker::give(const std::vector<std::string>& args, const std::string& s
   std::string message = stdout_path + '\0' + stderr_path + '\0';
   for (const std::string& a : args) message += a + '\0';
   const auto size = static_cast<std::uint32_t>(message.size());
-  return pid_ > 0 && send_all(to_copy_, &size, sizeof size) &&
-         send_all(to_copy_, message.data(), message.size());
+  return pid_ > 0 && send_all(socket_, &size, sizeof size) &&
+         send_all(socket_, message.data(), message.size());
 }
 
 int CaseWorker::ended() {
   std::int32_t code = 0;
-  std::size_t got = 0;
-  while (got < sizeof code) {
-    const ssize_t n =
-        ::recv(from_copy_, reinterpret_cast<char*>(&code) + got, sizeof code - got, 0);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    got += static_cast<std::size_t>(n);
-  }
-  if (got == sizeof code) return W_EXITCODE(code, 0);
+  if (receive_all(socket_, &code, sizeof code, false)) return W_EXITCODE(code, 0);
   // The copy ended during the case: how it ended is the case's.
   int status = 0;
   while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {

@@ -4,7 +4,7 @@
 // and its fresh memory faulted in page by page (about 5 us a page on this project's virtual
 // machines), and the process's end. frontal_belted's cases, 20 on one core: 1.53 s as a copy
 // each, 1.18 s run one after another in one process (channels.npz byte-identical).
-// Messages on two pipes: to the copy, a case's output files and arguments; back, its exit code.
+// Messages on a socket pair: to the copy, a case's output files and arguments; back, its exit code.
 #pragma once
 
 #include <sys/types.h>
@@ -22,7 +22,7 @@ class CaseWorker {
   using Run = std::function<int(const std::vector<std::string>& args)>;
 
   // Starts the copy, waiting for cases. Only for a process running one thread: the copy has the
-  // calling thread alone. Throws std::system_error if the pipes or the copy cannot be made.
+  // calling thread alone. Throws std::system_error if the sockets or the copy cannot be made.
   explicit CaseWorker(const Run& run);
   // Closes the copy's input, so that it ends once idle, and waits for it.
   ~CaseWorker();
@@ -32,7 +32,7 @@ class CaseWorker {
   // Returns the copy's process id.
   pid_t pid() const { return pid_; }
   // Returns a descriptor that is readable once the case given last has ended (or the copy has).
-  int ended_fd() const { return from_copy_; }
+  int ended_fd() const { return socket_; }
   // Gives the copy a case: `args` run with stdout written to stdout_path and stderr to
   // stderr_path (both opened here first, so that one that cannot be opened is this process's
   // error); returns false with errno set if a file cannot be opened or the copy is gone.
@@ -46,7 +46,7 @@ class CaseWorker {
 
  private:
   pid_t pid_ = -1;
-  int to_copy_ = -1, from_copy_ = -1;
+  int socket_ = -1;  // this process's end: cases go out, exit codes come back
 };
 
 }  // namespace occsim::app
