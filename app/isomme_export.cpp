@@ -39,6 +39,11 @@ const Coded kChannels[] = {
     {"chest_ay_g", "chest_ay_unfiltered_g", "CHST0000", "", "AC", 'Y', 'C', "g"},
     {"chest_az_g", "chest_az_unfiltered_g", "CHST0000", "", "AC", 'Z', 'C', "g"},
     {"chest_ar_g", "", "CHST0000", "", "AC", 'R', 'C', "g"},
+    // Thoracic spine, fine location 1 the vertebra: T8.
+    {"t8_ax_g", "t8_ax_unfiltered_g", "THSP0800", "", "AC", 'X', 'C', "g"},
+    {"t8_ay_g", "t8_ay_unfiltered_g", "THSP0800", "", "AC", 'Y', 'C', "g"},
+    {"t8_az_g", "t8_az_unfiltered_g", "THSP0800", "", "AC", 'Z', 'C', "g"},
+    {"t8_ar_g", "", "THSP0800", "", "AC", 'R', 'C', "g"},
     {"pelvis_ax_g", "pelvis_ax_unfiltered_g", "PELV0000", "", "AC", 'X', 'A', "g"},
     {"pelvis_ay_g", "pelvis_ay_unfiltered_g", "PELV0000", "", "AC", 'Y', 'A', "g"},
     {"pelvis_az_g", "pelvis_az_unfiltered_g", "PELV0000", "", "AC", 'Z', 'A', "g"},
@@ -74,8 +79,11 @@ struct Criterion {
 };
 
 const Criterion kCriteria[] = {
-    {"hic15", "HICR0015", "AC", 'R', "1"},      {"hic36", "HICR0036", "AC", 'R', "1"},
-    {"head_3ms_g", "HEAD003C", "AC", 'R', "g"}, {"chest_3ms_g", "CHST003C", "AC", 'R', "g"},
+    {"hic15", "HICR0015", "AC", 'R', "1"},
+    {"hic36", "HICR0036", "AC", 'R', "1"},
+    {"head_3ms_g", "HEAD003C", "AC", 'R', "g"},
+    {"chest_3ms_g", "CHST003C", "AC", 'R', "g"},
+    {"t8_3ms_g", "THSP083C", "AC", 'R', "g"},
     {"nij", "NIJC0000", "00", '0', "1"},
     {"viscous_criterion_max_mps", "VCCR0000", "VE", '0', "m/s"},
 };

@@ -37,18 +37,19 @@ std::vector<ValidationCase> validation_cases(const std::string& root) {
     cases.push_back(std::move(c));
   }
   // Forman et al. 2009 (the note's biofidelity-and-restraints.md): peak shoulder belt and
-  // mid-spine (T8) 3 ms resultant, mean +/- SD of the PMHS.
+  // mid-spine (T8) 3 ms resultant, mean +/- SD of the PMHS; occsim's T8 accelerometer
+  // (body/thoracic_spine.h), not the upper torso's centre of mass (chest_3ms_g).
   cases.push_back({"forman2009_standard_belt",
                    root + "/scenes/validation/forman2009_standard_belt.toml",
                    {},
                    {},
-                   {{"shoulder_belt_upper_peak_kN", 7.8, 0.6}, {"chest_3ms_g", 44, 1.4}},
+                   {{"shoulder_belt_upper_peak_kN", 7.8, 0.6}, {"t8_3ms_g", 44, 1.4}},
                    {}});
   cases.push_back({"forman2009_limited_belt",
                    root + "/scenes/validation/forman2009_limited_belt.toml",
                    {},
                    {},
-                   {{"shoulder_belt_upper_peak_kN", 4.4, 0.13}, {"chest_3ms_g", 34, 3.8}},
+                   {{"shoulder_belt_upper_peak_kN", 4.4, 0.13}, {"t8_3ms_g", 34, 3.8}},
                    {}});
   // Kent, Lessley and Sherwood 2004: the diagonal belt's force on the thorax against its
   // deflection, the range of the PMHS tests (crash-reference.md).
@@ -64,7 +65,7 @@ std::vector<ValidationCase> validation_cases(const std::string& root) {
 std::vector<PublishedTrend> validation_trends() {
   return {
       {"shoulder_belt_upper_peak_kN", "forman2009_limited_belt", "forman2009_standard_belt"},
-      {"chest_3ms_g", "forman2009_limited_belt", "forman2009_standard_belt"},
+      {"t8_3ms_g", "forman2009_limited_belt", "forman2009_standard_belt"},
       {"torso_forward_rotation_peak_deg", "forman2009_standard_belt", "forman2009_limited_belt"}};
 }
 

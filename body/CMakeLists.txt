@@ -14,6 +14,7 @@ add_library(occsim_body
   solids.cpp
   stature_mass_subject.cpp
   table_iv.cpp
+  thoracic_spine.cpp
   tray_posture.cpp
   whole_body.cpp
 )

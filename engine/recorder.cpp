@@ -104,9 +104,14 @@ Recorder::Recorder(const Articulation& a, ChannelGroups groups,
     n.push_back("vehicle_ax_unfiltered_g");
     for (const auto& [segment, name] : kAccelerometers) {
       if (const int k = a.link_of(segment); k >= 0) {
-        accelerometer_links_.push_back(k);
+        accelerometers_.push_back({k, Eigen::Vector3d::Zero()});
         add_xyz(n, std::string(name) + "_a", "unfiltered_g");
       }
+    }
+    const int chest = a.link_of(body::Segment::upper_torso);
+    if (sensors_.t8_in_upper_torso_m && chest >= 0) {
+      accelerometers_.push_back({chest, *sensors_.t8_in_upper_torso_m});
+      add_xyz(n, "t8_a", "unfiltered_g");
     }
     for (const auto& [name, joints] : kSections) {
       const int k = a.link_of(joints[0]) >= 0 ? a.link_of(joints[0]) : a.link_of(joints[1]);
@@ -201,9 +206,15 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
     // The step's accelerations belong to the step's start time, like its loads.
     const Eigen::Vector3d frame_accel = frame_accel_W_mps2_(step.before.time_s);
     v.push_back(frame_accel.x() / kStandardGravity);
-    for (const int k : accelerometer_links_)
-      push(v,
-           s.links[k].R_WS.transpose() * (step.accel_W_mps2[k] + frame_accel) / kStandardGravity);
+    // A point P of a rigid body: a_P = a_cm + alpha x r + w x (w x r), r from the centre of mass.
+    for (const Accelerometer& m : accelerometers_) {
+      const LinkState& ls = s.links[m.link];
+      const Eigen::Vector3d r_W = ls.R_WS * m.p_S_m;
+      const Eigen::Vector3d a_W = step.accel_W_mps2[m.link] +
+                                  step.alpha_W_rad_s2[m.link].cross(r_W) +
+                                  ls.w_WS_rad_s.cross(ls.w_WS_rad_s.cross(r_W));
+      push(v, ls.R_WS.transpose() * (a_W + frame_accel) / kStandardGravity);
+    }
     for (const int k : section_links_) {
       const SectionLoad load = head_on_t1(articulation_, k) ? moved_to(joints[k], articulation_, k,
                                                                        kOccipitalCondyleInHead_m)

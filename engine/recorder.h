@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "channels/channels.h"
 #include "engine/articulation.h"
@@ -20,17 +21,19 @@ struct ChannelGroups {
   bool segments = true;
   bool joints = true;
   bool whole_body = true;
-  // Vehicle pulse, unfiltered accelerometers (head, upper torso, lower torso), section loads
+  // Vehicle pulse, unfiltered accelerometers (head, upper torso, lower torso, T8), section loads
   // (upper neck, lumbar, mid-femur) and landmark excursions (knees, T1, H-point) for the crash
   // criteria.
   bool crash = false;
 };
 
 // What the crash group's sensors need to know of the body and the field: where the femurs' load
-// cells cut the thighs (right, left), and gravity (the field acceleration is gravity minus the
-// frame's acceleration).
+// cells cut the thighs (right, left), where the mid-spine accelerometer sits on the upper torso
+// (body/thoracic_spine.h; none: no T8 channels), and gravity (the field acceleration is gravity
+// minus the frame's acceleration).
 struct CrashSensors {
   std::vector<MidShaftCut> femurs;
+  std::optional<Eigen::Vector3d> t8_in_upper_torso_m;
   Eigen::Vector3d gravity_W_mps2 = Eigen::Vector3d::Zero();
 };
 
@@ -69,7 +72,12 @@ class Recorder {
   std::vector<int> segment_order_;  // link index of each segment, in body::all_segments() order
   std::vector<Eigen::Matrix3d> anatomical_axes_;  // per link: P of its joint (joint_angles.h)
   std::vector<Eigen::Vector3d> p_start_W_m_;      // per link, at the first sample
-  std::vector<int> accelerometer_links_;          // head, upper torso, lower torso
+  // An accelerometer fixed at a point of a link (in its segment frame, from the centre of mass).
+  struct Accelerometer {
+    int link = -1;
+    Eigen::Vector3d p_S_m = Eigen::Vector3d::Zero();
+  };
+  std::vector<Accelerometer> accelerometers_;     // head, upper torso, lower torso, T8
   std::vector<int> section_links_;                // children of the neck and lumbar joints
   // Landmarks whose excursion is recorded: each the mean of some links' joint centres.
   struct Landmark {

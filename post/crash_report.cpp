@@ -134,6 +134,8 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
   const std::vector<double> head = post.accelerometer("head", 1000);
   const std::vector<double> chest = post.accelerometer("chest", 180);
   const std::vector<double> pelvis = post.accelerometer("pelvis", 1000);
+  // The mid-spine (T8) accelerometer of PMHS tests, filtered as the chest's (thoracic spine).
+  const std::vector<double> t8 = post.accelerometer("t8", 180);
   post.filtered("upper_neck_fx_unfiltered_N", "neck_fx_N", 1000);
   const std::vector<double> neck_fz =
       post.filtered("upper_neck_fz_unfiltered_N", "neck_fz_N", 1000);
@@ -173,6 +175,7 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
     s.push_back({"chest_3ms_g", cumulative_exceedance_g(chest, T, 0.003)});
     s.push_back({"chest_3ms_continuous_g", continuous_exceedance_g(chest, T, 0.003)});
   }
+  if (!t8.empty()) s.push_back({"t8_3ms_g", cumulative_exceedance_g(t8, T, 0.003)});
   if (!pelvis.empty()) s.push_back({"pelvis_peak_g", peak(pelvis)});
   s.push_back({"head_excursion_x_mm", peak(post.column("head_x_m"), 1000)});
   s.push_back({"head_excursion_z_mm", signed_extreme(post.column("head_z_m"), 1000)});

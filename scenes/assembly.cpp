@@ -8,6 +8,7 @@
 
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
+#include "body/thoracic_spine.h"
 #include "body/whole_body.h"
 #include "engine/contact.h"
 #include "engine/erect_stance.h"
@@ -291,6 +292,7 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   a->settings.sensors.gravity_W_mps2 = scene.sim.gravity_mps2;
   for (body::Segment thigh : {body::Segment::r_thigh, body::Segment::l_thigh})
     a->settings.sensors.femurs.push_back(engine::mid_shaft_cut(a->model, a->articulation, thigh));
+  a->settings.sensors.t8_in_upper_torso_m = body::t8_in_upper_torso_m(a->model);
   a->settings.limits = scene.sim.limits;
   a->settings.steps_per_pose =
       static_cast<int>(std::lround(1.0 / (scene.render.fps * scene.sim.time_step_s)));

@@ -41,6 +41,7 @@ occsim_test_suite(scenes_tests
   scenes/scene_file_test.cpp
   scenes/settled_state_file_test.cpp
   scenes/swimming_test.cpp
+  scenes/t8_accelerometer_test.cpp
 )
 target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 

@@ -194,7 +194,10 @@ TEST_CASE("a vehicle pulse is read from an ISO-MME channel file as measured") {
     CHECK(std::abs(sled.pulse.spec.table_accel_g[i] - a[i]) <= 5e-7 * std::abs(a[i]));
   }
   // A channel that is no x acceleration is refused, naming the file and the code.
-  const fs::path neck = exported_run() / "isomme" / "Channel" / "frontal_belted.027";
+  fs::path neck;
+  for (const auto& entry : fs::directory_iterator(exported_run() / "isomme" / "Channel"))
+    if (test::read_text(entry.path()).substr(29, 16).find("NECKUP") == 2) neck = entry.path();
+  REQUIRE(!neck.empty());
   const std::string neck_code = test::read_text(neck).substr(29, 16);
   const std::string sled_scene =
       std::string(OCCSIM_SOURCE_DIR) + "/scenes/sled_rigid_seat_belted.toml";

@@ -30,8 +30,9 @@ namespace {
 // the segment frame, the swing's rotation without trigonometry, belt tensions bracketed from the
 // last step's): every channel within 2e-6 of its peak (chest force) and the criteria within
 // 2e-8 (HIC15 298.68, chest deflection 25.79 mm), except that the shoulder belt's point, on the
-// slack belt before the pulse, rides its 5.7 mm toward the neck at 0.7 ms instead of 0.9 ms.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x92898347ad507417ull;
+// slack belt before the pulse, rides its 5.7 mm toward the neck at 0.7 ms instead of 0.9 ms;
+// then channels only came again (every earlier column byte-identical): the T8 accelerometer.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x45999fa61f283185ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
@@ -273,19 +274,21 @@ TEST_CASE("every criterion of the belted passenger grows with impact speed from 
 
 TEST_CASE("Forman 2009: a force-limited belt lowers belt force and spine load, turns the torso") {
   // PMHS at 48 km/h, 20 g / 80 ms (the note's table): standard belt 7.8 +/- 0.6 kN at the
-  // shoulder and 44 +/- 1.4 g mid-spine 3 ms; pretensioner and progressive limiter 4.4 +/- 0.13 kN
-  // and 34 +/- 3.8 g, with more forward torso rotation. One set of defaults, no tuning to these
-  // cases: the trends are asserted, the values printed against the bands (docs/restraints.md).
+  // shoulder and 44 +/- 1.4 g mid-spine (T8) 3 ms; pretensioner and progressive limiter 4.4 +/-
+  // 0.13 kN and 34 +/- 3.8 g, with more forward torso rotation. One set of defaults, no tuning to
+  // these cases: the trends are asserted, the values printed against the bands
+  // (docs/restraints.md).
   const std::map<std::string, double> standard =
       frontal("scenes/validation/forman2009_standard_belt.toml", {});
   const std::map<std::string, double> limited =
       frontal("scenes/validation/forman2009_limited_belt.toml", {});
   for (const char* k :
-       {"shoulder_belt_upper_peak_kN", "chest_3ms_g", "torso_forward_rotation_peak_deg",
+       {"shoulder_belt_upper_peak_kN", "t8_3ms_g", "chest_3ms_g", "torso_forward_rotation_peak_deg",
         "head_excursion_x_mm", "chest_deflection_max_mm"})
     MESSAGE(std::string(k) << ": standard " << standard.at(k) << ", limited " << limited.at(k));
   CHECK(limited.at("shoulder_belt_upper_peak_kN") < standard.at("shoulder_belt_upper_peak_kN"));
-  CHECK(limited.at("chest_3ms_g") < standard.at("chest_3ms_g"));
+  // Forman's mid-spine accelerometer sat at T8.
+  CHECK(limited.at("t8_3ms_g") < standard.at("t8_3ms_g"));
   CHECK(limited.at("torso_forward_rotation_peak_deg") >
         standard.at("torso_forward_rotation_peak_deg"));
   // Forman 2008 (dummies, same buck): the limited belt cut chest deflection.
