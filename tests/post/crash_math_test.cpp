@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "post/cfc_filter.h"
 #include "post/injury_criteria.h"
@@ -63,6 +64,58 @@ TEST_CASE("HIC of a long half-sine head pulse matches its closed form") {
   }
   // Trapezoidal integration of a sampled sine: relative error (pi dt / T)^2 / 12 ~ 5e-6.
   CHECK(hic(t, a, 0.015).value == doctest::Approx(expected).epsilon(1e-4));
+}
+
+// Returns HIC by the definition: every window, the first of the largest in order of t1, then t2,
+// each window's integral the difference of two running integrals (as hic() takes it, so that
+// windows tying but for rounding compare alike).
+HicResult hic_by_every_window(const std::vector<double>& t, const std::vector<double>& a,
+                              double max_window_s) {
+  std::vector<double> integral(t.size(), 0.0);
+  for (std::size_t i = 1; i < t.size(); ++i)
+    integral[i] = integral[i - 1] + 0.5 * (a[i] + a[i - 1]) * (t[i] - t[i - 1]);
+  HicResult best;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    for (std::size_t j = i + 1; j < t.size() && t[j] - t[i] <= max_window_s + 1e-12; ++j) {
+      const double S = integral[j] - integral[i];
+      if (S <= 0) continue;
+      const double dt = t[j] - t[i], mean = S / dt;
+      const double value = dt * mean * mean * std::sqrt(mean);
+      if (value > best.value) best = {value, t[i], t[j]};
+    }
+  }
+  return best;
+}
+
+TEST_CASE("HIC's search skips only windows that cannot win: it finds every window's maximum") {
+  // Head pulses with noise, a noisy rebound below zero, plateaus whose windows tie, and noise
+  // alone: the pruned search (starts whose largest sample ahead bounds them below the best)
+  // against every window, value and window exactly.
+  std::mt19937 random(12345);
+  std::normal_distribution<double> noise(0, 1);
+  for (int kind = 0; kind < 4; ++kind) {
+    for (int trial = 0; trial < 5; ++trial) {
+      CAPTURE(kind);
+      CAPTURE(trial);
+      std::vector<double> t, a;
+      const double peak = 40 + 15 * trial, length = 0.006 + 0.004 * trial;
+      for (int i = 0; i <= 1500; ++i) {
+        const double ti = i * kT, phase = (ti - 0.05) / length;
+        t.push_back(ti);
+        double x = 0;
+        if (kind == 0) x = phase > 0 && phase < 1 ? peak * std::sin(M_PI * phase) : 0;
+        if (kind == 1) x = phase > 0 && phase < 2 ? peak * std::sin(M_PI * phase) : 0;
+        if (kind == 2) x = (i / 100) % 3 == 1 ? peak : 0.0;
+        a.push_back(x + (kind == 2 ? 0.0 : (1 + trial) * noise(random)));
+      }
+      for (double window : {0.015, 0.036}) {
+        const HicResult fast = hic(t, a, window), full = hic_by_every_window(t, a, window);
+        CHECK(fast.value == full.value);
+        CHECK(fast.t1_s == full.t1_s);
+        CHECK(fast.t2_s == full.t2_s);
+      }
+    }
+  }
 }
 
 TEST_CASE("the 3 ms criteria of a half-sine are the level 1.5 ms either side of its peak") {
