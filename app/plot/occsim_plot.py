@@ -99,16 +99,19 @@ def run_plots(directory):
     made = []
     if "head_ar_g" in c:
         fig, ax = figure(
-            "Resultant accelerations (SAE J211: head, pelvis CFC 1000; chest CFC 180)", "g")
-        for name, label in (("head_ar_g", "head"), ("chest_ar_g", "chest"),
-                            ("pelvis_ar_g", "pelvis")):
+            "Resultant accelerations (SAE J211: head, pelvis CFC 1000; chest, T8 CFC 180)", "g")
+        for name, label in (("head_ar_g", "head"), ("chest_ar_g", "chest (centre of mass)"),
+                            ("t8_ar_g", "mid-spine (T8)"), ("pelvis_ar_g", "pelvis")):
             if name in c:
                 ax.plot(t, c[name], label=label)
         ax.axhline(CHEST_3MS_LIMIT_G, color="k", ls="--", lw=0.8, label="chest 3 ms limit 60 g")
-        ax.text(0.01, 0.97, "HIC15 %.0f   HIC36 %.0f   head 3 ms %.1f g   chest 3 ms %.1f g" % (
-            summary.get("hic15") or 0, summary.get("hic36") or 0, summary.get("head_3ms_g") or 0,
-            summary.get("chest_3ms_g") or 0), transform=ax.transAxes, va="top", bbox=TEXT_BOX)
-        ax.legend(loc="upper right")
+        ax.text(0.01, 0.97,
+                "HIC15 %.0f   HIC36 %.0f   head 3 ms %.1f g   chest 3 ms %.1f g   T8 3 ms %.1f g" % (
+                    summary.get("hic15") or 0, summary.get("hic36") or 0,
+                    summary.get("head_3ms_g") or 0, summary.get("chest_3ms_g") or 0,
+                    summary.get("t8_3ms_g") or 0), transform=ax.transAxes, va="top",
+                bbox=TEXT_BOX)
+        ax.legend(loc="center right")
         save(fig, out, "accelerations.png")
         made.append("accelerations.png")
     fig, ax = figure("Forward excursions relative to the vehicle", "mm")
