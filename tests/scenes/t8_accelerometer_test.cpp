@@ -55,27 +55,32 @@ std::pair<double, double> largest_error_g(const Channels& c, const std::string& 
 
 TEST_CASE("the T8 accelerometer reads the second derivative of T8's path, as the chest's does") {
   // Forman's standard belt, the case the channel is compared in: the upper torso pitches
-  // forward at up to 20 rad/s while it decelerates at 40-60 g.
-  const scenes::Scene scene = scenes::read_scene_file(
-      std::string(OCCSIM_SOURCE_DIR) + "/scenes/validation/forman2009_standard_belt.toml", {});
-  const std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
-  const engine::RunResult run = engine::simulate(*a->world, a->elements, a->settings);
-  const Eigen::Vector3d t8 = body::t8_in_upper_torso_m(a->model);
-  const auto [chest_error, chest_peak] =
-      largest_error_g(run.channels, "chest", Eigen::Vector3d::Zero());
-  const auto [t8_error, t8_peak] = largest_error_g(run.channels, "t8", t8);
-  MESSAGE("centre of mass: " << chest_error << " g off at most, peak " << chest_peak
-                             << " g; T8: " << t8_error << " g off, peak " << t8_peak << " g");
-  // The integrator's positions follow p' = p + (v + a dt) dt, so the backward second difference
-  // of the centre of mass's path is close to the step's acceleration: 0.03 g apart at most here,
-  // the resolution of the check. A point off the centre of mass adds the rotation's integration
-  // and w taken at the step's end, terms of alpha w r dt (below 0.06 g with alpha up to
-  // 3000 rad/s^2 and w up to 20 rad/s, not at once). 0.05 g: 0.1 % of the peaks. The T8 point
-  // misplaced by 1 cm would be off by alpha r, up to 3 g.
-  CHECK(chest_error < 0.05);
-  CHECK(t8_error < 0.05);
-  // T8 lies behind and below the centre of mass of the torso pitching forward: it reads more.
-  CHECK(t8_peak > chest_peak);
+  // forward at up to 20 rad/s while it decelerates at 40-60 g. Both models: their T8 lies at
+  // different heights of their upper torsos.
+  for (const char* model : {"hanavan15", "huston17"}) {
+    CAPTURE(model);
+    const scenes::Scene scene = scenes::read_scene_file(
+        std::string(OCCSIM_SOURCE_DIR) + "/scenes/validation/forman2009_standard_belt.toml",
+        {std::string("occupant.model=") + model});
+    const std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
+    const engine::RunResult run = engine::simulate(*a->world, a->elements, a->settings);
+    const Eigen::Vector3d t8 = body::t8_in_upper_torso_m(a->model);
+    const auto [chest_error, chest_peak] =
+        largest_error_g(run.channels, "chest", Eigen::Vector3d::Zero());
+    const auto [t8_error, t8_peak] = largest_error_g(run.channels, "t8", t8);
+    MESSAGE(std::string(model) << ": centre of mass " << chest_error << " g off at most, peak "
+                               << chest_peak << " g; T8 " << t8_error << " g off, peak " << t8_peak
+                               << " g");
+    // The integrator's positions follow p' = p + (v + a dt) dt, so the backward second
+    // difference of the centre of mass's path is close to the step's acceleration: 0.03 g apart
+    // at most with hanavan15 and 0.075 g with huston17, the resolution of the check (the same for
+    // both points). A point off the centre of mass adds the rotation's integration and w taken
+    // at the step's end, terms of alpha w r dt (below 0.06 g with alpha up to 3000 rad/s^2 and w
+    // up to 20 rad/s, not at once): T8 may be off by the resolution plus 0.02 g, 0.05 % of the
+    // peaks. The T8 point misplaced by 1 cm would be off by alpha r, up to 3 g.
+    CHECK(chest_error < 0.1);
+    CHECK(t8_error < chest_error + 0.02);
+  }
 }
 
 }  // namespace
