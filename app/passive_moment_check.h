@@ -9,9 +9,17 @@
 // (engine/joint_resistance.h: elastic moment about the neutral plus the stops, no damping), the
 // other two axes at zero.
 //
-// Each curve is compared by its onset angles: where, going away from zero along the axis, the
-// resisting moment first reaches kOnsetMoment_Nm, at either end. Anderson's exponentials explode
-// past the walking ranges they were fitted to, so curves are kept where |tau| <= kSpanMoment_Nm.
+// And the seated hip: Riener and Edrich's passive hip moment coupled to the knee (J. Biomech.
+// 32:539, 1999; the notes' formula, degrees and N m, flexion positive),
+//   M(H, K) = exp(1.4655 - 0.0034 K - 0.0750 H) - exp(1.3403 - 0.0226 K + 0.0305 H) + 8.072,
+// at a 90-degree knee (K = 90), a seated occupant's; it crosses zero at H = 91.2 degrees. occsim's
+// side is its hip with that angle as the elastic neutral, as a seated scene's initial pose makes
+// it (occupant.neutral = "initial"); the axis is named "flexion_seated".
+//
+// Each curve is compared by its onset angles: where, going away from its neutral (zero, or the
+// seated hip's 91.2 degrees) along the axis, the resisting moment first reaches
+// kOnsetMoment_Nm, at either end. Anderson's exponentials explode past the walking ranges they
+// were fitted to, so curves are kept where |tau| <= kSpanMoment_Nm.
 #pragma once
 
 #include <array>
@@ -29,20 +37,23 @@ constexpr double kSpanMoment_Nm = 100;  // past it Anderson's fits are extrapola
 
 struct PassiveMomentCurve {
   std::string joint;  // occsim's joint name (the right side; the left mirrors it)
-  std::string axis;   // flexion, abduction, twist
+  std::string axis;   // flexion, abduction, twist; flexion_seated (the hip at a 90-degree knee)
+  std::string source;                                      // the published curve's
+  double neutral_deg = 0;                                  // where the onsets are measured from
   std::vector<double> angle_deg, occsim_Nm, published_Nm;  // occsim's signs
   // Onset angles (deg) at the low and the high end: where the moment first reaches
-  // +kOnsetMoment_Nm below zero and -kOnsetMoment_Nm above it (NaN: not within +/-180 deg).
+  // +kOnsetMoment_Nm below the neutral and -kOnsetMoment_Nm above it (NaN: not within 180 deg).
   std::array<double, 2> occsim_onset_deg, published_onset_deg;
 };
 
-// Returns the curves of every joint axis Anderson fitted, from the joints' `resistance` (indexed
-// by body::Joint).
+// Returns the curves of every joint axis Anderson fitted and of the seated hip, from the joints'
+// `resistance` (indexed by body::Joint).
 std::vector<PassiveMomentCurve> passive_moment_curves(
     const std::array<engine::JointResistance, body::kJointCount>& resistance);
 
 // Writes DIR/joint_moments.csv (joint, axis, angle_deg, occsim_Nm, published_Nm) and
-// DIR/joint_moment_onsets.csv (joint, axis, end, occsim_deg, published_deg), creating DIR.
+// DIR/joint_moment_onsets.csv (joint, axis, end, occsim_deg, published_deg, source), creating
+// DIR.
 void write_passive_moments(const std::string& dir, const std::vector<PassiveMomentCurve>& curves);
 
 }  // namespace occsim::app

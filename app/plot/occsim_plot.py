@@ -354,7 +354,7 @@ def joint_moment_plots(directory):
                          "%s angle (deg, occsim's anatomical angle)" % axis, (6.5, 4.2))
         ax.axhline(0, color="0.5", linewidth=0.8)
         ax.plot(angle, [c["published_Nm"][k] for k in rows], color="black",
-                label="Anderson 1999 (published fit)")
+                label="published: %s" % onsets["source"][i])
         ax.plot(angle, [c["occsim_Nm"][k] for k in rows], color="tab:red", label="occsim default")
         ax.set_ylim(-100, 100)
         ax.text(0.02, 0.05, "onset at 10 N m (deg): occsim %s / %s, published %s / %s" % tuple(

@@ -1,6 +1,7 @@
-// The passive joint moments occsim validate compares with Anderson's curves
-// (app/passive_moment_check.h): the published side mapped onto occsim's signs, the onset angles
-// where the curves reach 10 N m, and occsim's side taken from the joint resistance.
+// The passive joint moments occsim validate compares with Anderson's curves and Riener and
+// Edrich's seated hip (app/passive_moment_check.h): the published side mapped onto occsim's signs,
+// the onset angles where the curves reach 10 N m, and occsim's side taken from the joint
+// resistance.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -61,6 +62,40 @@ TEST_CASE("a joint shaped like Anderson's hip reaches his onsets") {
         kGridDeg);
   CHECK(std::abs(hip.occsim_onset_deg[1] - (hip.published_onset_deg[1] + shift_high_deg)) <=
         kGridDeg);
+}
+
+TEST_CASE("the seated hip follows Riener and Edrich at a 90-degree knee from their zero on") {
+  // The notes give their formula's values at a seated knee: hip 0 -> 10.8, 90 -> 0.3,
+  // 120 -> -11.3 N m (to the 0.05 of their rounding). It falls through zero near 91 degrees,
+  // where occsim's seated hip (its elastic neutral there) is at rest too.
+  const auto curves = app::passive_moment_curves(scenes::default_joint_resistance());
+  const app::PassiveMomentCurve& hip = curve_of(curves, "r_hip", "flexion_seated");
+  const auto at = [&](const std::vector<double>& moment, double angle_deg) {
+    for (std::size_t i = 0; i < hip.angle_deg.size(); ++i)
+      if (hip.angle_deg[i] == angle_deg) return moment[i];
+    FAIL("no sample at " << angle_deg);
+    return 0.0;
+  };
+  CHECK(at(hip.published_Nm, 0) == doctest::Approx(10.8).epsilon(0.005));
+  CHECK(at(hip.published_Nm, 90) == doctest::Approx(0.3).scale(1).epsilon(0.05));
+  CHECK(at(hip.published_Nm, 120) == doctest::Approx(-11.3).epsilon(0.005));
+  CHECK(hip.neutral_deg > 90);
+  CHECK(hip.neutral_deg < 92);
+  // Between the samples either side of the neutral both curves change sign.
+  const double below = std::floor(hip.neutral_deg / kGridDeg) * kGridDeg;
+  CHECK(at(hip.published_Nm, below) > 0);
+  CHECK(at(hip.published_Nm, below + kGridDeg) < 0);
+  CHECK(at(hip.occsim_Nm, below) > 0);
+  CHECK(at(hip.occsim_Nm, below + kGridDeg) < 0);
+  // The onsets are measured from the neutral: occsim's elastic stiffness k reaches 10 N m
+  // 10 / k rad toward extension (the default's one radian, short of its extension stop).
+  const double k = scenes::default_joint_resistance()[static_cast<std::size_t>(
+                                                          static_cast<int>(body::Joint::r_hip))]
+                       .axes[0]
+                       .stiffness_Nm_per_rad;
+  CHECK(std::abs(hip.occsim_onset_deg[0] - (hip.neutral_deg - degrees_from_radians(10 / k))) <=
+        kGridDeg);
+  CHECK(hip.published_onset_deg[1] > hip.neutral_deg);
 }
 
 TEST_CASE("the curves keep the angles where either moment is within 100 N m") {

@@ -75,9 +75,9 @@ TEST_CASE("validate's report shows every item of validate.csv, the joint moments
     if (row.rfind("passive joint moments,onset,", 0) == 0) ++moments;
   }
   // 7 NBDL tests x 6 channels, 2 Forman cases x 2 bands, Kent's region, 3 trends, 8 fitted
-  // joint axes x 2 ends.
-  CHECK(rows == 42 + 4 + 1 + 3 + 16);
-  CHECK(moments == 16);
+  // joint axes and the seated hip x 2 ends.
+  CHECK(rows == 42 + 4 + 1 + 3 + 18);
+  CHECK(moments == 18);
   CHECK(std::filesystem::exists(out + "/joint_moments/joint_moments.csv"));
   CHECK(std::filesystem::exists(out + "/bands/bands.csv"));
   CHECK(std::filesystem::exists(out + "/nbdl_1635/compare_curves.csv"));
