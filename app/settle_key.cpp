@@ -90,8 +90,7 @@ std::string settle_key(const scenes::Scene& scene) {
   const std::uint64_t scene_hash = scenes::resolved_scene_hash(s);
   const std::uint64_t h = io::ContentHash()
                               .add_field(build_id())
-                              .add_field(std::string_view(
-                                  reinterpret_cast<const char*>(&scene_hash), sizeof scene_hash))
+                              .add_bits(scene_hash)
                               .add_field(has_pulse ? "pulse" : "no pulse")
                               .add_field(subject)
                               .value();

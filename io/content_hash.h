@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string_view>
+#include <type_traits>
 
 namespace occsim::io {
 
@@ -19,6 +20,12 @@ class ContentHash {
     add(text);
     h_ *= kPrime;
     return *this;
+  }
+  // Feeds a value's bit pattern as a field (a number's exact bits, not its text).
+  template <class T>
+  ContentHash& add_bits(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>, "a value whose bytes are all of it");
+    return add_field(std::string_view(reinterpret_cast<const char*>(&value), sizeof value));
   }
   // Returns the hash of everything fed so far.
   std::uint64_t value() const { return h_; }

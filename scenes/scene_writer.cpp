@@ -417,7 +417,7 @@ void add_node(io::ContentHash& h, const toml::node& node) {
       h.add_field(toml::is_floating_point<Node> ? "float"
                   : toml::is_integer<Node>      ? "integer"
                                                 : "boolean")
-          .add_field(std::string_view(reinterpret_cast<const char*>(&v), sizeof v));
+          .add_bits(v);
     } else {  // a date or time: its TOML text
       std::ostringstream text;
       text << n;
