@@ -72,6 +72,7 @@ Belts::Belts(std::vector<BeltSpec> belts, const engine::Pulse* pulse, SoftTissue
     live.slid_m.assign(points, 0.0);
     live.at.slip.assign(points, Slip::stick);
     live.ratio.assign(points, 1.0);
+    live.wrap.assign(points, {NAN, NAN});
     live.scale.assign(points - 1, 1.0);
     live.track_m.assign(points, 0.0);
     live.angle_deg.assign(points, 90.0);
@@ -118,12 +119,18 @@ void Belts::solve(Live& belt, double t_s) {
   const std::size_t spans = g.l_m.size();
   std::vector<double>& ratio = belt.ratio;
   std::vector<double>& scale = belt.scale;  // tension of each span over its group's first
-  // Capstan ratio at each point: dynamic friction where it slid in the last step.
+  // Capstan ratio at each point: dynamic friction where it slid in the last step (computed again
+  // only where the wrap or the friction changed since the last solve: a sinking point turns the
+  // webbing at itself and its neighbours only).
   for (std::size_t k = 1; k < spans; ++k) {
     const BeltPoint& p = b.points[k];
-    const double beta = std::acos(std::clamp(g.e_W[k - 1].dot(g.e_W[k]), -1.0, 1.0));
+    const double cos_beta = std::clamp(g.e_W[k - 1].dot(g.e_W[k]), -1.0, 1.0);
     const double mu = at.slip[k] != Slip::stick ? p.friction_dynamic : p.friction_static;
-    ratio[k] = std::exp(mu * beta);
+    std::pair<double, double>& wrap = belt.wrap[k];
+    if (wrap.first != cos_beta || wrap.second != mu) {
+      wrap = {cos_beta, mu};
+      ratio[k] = std::exp(mu * std::acos(cos_beta));
+    }
   }
   s.slip = at.slip;
   s.elastic_N.assign(spans, 0.0);
@@ -137,6 +144,15 @@ void Belts::solve(Live& belt, double t_s) {
       scale[first] = 1;
       for (std::size_t i = first + 1; i <= last; ++i)
         scale[i] = scale[i - 1] * (s.slip[i] == Slip::forward ? ratio[i] : 1 / ratio[i]);
+      if (const GroupBalance* solved = solved_balance(belt, first, last)) {
+        for (std::size_t i = first; i <= last; ++i) {
+          s.free_m[i] = solved->free_m[i - first];
+          s.elastic_N[i] = solved->elastic_N[i - first];
+        }
+        if (first == 0) s.spool = solved->spool;
+        first = last + 1;
+        continue;
+      }
       // The group's free length when its first span carries tension T.
       const auto material = [&](double T) {
         if (std::isinf(T)) return 0.0;
@@ -176,6 +192,7 @@ void Belts::solve(Live& belt, double t_s) {
           s.elastic_N[i] = 0;
         }
       }
+      keep_balance(belt, first, last);
       first = last + 1;
     }
     // Free length through each point toward the last end: what the spool gave, less what the
@@ -201,6 +218,39 @@ void Belts::solve(Live& belt, double t_s) {
     }
     if (!changed) break;
   }
+}
+
+// Bound on the balances kept a step: a few per evaluation of a sinking point, many evaluations.
+constexpr std::size_t kMostBalances = 64;
+
+const Belts::GroupBalance* Belts::solved_balance(const Live& belt, std::size_t first,
+                                                 std::size_t last) {
+  const auto same = [&](const std::vector<double>& kept, const std::vector<double>& now) {
+    return std::equal(kept.begin(), kept.end(), now.begin() + static_cast<std::ptrdiff_t>(first));
+  };
+  for (std::size_t n = 0; n < belt.balances_used; ++n) {
+    const GroupBalance& b = belt.balances[n];
+    if (b.first == first && b.last == last && same(b.l_m, belt.g.l_m) && same(b.scale, belt.scale))
+      return &b;
+  }
+  return nullptr;
+}
+
+void Belts::keep_balance(Live& belt, std::size_t first, std::size_t last) {
+  if (belt.balances_used == kMostBalances) return;
+  if (belt.balances.size() == belt.balances_used) belt.balances.emplace_back();
+  GroupBalance& b = belt.balances[belt.balances_used++];
+  const auto span = [&](const std::vector<double>& v, std::vector<double>& out) {
+    out.assign(v.begin() + static_cast<std::ptrdiff_t>(first),
+               v.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+  };
+  b.first = first;
+  b.last = last;
+  span(belt.g.l_m, b.l_m);
+  span(belt.scale, b.scale);
+  span(belt.trial.free_m, b.free_m);
+  span(belt.trial.elastic_N, b.elastic_N);
+  b.spool = belt.trial.spool;
 }
 
 void Belts::ride(Live& belt, const engine::BodyState& state) {
@@ -352,6 +402,7 @@ void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
       belt.at.free_m[0] += b.slack_m;
     }
     if (belt.retractor) belt.retractor->sense(belt.at.spool, t, decel_g);
+    belt.balances_used = 0;  // a new step: the balances depend on its start
     sink(belt, t, dt);
     for (std::size_t k = 1; k + 1 < points; ++k) {
       const BeltPoint& p = b.points[k];

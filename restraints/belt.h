@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/force_element.h"
@@ -161,6 +162,15 @@ class Belts : public engine::ForceElement {
     std::vector<Slip> slip;                            // per point
     Retractor::State spool;
   };
+  // A span group's balance solved this step, with what it depends on besides the step's start
+  // (the spans' lengths and tension scales): solve() meets the same group again, unchanged, as
+  // a sinking point elsewhere on the belt moves, and takes it from here.
+  struct GroupBalance {
+    std::size_t first = 0, last = 0;        // the group's spans
+    std::vector<double> l_m, scale;         // per span of the group
+    std::vector<double> free_m, elastic_N;  // what it gave, per span of the group
+    Retractor::State spool;                 // and the spool after it (the first group)
+  };
   struct Live {
     BeltSpec spec;
     std::optional<Retractor> retractor;     // the law; its state is in `at`
@@ -172,6 +182,9 @@ class Belts : public engine::ForceElement {
     Geometry g;                             // scratch
     Solution trial;                         // scratch
     std::vector<double> ratio, scale;       // scratch: per point, per span
+    std::vector<std::pair<double, double>> wrap;  // per point: the cosine and mu of its ratio
+    std::vector<GroupBalance> balances;           // scratch: this step's, the first `balances_used`
+    std::size_t balances_used = 0;
     std::vector<Sink> sinks;                // chest and abdomen points
     std::vector<double> angle_deg;          // per point with a mark: its track angle
   };
@@ -181,6 +194,11 @@ class Belts : public engine::ForceElement {
   // Finds belt b's balance of spool and sliding on its geometry at t, from its last step, in
   // belt.trial.
   void solve(Live& belt, double t_s);
+  // Returns this step's balance of spans [first, last] at belt.g's lengths and the scales, or
+  // null if it has not been solved.
+  static const GroupBalance* solved_balance(const Live& belt, std::size_t first, std::size_t last);
+  // Keeps belt.trial's balance of spans [first, last] as solved this step (up to a bound).
+  static void keep_balance(Live& belt, std::size_t first, std::size_t last);
   // Returns the span tensions (N) of belt.trial, with damping (dt: the step).
   void span_tensions(const Live& belt, double dt_s, std::vector<double>& out) const;
   // Sinks belt b's chest and abdomen points until the belt's push on each balances its tissue,
