@@ -234,8 +234,8 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   for (std::size_t i = 0; i < probes.size(); ++i)
     if (probe[i].state == ProbeState::in_contact)
       patch_memory = std::max(patch_memory, probe[i].delta_max_m);
+  probe_supports_m(solids_[k], probes, -n_S, q_S.data());
   for (std::size_t i = 0; i < probes.size(); ++i) {
-    q_S[i] = probe_support_m(solids_[k], probes[i], -n_S);
     d[i] = depth_of_centre - n_S.dot(q_S[i]);
     q[i] = plane(q_S[i]);
     Probe& p = probe[i];

@@ -92,6 +92,18 @@ Eigen::Vector3d probe_support_m(const body::Solid& solid, const ContactProbe& pr
   return ellipse_support(probe.semi_axis_x_m, probe.semi_axis_y_m, probe.z_m, d);
 }
 
+void probe_supports_m(const body::Solid& solid, const std::vector<ContactProbe>& probes,
+                      const Eigen::Vector3d& d, Eigen::Vector3d* out) {
+  const std::size_t n = probes.size();
+  out[0] = probe_support_m(solid, probes[0], d);
+  if (n == 1) return;
+  out[n - 1] = probe_support_m(solid, probes[n - 1], d);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double f = static_cast<double>(i) / static_cast<double>(n - 1);
+    out[i] = out[0] + f * (out[n - 1] - out[0]);
+  }
+}
+
 double bounding_radius_m(const body::Solid& solid) {
   // The farthest point of a convex solid from its centroid is a support point along one of its
   // axes or on an end rim.

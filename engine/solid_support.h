@@ -31,7 +31,8 @@ struct ContactProbe {
 
 // Returns the probes of a solid: kContactSections cross-sections evenly spaced from end to end
 // (with kRimPoints rim points each) for elliptical cylinders and frusta, the whole solid for
-// the ellipsoid and the sphere.
+// the ellipsoid and the sphere. The sections of a solid are similar ellipses (one shape for the
+// cylinder, circles for the frustum) whose size and place vary linearly from end to end.
 std::vector<ContactProbe> contact_probes(const body::Solid& solid);
 
 inline constexpr int kContactSections = 7;
@@ -40,6 +41,13 @@ inline constexpr int kRimPoints = 12;
 // Returns the probe's point farthest along d (solid frame, m).
 Eigen::Vector3d probe_support_m(const body::Solid& solid, const ContactProbe& probe,
                                 const Eigen::Vector3d& d);
+
+// Writes the point farthest along d of each of the solid's probes (contact_probes) into out
+// (solid frame, m). Along similar sections whose size and place vary linearly, the farthest
+// point is the same point of each ellipse scaled: it too varies linearly, from the first
+// section's to the last's, so only the end sections are solved.
+void probe_supports_m(const body::Solid& solid, const std::vector<ContactProbe>& probes,
+                      const Eigen::Vector3d& d, Eigen::Vector3d* out);
 
 // Returns the largest distance (m) from the solid's centroid to any of its points.
 double bounding_radius_m(const body::Solid& solid);

@@ -31,8 +31,12 @@ namespace {
 // last step's): every channel within 2e-6 of its peak (chest force) and the criteria within
 // 2e-8 (HIC15 298.68, chest deflection 25.79 mm), except that the shoulder belt's point, on the
 // slack belt before the pulse, rides its 5.7 mm toward the neck at 0.7 ms instead of 0.9 ms;
-// then channels only came again (every earlier column byte-identical): the T8 accelerometer.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x45999fa61f283185ull;
+// then channels only came again (every earlier column byte-identical): the T8 accelerometer;
+// then contact found the probes' farthest points at the end sections and carried them linearly
+// between (the same points but for rounding): every channel within 2e-6 of its peak (chest
+// force), except that the shoulder belt's point on the slack belt before the pulse rides its
+// 5.7 mm toward the neck at 0.3 ms instead of 0.7 ms.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x14d03d93037f5297ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
