@@ -160,7 +160,8 @@ void Recorder::reserve(std::size_t samples) {
   advise_huge_pages(channels_.values.data(), channels_.values.capacity() * sizeof(double));
 }
 
-void Recorder::sample(const BodyState& s, const StepRecord& step) {
+void Recorder::sample(const BodyState& s, const StepRecord& step,
+                      const WholeBodyMotion* whole_body) {
   if (p_start_W_m_.empty()) {
     for (const LinkState& ls : s.links) p_start_W_m_.push_back(ls.p_WScm_m);
     for (Landmark& l : landmarks_) l.start_W_m = landmark_W(s, l);
@@ -195,7 +196,7 @@ void Recorder::sample(const BodyState& s, const StepRecord& step) {
     }
   }
   if (groups_.whole_body) {
-    const WholeBodyMotion w = whole_body_motion(articulation_, s);
+    const WholeBodyMotion w = whole_body ? *whole_body : whole_body_motion(articulation_, s);
     push(v, w.p_WCm_m);
     push(v, w.linear_momentum_W_Ns);
     push(v, w.angular_momentum_W_Nms);

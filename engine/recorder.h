@@ -13,6 +13,7 @@
 #include "engine/body_state.h"
 #include "engine/force_element.h"
 #include "engine/section_load.h"
+#include "engine/whole_body_motion.h"
 
 namespace occsim::engine {
 
@@ -55,8 +56,10 @@ class Recorder {
            std::function<Eigen::Vector3d(double)> frame_accel_W_mps2, CrashSensors sensors);
   // Reserves room for this many samples (and for the columns post-processing appends).
   void reserve(std::size_t samples);
-  // Appends one sample of state s, reached by the step `step`.
-  void sample(const BodyState& s, const StepRecord& step);
+  // Appends one sample of state s, reached by the step `step`; `whole_body` is s's whole-body
+  // motion if the caller has it (null: computed here when the whole-body group is recorded).
+  void sample(const BodyState& s, const StepRecord& step,
+              const WholeBodyMotion* whole_body = nullptr);
   // Returns the recorded channels.
   const Channels& channels() const { return channels_; }
   // Returns the recorded channels, moved out: the recorder is done.
