@@ -39,6 +39,8 @@ constexpr double kAbdomenBand_m = 0.02;
 // their most (a sweep converges by an order or more: the points couple only through tension).
 constexpr double kSinkTolerance_m = 1e-9;
 constexpr int kSinkSweeps = 8;
+// A sinking point's balance: its deflection (m) within this of the root.
+constexpr double kSinkRootTolerance_m = 1e-9;
 
 // Returns the tension T (N) at which a span group's free length material(T) (m, falling with T)
 // is U (m) < material(0) = slack_m: bracketed from the last step's tension (`last_N`, 0 for
@@ -338,10 +340,16 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
         const double push = 0.5 * (T[k] + T[k - 1]) * (g.e_W[k] - g.e_W[k - 1]).dot(g.sink_W[j]);
         return push - sink.tissue.force_N(d, dt_s);
       };
-      // Bracket the root from the last deflection outward (1 mm, doubling), then close it.
+      // Bracket the root from the last deflection outward (1 mm, doubling), then close it. The
+      // tissue's damping alone makes the unbalance fall by at least c / dt per metre of
+      // deflection (N/m; the push falls and the elastic resistance rises too): a point where
+      // |f| is under c / dt times the tolerance lies within the tolerance of the root, and the
+      // search ends there, without closing the bracket and solving the belt again at its middle.
+      const double falls_N_per_m = dt_s > 0 ? sink.tissue.spec().damping_Ns_per_m / dt_s : 0;
       const DecreasingBracket b = bracket_decreasing(
           unbalance, sink.trial_m, unbalance(sink.trial_m), 1e-3, 0.0, sink.most_m);
-      const double d = decreasing_root(unbalance, b.lo, b.hi, b.f_lo, b.f_hi, 1e-9);
+      const double d = decreasing_root(unbalance, b.lo, b.hi, b.f_lo, b.f_hi, kSinkRootTolerance_m,
+                                       falls_N_per_m * kSinkRootTolerance_m);
       if (d != solved_at) unbalance(d);
       change_m = std::max(change_m, std::abs(d - sink.trial_m));
       sink.trial_m = d;

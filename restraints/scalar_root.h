@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 namespace occsim::restraints {
 
@@ -43,18 +44,13 @@ DecreasingBracket bracket_decreasing(F&& f, double x0, double f0, double step, d
   return b;
 }
 
-// Returns x in [lo, hi] where f (non-increasing) changes sign, to within tolerance (in x): lo if
-// f(lo) <= 0, hi if f(hi) >= 0.
+// Returns x in [lo, hi] where f (non-increasing) changes sign, to within tolerance (in x), given
+// f's values at the ends (f_lo = f(lo), f_hi = f(hi)): lo if f_lo <= 0, hi if f_hi >= 0; or an
+// x where |f(x)| <= f_tolerance (for an f known to fall at least s per unit of x, an
+// f_tolerance of s times the tolerance puts the root within the tolerance of that x).
 template <class F>
-double decreasing_root(F&& f, double lo, double hi, double tolerance) {
-  const double f_lo = f(lo);
-  if (f_lo <= 0) return lo;
-  return decreasing_root(f, lo, hi, f_lo, f(hi), tolerance);
-}
-
-// The same with f's values at the ends already known (f_lo = f(lo), f_hi = f(hi)).
-template <class F>
-double decreasing_root(F&& f, double lo, double hi, double f_lo, double f_hi, double tolerance) {
+double decreasing_root(F&& f, double lo, double hi, double f_lo, double f_hi, double tolerance,
+                       double f_tolerance = 0) {
   if (f_lo <= 0) return lo;
   if (f_hi >= 0) return hi;
   int side = 0;  // which end moved last (Illinois: halve the other's value when it repeats)
@@ -63,7 +59,7 @@ double decreasing_root(F&& f, double lo, double hi, double f_lo, double f_hi, do
     double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
     if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
     const double fx = f(x);
-    if (fx == 0) return x;
+    if (std::abs(fx) <= f_tolerance) return x;
     if (fx > 0) {
       lo = x;
       f_lo = fx;
@@ -77,6 +73,14 @@ double decreasing_root(F&& f, double lo, double hi, double f_lo, double f_hi, do
     }
   }
   return 0.5 * (lo + hi);
+}
+
+// The same with f evaluated at the ends here.
+template <class F>
+double decreasing_root(F&& f, double lo, double hi, double tolerance) {
+  const double f_lo = f(lo);
+  if (f_lo <= 0) return lo;
+  return decreasing_root(f, lo, hi, f_lo, f(hi), tolerance);
 }
 
 }  // namespace occsim::restraints

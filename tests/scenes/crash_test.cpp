@@ -35,8 +35,10 @@ namespace {
 // then contact found the probes' farthest points at the end sections and carried them linearly
 // between (the same points but for rounding): every channel within 2e-6 of its peak (chest
 // force), except that the shoulder belt's point on the slack belt before the pulse rides its
-// 5.7 mm toward the neck at 0.3 ms instead of 0.7 ms.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x14d03d93037f5297ull;
+// 5.7 mm toward the neck at 0.3 ms instead of 0.7 ms; then the chest point's balance ended
+// where the unbalance is under its damping's slope times the tolerance (the same 1e-9 m):
+// every channel within 4e-6 of its peak.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xb65e3e9508737368ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(

@@ -1,0 +1,66 @@
+// The bracketed root of a non-increasing function (restraints/scalar_root.h), on closed forms:
+// lines, the belt's kinked piecewise-linear laws, and the early end on a small |f|.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "restraints/scalar_root.h"
+
+namespace occsim::restraints {
+namespace {
+
+TEST_CASE("the root of a falling line is found within the tolerance from a bracket found outward") {
+  const auto f = [](double x) { return 3 - 2 * x; };  // root 1.5
+  const DecreasingBracket b = bracket_decreasing(f, 0.2, f(0.2), 0.1, 0.0, 10.0);
+  // Steps 0.1, 0.2, 0.4, 0.8 from 0.2: ends at 0.2 + 1.5 = 1.7, the first past the root.
+  CHECK(b.lo == doctest::Approx(0.9));
+  CHECK(b.hi == doctest::Approx(1.7));
+  CHECK(b.f_lo > 0);
+  CHECK(b.f_hi <= 0);
+  const double x = decreasing_root(f, b.lo, b.hi, b.f_lo, b.f_hi, 1e-12);
+  CHECK(std::abs(x - 1.5) <= 1e-12);
+}
+
+TEST_CASE("a kinked law's root is found within the tolerance without cycling at the kink") {
+  // Two slopes meeting at x = 1 (a webbing or limiter table): f falls 1 per unit, then 100.
+  const auto f = [](double x) { return x < 1 ? 1.5 - x : 0.5 - 100 * (x - 1); };  // root 1.005
+  int calls = 0;
+  const auto counted = [&](double x) {
+    ++calls;
+    return f(x);
+  };
+  const double x = decreasing_root(counted, 0.0, 10.0, 1e-12);
+  CHECK(std::abs(x - 1.005) <= 1e-12);
+  // Illinois converges superlinearly: far fewer than bisection's 44 halvings of 10 to 1e-12.
+  CHECK(calls < 40);
+}
+
+TEST_CASE("the search ends where |f| is under its tolerance, which for a known slope bounds x") {
+  // f falls 3e6 per unit (a sinking point's damping over a step): |f| <= 3e6 * tol at x puts
+  // the root within tol of x.
+  constexpr double kSlope = 3e6, kRoot = 0.0123456789, kTol = 1e-9;
+  int with = 0, without = 0;
+  const auto f = [](double x) { return kSlope * (kRoot - x) + 1e4 * (kRoot - x) * (kRoot - x); };
+  const double lo = 0.012, hi = 0.013;
+  const double early = decreasing_root([&](double x) { return ++with, f(x); }, lo, hi, f(lo), f(hi),
+                                       kTol, kSlope * kTol);
+  const double closed =
+      decreasing_root([&](double x) { return ++without, f(x); }, lo, hi, f(lo), f(hi), kTol);
+  CHECK(std::abs(early - kRoot) <= kTol);
+  CHECK(std::abs(closed - kRoot) <= kTol);
+  CHECK(with < without);
+  // Without an f tolerance only an exact zero ends it early: the result is the same as before.
+  CHECK(decreasing_root(f, lo, hi, f(lo), f(hi), kTol, 0.0) == closed);
+}
+
+TEST_CASE("a bracket that reaches a limit without a sign change ends at the limit") {
+  const auto f = [](double x) { return 5 - x; };  // root 5, beyond the limit 2
+  const DecreasingBracket b = bracket_decreasing(f, 0.0, f(0.0), 0.5, 0.0, 2.0);
+  CHECK(b.hi == 2.0);
+  CHECK(b.f_hi > 0);
+  // The root's search then returns the end where f >= 0: the limit.
+  CHECK(decreasing_root(f, b.lo, b.hi, b.f_lo, b.f_hi, 1e-9) == 2.0);
+}
+
+}  // namespace
+}  // namespace occsim::restraints
