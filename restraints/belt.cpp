@@ -344,7 +344,9 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
       // tissue's damping alone makes the unbalance fall by at least c / dt per metre of
       // deflection (N/m; the push falls and the elastic resistance rises too): a point where
       // |f| is under c / dt times the tolerance lies within the tolerance of the root, and the
-      // search ends there, without closing the bracket and solving the belt again at its middle.
+      // search ends there, without closing the bracket and solving the belt again at its middle
+      // (where the tissue's force is held at 0, unloading faster than it recovers, that point
+      // is balanced within the same force, 3 mN for the chest, if not within 1e-9 m).
       const double falls_N_per_m = dt_s > 0 ? sink.tissue.spec().damping_Ns_per_m / dt_s : 0;
       const DecreasingBracket b = bracket_decreasing(
           unbalance, sink.trial_m, unbalance(sink.trial_m), 1e-3, 0.0, sink.most_m);
