@@ -132,8 +132,9 @@ Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
       probe_state_.resize(probe_state_.size() + probes_[k].size());
     }
   surface_force_.assign(surfaces_.size(), Eigen::Vector3d::Zero());
-  reach_budget_m_.assign(a.links.size() * surfaces_.size(), 0.0);
+  idle_budget_m_.assign(a.links.size() * faces, 0.0);
   last_centre_W_m_.resize(a.links.size());
+  last_R_WS_.resize(a.links.size());
 }
 
 bool Contacts::meets(std::size_t s, std::size_t k) const {
@@ -189,7 +190,9 @@ double Contacts::reach_margin_m(std::size_t k, const ContactFace& f, const Pair&
 }
 
 bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& pair,
-                     const LinkState& ls, const LinkState* carrier, double time_s, Hit& hit) {
+                     const LinkState& ls, const LinkState* carrier, double time_s, Hit& hit,
+                     double& idle_m) {
+  idle_m = 0;
   const Eigen::Vector3d& n = f.normal_W;
   const double depth_of_centre = -n.dot(ls.p_WScm_m - f.point_W_m);
   const std::vector<ContactProbe>& probes = probes_[k];
@@ -205,6 +208,7 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
     const ProbeState all = depth_of_centre < 0 ? ProbeState::in_front : ProbeState::behind;
     std::fill(probe, probe + probes.size(), Probe{all, 0});
     pair.delta_m = 0;
+    idle_m = std::abs(depth_of_centre) - radius;
     return false;
   }
   const Eigen::Vector3d n_S = ls.R_WS.transpose() * n;
@@ -212,15 +216,22 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // thigh along a seat's side face): wholly in front when its deepest point is (every probe
   // goes in front), and, idle with every probe behind, still so when its shallowest point is
   // behind (none can start a contact: that takes a probe coming from the front).
-  if (depth_of_centre - n_S.dot(support_point_m(solids_[k], -n_S)) <= 0) {
+  if (const double deepest = depth_of_centre - n_S.dot(support_point_m(solids_[k], -n_S));
+      deepest <= 0) {
     std::fill(probe, probe + probes.size(), Probe{ProbeState::in_front, 0});
     pair.delta_m = 0;
+    idle_m = -deepest;
     return false;
   }
-  if (idle && depth_of_centre - n_S.dot(support_point_m(solids_[k], n_S)) > 0 &&
-      std::all_of(probe, probe + probes.size(),
-                  [](const Probe& p) { return p.state == ProbeState::behind; }))
-    return false;
+  if (idle) {
+    const double shallowest = depth_of_centre - n_S.dot(support_point_m(solids_[k], n_S));
+    if (shallowest > 0 && std::all_of(probe, probe + probes.size(), [](const Probe& p) {
+          return p.state == ProbeState::behind;
+        })) {
+      idle_m = shallowest;
+      return false;
+    }
+  }
   plane.P.row(0) = (ls.R_WS.transpose() * f.u_W).transpose();
   plane.P.row(1) = (ls.R_WS.transpose() * v_W).transpose();
   const ContactCharacteristic& c = surfaces_[s].characteristic;
@@ -389,36 +400,39 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
   const std::size_t faces = face_surface_.size();
   for (std::size_t k = 0; k < solids_.size(); ++k) {
     const LinkState& ls = state.links[k];
-    // How far the segment's centre moved since the last step: a face's reach margin shrinks by
-    // no more (its distance to the plane and its in-plane coordinates change by at most that).
-    const double moved_m =
-        has_last_centres_ ? (ls.p_WScm_m - last_centre_W_m_[k]).norm() : INFINITY;
+    // The most any point of the segment moved since the last step: its centre's move plus its
+    // rotation's, |(R - R_last) r| <= |R - R_last|_F |r| for r within the bounding radius. A
+    // face's reach margin and idle distance shrink by no more.
+    const double moved_m = has_last_centres_
+                               ? (ls.p_WScm_m - last_centre_W_m_[k]).norm() +
+                                     (ls.R_WS - last_R_WS_[k]).norm() * bounding_radius_m_[k]
+                               : INFINITY;
     last_centre_W_m_[k] = ls.p_WScm_m;
+    last_R_WS_[k] = ls.R_WS;
     hits_.clear();
     std::size_t face = 0;
     for (std::size_t s = 0; s < surfaces_.size(); ++s) {
       const std::size_t first_face = face;
       face += faces_W_[s].size();
       if (!meets(s, k)) continue;
-      // Every face of a fixed surface beyond the segment's reach by more than it has moved
-      // since they were judged: each would be judged so again.
-      double& budget = reach_budget_m_[k * surfaces_.size() + s];
-      budget -= moved_m;
-      if (budget > 0) continue;
       const int c = surfaces_[s].carrier;
+      const bool fixed = c < 0 && surfaces_[s].column < 0;
       const LinkState* carrier = c >= 0 ? &state.links[c] : nullptr;
-      double least_margin = INFINITY;
       for (std::size_t i = 0; i < faces_W_[s].size(); ++i) {
+        // A face that the segment was farther from than it has moved since it was judged (by
+        // its reach, or wholly on one side of its plane with nothing to update) would be judged
+        // so again, with the same state.
+        double& budget = idle_budget_m_[k * faces + first_face + i];
+        budget -= moved_m;
+        if (budget > 0) continue;
         const ContactFace& f = faces_W_[s][i];
         Pair& pair = pairs_[k * faces + first_face + i];
-        const double margin = reach_margin_m(k, f, pair, ls);
-        least_margin = std::min(least_margin, margin);
+        double idle_m = reach_margin_m(k, f, pair, ls);
         Hit hit;
-        if (margin <= 0 && touch(k, s, f, pair, ls, carrier, state.time_s, hit))
+        if (idle_m <= 0 && touch(k, s, f, pair, ls, carrier, state.time_s, hit, idle_m))
           hits_.push_back(hit);
+        budget = fixed ? idle_m : 0;
       }
-      const bool fixed = c < 0 && surfaces_[s].column < 0;
-      budget = fixed ? least_margin : 0;
     }
     if (hits_.empty()) continue;
     const double shares = static_cast<double>(hits_.size());

@@ -193,9 +193,11 @@ class Contacts : public ForceElement {
                         const LinkState& ls) const;
   // Updates the probes of link k against face f (in W) of surface s, within its reach; returns
   // true with the hit if the segment is in contact with the face. `carrier` is the carrying
-  // link's state, if any.
+  // link's state, if any. Sets `idle_m` to how far every point of the segment may move with
+  // nothing to update (wholly in front of the plane, or idle wholly behind it: the distance of
+  // its nearest point to the plane), else 0.
   bool touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& pair, const LinkState& ls,
-             const LinkState* carrier, double time_s, Hit& hit);
+             const LinkState* carrier, double time_s, Hit& hit, double& idle_m);
   // Returns true if surface s meets link k.
   bool meets(std::size_t s, std::size_t k) const;
   // Places the faces of the surfaces carried by links in W for the state.
@@ -227,11 +229,13 @@ class Contacts : public ForceElement {
   std::vector<Probe> probe_state_;
   std::vector<Eigen::Vector3d> surface_force_;
   std::vector<Hit> hits_;  // scratch
-  // [link * surfaces + surface]: for a surface fixed in the vehicle (no carrier, no column), the
-  // least reach margin of its faces when last judged, less how far the link has moved since; the
-  // faces are judged again when it is spent (0 for other surfaces: judged every step).
-  std::vector<double> reach_budget_m_;
+  // [link * faces + face]: for a face of a surface fixed in the vehicle (no carrier, no column),
+  // how far every point of the link could move with nothing to compute when it was last judged
+  // (its reach margin, or touch's idle distance), less the most any of its points has moved
+  // since; the face is judged again when it is spent (0 for other surfaces: judged every step).
+  std::vector<double> idle_budget_m_;
   std::vector<Eigen::Vector3d> last_centre_W_m_;  // per link, at the last add_loads
+  std::vector<Eigen::Matrix3d> last_R_WS_;        // per link, at the last add_loads
   bool has_last_centres_ = false;
   Onset deepest_onset_;
   std::vector<StartPenetration> start_penetrations_;
