@@ -1,5 +1,6 @@
 # engine/: the articulated body in Bullet (btMultiBody), force elements, simulation, recording.
 add_library(occsim_engine
+  articulated_step.cpp
   articulation.cpp
   collider_shape.cpp
   contact.cpp

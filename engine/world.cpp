@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include "engine/articulated_step.h"
 #include "engine/collider_shape.h"
 #include "engine/joint_angles.h"
 #include "engine/so3.h"
@@ -78,6 +79,7 @@ struct World::Bullet {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
+  ArticulatedStepScratch scratch;
   std::vector<btVector3> omega, velocity;
 };
 
@@ -158,7 +160,7 @@ void World::step(const Loads& loads) {
       mb.addLinkTorque(static_cast<int>(k) - 1, bt(torque));
     }
   }
-  bullet_->world.stepSimulation(time_step_s_, 0);
+  step_articulated_body(mb, time_step_s_, bullet_->scratch);
   ++steps_;
   // Counting steps keeps sample times exact multiples of the step (no summed round-off).
   state_.time_s = time_origin_s_ + static_cast<double>(steps_) * time_step_s_;

@@ -88,7 +88,7 @@ target_link_libraries(io_tests PRIVATE occsim_io ZLIB::ZLIB)
 occsim_test_suite(platform_tests
   engine/bullet_platform_test.cpp
 )
-target_link_libraries(platform_tests PRIVATE PkgConfig::BULLET)
+target_link_libraries(platform_tests PRIVATE occsim_engine PkgConfig::BULLET)
 
 occsim_test_suite(engine_tests
   engine/contact_test.cpp
