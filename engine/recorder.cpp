@@ -185,10 +185,10 @@ void Recorder::sample(const BodyState& s, const StepRecord& step,
     for (std::size_t k = 1; k < s.links.size(); ++k)
       push(v, anatomical_axes_[k] * step.loads.joint_torque_C_Nm[k]);
   }
-  std::vector<SectionLoad> joints;
+  std::vector<SectionLoad>& joints = joint_loads_;
   if (groups_.joints || groups_.crash)
-    joints = joint_loads(articulation_, step.before, step.loads, step.accel_W_mps2,
-                         step.alpha_W_rad_s2);
+    joint_loads(articulation_, step.before, step.loads, step.accel_W_mps2, step.alpha_W_rad_s2,
+                joints);
   if (groups_.joints) {
     for (std::size_t k = 1; k < s.links.size(); ++k) {
       push(v, joints[k].force_N);

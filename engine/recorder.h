@@ -75,6 +75,7 @@ class Recorder {
   std::vector<int> segment_order_;  // link index of each segment, in body::all_segments() order
   std::vector<Eigen::Matrix3d> anatomical_axes_;  // per link: P of its joint (joint_angles.h)
   std::vector<Eigen::Vector3d> p_start_W_m_;      // per link, at the first sample
+  std::vector<SectionLoad> joint_loads_;          // scratch: per link, the sample's joint loads
   // An accelerometer fixed at a point of a link (in its segment frame, from the centre of mass).
   struct Accelerometer {
     int link = -1;

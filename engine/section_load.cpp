@@ -13,16 +13,16 @@ bool in_subtree(const Articulation& a, int i, int root) {
 
 }  // namespace
 
-std::vector<SectionLoad> joint_loads(const Articulation& a, const BodyState& before,
-                                     const Loads& loads,
-                                     const std::vector<Eigen::Vector3d>& accel_W,
-                                     const std::vector<Eigen::Vector3d>& alpha_W) {
+void joint_loads(const Articulation& a, const BodyState& before, const Loads& loads,
+                 const std::vector<Eigen::Vector3d>& accel_W,
+                 const std::vector<Eigen::Vector3d>& alpha_W, std::vector<SectionLoad>& out) {
   const std::size_t n = a.links.size();
-  std::vector<Eigen::Vector3d> force_W(n, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Vector3d> moment_W(n, Eigen::Vector3d::Zero());  // about the joint centre
-  std::vector<Eigen::Vector3d> pivot_W(n);
-  for (std::size_t k = 0; k < n; ++k)
-    pivot_W[k] = before.links[k].p_WScm_m + before.links[k].R_WS * a.links[k].pivot_in_child_m;
+  // The loads are summed in W in `out`, then turned into the child frames.
+  out.assign(n, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  const auto pivot_W = [&](std::size_t k) {
+    return Eigen::Vector3d(before.links[k].p_WScm_m +
+                           before.links[k].R_WS * a.links[k].pivot_in_child_m);
+  };
   // Children come after their parents: from the last link back, each link's subtree is complete
   // when it is passed on to its parent.
   for (std::size_t k = n; k-- > 1;) {
@@ -31,21 +31,20 @@ std::vector<SectionLoad> joint_loads(const Articulation& a, const BodyState& bef
     const Eigen::Matrix3d I_W =
         s.R_WS * l.principal_inertia_kg_m2.asDiagonal() * s.R_WS.transpose();
     const Eigen::Vector3d net = l.mass_kg * accel_W[k] - loads.force_W_N[k];
-    force_W[k] += net;
-    moment_W[k] += I_W * alpha_W[k] + s.w_WS_rad_s.cross(I_W * s.w_WS_rad_s) +
-                   (s.p_WScm_m - pivot_W[k]).cross(net) - loads.torque_W_Nm[k];
+    const Eigen::Vector3d pivot_k = pivot_W(k);
+    out[k].force_N += net;
+    out[k].moment_Nm += I_W * alpha_W[k] + s.w_WS_rad_s.cross(I_W * s.w_WS_rad_s) +
+                        (s.p_WScm_m - pivot_k).cross(net) - loads.torque_W_Nm[k];
     const int p = l.parent;
     if (p > 0) {
-      force_W[p] += force_W[k];
-      moment_W[p] += moment_W[k] + (pivot_W[k] - pivot_W[p]).cross(force_W[k]);
+      out[p].force_N += out[k].force_N;
+      out[p].moment_Nm += out[k].moment_Nm + (pivot_k - pivot_W(p)).cross(out[k].force_N);
     }
   }
-  std::vector<SectionLoad> out(n, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
   for (std::size_t k = 1; k < n; ++k) {
     const Eigen::Matrix3d R_SW = before.links[k].R_WS.transpose();
-    out[k] = {R_SW * force_W[k], R_SW * moment_W[k]};
+    out[k] = {R_SW * out[k].force_N, R_SW * out[k].moment_Nm};
   }
-  return out;
 }
 
 SectionLoad moved_to(const SectionLoad& load, const Articulation& a, int k,

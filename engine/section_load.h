@@ -29,13 +29,12 @@ struct SectionLoad {
   Eigen::Vector3d moment_Nm;  // about the joint centre, same frame
 };
 
-// Returns the load through the joint of every link (entry 0, the base, is zero) over the step
-// that started in `before` with `loads` applied and produced accelerations accel_W (centres of
-// mass) and alpha_W (angular).
-std::vector<SectionLoad> joint_loads(const Articulation& a, const BodyState& before,
-                                     const Loads& loads,
-                                     const std::vector<Eigen::Vector3d>& accel_W,
-                                     const std::vector<Eigen::Vector3d>& alpha_W);
+// Writes into `out` the load through the joint of every link (entry 0, the base, is zero) over
+// the step that started in `before` with `loads` applied and produced accelerations accel_W
+// (centres of mass) and alpha_W (angular); `out` keeps its room from call to call.
+void joint_loads(const Articulation& a, const BodyState& before, const Loads& loads,
+                 const std::vector<Eigen::Vector3d>& accel_W,
+                 const std::vector<Eigen::Vector3d>& alpha_W, std::vector<SectionLoad>& out);
 
 // Returns link k's joint load with its moment about another point of the child segment
 // (point_in_child_m, child frame): M' = M + (p_joint - p) x F.

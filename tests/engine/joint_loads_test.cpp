@@ -33,6 +33,7 @@ void run(const body::BodyModel& model, const Articulation& a, const InitialPose&
   PassiveJoints joints(a, resistance, no_motion);
   Loads loads = Loads::zero(a.links.size());
   std::vector<Eigen::Vector3d> accel(a.links.size()), alpha(a.links.size());
+  std::vector<SectionLoad> sections;
   for (long n = 0; n < std::lround(duration_s / kDt); ++n) {
     const BodyState before = world.state();
     loads.clear();
@@ -44,7 +45,8 @@ void run(const body::BodyModel& model, const Articulation& a, const InitialPose&
       accel[k] = (world.state().links[k].v_WScm_mps - before.links[k].v_WScm_mps) / kDt;
       alpha[k] = (world.state().links[k].w_WS_rad_s - before.links[k].w_WS_rad_s) / kDt;
     }
-    observe(joint_loads(a, before, loads, accel, alpha), world.state());
+    joint_loads(a, before, loads, accel, alpha, sections);
+    observe(sections, world.state());
   }
 }
 
