@@ -347,9 +347,18 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   for (std::size_t i = 0; i < probes.size(); ++i) {
     if (probe[i].state != ProbeState::in_contact) continue;
     add(q_S[i], d[i], w[i]);
-    for (const Eigen::Vector3d& r : probes[i].rim_m) {
+    const ContactProbe& section = probes[i];
+    if (section.rim_m.empty()) continue;
+    // A section wholly within the face's inner band (its centre farther inside the edges than
+    // its rim reaches, with room for rounding) has all its rim at edge weight 1.
+    const double rim_reach_m = std::max(section.semi_axis_x_m, section.semi_axis_y_m);
+    const bool inner =
+        !bounded(f) ||
+        (f.half_size_m - plane(Eigen::Vector3d(0, 0, section.z_m)).cwiseAbs()).minCoeff() >
+            kEdgeBandM + rim_reach_m + 1e-9;
+    for (const Eigen::Vector3d& r : section.rim_m) {
       const double depth = depth_of_centre - n_S.dot(r);
-      if (depth > 0) add(r, depth, edge_weight(f, plane(r)));
+      if (depth > 0) add(r, depth, inner ? 1.0 : edge_weight(f, plane(r)));
     }
   }
   const Eigen::Vector3d r_W = ls.R_WS * (weighted / total);
