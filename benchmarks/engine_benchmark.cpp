@@ -1,6 +1,7 @@
 // Cost of one time step of the articulated body (dt = 1e-4 s). The reference is the bare
 // 15-link spherical chain measured in the same run (FreeBodyBare; 8.9 us/step in the shared
-// platform facts, 11.2 us on this project's machines).
+// platform facts; on this project's machines 11.2 us through Bullet's multibody world, 8.6 us
+// stepped on its own as occsim does now, engine/articulated_step.h).
 #include <benchmark/benchmark.h>
 
 #include "engine/simulation.h"
