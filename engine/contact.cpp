@@ -132,7 +132,11 @@ Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
       probe_state_.resize(probe_state_.size() + probes_[k].size());
     }
   surface_force_.assign(surfaces_.size(), Eigen::Vector3d::Zero());
-  idle_budget_m_.assign(a.links.size() * faces, 0.0);
+  odometer_m_.assign(a.links.size(), 0.0);
+  idle_until_m_.assign(a.links.size() * faces, -INFINITY);
+  surface_idle_until_m_.assign(a.links.size() * surfaces_.size(), -INFINITY);
+  for (std::size_t k = 0; k < a.links.size(); ++k)
+    for (std::size_t i = 0; i < surfaces_.size(); ++i) meets_.push_back(meets(i, k) ? 1 : 0);
   last_centre_W_m_.resize(a.links.size());
   last_R_WS_.resize(a.links.size());
 }
@@ -412,10 +416,11 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
     // The most any point of the segment moved since the last step: its centre's move plus its
     // rotation's, |(R - R_last) r| <= |R - R_last|_F |r| for r within the bounding radius. A
     // face's reach margin and idle distance shrink by no more.
-    const double moved_m = has_last_centres_
-                               ? (ls.p_WScm_m - last_centre_W_m_[k]).norm() +
-                                     (ls.R_WS - last_R_WS_[k]).norm() * bounding_radius_m_[k]
-                               : INFINITY;
+    const bool judge_all = !has_last_centres_;
+    if (!judge_all)
+      odometer_m_[k] += (ls.p_WScm_m - last_centre_W_m_[k]).norm() +
+                        (ls.R_WS - last_R_WS_[k]).norm() * bounding_radius_m_[k];
+    const double odometer = odometer_m_[k];
     last_centre_W_m_[k] = ls.p_WScm_m;
     last_R_WS_[k] = ls.R_WS;
     hits_.clear();
@@ -423,25 +428,30 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
     for (std::size_t s = 0; s < surfaces_.size(); ++s) {
       const std::size_t first_face = face;
       face += faces_W_[s].size();
-      if (!meets(s, k)) continue;
+      if (!meets_[k * surfaces_.size() + s]) continue;
+      // A face that the segment was farther from than it has moved since it was judged (by its
+      // reach, or wholly on one side of its plane with nothing to update) would be judged so
+      // again, with the same state: passed, and a surface with only such faces at once.
+      double& surface_until = surface_idle_until_m_[k * surfaces_.size() + s];
+      if (!judge_all && odometer < surface_until) continue;
       const int c = surfaces_[s].carrier;
       const bool fixed = c < 0 && surfaces_[s].column < 0;
       const LinkState* carrier = c >= 0 ? &state.links[c] : nullptr;
+      double least = INFINITY;
       for (std::size_t i = 0; i < faces_W_[s].size(); ++i) {
-        // A face that the segment was farther from than it has moved since it was judged (by
-        // its reach, or wholly on one side of its plane with nothing to update) would be judged
-        // so again, with the same state.
-        double& budget = idle_budget_m_[k * faces + first_face + i];
-        budget -= moved_m;
-        if (budget > 0) continue;
-        const ContactFace& f = faces_W_[s][i];
-        Pair& pair = pairs_[k * faces + first_face + i];
-        double idle_m = reach_margin_m(k, f, pair, ls);
-        Hit hit;
-        if (idle_m <= 0 && touch(k, s, f, pair, ls, carrier, state.time_s, hit, idle_m))
-          hits_.push_back(hit);
-        budget = fixed ? idle_m : 0;
+        double& until = idle_until_m_[k * faces + first_face + i];
+        if (judge_all || odometer >= until) {
+          const ContactFace& f = faces_W_[s][i];
+          Pair& pair = pairs_[k * faces + first_face + i];
+          double idle_m = reach_margin_m(k, f, pair, ls);
+          Hit hit;
+          if (idle_m <= 0 && touch(k, s, f, pair, ls, carrier, state.time_s, hit, idle_m))
+            hits_.push_back(hit);
+          until = fixed ? odometer + idle_m : -INFINITY;
+        }
+        least = std::min(least, until);
       }
+      surface_until = least;
     }
     if (hits_.empty()) continue;
     const double shares = static_cast<double>(hits_.size());

@@ -229,11 +229,17 @@ class Contacts : public ForceElement {
   std::vector<Probe> probe_state_;
   std::vector<Eigen::Vector3d> surface_force_;
   std::vector<Hit> hits_;  // scratch
+  // Per link: how far its points have moved at most, summed over the steps (m): each step adds
+  // its centre's move plus its rotation's at the bounding radius.
+  std::vector<double> odometer_m_;
   // [link * faces + face]: for a face of a surface fixed in the vehicle (no carrier, no column),
-  // how far every point of the link could move with nothing to compute when it was last judged
-  // (its reach margin, or touch's idle distance), less the most any of its points has moved
-  // since; the face is judged again when it is spent (0 for other surfaces: judged every step).
-  std::vector<double> idle_budget_m_;
+  // the link's odometer reading up to which the face needs no judging: when it was last judged,
+  // the reading plus how far every point of the link could move with nothing to compute (its
+  // reach margin, or touch's idle distance); -infinity for other surfaces (judged every step).
+  std::vector<double> idle_until_m_;
+  // [link * surfaces + surface]: the least of its faces' readings, to pass a surface at once.
+  std::vector<double> surface_idle_until_m_;
+  std::vector<char> meets_;                       // [link * surfaces + surface]: meets(s, k)
   std::vector<Eigen::Vector3d> last_centre_W_m_;  // per link, at the last add_loads
   std::vector<Eigen::Matrix3d> last_R_WS_;        // per link, at the last add_loads
   bool has_last_centres_ = false;
