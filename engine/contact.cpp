@@ -122,8 +122,8 @@ Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
     solids_.push_back(solid);
     probes_.push_back(contact_probes(solid));
     bounding_radius_m_.push_back(bounding_radius_m(solid));
-    mass_kg_.push_back(l.mass_kg);
-    inertia_kg_m2_.push_back(l.principal_inertia_kg_m2);
+    inverse_mass_per_kg_.push_back(1 / l.mass_kg);
+    inverse_inertia_per_kg_m2_.push_back(l.principal_inertia_kg_m2.cwiseInverse());
   }
   const std::size_t faces = face_surface_.size();
   for (std::size_t k = 0; k < a.links.size(); ++k)
@@ -171,7 +171,7 @@ void Contacts::place_faces(const BodyState& state) {
 double Contacts::inverse_mass(std::size_t k, const LinkState& ls, const Eigen::Vector3d& r_W,
                               const Eigen::Vector3d& t) const {
   const Eigen::Vector3d rt_S = ls.R_WS.transpose() * r_W.cross(t);
-  return 1 / mass_kg_[k] + rt_S.dot(inertia_kg_m2_[k].cwiseInverse().cwiseProduct(rt_S));
+  return inverse_mass_per_kg_[k] + rt_S.dot(inverse_inertia_per_kg_m2_[k].cwiseProduct(rt_S));
 }
 
 double Contacts::reach_margin_m(std::size_t k, const ContactFace& f, const Pair& pair,

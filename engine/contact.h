@@ -221,8 +221,8 @@ class Contacts : public ForceElement {
   std::vector<body::Solid> solids_;                // per link
   std::vector<std::vector<ContactProbe>> probes_;  // per link
   std::vector<double> bounding_radius_m_;          // per link
-  std::vector<double> mass_kg_;                    // per link
-  std::vector<Eigen::Vector3d> inertia_kg_m2_;     // per link, principal, segment frame
+  std::vector<double> inverse_mass_per_kg_;        // per link
+  std::vector<Eigen::Vector3d> inverse_inertia_per_kg_m2_;  // per link, principal, segment frame
   double time_step_s_;
   std::vector<std::size_t> face_surface_;  // per face (all surfaces' faces in order): surface
   std::vector<Pair> pairs_;                // [link * faces + face]
