@@ -57,8 +57,10 @@ TEST_CASE("the T8 accelerometer reads the second derivative of T8's path, as the
   // Forman's standard belt, the case the channel is compared in: the upper torso pitches
   // forward at up to 20 rad/s while it decelerates at 40-60 g. Both models: their T8 lies at
   // different heights of their upper torsos.
-  for (const char* model : {"hanavan15", "huston17"}) {
-    CAPTURE(model);
+  // Per model: the check's resolution, the centre of mass's own (measured, with room).
+  const std::pair<const char*, double> models[] = {{"hanavan15", 0.05}, {"huston17", 0.1}};
+  for (const auto& [model, resolution_g] : models) {
+    CAPTURE(std::string(model));
     const scenes::Scene scene = scenes::read_scene_file(
         std::string(OCCSIM_SOURCE_DIR) + "/scenes/validation/forman2009_standard_belt.toml",
         {std::string("occupant.model=") + model});
@@ -78,8 +80,13 @@ TEST_CASE("the T8 accelerometer reads the second derivative of T8's path, as the
     // at the step's end, terms of alpha w r dt (below 0.06 g with alpha up to 3000 rad/s^2 and w
     // up to 20 rad/s, not at once): T8 may be off by the resolution plus 0.02 g, 0.05 % of the
     // peaks. The T8 point misplaced by 1 cm would be off by alpha r, up to 3 g.
-    CHECK(chest_error < 0.1);
+    CHECK(chest_error < resolution_g);
     CHECK(t8_error < chest_error + 0.02);
+    // In hanavan15 T8 lies behind and below the centre of mass of the upper torso pitching
+    // forward, and reads more (58.5 against 47.9 g); in huston17, whose upper torso ends at T12
+    // and carries T8 at another place along it, the two peaks are within 2 % (40.7 against
+    // 41.2 g), so no order is asserted there.
+    if (std::string(model) == "hanavan15") CHECK(t8_peak > chest_peak);
   }
 }
 
