@@ -32,7 +32,8 @@ void FreeBodyBare(benchmark::State& state) {
 }
 BENCHMARK(FreeBodyBare)->Unit(benchmark::kMicrosecond);
 
-// The free body with one Hanavan-shaped collider per segment (broadphase updated each step).
+// The free body with one Hanavan-shaped collider per segment (placed with its segment each step;
+// Bullet's collision detection is not run: occsim's contacts are its own).
 void FreeBodyWithColliders(benchmark::State& state) {
   step_scene(state, {"sim.colliders=true", "sim.gravity_mps2=[0, 0, 0]"});
 }
