@@ -59,7 +59,10 @@ TEST_CASE("the T8 accelerometer reads the second derivative of T8's path, as the
   // different heights of their upper torsos.
   // Per model: the check's resolution, the centre of mass's own (measured, with room).
   const std::pair<const char*, double> models[] = {{"hanavan15", 0.05}, {"huston17", 0.1}};
-  for (const auto& [model, resolution_g] : models) {
+  for (const std::pair<const char*, double>& m : models) {
+    // Named copies, not structured bindings: clang cannot capture those in CAPTURE's lambda.
+    const char* const model = m.first;
+    const double resolution_g = m.second;
     CAPTURE(std::string(model));
     const scenes::Scene scene = scenes::read_scene_file(
         std::string(OCCSIM_SOURCE_DIR) + "/scenes/validation/forman2009_standard_belt.toml",
