@@ -103,6 +103,22 @@ GltfRun gltf_run(const RunScenery& scenery, const std::vector<engine::PoseFrame>
     }
     g.parts.push_back(std::move(part));
   }
+  if (scenery.has_impactor) {
+    render::GltfPart part{"impactor",
+                          scenery.impactor_mesh,
+                          material_for(g.materials, "impactor", scenery.impactor_colour, false),
+                          Eigen::Matrix4f::Identity(),
+                          {},
+                          {},
+                          {}};
+    for (const engine::PoseFrame& f : poses) {
+      const std::optional<Eigen::Matrix4f> m = impactor_placement_W(scenery, f);
+      if (!m) break;  // poses without drawn points (none are written so)
+      part.position_m.push_back(m->block<3, 1>(0, 3));
+      part.rotation.push_back(Eigen::Quaternionf(Eigen::Matrix3f(m->block<3, 3>(0, 0))));
+    }
+    if (part.position_m.size() == poses.size()) g.parts.push_back(std::move(part));
+  }
   return g;
 }
 

@@ -28,6 +28,7 @@ RunPainter::RunPainter(const scenes::Scene& scene, const std::vector<render::Mes
     belt_meshes_.push_back(renderer_.upload(render::Mesh{}));
   for (std::size_t i = 0; i < scenery_.airbags.size(); ++i)
     airbag_meshes_.push_back(renderer_.upload(render::Mesh{}));
+  if (scenery_.has_impactor) impactor_mesh_ = renderer_.upload(scenery_.impactor_mesh);
 }
 
 render::Camera RunPainter::camera_for(const engine::PoseFrame& pose) const {
@@ -104,6 +105,8 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
     renderer_.replace(airbag_meshes_[b], bag);
     items.push_back({airbag_meshes_[b], Eigen::Matrix4f::Identity(), scenery_.airbag_colour});
   }
+  if (const std::optional<Eigen::Matrix4f> m = impactor_placement_W(scenery_, pose))
+    items.push_back({impactor_mesh_, *m, scenery_.impactor_colour});
   std::vector<std::uint8_t> rgba = renderer_.draw(items, camera);
   const int margin = renderer_.height() / 40;
   captioner_.draw(rgba, renderer_.width(), renderer_.height(), margin, margin,

@@ -47,6 +47,7 @@ class RunPainter {
   std::vector<int> meshes_;         // per scenery piece
   std::vector<int> belt_meshes_;    // per belt
   std::vector<int> airbag_meshes_;  // per airbag
+  int impactor_mesh_ = -1;          // the impactor's cylinder, if the scene has one
 };
 
 // Returns the scene's mesh files read through assimp, in scene order (scene.meshes); throws

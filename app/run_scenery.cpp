@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "app/states_file.h"
 #include "body/solid_samples.h"
+#include "restraints/impactor.h"
 #include "scenes/assembly.h"
 #include "scenes/vehicle_file.h"
 
@@ -18,6 +20,7 @@ const Eigen::Vector3f kSeat(0.22f, 0.30f, 0.48f);
 const Eigen::Vector3f kInterior(0.62f, 0.63f, 0.66f);
 const Eigen::Vector3f kBelt(0.95f, 0.45f, 0.05f);
 const Eigen::Vector3f kAirbag(0.92f, 0.92f, 0.88f);  // undyed nylon fabric
+const Eigen::Vector3f kImpactor(0.35f, 0.36f, 0.40f);  // steel
 // An unbounded plane is drawn as a square of this half size around its point.
 constexpr float kUnboundedHalfSizeM = 1.2f;
 constexpr float kWebbingWidthM = 0.048f;
@@ -102,7 +105,31 @@ RunScenery run_scenery(const scenes::Scene& scene, const std::vector<render::Mes
   s.airbags = scene.airbags;
   for (const engine::Link& l : a.links) s.link_solids.push_back(model.segment(l.segment).solid);
   s.airbag_colour = kAirbag;
+  if (scene.impactor.enabled) {
+    s.has_impactor = true;
+    const double radius_m = 0.5 * scene.impactor.face_diameter_m;
+    s.impactor_mesh = render::solid_mesh(
+        body::EllipticalCylinder{radius_m, radius_m,
+                                 restraints::kImpactorDrawnLength * 2 * radius_m},
+        48);
+    s.impactor_colour = kImpactor;
+  }
+  s.drawn_points = drawn_point_count(scene);
   return s;
+}
+
+std::optional<Eigen::Matrix4f> impactor_placement_W(const RunScenery& scenery,
+                                                    const engine::PoseFrame& pose) {
+  const std::size_t n = scenery.drawn_points;
+  if (!scenery.has_impactor || pose.drawn_points_W.size() != n) return std::nullopt;
+  const Eigen::Vector3d& face = pose.drawn_points_W[n - 2];
+  const Eigen::Vector3d& arm = pose.drawn_points_W[n - 1];
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<3, 3>(0, 0) = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), face - arm)
+                            .toRotationMatrix()
+                            .cast<float>();
+  m.block<3, 1>(0, 3) = (0.5 * (face + arm)).cast<float>();
+  return m;
 }
 
 restraints::AirbagEllipsoid airbag_at(const RunScenery& scenery, std::size_t b,
@@ -114,12 +141,9 @@ std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::si
                                               const engine::PoseFrame& pose) {
   const std::vector<restraints::BeltPoint>& points = scenery.belts.at(b).points;
   // Where the run put the points (ridden, sunk), else where the scene routes them.
-  std::size_t first = 0, total = 0;
-  for (std::size_t i = 0; i < scenery.belts.size(); ++i) {
-    if (i < b) first += scenery.belts[i].points.size();
-    total += scenery.belts[i].points.size();
-  }
-  const bool drawn = pose.drawn_points_W.size() == total;
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < b; ++i) first += scenery.belts[i].points.size();
+  const bool drawn = pose.drawn_points_W.size() == scenery.drawn_points;
   const auto at = [&](std::size_t i) -> Eigen::Vector3f {
     return (drawn ? pose.drawn_points_W[first + i] : point_W(points[i], pose)).cast<float>();
   };

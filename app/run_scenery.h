@@ -1,11 +1,13 @@
 // What a run looks like, whoever draws it: the occupant's Hanavan solids, the scene's drawn
-// interior faces and mesh files, its belts as webbing and its airbags as their unfolding
-// ellipsoids, each with its colour and the frame it rides in. RunPainter draws it with OpenGL;
+// interior faces and mesh files, its belts as webbing, its airbags as their unfolding
+// ellipsoids and its impactor as a cylinder behind its face, each with its colour and the frame
+// it rides in. RunPainter draws it with OpenGL;
 // occsim export writes it as glTF, so that a run opened in a glTF viewer shows what its PNG frames
 // show.
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,12 @@ struct RunScenery {
   std::vector<restraints::AirbagSpec> airbags;
   std::vector<body::Solid> link_solids;  // per link, for the dents the body makes in a bag
   Eigen::Vector3f airbag_colour;
+  // The scene's impactor ([impactor]), if it has one: a cylinder along its own z, centred, as
+  // long as the arm the run draws behind the face (restraints/impactor.h).
+  bool has_impactor = false;
+  render::Mesh impactor_mesh;
+  Eigen::Vector3f impactor_colour;
+  std::size_t drawn_points = 0;  // a pose's: the belts' in scene order, then the impactor's
 };
 
 // Returns the scenery of a scene's run; `mesh_assets` are the scene's mesh files as
@@ -55,6 +63,12 @@ RunScenery run_scenery(const scenes::Scene& scene, const std::vector<render::Mes
 // drawn points, the belts' in scene order) or, for a pose without them, the scene's routing.
 std::vector<render::RibbonSpan> webbing_spans(const RunScenery& scenery, std::size_t b,
                                               const engine::PoseFrame& pose);
+
+// Returns the impactor's cylinder frame to W at a pose (centred between the face and the arm
+// point the run drew, z along the impactor's axis), or nothing for a scene without one or a
+// pose without the points.
+std::optional<Eigen::Matrix4f> impactor_placement_W(const RunScenery& scenery,
+                                                    const engine::PoseFrame& pose);
 
 // Returns airbag b's ellipsoid at a pose's time (W; zero semi-axes before it fires).
 restraints::AirbagEllipsoid airbag_at(const RunScenery& scenery, std::size_t b,

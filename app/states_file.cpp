@@ -125,7 +125,7 @@ std::vector<engine::PoseFrame> read_states_csv(const std::string& text, const st
 std::size_t drawn_point_count(const scenes::Scene& scene) {
   std::size_t n = 0;
   for (const scenes::BeltFileSpec& b : scene.belts) n += b.through.size() + 2;  // with both ends
-  return n;
+  return scene.impactor.enabled ? n + 2 : n;                                    // its face and arm
 }
 
 }  // namespace occsim::app

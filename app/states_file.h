@@ -1,7 +1,8 @@
 // states.csv: the pose of every segment at each rendered instant, enough to draw a run again
 // without simulating it (occsim render). Columns: time_s, then per segment in Hanavan's order
 // <segment>_px_m _py_m _pz_m (centre of mass in W) and <segment>_qw _qx _qy _qz (orientation),
-// then per drawn point (the belts' points, engine::PoseFrame) drawn_<i>_px_m _py_m _pz_m (W).
+// then per drawn point (the belts' points and the impactor's, engine::PoseFrame) drawn_<i>_px_m
+// _py_m _pz_m (W).
 #pragma once
 
 #include <string>
@@ -22,7 +23,8 @@ std::vector<engine::PoseFrame> read_states_csv(const std::string& text, const st
                                                const engine::Articulation& a,
                                                std::size_t drawn_points);
 
-// Returns how many drawn points the poses of a scene's run carry: its belts' points.
+// Returns how many drawn points the poses of a scene's run carry: its belts' points, then its
+// impactor's face and arm.
 std::size_t drawn_point_count(const scenes::Scene& scene);
 
 }  // namespace occsim::app

@@ -59,6 +59,15 @@ std::vector<ValidationCase> validation_cases(const std::string& root) {
                    {},
                    {},
                    {{"chest_deflection_mm", "belt_kent_on_body_N", 19, 58, 700, 2400}}});
+  // Haffner 1996's lower-thorax pendulum (the note's biofidelity-and-restraints.md): the
+  // impactor's peak force and the chest's peak deflection under it, mean +/- SD of the PMHS.
+  cases.push_back(
+      {"haffner1996_pendulum",
+       root + "/scenes/validation/haffner1996_pendulum.toml",
+       {},
+       {},
+       {{"impactor_force_peak_kN", 2.29, 0.38}, {"impactor_deflection_peak_mm", 59, 18}},
+       {}});
   return cases;
 }
 

@@ -4,7 +4,8 @@
 //     ISO/TS 18571) over the records' trustworthy span: NBDL's seven volunteer tests, the head's
 //     six channels against each test's own records over 0-200 ms;
 //   - published bands: a summary value against a mean +/- SD (Forman 2009's shoulder belt and
-//     mid-spine 3 ms, standard and force-limited belt);
+//     mid-spine 3 ms, standard and force-limited belt; Haffner 1996's pendulum force and chest
+//     deflection);
 //   - published regions: one channel against another at the instant the first peaks (Kent 2004's
 //     belt force at the deepest chest deflection), inside the published ranges of both;
 //   - trends between two cases: a summary value that the published test saw fall or rise

@@ -161,6 +161,12 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
       post.filtered("chest_compression_unfiltered", "chest_compression", 180);
   const std::vector<double> chest_force =
       post.filtered("chest_force_unfiltered_N", "chest_force_N", 180);
+  // A pendulum impactor's force and the thorax's deflection under its face, at CFC 180 as the
+  // chest's (restraints/impactor.h).
+  const std::vector<double> impactor_force =
+      post.filtered("impactor_force_unfiltered_N", "impactor_force_N", 180);
+  const std::vector<double> impactor_deflection =
+      post.filtered("impactor_deflection_unfiltered_mm", "impactor_deflection_mm", 180);
   post.commit();
 
   std::vector<SummaryValue> s;
@@ -228,6 +234,10 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
     for (const std::vector<double>& deg : angles)
       if (at < deg.size()) angle = std::min(angle, deg[at]);
     if (std::isfinite(angle)) s.push_back({"lap_belt_pelvis_angle_deg", angle});
+  }
+  if (!impactor_force.empty()) {
+    s.push_back({"impactor_force_peak_kN", peak(impactor_force, 1e-3)});
+    s.push_back({"impactor_deflection_peak_mm", peak(impactor_deflection)});
   }
   const std::vector<std::vector<double>> abdomen = columns_ending(c, "_abdomen_penetration_mm");
   if (!abdomen.empty()) {

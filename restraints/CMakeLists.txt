@@ -7,6 +7,7 @@ add_library(occsim_restraints
   airbag_shape.cpp
   belt.cpp
   grip.cpp
+  impactor.cpp
   retractor.cpp
   soft_tissue.cpp
   webbing_material.cpp

@@ -24,6 +24,7 @@
 #include "restraints/airbag.h"
 #include "restraints/belt.h"
 #include "restraints/grip.h"
+#include "restraints/impactor.h"
 #include "scenes/belt_file.h"
 #include "scenes/belt_landmarks.h"
 #include "scenes/builtin_subjects.h"
@@ -265,6 +266,19 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
   if (!scene.airbags.empty())
     a->elements.push_back(
         std::make_unique<restraints::Airbags>(a->model, a->articulation, scene.airbags));
+  if (scene.impactor.enabled) {
+    const BeltLandmark target = *belt_landmark(a->model, scene.impactor.target);
+    restraints::ImpactorSpec im;
+    im.link = a->articulation.link_of(target.segment);
+    im.p_S_m = target.point_m;
+    im.axis_W = scene.impactor.axis_W;
+    im.mass_kg = scene.impactor.mass_kg;
+    im.speed_mps = scene.impactor.speed_mps;
+    im.face_diameter_m = scene.impactor.face_diameter_m;
+    im.time_step_s = scene.sim.time_step_s;
+    im.tissue = tissue_in(scene.chest, a->model, target.segment);
+    a->elements.push_back(std::make_unique<restraints::Impactor>(std::move(im)));
+  }
   if (!scene.t1_motion.table.empty()) {
     // T1: the neck joint's centre on the upper torso (the top of Hanavan's rigid torso).
     const engine::Link& head = a->articulation.links.at(a->articulation.link_of(body::Joint::neck));

@@ -28,6 +28,8 @@ std::optional<BeltLandmark> belt_landmark(const body::BodyModel& model, const st
   }
   if (name == "sternum")
     return BeltLandmark{body::Segment::upper_torso, on_front(upper, 0.0, 0.45)};
+  if (name == "lower_sternum")
+    return BeltLandmark{body::Segment::upper_torso, on_front(upper, 0.0, 0.7)};
   if (name == "chest_right" || name == "chest_left")
     return BeltLandmark{body::Segment::upper_torso, on_front(upper, side * 0.45, 0.7)};
   if (name == "pelvis_right" || name == "pelvis_left")

@@ -25,6 +25,8 @@ struct BeltLandmark {
 //     (the belt over the clavicle); webbing there may roll in toward the neck, to 15 % out;
 //   sternum: the front of the upper torso on the midline, 45 % of the way down (mid-sternum,
 //     where a diagonal belt crosses it and chest deflection is measured);
+//   lower_sternum: the front of the upper torso on the midline, 70 % of the way down (the level
+//     of chest_right and chest_left: a lower-thorax impactor's target);
 //   chest_right, chest_left: the front of the upper torso, 45 % of its half breadth to the side,
 //     70 % of the way down (the diagonal belt over the lower sternum and ribs);
 //   pelvis_right, pelvis_left: the front of the lower torso, 75 % of its half breadth to the

@@ -123,6 +123,17 @@ struct T1MotionFileSpec {
   engine::PrescribedPath path;  // in W (SAE): the data's z and rotation negated
 };
 
+// [impactor]: a pendulum impactor striking the thorax from t = 0 (restraints/impactor.h), through
+// the scene's [chest] law.
+struct ImpactorFileSpec {
+  bool enabled = false;
+  std::string target = "lower_sternum";  // an upper-torso landmark (scenes/belt_landmarks.h)
+  Eigen::Vector3d axis_W = -Eigen::Vector3d::UnitX();  // the direction of travel, unit
+  double mass_kg = 23.5;
+  double speed_mps = 4.3;
+  double face_diameter_m = 0.152;
+};
+
 // An interior surface as the scene file gives it (contact_surface() makes the engine's).
 struct SurfaceSpec {
   std::string name;
@@ -227,6 +238,7 @@ struct Scene {
   std::vector<SurfaceSpec> surfaces;
   std::vector<BeltFileSpec> belts;
   std::vector<restraints::AirbagSpec> airbags;  // [[airbag]] (scenes/airbag_file.h)
+  ImpactorFileSpec impactor;
   // [chest]: the thorax under the belts' sternum point; [abdomen]: under a lap belt above the
   // ASIS (depths from the body).
   restraints::SoftTissueSpec chest = restraints::chest_tissue();

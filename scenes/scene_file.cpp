@@ -104,9 +104,9 @@ class SceneReader {
     Scene s;
     s.file = file_;
     in_.check_keys(root, "",
-                   {"scene",     "occupant", "sim",     "joints", "motion", "drag",    "pulse",
-                    "t1_motion", "gait",     "settle",  "column", "grip",   "surface", "belt",
-                    "airbag",    "chest",    "abdomen", "mesh",   "render", "output"});
+                   {"scene",     "occupant", "sim",    "joints",  "motion", "drag",    "pulse",
+                    "t1_motion", "gait",     "settle", "column",  "grip",   "surface", "belt",
+                    "airbag",    "impactor", "chest",  "abdomen", "mesh",   "render",  "output"});
     const toml::table& meta = in_.table(root, "", "scene");
     in_.check_keys(meta, "scene", {"name", "description", "base", "extend"});
     s.name = in_.text(meta, "scene", "name", std::filesystem::path(file_).stem().string());
@@ -127,6 +127,7 @@ class SceneReader {
     read_surfaces(in_, root.get("surface"), s);
     read_belts(in_, root.get("belt"), s.belts);
     read_airbags(in_, root.get("airbag"), s.airbags);
+    read_impactor(in_, in_.table(root, "", "impactor"), s.impactor);
     read_tissue(in_, in_.table(root, "", "chest"), "chest", s.chest);
     read_tissue(in_, in_.table(root, "", "abdomen"), "abdomen", s.abdomen);
     read_meshes(in_, root.get("mesh"), file_, s.surfaces, s.meshes);

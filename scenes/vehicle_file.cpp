@@ -218,6 +218,19 @@ void read_t1_motion(TomlReader& in, const toml::table& t, const std::string& sce
   }
 }
 
+void read_impactor(TomlReader& in, const toml::table& t, ImpactorFileSpec& out) {
+  const std::string k = "impactor";
+  in.check_keys(t, k, {"enabled", "target", "axis", "mass_kg", "speed_mps", "face_diameter_m"});
+  out.enabled = in.boolean(t, k, "enabled", out.enabled);
+  // Points of the upper torso, the thorax the [chest] law describes.
+  out.target = in.choice(t, k, "target", out.target,
+                         {"sternum", "lower_sternum", "chest_right", "chest_left"});
+  out.axis_W = in.direction(t, k, "axis", out.axis_W, "the impactor's direction of travel");
+  out.mass_kg = in.number(t, k, "mass_kg", out.mass_kg, {1, 200, "kg"});
+  out.speed_mps = in.number(t, k, "speed_mps", out.speed_mps, {0.1, 30, "m/s"});
+  out.face_diameter_m = in.number(t, k, "face_diameter_m", out.face_diameter_m, {0.01, 0.5, "m"});
+}
+
 void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out) {
   in.check_keys(t, "settle", {"max_s", "energy_J"});
   out.max_s = in.number(t, "settle", "max_s", out.max_s, kSettle);

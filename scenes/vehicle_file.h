@@ -1,5 +1,5 @@
-// The vehicle sections of a scene file: [pulse], [t1_motion], [settle], [[column]], [[grip]],
-// [[surface]] and [[mesh]].
+// The vehicle sections of a scene file: [pulse], [t1_motion], [impactor], [settle], [[column]],
+// [[grip]], [[surface]] and [[mesh]].
 #pragma once
 
 #include <toml++/toml.h>
@@ -19,6 +19,9 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
 // Reads [t1_motion] (a table file is resolved against the scene file's folder and read).
 void read_t1_motion(TomlReader& in, const toml::table& t, const std::string& scene_file,
                     T1MotionFileSpec& out);
+
+// Reads [impactor].
+void read_impactor(TomlReader& in, const toml::table& t, ImpactorFileSpec& out);
 
 // Reads [settle].
 void read_settle(TomlReader& in, const toml::table& t, SettleSpec& out);

@@ -120,6 +120,7 @@ occsim_test_suite(restraints_tests
   restraints/airbag_gas_test.cpp
   restraints/belt_test.cpp
   restraints/grip_test.cpp
+  restraints/impactor_test.cpp
   restraints/scalar_root_test.cpp
   restraints/soft_tissue_test.cpp
 )

@@ -62,7 +62,8 @@ const char* const kSceneFiles[] = {"scenes/frontal_belted.toml",
                                    "scenes/frontal_unbelted_airbag.toml",
                                    "scenes/driver_belted_airbag.toml",
                                    "scenes/validation/nbdl_15g_frontal.toml",
-                                   "scenes/validation/kent2004_diagonal_belt.toml"};
+                                   "scenes/validation/kent2004_diagonal_belt.toml",
+                                   "scenes/validation/haffner1996_pendulum.toml"};
 constexpr std::size_t kScenes = std::size(kSceneFiles);
 
 // Runs the cases described by (file, sets) on every core at once; returns them in order. The
