@@ -36,6 +36,7 @@ occsim_test_suite(scenes_tests
   scenes/waiter_tray_test.cpp
   scenes/walking_test.cpp
   scenes/isomme_reader_test.cpp
+  scenes/haffner_pendulum_test.cpp
   scenes/kent_table_top_test.cpp
   scenes/nbdl_validation_test.cpp
   scenes/scene_file_test.cpp
