@@ -44,6 +44,12 @@
 // segment's effective mass at the point along v_t (1/m_eff = 1/m + (r x t)^T I_W^-1 (r x t)),
 // and for a surface carried by a link the two links' in series. On such a surface velocities
 // are relative to the carrier, and the carrier takes the opposite force at the same point.
+// Known limitation: the cap depends on dt. A segment that other loads push along a face creeps
+// where Coulomb friction would hold it, at about P dt / (kFrictionStepFraction m_eff) for a
+// push P, so sticking is resolved only as dt goes to 0. frontal_unbelted_airbag shows it: above
+// 40.1 km/h its knees slip on the knee bolster at 1e-4 s and hold at 5e-5 and 2.5e-5 s (head
+// excursion 484 against 584 and 582 mm at 40.2 km/h; computing the cap with the other step
+// swaps the two). A stick state (an anchored tangential spring up to mu F) would remove it.
 #pragma once
 
 #include <Eigen/Core>
