@@ -60,14 +60,16 @@ std::vector<ValidationCase> validation_cases(const std::string& root) {
                    {},
                    {{"chest_deflection_mm", "belt_kent_on_body_N", 19, 58, 700, 2400}}});
   // Haffner 1996's lower-thorax pendulum (the note's biofidelity-and-restraints.md): the
-  // impactor's peak force and the chest's peak deflection under it, mean +/- SD of the PMHS.
+  // impactor's peak force and the chest's peak deflection under it, mean +/- SD of the PMHS;
+  // and, as the note pairs them ("2.29 kN at 59 mm"), the force at the deepest deflection in the
+  // region of both (each mean +/- SD), drawn as the force-deflection curve.
   cases.push_back(
       {"haffner1996_pendulum",
        root + "/scenes/validation/haffner1996_pendulum.toml",
        {},
        {},
        {{"impactor_force_peak_kN", 2.29, 0.38}, {"impactor_deflection_peak_mm", 59, 18}},
-       {}});
+       {{"impactor_deflection_mm", "impactor_force_N", 59 - 18, 59 + 18, 2290 - 380, 2290 + 380}}});
   return cases;
 }
 

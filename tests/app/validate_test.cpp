@@ -74,9 +74,9 @@ TEST_CASE("validate's report shows every item of validate.csv, the joint moments
     ++rows;
     if (row.rfind("passive joint moments,onset,", 0) == 0) ++moments;
   }
-  // 7 NBDL tests x 6 channels, 2 Forman cases x 2 bands, Kent's region, Haffner's 2 bands,
-  // 3 trends, 8 fitted joint axes and the seated hip x 2 ends.
-  CHECK(rows == 42 + 4 + 1 + 2 + 3 + 18);
+  // 7 NBDL tests x 6 channels, 2 Forman cases x 2 bands, Kent's region, Haffner's 2 bands and
+  // region, 3 trends, 8 fitted joint axes and the seated hip x 2 ends.
+  CHECK(rows == 42 + 4 + 1 + 3 + 3 + 18);
   CHECK(moments == 18);
   CHECK(std::filesystem::exists(out + "/joint_moments/joint_moments.csv"));
   CHECK(std::filesystem::exists(out + "/bands/bands.csv"));
