@@ -52,7 +52,8 @@
 // swaps the two). A stick state removes it: a prototype (each pair in contact anchored by a
 // 200 Hz critically damped tangential spring up to mu F, the anchor following while it slips)
 // gave 471/470, 480/478 and 504/502 mm at 40.0, 40.2 and 40.6 km/h at 1e-4/5e-5 s and moved
-// the other crash scenes by 2 % at most (frontal_belted's HIC15 298.7 to 292.6).
+// the other crash scenes' criteria by 2.4 % at most (HIC15 298.7 to 292.6 in frontal_belted,
+// 333.4 to 325.5 in frontal_belted_airbag).
 #pragma once
 
 #include <Eigen/Core>
