@@ -38,8 +38,8 @@ std::vector<std::string> Impactor::channel_names() const {
 }
 
 void Impactor::channel_values(std::vector<double>& out) const {
-  out.insert(out.end(), {tissue_.last_force_N(), 1000 * tissue_.deflection_m(),
-                         started_ ? v_mps_ : 0.0, 1000 * s_m_});
+  out.insert(out.end(),
+             {tissue_.last_force_N(), 1000 * tissue_.deflection_m(), v_mps_, 1000 * s_m_});
 }
 
 void Impactor::drawn_points_W(const engine::BodyState& state,

@@ -66,7 +66,7 @@ class Impactor : public engine::ForceElement {
   bool started_ = false;
   Eigen::Vector3d p_face0_W_m_ = Eigen::Vector3d::Zero();  // the face's centre at t = 0
   double s_m_ = 0;                                         // its travel along n since t = 0
-  double v_mps_ = 0;                                       // its velocity along n
+  double v_mps_ = 0;                                       // its velocity along n (0 until t = 0)
 };
 
 }  // namespace occsim::restraints
