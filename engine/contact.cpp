@@ -8,8 +8,6 @@
 namespace occsim::engine {
 namespace {
 
-// Sliding speed below which friction is scaled down (it would chatter at exact rest).
-constexpr double kFrictionSmoothingMps = 1e-3;
 // A probe sliding into a face's bounds joins its contact when it is no deeper than the contact's
 // deflection plus this: the same indentation continued, not a segment come round the edge.
 constexpr double kJoinToleranceM = 1e-3;
@@ -128,7 +126,7 @@ Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
   const std::size_t faces = face_surface_.size();
   for (std::size_t k = 0; k < a.links.size(); ++k)
     for (std::size_t f = 0; f < faces; ++f) {
-      pairs_.push_back({probe_state_.size(), 0});
+      pairs_.push_back({probe_state_.size(), 0, Eigen::Vector2d::Zero()});
       probe_state_.resize(probe_state_.size() + probes_[k].size());
     }
   surface_force_.assign(surfaces_.size(), Eigen::Vector3d::Zero());
@@ -172,6 +170,36 @@ double Contacts::inverse_mass(std::size_t k, const LinkState& ls, const Eigen::V
                               const Eigen::Vector3d& t) const {
   const Eigen::Vector3d rt_S = ls.R_WS.transpose() * r_W.cross(t);
   return inverse_mass_per_kg_[k] + rt_S.dot(inverse_inertia_per_kg_m2_[k].cwiseProduct(rt_S));
+}
+
+Eigen::Vector3d Contacts::friction_W_N(std::size_t k, const Hit& h, const BodyState& state) {
+  Eigen::Vector2d& s = h.pair->stretch_m;
+  const double mu = surfaces_[h.surface].characteristic.friction_coefficient;
+  if (mu <= 0 || h.normal_N <= 0) {
+    s.setZero();
+    return Eigen::Vector3d::Zero();
+  }
+  const LinkState& ls = state.links[k];
+  const Eigen::Vector3d& u = h.u_W;
+  const Eigen::Vector3d v = h.normal_W.cross(u);
+  // The least effective mass over the face's two axes (the stiffer spring would be less stable).
+  double inverse = std::max(inverse_mass(k, ls, h.r_W, u), inverse_mass(k, ls, h.r_W, v));
+  if (const int c = surfaces_[h.surface].carrier; c >= 0) {
+    const LinkState& cs = state.links[c];
+    const Eigen::Vector3d r_c = ls.p_WScm_m + h.r_W - cs.p_WScm_m;
+    inverse += std::max(inverse_mass(c, cs, r_c, u), inverse_mass(c, cs, r_c, v));
+  }
+  const double omega = std::min(2 * M_PI * kStickFrequencyHz, kStickMaxOmegaStep / time_step_s_);
+  const double k_N_per_m = omega * omega / inverse;
+  const double c_Ns_per_m = 2 * omega / inverse;
+  const Eigen::Vector2d v_t(h.v_W.dot(u), h.v_W.dot(v));
+  s += v_t * time_step_s_;
+  Eigen::Vector2d f = -(k_N_per_m * s + c_Ns_per_m * v_t);
+  if (const double limit = mu * h.normal_N; f.norm() > limit) {
+    f *= limit / f.norm();
+    s = -f / k_N_per_m;  // slipping: the anchor follows, the spring holding mu F
+  }
+  return f.x() * u + f.y() * v;
 }
 
 double Contacts::reach_margin_m(std::size_t k, const ContactFace& f, const Pair& pair,
@@ -374,7 +402,7 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   if (const int col = surfaces_[s].column; col >= 0)
     v -= column_state_[col].rate_mps * columns_[col].axis_W;
   const double ramp = std::min(1.0, delta / c.damping_ramp_m);
-  hit = {s, std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v)), n, r_W, v};
+  hit = {s, std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v)), n, r_W, v, f.u_W, &pair};
   return true;
 }
 
@@ -447,6 +475,8 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
           Hit hit;
           if (idle_m <= 0 && touch(k, s, f, pair, ls, carrier, state.time_s, hit, idle_m))
             hits_.push_back(hit);
+          else
+            pair.stretch_m.setZero();
           until = fixed ? odometer + idle_m : -INFINITY;
         }
         least = std::min(least, until);
@@ -454,31 +484,12 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
       surface_until = least;
     }
     if (hits_.empty()) continue;
-    const double shares = static_cast<double>(hits_.size());
     for (const Hit& h : hits_) {
-      const double mu = surfaces_[h.surface].characteristic.friction_coefficient;
-      Eigen::Vector3d force = h.normal_N * h.normal_W;
-      const Eigen::Vector3d v_slide = h.v_W - h.normal_W.dot(h.v_W) * h.normal_W;
-      const double slide = v_slide.norm();
-      const int c = surfaces_[h.surface].carrier;
-      if (mu > 0 && slide > 0) {
-        const Eigen::Vector3d t = v_slide / slide;
-        double inverse = inverse_mass(k, ls, h.r_W, t);
-        if (c >= 0) {
-          const LinkState& cs = state.links[c];
-          inverse += inverse_mass(c, cs, ls.p_WScm_m + h.r_W - cs.p_WScm_m, t);
-        }
-        const double m_eff = 1 / inverse;
-        const double coulomb =
-            mu * h.normal_N * slide /
-            std::sqrt(slide * slide + kFrictionSmoothingMps * kFrictionSmoothingMps);
-        const double no_reversal = kFrictionStepFraction * m_eff * slide / time_step_s_ / shares;
-        force -= std::min(coulomb, no_reversal) * t;
-      }
+      const Eigen::Vector3d force = h.normal_N * h.normal_W + friction_W_N(k, h, state);
       loads.force_W_N[k] += force;
       loads.torque_W_Nm[k] += h.r_W.cross(force);
       surface_force_[h.surface] += force;
-      if (c >= 0) {
+      if (const int c = surfaces_[h.surface].carrier; c >= 0) {
         const Eigen::Vector3d r_c = ls.p_WScm_m + h.r_W - state.links[c].p_WScm_m;
         loads.force_W_N[c] -= force;
         loads.torque_W_Nm[c] -= r_c.cross(force);
@@ -527,7 +538,7 @@ std::vector<double> Contacts::state_words() const {
   w.insert(w.end(), {deepest_onset_.depth_m, deepest_onset_.time_s,
                      static_cast<double>(deepest_onset_.link),
                      static_cast<double>(deepest_onset_.surface)});
-  for (const Pair& p : pairs_) w.push_back(p.delta_m);
+  for (const Pair& p : pairs_) w.insert(w.end(), {p.delta_m, p.stretch_m.x(), p.stretch_m.y()});
   for (const Probe& p : probe_state_)
     w.insert(w.end(), {static_cast<double>(p.state), p.delta_max_m});
   for (const ColumnState& c : column_state_) w.insert(w.end(), {c.stroke_m, c.rate_mps, c.push_N});
@@ -543,7 +554,7 @@ bool Contacts::restore_state_words(const std::vector<double>& w) {
   if (w.size() < 2 || !whole(w[0], 0, 1) || !whole(w[1], 0, links * surfaces)) return false;
   const std::size_t n_pen = static_cast<std::size_t>(w[1]);
   const std::size_t expected =
-      2 + 3 * n_pen + 4 + pairs_.size() + 2 * probe_state_.size() + 3 * column_state_.size();
+      2 + 3 * n_pen + 4 + 3 * pairs_.size() + 2 * probe_state_.size() + 3 * column_state_.size();
   if (w.size() != expected) return false;
   std::size_t i = 2;
   std::vector<StartPenetration> penetrations;
@@ -554,13 +565,17 @@ bool Contacts::restore_state_words(const std::vector<double>& w) {
   if (!whole(w[i + 2], -1, links - 1) || !whole(w[i + 3], -1, surfaces - 1)) return false;
   const Onset onset{w[i], w[i + 1], static_cast<int>(w[i + 2]), static_cast<int>(w[i + 3])};
   i += 4;
-  const std::size_t probes_at = i + pairs_.size();
+  const std::size_t probes_at = i + 3 * pairs_.size();
   for (std::size_t n = 0; n < probe_state_.size(); ++n)
     if (!whole(w[probes_at + 2 * n], 0, static_cast<double>(ProbeState::slid_off))) return false;
   started_ = w[0] == 1;
   start_penetrations_ = std::move(penetrations);
   deepest_onset_ = onset;
-  for (Pair& p : pairs_) p.delta_m = w[i++];
+  for (Pair& p : pairs_) {
+    p.delta_m = w[i];
+    p.stretch_m = {w[i + 1], w[i + 2]};
+    i += 3;
+  }
   for (Probe& p : probe_state_) {
     p.state = static_cast<ProbeState>(static_cast<int>(w[i]));
     p.delta_max_m = w[i + 1];

@@ -38,22 +38,32 @@
 //     curve, and a segment sliding along an edge does not reload a steep unloading line);
 //   d(delta)/dt = -n . v at the contact point, and the damping c ramps in over the first delta_c
 //     of deflection: no force at first touch.
-// Friction opposes the sliding velocity v_t at the contact point: mu F v_t / sqrt(|v_t|^2 + v_s^2)
-// (v_s = 1 mm/s), capped so that one step cannot reverse the sliding: at most
-// kFrictionStepFraction m_eff |v_t| / dt, shared among the segment's contacts, with m_eff the
-// segment's effective mass at the point along v_t (1/m_eff = 1/m + (r x t)^T I_W^-1 (r x t)),
-// and for a surface carried by a link the two links' in series. On such a surface velocities
-// are relative to the carrier, and the carrier takes the opposite force at the same point.
-// Known limitation: the cap depends on dt. A segment that other loads push along a face creeps
-// where Coulomb friction would hold it, at about P dt / (kFrictionStepFraction m_eff) for a
-// push P, so sticking is resolved only as dt goes to 0. frontal_unbelted_airbag shows it: above
-// 40.1 km/h its knees slip on the knee bolster at 1e-4 s and hold at 5e-5 and 2.5e-5 s (head
-// excursion 484 against 584 and 582 mm at 40.2 km/h; computing the cap with the other step
-// swaps the two). A stick state removes it: a prototype (each pair in contact anchored by a
-// 200 Hz critically damped tangential spring up to mu F, the anchor following while it slips)
-// gave 471/470, 480/478 and 504/502 mm at 40.0, 40.2 and 40.6 km/h at 1e-4/5e-5 s and moved
-// the other crash scenes' criteria by 2.4 % at most (HIC15 298.7 to 292.6 in frontal_belted,
-// 333.4 to 325.5 in frontal_belted_airbag).
+// Friction: each pair in contact is anchored where it touched by a tangential spring and damper
+// (Cundall and Strack's contact model, as in discrete-element codes; the elastic-plastic
+// friction of penalty contacts), so that it holds (sticks) under a tangential load below mu F and
+// slides at mu F above it. With s the pair's stretch in the face's plane (kept in the face's u,
+// n x u coordinates, so that it moves with a carried surface) and v_t the sliding velocity at the
+// contact point, each step:
+//   s <- s + v_t dt;  F_t = -(k s + c v_t);  if |F_t| > mu F: F_t <- mu F F_t/|F_t|, s <- -F_t/k
+// (while it slides the anchor follows, the spring holding mu F). k = m_eff omega^2 and
+// c = 2 m_eff omega, critically damped at omega = 2 pi kStickFrequencyHz, with m_eff the
+// segment's effective mass at the point, the least along the face's two axes (1/m_eff = 1/m +
+// (r x t)^T I_W^-1 (r x t)); for a surface carried by a link, the two links' in series. On such a
+// surface velocities are relative to the carrier, and the carrier takes the opposite force at
+// the same point; on a collapsing column's surfaces they are relative to the column's stroke.
+// The spring stands in for a rigid tangential constraint, as MuJoCo's solref does, and its
+// frequency is a numerical choice: at 200 Hz a contact holding a segment against 50 g stretches
+// 0.3 mm, less than a seat's foam or the skin shears, and frontal_unbelted_airbag's head
+// excursion is the same within 1.5 % at 100 to 800 Hz and at 1e-4 to 2.5e-5 s. The semi-implicit
+// step is stable while n omega dt < 0.83-0.97 for n such contacts on one segment (the shipped
+// scenes have at most 3); omega dt is 0.126 at 1e-4 s (7 contacts), and longer steps lower
+// omega to kStickMaxOmegaStep / dt. A pair's stretch ends with its contact.
+//
+// The friction before this was capped at half the force that stops the sliding in one step:
+// a segment pushed along a face crept at a speed proportional to dt where Coulomb friction holds
+// it, so that frontal_unbelted_airbag's head excursion jumped by 100 mm between 40.0 and
+// 40.2 km/h at 1e-4 s and not at 5e-5 s. With the stick state it runs 459 to 501 mm from 39.6 to
+// 40.6 km/h, within 2 mm at both steps.
 #pragma once
 
 #include <Eigen/Core>
@@ -127,8 +137,11 @@ double loading_force_N(const ContactCharacteristic& c, double delta_m);
 inline constexpr double kEdgeBandM = 0.01;
 // Depth within which a probe found behind a face at the first step is taken as touching it.
 inline constexpr double kStartToleranceM = 1e-3;
-// Fraction of a segment's sliding velocity that friction may remove in one step.
-inline constexpr double kFrictionStepFraction = 0.5;
+// Natural frequency (Hz) of the tangential spring that holds a contact that sticks.
+inline constexpr double kStickFrequencyHz = 200;
+// The largest omega dt the stick spring may take (stable with up to 7 contacts on a segment); a
+// longer step than 1.03e-4 s lowers its frequency.
+inline constexpr double kStickMaxOmegaStep = 0.13;
 
 class Contacts : public ForceElement {
  public:
@@ -144,7 +157,7 @@ class Contacts : public ForceElement {
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;
   // State: whether it started, the start penetrations, the deepest onset, every pair's
-  // deflection and every probe's contact state and deepest deflection.
+  // deflection and friction stretch, and every probe's contact state and deepest deflection.
   std::string state_kind() const override { return "contacts"; }
   std::vector<double> state_words() const override;
   bool restore_state_words(const std::vector<double>& words) override;
@@ -189,11 +202,14 @@ class Contacts : public ForceElement {
   struct Pair {                   // one segment against one face
     std::size_t first_probe = 0;  // into probes_state_
     double delta_m = 0;           // present deflection (0: not in contact)
+    Eigen::Vector2d stretch_m{0, 0};  // the friction spring's s, along the face's u and n x u
   };
   struct Hit {  // a contact found this step, before friction
     std::size_t surface;
     double normal_N;
     Eigen::Vector3d normal_W, r_W, v_W;  // v_W relative to the surface
+    Eigen::Vector3d u_W;                 // the face's first in-plane axis
+    Pair* pair;                          // whose stretch friction advances
   };
 
   // Returns how far (m) link k, not in contact with face f (W) and past the first step, is
@@ -215,6 +231,8 @@ class Contacts : public ForceElement {
   // Returns 1 / the effective mass (1/kg) of link k at r_W (from its centre) along t.
   double inverse_mass(std::size_t k, const LinkState& ls, const Eigen::Vector3d& r_W,
                       const Eigen::Vector3d& t) const;
+  // Returns the friction force (N, W) of hit h on link k and advances its pair's stretch.
+  Eigen::Vector3d friction_W_N(std::size_t k, const Hit& h, const BodyState& state);
   // Records the segments that start inside a surface: behind every face of a box, or behind a
   // lone face within its bounds and less than the segment's size deep.
   void find_start_penetrations(const BodyState& state);

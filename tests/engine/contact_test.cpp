@@ -1,10 +1,11 @@
 // Interior contact on a single segment against its law (engine/contact.h): the force-deflection
-// curve with hysteresis, damping that ramps in, friction that cannot reverse sliding, contact only
+// curve with hysteresis, damping that ramps in, friction that sticks and slips, contact only
 // from the front of a face, long segments over an edge, closed boxes.
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <memory>
 
 #include "engine/contact.h"
 #include "engine/self_contact.h"
@@ -90,32 +91,86 @@ TEST_CASE("contact damping ramps in over the first deflection instead of acting 
   CHECK(rig.force(c, {0, 0, -r + 0.019}, {0, 0, -5}).norm() == 0);
 }
 
-TEST_CASE("friction opposes sliding with mu N and cannot reverse a light segment in one step") {
-  Rig rig(body::Segment::r_hand);
-  ContactSurface& s = rig.add(floor_face());
-  s.characteristic.friction_coefficient = 0.5;
-  s.characteristic.deflection_m = {0, 0.01};
-  s.characteristic.force_N = {0, 100000};  // a hard surface: 5 kN at 50 mm
-  s.characteristic.unloading_stiffness_N_per_m = 5e7;
-  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
-  const double r = rig.radius();
-  const double m = rig.a.links[0].mass_kg;
-  rig.force(c, {0, 0, -r - 0.001});
-  // Sliding fast under 500 N, friction is Coulomb's: mu N against the motion (the 1 mm/s
-  // smoothing leaves 1e-6 of it at 1 m/s).
-  const Eigen::Vector3d fast = rig.force(c, {0, 0, -r + 0.00005}, {1, 0, 0});
+// A hand pressed 0.05 mm into a hard floor (5 kN at 50 mm: 500 N) with friction 0.5, for the
+// friction tests: its contacts start with the hand just above the floor.
+struct FrictionRig {
+  Rig rig{body::Segment::r_hand};
+  std::unique_ptr<Contacts> contacts;
+  FrictionRig() {
+    ContactSurface& s = rig.add(floor_face());
+    s.characteristic.friction_coefficient = 0.5;
+    s.characteristic.deflection_m = {0, 0.01};
+    s.characteristic.force_N = {0, 100000};
+    s.characteristic.unloading_stiffness_N_per_m = 5e7;
+    contacts = new_contacts();
+  }
+  // Returns new contacts after a step with the hand 1 mm above the floor.
+  std::unique_ptr<Contacts> new_contacts() {
+    auto c = std::make_unique<Contacts>(rig.model, rig.a, rig.surfaces, kDt);
+    lift(*c);
+    return c;
+  }
+  // Steps with the hand 1 mm above the floor: the contact ends.
+  void lift(Contacts& c) { rig.force(c, {0, 0, -rig.radius() - 0.001}); }
+  // Returns the force on the hand pressed into the floor, moving at v, one step later.
+  Eigen::Vector3d pressed(const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
+                          Contacts* c = nullptr) {
+    return rig.force(c ? *c : *contacts, {0, 0, -rig.radius() + 0.00005}, v);
+  }
+  // The stick spring's stiffness (N/m) for the hand touching the floor r below its centre: its
+  // effective mass there along x and y, 1/m_eff = 1/m + r^2/I (a sphere: the same along both),
+  // times omega^2 at kStickFrequencyHz.
+  double stiffness_N_per_m() const {
+    const double m = rig.a.links[0].mass_kg, r = rig.radius();
+    const double I = rig.a.links[0].principal_inertia_kg_m2.y();
+    const double omega = 2 * M_PI * kStickFrequencyHz;
+    return omega * omega / (1 / m + r * r / I);
+  }
+};
+
+TEST_CASE("friction slides at mu N against a segment sliding fast") {
+  FrictionRig f;
+  // At 1 m/s the spring's damping alone (2 m_eff omega v: 350 N for the hand, m_eff = m / 3.5)
+  // exceeds mu N: Coulomb's mu N against the motion, exactly (the slip clamps the force to it).
+  const Eigen::Vector3d fast = f.pressed({1, 0, 0});
   CHECK(-fast.z() == doctest::Approx(500));
-  CHECK(fast.x() == doctest::Approx(0.5 * fast.z()).epsilon(1e-6));
-  // Under 5 kN, mu N dt / m = 0.5 m/s would reverse a 0.05 m/s slide: friction takes at most
-  // half of the sliding velocity at the contact point in one step.
-  const Eigen::Vector3d slow = rig.force(c, {0, 0, -r + 0.0005}, {0.05, 0, 0});
-  CHECK(-slow.z() == doctest::Approx(5000));
-  CHECK(-slow.x() < 0.5 * -slow.z());
-  // The point of contact lies r below the centre: a force F along -x changes the point's
-  // velocity by F dt (1/m + r^2/I).
-  const double I = rig.a.links[0].principal_inertia_kg_m2.y();
-  const double dv_point = -slow.x() * kDt * (1 / m + r * r / I);
-  CHECK(dv_point == doctest::Approx(kFrictionStepFraction * 0.05));
+  CHECK(fast.x() == doctest::Approx(-250));
+  CHECK(fast.y() == doctest::Approx(0));
+  // A new contact sliding along x and y at once: mu N against the sliding velocity.
+  const std::unique_ptr<Contacts> other = f.new_contacts();
+  const Eigen::Vector3d oblique = f.pressed({0.6, 0.8, 0}, other.get());
+  CHECK(oblique.head<2>().norm() == doctest::Approx(250));
+  CHECK(oblique.x() / oblique.y() == doctest::Approx(0.6 / 0.8));
+}
+
+TEST_CASE("a contact that sticks holds with the stick spring and gives back what it stretched") {
+  FrictionRig f;
+  const double k = f.stiffness_N_per_m();
+  // Creeping at 1 mm/s for 10 steps stretches the spring 10 um (s += v dt each step); at rest
+  // after that it pulls back with k s, the damping adding nothing.
+  for (int i = 0; i < 10; ++i) f.pressed({0.001, 0, 0});
+  const Eigen::Vector3d held = f.pressed();
+  CHECK(held.x() == doctest::Approx(-k * 10 * 0.001 * kDt).scale(0));
+  CHECK(-held.x() < 0.5 * -held.z());  // below mu N: it sticks
+  // Back by the same 10 um: the spring is unstretched and the contact holds no tangential force.
+  for (int i = 0; i < 10; ++i) f.pressed({-0.001, 0, 0});
+  CHECK(std::abs(f.pressed().x()) < 1e-9 * k);
+}
+
+TEST_CASE("a contact that slips keeps mu N in its spring and lets go of it when it ends") {
+  FrictionRig f;
+  const double k = f.stiffness_N_per_m();
+  f.pressed({1, 0, 0});  // slipping: the anchor follows with the spring at mu N
+  // Stopped: the spring still holds mu N (its stretch is mu N / k).
+  CHECK(f.pressed().x() == doctest::Approx(-250));
+  // Moved back by a quarter of that stretch over 10 steps (slowly: the damping stays below the
+  // spring's pull) and at rest again: the spring holds three quarters of mu N.
+  const double quarter_m = 250 / k / 4;
+  for (int i = 0; i < 10; ++i) f.pressed({-quarter_m / (10 * kDt), 0, 0});
+  CHECK(f.pressed().x() == doctest::Approx(-0.75 * 250));
+  // Lifted off and put back: a new contact, anchored where it touches, holds nothing.
+  f.lift(*f.contacts);
+  CHECK(f.pressed().x() == doctest::Approx(0));
 }
 
 TEST_CASE("a segment that comes round a panel's edge from behind is not in contact with it") {

@@ -37,8 +37,10 @@ namespace {
 // force), except that the shoulder belt's point on the slack belt before the pulse rides its
 // 5.7 mm toward the neck at 0.3 ms instead of 0.7 ms; then the chest point's balance ended
 // where the unbalance is under its damping's slope times the tolerance (the same 1e-9 m):
-// every channel within 4e-6 of its peak.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xb65e3e9508737368ull;
+// every channel within 4e-6 of its peak; then contact friction got a stick state (a tangential
+// spring that holds a contact below mu N instead of a cap on the force per step): HIC15 298.7
+// to 289.5, every belt peak within 1.1 %, femur force 0.39 to 0.41 kN.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x971fbec3ec1c605bull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(

@@ -187,6 +187,16 @@ TEST_CASE("every joint stays within its range of motion plus 15 degrees") {
         const double min_deg = r.axes[axis].min_rad * kRadToDeg - 15;
         double max_deg = r.axes[axis].max_rad * kRadToDeg + 15;
         if (j == body::Joint::neck && axis == engine::kFlexion) max_deg = neck_flexion_bound_deg;
+        // The ankle's dorsiflexion stop is Anderson's curve: 66 N m 15 degrees past the range,
+        // growing e-fold every 1.5 degrees to the end of its data (stop_max_moment_Nm, 150 N m,
+        // 16.2 degrees past). The sleds' feet, flung off the foot rest as the legs kick up and the
+        // knees stop, meet it at 60 rad/s; a stop that holds them within its data holds.
+        if ((j == body::Joint::r_ankle || j == body::Joint::l_ankle) && axis == engine::kFlexion) {
+          const engine::StopEnd& end = r.axes[axis].stop[1];
+          const double data_end_rad =
+              end.growth_rad * std::log(r.stop_max_moment_Nm / end.moment_Nm + 1);
+          max_deg = std::max(max_deg, (r.axes[axis].max_rad + data_end_rad) * kRadToDeg);
+        }
         CAPTURE(name);
         CHECK(*lo >= min_deg);
         CHECK(*hi <= max_deg);
