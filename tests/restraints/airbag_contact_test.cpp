@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <utility>
 
 #include "body/solid_samples.h"
 #include "restraints/airbag.h"
@@ -82,8 +83,14 @@ TEST_CASE("a sphere pressed into a spherical bag: the lens volume and the cut ci
   AirbagEllipsoid bag;
   bag.semi_axes_m = Eigen::Vector3d::Constant(R);
   const body::SolidSamples head = body::solid_samples(body::Sphere{r}, 0.01, 0.01);
-  // Until d^2 < R^2 + r^2 the whole cap faces into the bag (the fabric covers all of it).
-  for (double d : {0.37, 0.35, 0.33, 0.32}) {
+  // Until d^2 < R^2 + r^2 the whole cap faces into the bag (the fabric covers all of it). The
+  // 2 cm band that smooths the rim (half width h = 1 cm) adds volume of order (h / p)^2 for a
+  // penetration p, as a lens's volume grows with p^2; with the 1 cm samples, measured: 13.5 % at
+  // p = 20 mm, 3.0 % at 40 mm, 0.9 % at 60 mm, 0.2 % at 70 mm. Each is held to that, rounded up.
+  const std::pair<double, double> cases[] = {
+      {0.37, 0.15}, {0.35, 0.04}, {0.33, 0.01}, {0.32, 0.01}};
+  for (const std::pair<double, double>& c : cases) {
+    const double d = c.first, volume_tolerance = c.second;
     CAPTURE(d);
     const BagOverlap o = bag_overlap(bag, head, Eigen::Matrix3d::Identity(), {d, 0, 0});
     const double lens = M_PI * std::pow(R + r - d, 2) *
@@ -91,11 +98,10 @@ TEST_CASE("a sphere pressed into a spherical bag: the lens volume and the cut ci
                         (12 * d);
     const double x = (d * d - r * r + R * R) / (2 * d);
     const double circle = M_PI * (R * R - x * x);
-    // 1 cm samples and a 2 cm band that smooths the rim: within 5 % of the lens and the circle
-    // at 10 mm or more of penetration (the band's error is second order in its width over the
-    // cut's radius, 4-8 cm here).
-    CHECK(o.volume_m3 == doctest::Approx(lens).epsilon(0.05));
-    CHECK(o.area_W_m2.x() == doctest::Approx(-circle).epsilon(0.05));
+    CHECK(o.volume_m3 == doctest::Approx(lens).epsilon(volume_tolerance).scale(0));
+    // The area's error is second order in the band's width over the cut's radius (4-8 cm here):
+    // within 1 % (0.3-0.9 % measured).
+    CHECK(o.area_W_m2.x() == doctest::Approx(-circle).epsilon(0.01).scale(0));
     CHECK(std::abs(o.area_W_m2.y()) < 1e-6);
     // About the sphere's centre, pressure along the normals has no moment.
     CHECK(o.moment_W_m3.norm() < 1e-9);
@@ -103,17 +109,21 @@ TEST_CASE("a sphere pressed into a spherical bag: the lens volume and the cut ci
 }
 
 TEST_CASE("a sphere deep inside the bag is pushed out by the pressure over its front") {
-  // The fabric covers only the half facing into the bag: vector area pi r^2 toward the bag's
-  // centre, so the force -dP (vector area) pushes the sphere away from the centre; swallowed
-  // whole, a body would feel nothing.
-  const double R = 0.3, r = 0.09;
+  // The fabric covers the sphere where its outward normal n faces into the bag, against the
+  // bag's outward normal at the point, there the radial direction from the bag's centre: with
+  // the sphere's centre d from the bag's along x, where n . (d x + r n) < 0, the cap n_x < -r/d.
+  // Its vector area is pi r^2 (1 - r^2 / d^2) toward the bag's centre, so the force -dP (vector
+  // area) pushes the sphere away from the centre; swallowed whole, a body would feel nothing.
+  const double R = 0.3, r = 0.09, d = 0.12;
   AirbagEllipsoid bag;
   bag.semi_axes_m = Eigen::Vector3d::Constant(R);
   const body::SolidSamples head = body::solid_samples(body::Sphere{r}, 0.01, 0.01);
-  const BagOverlap o = bag_overlap(bag, head, Eigen::Matrix3d::Identity(), {0.12, 0, 0});
-  // The facing band (+/- 0.1 in cosine) is symmetric about the silhouette: 2 %.
-  CHECK(o.area_W_m2.x() == doctest::Approx(-M_PI * r * r).epsilon(0.02));
-  CHECK(o.volume_m3 == doctest::Approx(4.0 / 3.0 * M_PI * r * r * r).epsilon(0.01));
+  const BagOverlap o = bag_overlap(bag, head, Eigen::Matrix3d::Identity(), {d, 0, 0});
+  // 1 %: the facing band (+/- 0.1 in cosine) is nearly symmetric about the cap's edge, and the
+  // 1 cm patches (0.5 % measured).
+  CHECK(o.area_W_m2.x() ==
+        doctest::Approx(-M_PI * r * r * (1 - r * r / (d * d))).epsilon(0.01).scale(0));
+  CHECK(o.volume_m3 == doctest::Approx(4.0 / 3.0 * M_PI * r * r * r).epsilon(0.01).scale(0));
 }
 
 }  // namespace
