@@ -311,19 +311,27 @@ toml::array belts_array(const std::vector<BeltFileSpec>& belts) {
       lt.insert("switched_force_N", l.switched_force_N);
     }
     lt.is_inline(true);
-    a.push_back(toml::table{{"name", b.name},
-                            {"from_m", array3(b.from_W_m)},
-                            {"to_m", array3(b.to_W_m)},
-                            {"through", std::move(through)},
-                            {"spans", std::move(spans)},
-                            {"webbing_strain", numbers(b.spec.material.strain)},
-                            {"webbing_force_N", numbers(b.spec.material.force_N)},
-                            {"damping_Ns_per_m", b.spec.damping_Ns_per_m},
-                            {"slack_m", b.spec.slack_m},
-                            {"retractor", std::move(rt)},
-                            {"pretensioner", std::move(pt)},
-                            {"buckle_pretensioner", std::move(bt)},
-                            {"load_limiter", std::move(lt)}});
+    toml::table belt{{"name", b.name},
+                     {"from_m", array3(b.from_W_m)},
+                     {"to_m", array3(b.to_W_m)},
+                     {"through", std::move(through)},
+                     {"spans", std::move(spans)},
+                     {"damping_Ns_per_m", b.spec.damping_Ns_per_m},
+                     {"slack_m", b.spec.slack_m},
+                     {"retractor", std::move(rt)},
+                     {"pretensioner", std::move(pt)},
+                     {"buckle_pretensioner", std::move(bt)},
+                     {"load_limiter", std::move(lt)}};
+    // A linear webbing is written as it is read (belt_file.cpp): its one point at unit strain
+    // is its stiffness, which may exceed the force table's range.
+    const restraints::WebbingMaterial& m = b.spec.material;
+    if (m.strain == std::vector<double>{1}) {
+      belt.insert("stiffness_N_per_strain", m.force_N.front());
+    } else {
+      belt.insert("webbing_strain", numbers(m.strain));
+      belt.insert("webbing_force_N", numbers(m.force_N));
+    }
+    a.push_back(std::move(belt));
   }
   return a;
 }

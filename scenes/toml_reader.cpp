@@ -1,7 +1,9 @@
 #include "scenes/toml_reader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace occsim::scenes {
@@ -212,6 +214,10 @@ Eigen::Vector3d TomlReader::direction(const toml::table& t, const std::string& p
                                       std::string_view key, const Eigen::Vector3d& fallback,
                                       std::string_view what) {
   const Eigen::Vector3d d = vector3(t, prefix, key, fallback, {-1, 1, "(direction component)"});
+  // A unit vector to within round-off (as the resolved scene writes one) is kept bit for bit:
+  // normalising it again can move its last bits, and the resolved scene would not read back
+  // to itself.
+  if (std::abs(d.squaredNorm() - 1) <= 8 * std::numeric_limits<double>::epsilon()) return d;
   if (d.norm() >= 1e-6) return d.normalized();
   error(t.get(key), dotted(prefix, key),
         "is the zero vector (allowed: " + std::string(what) + ", normalised here)");

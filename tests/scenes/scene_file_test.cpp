@@ -3,6 +3,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -63,14 +64,21 @@ TEST_CASE("the default joint resistance gives every joint a range, stiffness, st
     CHECK(scenes::default_joint_resistance()[body::index_of(j)].axes[0].min_rad == 0);
 }
 
-TEST_CASE("the resolved scene reads back to the same scene") {
-  for (const char* path : kShippedScenes) {
+TEST_CASE("every shipped scene's resolved scene reads back to the same scene") {
+  // What occsim render, export and a rerun read: every scene in scenes/ and scenes/validation/.
+  std::vector<std::string> paths;
+  for (const char* folder : {"/scenes", "/scenes/validation"})
+    for (const auto& e :
+         std::filesystem::directory_iterator(OCCSIM_SOURCE_DIR + std::string(folder)))
+      if (e.path().extension() == ".toml") paths.push_back(e.path().string());
+  std::sort(paths.begin(), paths.end());
+  CHECK(paths.size() >= 20);
+  for (const std::string& path : paths) {
     CAPTURE(path);
-    const std::string text = test::read_source_file(path);
-    const scenes::Scene s = scenes::parse_scene(text, path, {});
-    const std::string resolved = scenes::resolved_scene_toml(s);
-    const scenes::Scene again = scenes::parse_scene(resolved, path, {});
-    CHECK(scenes::resolved_scene_toml(again) == resolved);
+    const std::string resolved = scenes::resolved_scene_toml(scenes::read_scene_file(path, {}));
+    std::string again;
+    CHECK_NOTHROW(again = scenes::resolved_scene_toml(scenes::parse_scene(resolved, path, {})));
+    CHECK(again == resolved);
   }
 }
 
