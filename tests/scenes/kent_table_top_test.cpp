@@ -19,8 +19,10 @@ TEST_CASE("Kent's table carries the body's weight and the belt's pull once the a
   REQUIRE(!table.empty());
   // The p50's weight: its segments' masses sum to 73.4366 kg (occsim body --subject p50).
   const double weight_N = 73.4366 * 9.80665;
-  // At rest on the table before the actuator draws: the table carries the weight.
-  CHECK(table.front() == doctest::Approx(weight_N).epsilon(0.01));
+  // Not checked at t = 0: the settled body still rings on the rigid table (settling ends at
+  // 0.05 J of kinetic energy; without the belt the table's reaction swings between 620 and
+  // 1100 N over the next 50 ms, its mean 2 % above the weight), so one instant's reaction is not
+  // the weight (it was within 1 % by chance, and 40 % off when settled to 0.01 J).
   // Held from 60 ms, the body is still: the table's reaction is the weight plus the belt's pull
   // (both ends drawn straight down). 2 %: the resultant is not exactly vertical (the slot's span
   // and the friction along the body lean it) and the table's friction adds to its magnitude.
