@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "scenes/belt_landmarks.h"
 #include "scenes/vehicle_ranges.h"
 
 namespace occsim::scenes {
@@ -182,13 +183,6 @@ void read_buckle_pretensioner(TomlReader& in, const toml::table& t, const std::s
 }
 
 }  // namespace
-
-const std::vector<std::string>& belt_landmark_names() {
-  static const std::vector<std::string> names = {"right_shoulder", "left_shoulder", "sternum",
-                                                 "chest_right",    "chest_left",    "pelvis_right",
-                                                 "pelvis_left"};
-  return names;
-}
 
 std::string route_point_name(const BeltRoutePoint& p, std::size_t index) {
   if (!p.ring.empty()) return p.ring;

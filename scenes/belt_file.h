@@ -19,9 +19,6 @@ void read_belts(TomlReader& in, const toml::node* array, std::vector<BeltFileSpe
 void read_tissue(TomlReader& in, const toml::table& t, const std::string& key,
                  restraints::SoftTissueSpec& out);
 
-// Returns the names of the belt landmarks a [[belt]] `through` entry may use.
-const std::vector<std::string>& belt_landmark_names();
-
 // Returns the name a route point gives its channels: the ring's, the landmark's, or
 // <segment>_<index> for a point given in a segment's frame.
 std::string route_point_name(const BeltRoutePoint& p, std::size_t index);

@@ -5,6 +5,16 @@
 namespace occsim::scenes {
 namespace {
 
+// Every landmark, in belt_landmark's order, and whether it lies on the front of the thorax.
+struct LandmarkName {
+  const char* name;
+  bool thorax_front;
+};
+constexpr LandmarkName kLandmarks[] = {{"right_shoulder", false}, {"left_shoulder", false},
+                                       {"sternum", true},         {"lower_sternum", true},
+                                       {"chest_right", true},     {"chest_left", true},
+                                       {"pelvis_right", false},   {"pelvis_left", false}};
+
 // A point on the side surface of an elliptical cylinder: lateral fraction f of the half breadth
 // (signed, + right), height fraction h from the top (0) to the bottom (1).
 Eigen::Vector3d on_front(const body::EllipticalCylinder& c, double f, double h) {
@@ -36,6 +46,25 @@ std::optional<BeltLandmark> belt_landmark(const body::BodyModel& model, const st
     return BeltLandmark{body::Segment::lower_torso, on_front(lower, side * 0.75, 0.7),
                         on_front(lower, side * 0.75, 0.15), (0.7 - 0.5) * lower.length_m, "asis"};
   return std::nullopt;
+}
+
+const std::vector<std::string>& belt_landmark_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const LandmarkName& l : kLandmarks) all.emplace_back(l.name);
+    return all;
+  }();
+  return names;
+}
+
+const std::vector<std::string_view>& thorax_front_landmark_names() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> front;
+    for (const LandmarkName& l : kLandmarks)
+      if (l.thorax_front) front.emplace_back(l.name);
+    return front;
+  }();
+  return names;
 }
 
 }  // namespace occsim::scenes

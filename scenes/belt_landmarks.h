@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "body/body_model.h"
 
@@ -34,5 +36,12 @@ struct BeltLandmark {
 //     iliac spines); webbing there may ride up the front to 15 % of the way down (the abdomen),
 //     past the ASIS at 50 % (the mark "asis": a lap belt above it has submarined).
 std::optional<BeltLandmark> belt_landmark(const body::BodyModel& model, const std::string& name);
+
+// Returns the names of every landmark belt_landmark knows, in the order above: what a [[belt]]
+// `through` entry may name with `at`.
+const std::vector<std::string>& belt_landmark_names();
+// Returns the names of the landmarks on the front of the upper torso (sternum, lower_sternum,
+// chest_right, chest_left), the thorax the [chest] law describes: an [impactor]'s targets.
+const std::vector<std::string_view>& thorax_front_landmark_names();
 
 }  // namespace occsim::scenes

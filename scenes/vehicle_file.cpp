@@ -9,6 +9,7 @@
 
 #include "engine/csv_table.h"
 #include "io/input_file.h"
+#include "scenes/belt_landmarks.h"
 #include "scenes/isomme_reader.h"
 #include "scenes/text_file.h"
 #include "scenes/vehicle_ranges.h"
@@ -222,9 +223,7 @@ void read_impactor(TomlReader& in, const toml::table& t, ImpactorFileSpec& out) 
   const std::string k = "impactor";
   in.check_keys(t, k, {"enabled", "target", "axis", "mass_kg", "speed_mps", "face_diameter_m"});
   out.enabled = in.boolean(t, k, "enabled", out.enabled);
-  // Points of the upper torso, the thorax the [chest] law describes.
-  out.target = in.choice(t, k, "target", out.target,
-                         {"sternum", "lower_sternum", "chest_right", "chest_left"});
+  out.target = in.choice(t, k, "target", out.target, thorax_front_landmark_names());
   out.axis_W = in.direction(t, k, "axis", out.axis_W, "the impactor's direction of travel");
   out.mass_kg = in.number(t, k, "mass_kg", out.mass_kg, {1, 200, "kg"});
   out.speed_mps = in.number(t, k, "speed_mps", out.speed_mps, {0.1, 30, "m/s"});

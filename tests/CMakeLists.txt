@@ -39,6 +39,7 @@ occsim_test_suite(scenes_tests
   scenes/haffner_pendulum_test.cpp
   scenes/kent_table_top_test.cpp
   scenes/nbdl_validation_test.cpp
+  scenes/belt_landmarks_test.cpp
   scenes/scene_file_test.cpp
   scenes/settled_state_file_test.cpp
   scenes/swimming_test.cpp
