@@ -59,6 +59,17 @@
 // scenes have at most 3); omega dt is 0.126 at 1e-4 s (7 contacts), and longer steps lower
 // omega to kStickMaxOmegaStep / dt. A pair's stretch ends with its contact.
 //
+// Known limitation: a segment resting on a face along a line or a flat end (a torso lying on a
+// table, a cylinder on its end) rocks nearly undamped. The normal force acts at one point, the
+// w d-weighted centre, and its damping acts on that point's normal velocity, which rocking about
+// it leaves near zero, so nothing damps the rocking a distributed contact's dampers would.
+// Measured: the p50's upper torso lying on its back on a 100 kN/m, 500 N s/m floor, released
+// pitched by 1.7 degrees, still rocks at 0.08 rad/s after 2 s without friction, and at
+// 0.84 rad/s (its normal force swinging between 3 and 200 N) with friction 0.5 (0.54 rad/s with
+// the capped friction before the stick state, whose creep dissipated more). It is likely why the
+// supine body of the Kent case rings on its table (620-1100 N about its weight). A damping moment
+// from the probes' own normal velocities about the contact point would be the remedy.
+//
 // The friction before this was capped at half the force that stops the sliding in one step:
 // a segment pushed along a face crept at a speed proportional to dt where Coulomb friction holds
 // it, so that frontal_unbelted_airbag's head excursion jumped by 100 mm between 40.0 and
