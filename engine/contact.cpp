@@ -371,9 +371,11 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // The contact point: the w d-weighted centre of what penetrates, over the probes in contact.
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   double total = 0;
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // the points' w d-weighted second moment
   auto add = [&](const Eigen::Vector3d& p_S, double depth, double weight) {
     if (depth <= 0 || weight <= 0) return;
     weighted += weight * depth * p_S;
+    second += weight * depth * p_S * p_S.transpose();
     total += weight * depth;
   };
   for (std::size_t i = 0; i < probes.size(); ++i) {
@@ -402,7 +404,21 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   if (const int col = surfaces_[s].column; col >= 0)
     v -= column_state_[col].rate_mps * columns_[col].axis_W;
   const double ramp = std::min(1.0, delta / c.damping_ramp_m);
-  hit = {s, std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v)), n, r_W, v, f.u_W, &pair};
+  const double normal = std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v));
+  // The damping spread over the points as they are weighted resists the segment's rocking about
+  // the contact point: -c [n]x C [n]x^T w, C the points' weighted covariance (W), w the angular
+  // velocity relative to the surface; no larger than the normal force at the patch's spread.
+  const Eigen::Vector3d centre_S = weighted / total;
+  const Eigen::Matrix3d C_W =
+      ls.R_WS * (second / total - centre_S * centre_S.transpose()) * ls.R_WS.transpose();
+  Eigen::Vector3d w_rel = ls.w_WS_rad_s;
+  if (carrier) w_rel -= carrier->w_WS_rad_s;
+  Eigen::Matrix3d N;
+  N << 0, -n.z(), n.y(), n.z(), 0, -n.x(), -n.y(), n.x(), 0;
+  Eigen::Vector3d rocking = -ramp * c.damping_Ns_per_m * (N * C_W * N.transpose() * w_rel);
+  const double most = normal * std::sqrt(std::max(0.0, C_W.trace()));
+  if (const double m = rocking.norm(); m > most) rocking *= most / m;
+  hit = {s, normal, n, r_W, v, f.u_W, &pair, rocking};
   return true;
 }
 
@@ -487,12 +503,12 @@ void Contacts::add_loads(const BodyState& state, Loads& loads) {
     for (const Hit& h : hits_) {
       const Eigen::Vector3d force = h.normal_N * h.normal_W + friction_W_N(k, h, state);
       loads.force_W_N[k] += force;
-      loads.torque_W_Nm[k] += h.r_W.cross(force);
+      loads.torque_W_Nm[k] += h.r_W.cross(force) + h.rocking_W_Nm;
       surface_force_[h.surface] += force;
       if (const int c = surfaces_[h.surface].carrier; c >= 0) {
         const Eigen::Vector3d r_c = ls.p_WScm_m + h.r_W - state.links[c].p_WScm_m;
         loads.force_W_N[c] -= force;
-        loads.torque_W_Nm[c] -= r_c.cross(force);
+        loads.torque_W_Nm[c] -= r_c.cross(force) + h.rocking_W_Nm;
       }
     }
   }

@@ -54,27 +54,28 @@
 // The spring stands in for a rigid tangential constraint, as MuJoCo's solref does, and its
 // frequency is a numerical choice: at 200 Hz a contact holding a segment against 50 g stretches
 // 0.3 mm, less than a seat's foam or the skin shears, and frontal_unbelted_airbag's head
-// excursion is the same within 1.5 % at 100 to 800 Hz and at 1e-4 to 2.5e-5 s. The semi-implicit
-// step is stable while n omega dt < 0.83-0.97 for n such contacts on one segment (the shipped
-// scenes have at most 3); omega dt is 0.126 at 1e-4 s (7 contacts), and longer steps lower
-// omega to kStickMaxOmegaStep / dt. A pair's stretch ends with its contact.
+// excursion was the same within 1.5 % at 100 to 800 Hz and at 1e-4 to 2.5e-5 s (measured
+// before the rocking moment below; with it, 448, 447 and 446 mm at 1e-4, 5e-5 and 2.5e-5 s).
+// The semi-implicit step is stable while n omega dt < 0.83-0.97 for n such contacts on one
+// segment (the shipped scenes have at most 3); omega dt is 0.126 at 1e-4 s (7 contacts), and
+// longer steps lower omega to kStickMaxOmegaStep / dt. A pair's stretch ends with its contact.
 //
-// Known limitation: a segment resting on a face along a line or a flat end (a torso lying on a
-// table, a cylinder on its end) rocks nearly undamped. The normal force acts at one point, the
-// w d-weighted centre, and its damping acts on that point's normal velocity, which rocking about
-// it leaves near zero, so nothing damps the rocking a distributed contact's dampers would.
-// Measured: the p50's upper torso lying on its back on a 100 kN/m, 500 N s/m floor, released
-// pitched by 1.7 degrees, still rocks at 0.08 rad/s after 2 s without friction, and at
-// 0.84 rad/s (its normal force swinging between 3 and 200 N) with friction 0.5 (0.54 rad/s with
-// the capped friction before the stick state, whose creep dissipated more). It is likely why the
-// supine body of the Kent case rings on its table (620-1100 N about its weight). A damping moment
-// from the probes' own normal velocities about the contact point would be the remedy.
+// Rocking. The force acts at one point, and its damping on that point's normal velocity, which
+// rocking about it leaves near zero; so the damping is also spread over the points as they are
+// weighted, as a distributed contact's dampers are, giving a moment about the contact point:
+//   M = -c min(1, delta / delta_c) [n]x C [n]x^T w_rel,
+// C the points' w d-weighted covariance about the contact point (W), w_rel the segment's angular
+// velocity relative to the surface (dissipative: M . w_rel <= 0), at most F sqrt(tr C) (the
+// force's point may not leave the patch). Without it a segment lying on a face rocked nearly
+// undamped: the p50's upper torso on its back on a 100 kN/m, 500 N s/m floor, let go pitched
+// 1.7 degrees, still rocked at 0.08 rad/s after 2 s without friction and at 0.84 rad/s with
+// friction 0.5; with it, under 1e-3 rad/s (tests/engine/contact_friction_test.cpp).
 //
 // The friction before this was capped at half the force that stops the sliding in one step:
 // a segment pushed along a face crept at a speed proportional to dt where Coulomb friction holds
 // it, so that frontal_unbelted_airbag's head excursion jumped by 100 mm between 40.0 and
-// 40.2 km/h at 1e-4 s and not at 5e-5 s. With the stick state it runs 459 to 501 mm from 39.6 to
-// 40.6 km/h, within 2 mm at both steps.
+// 40.2 km/h at 1e-4 s and not at 5e-5 s. With the stick state (and the rocking moment) it runs
+// 439 to 466 mm from 39.6 to 40.6 km/h, within 1 mm at both steps.
 #pragma once
 
 #include <Eigen/Core>
@@ -221,6 +222,7 @@ class Contacts : public ForceElement {
     Eigen::Vector3d normal_W, r_W, v_W;  // v_W relative to the surface
     Eigen::Vector3d u_W;                 // the face's first in-plane axis
     Pair* pair;                          // whose stretch friction advances
+    Eigen::Vector3d rocking_W_Nm;        // the damping's moment against rocking, W
   };
 
   // Returns how far (m) link k, not in contact with face f (W) and past the first step, is

@@ -1,7 +1,8 @@
 // Contact friction in motion (engine/contact.h), a single free segment stepped by Bullet on a
 // slope against the closed forms of rigid-body mechanics: a sphere that sticks rolls without
 // slipping, one on a slope too steep for its friction slides and spins as Coulomb says, and one
-// pushed along a floor holds below mu N and slides above it as Coulomb says, whatever the step.
+// pushed along a floor holds below mu N and slides above it as Coulomb says, whatever the step;
+// and a segment lying on a face stops rocking.
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
@@ -141,6 +142,27 @@ TEST_CASE("a segment pushed along a floor holds below mu N and slides at (P - mu
     CHECK(travel_m == doctest::Approx(mu_N / m * t * t / 2).epsilon(0.006).scale(0));
     CHECK(slide.world->state().links[0].w_WS_rad_s.y() ==
           doctest::Approx(r * mu_N / I * t).epsilon(0.006).scale(0));
+  }
+}
+
+TEST_CASE("a segment lying on a face, tipped and let go, stops rocking") {
+  // The upper torso lying on its back on a level floor, pitched 1.7 degrees and released. Its
+  // contact acts at one point, the weighted centre of its probes; the damping spread over the
+  // probes as they are weighted (a moment about that point) damps the rocking the point alone
+  // would not: without that moment it still rocked at 0.08 rad/s after 2 s without friction and
+  // at 0.84 rad/s with friction 0.5 (engine/contact.h).
+  Eigen::Matrix3d R_WS;
+  R_WS.col(0) = Eigen::Vector3d(0, 0, -1);  // the half depth along the floor's normal: its back
+  R_WS.col(2) = Eigen::Vector3d::UnitX();
+  R_WS.col(1) = R_WS.col(2).cross(R_WS.col(0));
+  R_WS = Eigen::AngleAxisd(0.03, Eigen::Vector3d::UnitY()).toRotationMatrix() * R_WS;
+  for (double mu : {0.0, 0.5}) {
+    CAPTURE(mu);
+    Slope s(body::Segment::upper_torso, 0, mu, R_WS, 1e-4);
+    s.run(2.0);
+    // 1e-3 rad/s: 1 % of the rate the rocking had left without the moment; measured 1e-12 and
+    // 1e-4 rad/s.
+    CHECK(s.world->state().links[0].w_WS_rad_s.norm() < 1e-3);
   }
 }
 
