@@ -371,12 +371,20 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // The contact point: the w d-weighted centre of what penetrates, over the probes in contact.
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
   double total = 0;
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // the points' w d-weighted second moment
+  // The points' w d-weighted second moment, its six distinct entries xx yy zz xy xz yz.
+  std::array<double, 6> second{};
   auto add = [&](const Eigen::Vector3d& p_S, double depth, double weight) {
     if (depth <= 0 || weight <= 0) return;
-    weighted += weight * depth * p_S;
-    second += weight * depth * p_S * p_S.transpose();
-    total += weight * depth;
+    const double m = weight * depth;
+    const Eigen::Vector3d mp = m * p_S;
+    weighted += mp;
+    second[0] += mp.x() * p_S.x();
+    second[1] += mp.y() * p_S.y();
+    second[2] += mp.z() * p_S.z();
+    second[3] += mp.x() * p_S.y();
+    second[4] += mp.x() * p_S.z();
+    second[5] += mp.y() * p_S.z();
+    total += m;
   };
   for (std::size_t i = 0; i < probes.size(); ++i) {
     if (probe[i].state != ProbeState::in_contact) continue;
@@ -409,8 +417,11 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // the contact point: -c [n]x C [n]x^T w, C the points' weighted covariance (W), w the angular
   // velocity relative to the surface; no larger than the normal force at the patch's spread.
   const Eigen::Vector3d centre_S = weighted / total;
+  Eigen::Matrix3d second_S;
+  second_S << second[0], second[3], second[4], second[3], second[1], second[5], second[4],
+      second[5], second[2];
   const Eigen::Matrix3d C_W =
-      ls.R_WS * (second / total - centre_S * centre_S.transpose()) * ls.R_WS.transpose();
+      ls.R_WS * (second_S / total - centre_S * centre_S.transpose()) * ls.R_WS.transpose();
   Eigen::Vector3d w_rel = ls.w_WS_rad_s;
   if (carrier) w_rel -= carrier->w_WS_rad_s;
   Eigen::Matrix3d N;

@@ -43,8 +43,9 @@ namespace {
 // went from 1 to 2 N m s/rad: HIC15 289.5 to 248.2, Nij 0.97 to 0.81, neck tension 2.40 to
 // 2.69 kN, belt peaks within 1.4 %; then contacts damped their segments' rocking (a moment from
 // the damping spread over the probes): criteria within 3 % (torso rotation 31.3 to 32.3 deg)
-// but the femur force, 0.37 to 0.29 kN.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xe16c57590a357d04ull;
+// but the femur force, 0.37 to 0.29 kN, and its second moment was summed entry by entry (the
+// criteria within 4e-11).
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xee631a31d5003e99ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
