@@ -424,9 +424,8 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
       ls.R_WS * (second_S / total - centre_S * centre_S.transpose()) * ls.R_WS.transpose();
   Eigen::Vector3d w_rel = ls.w_WS_rad_s;
   if (carrier) w_rel -= carrier->w_WS_rad_s;
-  Eigen::Matrix3d N;
-  N << 0, -n.z(), n.y(), n.z(), 0, -n.x(), -n.y(), n.x(), 0;
-  Eigen::Vector3d rocking = -ramp * c.damping_Ns_per_m * (N * C_W * N.transpose() * w_rel);
+  // [n]x C [n]x^T w = n x (C (w x n)).
+  Eigen::Vector3d rocking = -ramp * c.damping_Ns_per_m * n.cross(C_W * w_rel.cross(n));
   const double most = normal * std::sqrt(std::max(0.0, C_W.trace()));
   if (const double m = rocking.norm(); m > most) rocking *= most / m;
   hit = {s, normal, n, r_W, v, f.u_W, &pair, rocking};

@@ -44,8 +44,9 @@ namespace {
 // 2.69 kN, belt peaks within 1.4 %; then contacts damped their segments' rocking (a moment from
 // the damping spread over the probes): criteria within 3 % (torso rotation 31.3 to 32.3 deg)
 // but the femur force, 0.37 to 0.29 kN, and its second moment was summed entry by entry (the
-// criteria within 4e-11).
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xee631a31d5003e99ull;
+// criteria within 4e-11), and its moment taken as n x (C (w x n)) instead of through a skew
+// matrix (the criteria within 4e-11 again).
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x81dd4b4ac694a3f5ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
