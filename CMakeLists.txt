@@ -47,6 +47,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # assimp 5.2.5 reports itself as 5.2.4.
 find_package(assimp 5.2 REQUIRED)
 find_package(Threads REQUIRED)

@@ -47,7 +47,8 @@ add_library(occsim_app
 )
 target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_app PUBLIC occsim_io occsim_scenes occsim_body occsim_post occsim_render
-                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB occsim_warnings)
+                      PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::LIBDEFLATE
+                              occsim_warnings)
 
 # The readers of states.csv, sweep.plan, channels.csv and channels.npz, and the ISO-MME writer,
 # are code the fuzz targets reach.

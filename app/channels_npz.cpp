@@ -1,8 +1,9 @@
 #include "app/channels_npz.h"
 
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 
 #include "scenes/input_error.h"
@@ -18,6 +19,8 @@ constexpr std::uint32_t kEndOfDirectory = 0x06054b50;
 constexpr std::uint16_t kVersion = 20;         // ZIP 2.0: what a stored entry needs
 constexpr std::uint16_t kDate1980_01_01 = 33;  // MS-DOS date: (1980 - 1980) << 9 | 1 << 5 | 1
 constexpr std::size_t kLocalHeaderBytes = 30;  // before the name
+// A local header's CRC-32 follows its signature, version, flags, method, time and date.
+constexpr std::size_t kCrcInLocalHeader = 14;
 constexpr std::size_t kCentralHeaderBytes = 46;
 constexpr std::size_t kEndBytes = 22;
 constexpr std::size_t kNpyAlignment = 64;  // NumPy pads its headers to this
@@ -79,42 +82,51 @@ ChannelsNpzPieces::ChannelsNpzPieces(const Channels& channels)
 std::string_view ChannelsNpzPieces::next() {
   const std::size_t columns = channels_.names.size(), rows = channels_.rows();
   if (next_column_ < columns) {
-    const std::size_t c = next_column_++;
-    if (c >= block_first_ + block_width_) {
-      block_first_ = c;
-      block_width_ = std::min(kBlockColumns, columns - c);
-      block_.resize(block_width_ * rows);
-      for (std::size_t r = 0; r < rows; ++r) {
-        const double* row = channels_.values.data() + r * columns + c;
-        for (std::size_t w = 0; w < block_width_; ++w) block_[w * rows + r] = row[w];
-      }
+    // The next kBlockColumns entries, each column's values put straight into its entry: the
+    // piece is the one copy of them (a piece this large is written as it is, not gathered).
+    const std::size_t first = next_column_, width = std::min(kBlockColumns, columns - first);
+    next_column_ += width;
+    const auto entry_name = [&](std::size_t c) { return channels_.names[c] + ".npy"; };
+    const std::size_t npy_bytes = npy_header_.size() + rows * sizeof(double);
+    std::array<std::size_t, kBlockColumns> header_at{}, npy_at{};  // in the piece
+    std::size_t at = 0;
+    for (std::size_t w = 0; w < width; ++w) {
+      header_at[w] = at;
+      npy_at[w] = at + kLocalHeaderBytes + entry_name(first + w).size();
+      at = npy_at[w] + npy_bytes;
     }
-    const std::string name = channels_.names[c] + ".npy";
-    const std::uint32_t size =
-        static_cast<std::uint32_t>(npy_header_.size() + rows * sizeof(double));
-    buffer_.clear();
-    put32(buffer_, kLocalHeader);
-    const std::size_t crc_at = buffer_.size() + 10;  // after version, flags, method, time, date
-    put_entry_fields(buffer_, 0, size, name);
-    put16(buffer_, 0);  // extra field length
-    buffer_ += name;
-    const std::size_t entry_at = buffer_.size();
-    buffer_ += npy_header_;
-    buffer_.resize(entry_at + size);
-    std::memcpy(buffer_.data() + entry_at + npy_header_.size(),
-                block_.data() + (c - block_first_) * rows, rows * sizeof(double));
-    const std::uint32_t crc = static_cast<std::uint32_t>(crc32(
-        0, reinterpret_cast<const Bytef*>(buffer_.data() + entry_at), static_cast<uInt>(size)));
-    std::string crc_bytes;
-    put32(crc_bytes, crc);
-    buffer_.replace(crc_at, 4, crc_bytes);
-    put32(directory_, kCentralHeader);
-    put16(directory_, kVersion);  // made by
-    put_entry_fields(directory_, crc, size, name);
-    for (int i = 0; i < 4; ++i) put16(directory_, 0);  // extra, comment, disk, internal attrs
-    put32(directory_, 0);                              // external attributes
-    put32(directory_, offset_);
-    directory_ += name;
+    buffer_.resize(at);
+    for (std::size_t w = 0; w < width; ++w) {
+      std::string header;
+      put32(header, kLocalHeader);
+      put_entry_fields(header, 0, static_cast<std::uint32_t>(npy_bytes), entry_name(first + w));
+      put16(header, 0);  // extra field length
+      header += entry_name(first + w);
+      header += npy_header_;
+      std::memcpy(&buffer_[header_at[w]], header.data(), header.size());
+    }
+    // Each row's run of the block's columns read at once (a column at a time would touch every
+    // row's cache line and page per column).
+    const std::size_t values_at = npy_header_.size();
+    for (std::size_t r = 0; r < rows; ++r) {
+      const double* row = channels_.values.data() + r * columns + first;
+      for (std::size_t w = 0; w < width; ++w)
+        std::memcpy(&buffer_[npy_at[w] + values_at + r * sizeof(double)], &row[w], sizeof(double));
+    }
+    for (std::size_t w = 0; w < width; ++w) {
+      const std::uint32_t crc = libdeflate_crc32(0, &buffer_[npy_at[w]], npy_bytes);
+      std::string crc_bytes;
+      put32(crc_bytes, crc);
+      std::memcpy(&buffer_[header_at[w] + kCrcInLocalHeader], crc_bytes.data(), 4);
+      put32(directory_, kCentralHeader);
+      put16(directory_, kVersion);  // made by
+      put_entry_fields(directory_, crc, static_cast<std::uint32_t>(npy_bytes),
+                       entry_name(first + w));
+      for (int i = 0; i < 4; ++i) put16(directory_, 0);  // extra, comment, disk, internal attrs
+      put32(directory_, 0);                              // external attributes
+      put32(directory_, offset_ + static_cast<std::uint32_t>(header_at[w]));
+      directory_ += entry_name(first + w);
+    }
     offset_ += static_cast<std::uint32_t>(buffer_.size());
     return buffer_;
   }

@@ -23,17 +23,15 @@ class ChannelsNpzPieces {
  public:
   // Keeps a reference to `channels`, which must outlive it.
   explicit ChannelsNpzPieces(const Channels& channels);
-  // Returns the next piece, empty after the last; valid until the next call.
+  // Returns the next piece (up to kBlockColumns entries, then the central directory), empty
+  // after the last; valid until the next call.
   std::string_view next();
 
  private:
-  // Columns taken out of the row-major values this many at a time, each row's run of them read
-  // at once (one column at a time would touch every row's cache line and page per column).
+  // Entries per piece: frontal_belted's 16 columns of 2001 samples make a piece of 256 kB.
   static constexpr std::size_t kBlockColumns = 16;
   const Channels& channels_;
-  std::string npy_header_;     // every entry's (they have one length)
-  std::vector<double> block_;  // columns block_first_... of every row, column after column
-  std::size_t block_first_ = 0, block_width_ = 0;
+  std::string npy_header_;  // every entry's (they have one length)
   std::size_t next_column_ = 0;
   bool directory_given_ = false;
   std::uint32_t offset_ = 0;  // of the next entry's local header

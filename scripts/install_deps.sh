@@ -15,7 +15,8 @@ packages=(
   libbenchmark-dev                   # benchmarks/
   libosmesa6-dev                     # render/: off-screen OpenGL (llvmpipe)
   libpng-dev                         # render/: PNG frames
-  zlib1g-dev                         # app/: CRC-32 of channels.npz entries; scenes/: packed words
+  zlib1g-dev                         # scenes/: packed words
+  libdeflate-dev                     # app/: CRC-32 of channels.npz entries (carry-less multiply)
   libassimp-dev                      # render/: mesh assets (OBJ, glTF) and glTF export
   libstb-dev fonts-dejavu-core       # render/: stb_truetype captions with the DejaVu font
   libopenmpi-dev openmpi-bin         # app/: sweeps over MPI ranks

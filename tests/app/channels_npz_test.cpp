@@ -109,6 +109,9 @@ TEST_CASE("a run written as channels.npz compares and exports like its channels.
   const Channels npz = app::read_run_channels(out + "_npz");
   CHECK(npz.names == csv.names);
   CHECK(npz.values == csv.values);  // channels.csv's shortest round-trip digits are exact too
+  // Python's zipfile checks every entry's CRC-32 (the run's entries span several pieces).
+  CHECK(output_of("/usr/bin/python3 -c \"import zipfile; print(zipfile.ZipFile('" + out +
+                  "_npz/channels.npz').testzip())\"") == "None\n");
   const test::Result exported =
       test::occsim_cli({"export", out + "_npz", "--format", "isomme", "--out", out + "_isomme"});
   CHECK(exported.code == 0);
