@@ -129,6 +129,16 @@ void FrontalBeltedSettling(benchmark::State& state) {
 }
 BENCHMARK(FrontalBeltedSettling)->Unit(benchmark::kMillisecond);
 
+// Assembling frontal_belted from its parsed scene: the body, its seating (the feet rested on the
+// toe pan and floor by a search over knee and ankle), the world and the force elements. A run
+// that starts from a cached settled state skips the seating search.
+void FrontalBeltedAssembly(benchmark::State& state) {
+  const scenes::Scene scene =
+      scenes::read_scene_file(std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml", {});
+  for (auto _ : state) benchmark::DoNotOptimize(scenes::assemble(scene));
+}
+BENCHMARK(FrontalBeltedAssembly)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -1,7 +1,10 @@
 #include "scenes/seating.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "engine/initial_pose.h"
 #include "engine/joint_angles.h"
@@ -170,17 +173,36 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
       return rim_clearance_m(model, a, state(), foot, *rests.sole, true) - rests.gap_m;
     };
     auto clear = [&] { return foot_gap() >= -1e-6; };
+    // The ankle's range on a 1 degree grid (the angles stepped as they always were, each from
+    // the last); the brackets between grid neighbours where the toes' gap changes sign hold the
+    // roots. They are searched nearest to the posed ankle first (by the bracket's nearest
+    // point), the gap at each grid point found once, and the search ends where no bracket left
+    // can hold a root nearer than the best clear one: the root a scan of every bracket finds,
+    // for a tenth of the gaps (each a search of the knee). Where the knee rests the foot on the
+    // sole's face by its toes, the gap is zero to round-off over a range of ankles, and which of
+    // its sign changes there is nearest is round-off's choice (frontal_belted's p50: -14.2
+    // degrees, where the toes first reach the face at -11.4): a known weakness of this rule.
+    std::vector<double> grid = {ar.min_rad};
+    for (double f = ar.min_rad + kScanStepRad; f <= ar.max_rad + 1e-12; f += kScanStepRad)
+      grid.push_back(f);
+    std::vector<double> gap(grid.size(), NAN);
+    const auto gap_at = [&](std::size_t k) {
+      if (std::isnan(gap[k])) gap[k] = toe_gap(grid[k]);
+      return gap[k];
+    };
+    std::vector<std::pair<double, std::size_t>> brackets;  // (distance from posed, upper index)
+    for (std::size_t k = 1; k < grid.size(); ++k)
+      brackets.push_back({std::max({0.0, grid[k] - kScanStepRad - posed, posed - grid[k]}), k});
+    std::stable_sort(brackets.begin(), brackets.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
     double best = posed, best_distance = INFINITY;
-    double previous = toe_gap(ar.min_rad);
-    for (double f = ar.min_rad + kScanStepRad; f <= ar.max_rad + 1e-12; f += kScanStepRad) {
-      const double g = toe_gap(f);
-      if ((g < 0) != (previous < 0)) {
-        const double root = bisect(toe_gap, f - kScanStepRad, f);
-        toe_gap(root);
-        if (std::abs(root - posed) < best_distance && clear())
-          best = root, best_distance = std::abs(root - posed);
-      }
-      previous = g;
+    for (const auto& [distance, k] : brackets) {
+      if (distance >= best_distance) break;
+      if ((gap_at(k) < 0) == (gap_at(k - 1) < 0)) continue;
+      const double root = bisect(toe_gap, grid[k] - kScanStepRad, grid[k]);
+      toe_gap(root);
+      if (std::abs(root - posed) < best_distance && clear())
+        best = root, best_distance = std::abs(root - posed);
     }
     toe_gap(best);
   }
