@@ -22,7 +22,7 @@ std::filesystem::path settle_cache_entry(const std::filesystem::path& folder,
                                          const std::string& key);
 
 // Returns the cached settled state for the key, if the cache holds a readable one whose key
-// matches (nothing otherwise).
+// matches (nothing otherwise); read once by a process while the file's size and time stay.
 std::optional<scenes::SettledStateFile> cached_settled_state(const std::string& key,
                                                              const engine::Articulation& a);
 

@@ -69,6 +69,7 @@ occsim_test_suite(app_tests
   app/passive_moment_check_test.cpp
   app/gltf_export_test.cpp
   app/run_command_test.cpp
+  app/settle_cache_test.cpp
   app/settle_test.cpp
   app/interrupt_test.cpp
   app/isomme_export_test.cpp
