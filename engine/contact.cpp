@@ -364,6 +364,11 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
     // The contact is over: what slid off the edges is now merely behind the plane.
     for (std::size_t i = 0; i < probes.size(); ++i)
       if (probe[i].state == ProbeState::slid_off) probe[i].state = ProbeState::behind;
+    // Out of contact, a probe changes its state only by crossing the plane (one in front comes
+    // into contact crossing it within the bounds; one behind, in or beside them, stays behind):
+    // nothing changes until the segment has moved as far as its probe nearest the plane.
+    idle_m = INFINITY;
+    for (std::size_t i = 0; i < probes.size(); ++i) idle_m = std::min(idle_m, std::abs(d[i]));
     return false;
   }
   if (!was_in_contact && delta > deepest_onset_.depth_m)

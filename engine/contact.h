@@ -234,7 +234,8 @@ class Contacts : public ForceElement {
   // true with the hit if the segment is in contact with the face. `carrier` is the carrying
   // link's state, if any. Sets `idle_m` to how far every point of the segment may move with
   // nothing to update (wholly in front of the plane, or idle wholly behind it: the distance of
-  // its nearest point to the plane), else 0.
+  // its nearest point to the plane; out of contact: the distance of its probe nearest the
+  // plane), else 0.
   bool touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& pair, const LinkState& ls,
              const LinkState* carrier, double time_s, Hit& hit, double& idle_m);
   // Returns true if surface s meets link k.
