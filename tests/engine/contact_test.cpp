@@ -257,6 +257,36 @@ TEST_CASE("a segment coming from far beyond a face's reach meets it as one that 
   CHECK(far_N.back() < -90);  // pressed 9-10 mm deep: 90-100 N on the curve (100 N at 10 mm)
 }
 
+TEST_CASE("a segment across a face's plane, idle out of contact, meets it as one placed near") {
+  // A shank tilted 30 degrees across the plane of a panel (z = 0, 0.4 m square), its upper part
+  // in front of it and its lower part behind, beside the panel: out of contact, so the pair
+  // idles until the shank has moved as far as its probe nearest the plane (Contacts::touch).
+  // Slid over the panel in 1 mm steps (what came round the edge behind it stays behind), then
+  // lowered at 1 mm a step: its upper part comes into contact within a step's travel of the
+  // plane, as it does for a shank placed over the panel just before.
+  constexpr double kTilt = 30 * M_PI / 180;
+  Rig rig(body::Segment::r_shank);
+  rig.add(floor_face(0.2));
+  Contacts far(rig.model, rig.a, rig.surfaces, kDt);
+  Contacts near(rig.model, rig.a, rig.surfaces, kDt);
+  // Shank axis z_S along +x tilted down toward +x (behind the plane there), x_S up and back.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(-kTilt, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                            (Eigen::Matrix3d() << 0, 0, 1, 0, 1, 0, -1, 0, 0).finished();
+  for (double y = 0.35; y > 0; y -= 0.001)
+    REQUIRE(rig.force(far, {0, y, 0}, Eigen::Vector3d::Zero(), R).norm() == 0);
+  const double speed = 10;  // 1 mm a step
+  std::vector<double> far_N, near_N;
+  for (double z = 0; z < 0.05; z += speed * kDt) {
+    far_N.push_back(rig.force(far, {0, 0, z}, {0, 0, speed}, R).z());
+    near_N.push_back(rig.force(near, {0, 0, z}, {0, 0, speed}, R).z());
+  }
+  CHECK(far.deepest_onset().depth_m > 0);
+  CHECK(far.deepest_onset().depth_m <= speed * kDt);
+  CHECK(far.deepest_onset().depth_m == near.deepest_onset().depth_m);
+  CHECK(far_N == near_N);
+  CHECK(far_N.back() < -50);  // pressed in 10 mm or more: 100 N or more on the curve
+}
+
 TEST_CASE("a long segment keeps its contact while any part of it presses the face") {
   // A shank lying along x, tilted 5 degrees so that its distal end is deepest, over a support
   // whose edge passes under it: it slides out along +x in 1 mm steps.
