@@ -86,22 +86,23 @@ std::string_view ChannelsNpzPieces::next() {
     // piece is the one copy of them (a piece this large is written as it is, not gathered).
     const std::size_t first = next_column_, width = std::min(kBlockColumns, columns - first);
     next_column_ += width;
-    const auto entry_name = [&](std::size_t c) { return channels_.names[c] + ".npy"; };
+    std::array<std::string, kBlockColumns> name;  // each entry's
+    for (std::size_t w = 0; w < width; ++w) name[w] = channels_.names[first + w] + ".npy";
     const std::size_t npy_bytes = npy_header_.size() + rows * sizeof(double);
     std::array<std::size_t, kBlockColumns> header_at{}, npy_at{};  // in the piece
     std::size_t at = 0;
     for (std::size_t w = 0; w < width; ++w) {
       header_at[w] = at;
-      npy_at[w] = at + kLocalHeaderBytes + entry_name(first + w).size();
+      npy_at[w] = at + kLocalHeaderBytes + name[w].size();
       at = npy_at[w] + npy_bytes;
     }
     buffer_.resize(at);
     for (std::size_t w = 0; w < width; ++w) {
       std::string header;
       put32(header, kLocalHeader);
-      put_entry_fields(header, 0, static_cast<std::uint32_t>(npy_bytes), entry_name(first + w));
+      put_entry_fields(header, 0, static_cast<std::uint32_t>(npy_bytes), name[w]);
       put16(header, 0);  // extra field length
-      header += entry_name(first + w);
+      header += name[w];
       header += npy_header_;
       std::memcpy(&buffer_[header_at[w]], header.data(), header.size());
     }
@@ -120,12 +121,11 @@ std::string_view ChannelsNpzPieces::next() {
       std::memcpy(&buffer_[header_at[w] + kCrcInLocalHeader], crc_bytes.data(), 4);
       put32(directory_, kCentralHeader);
       put16(directory_, kVersion);  // made by
-      put_entry_fields(directory_, crc, static_cast<std::uint32_t>(npy_bytes),
-                       entry_name(first + w));
+      put_entry_fields(directory_, crc, static_cast<std::uint32_t>(npy_bytes), name[w]);
       for (int i = 0; i < 4; ++i) put16(directory_, 0);  // extra, comment, disk, internal attrs
       put32(directory_, 0);                              // external attributes
       put32(directory_, offset_ + static_cast<std::uint32_t>(header_at[w]));
-      directory_ += entry_name(first + w);
+      directory_ += name[w];
     }
     offset_ += static_cast<std::uint32_t>(buffer_.size());
     return buffer_;
