@@ -1,5 +1,7 @@
 #include "scenes/builtin_subjects.h"
 
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "body/stature_mass_subject.h"
@@ -26,10 +28,16 @@ const std::vector<std::string>& builtin_subject_names() {
 }
 
 std::optional<AnthropometryFile> builtin_subject(std::string_view name) {
+  // Each parsed once per process: the assets are part of the program, and a sweep's case reads
+  // its subject three times (the scene's check, settling and assembly: 0.1 ms each).
+  static std::mutex mutex;
+  static std::map<std::string, AnthropometryFile, std::less<>> parsed;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto found = parsed.find(name); found != parsed.end()) return found->second;
   const std::string path = std::string(kFolder) + std::string(name) + std::string(kSuffix);
   const std::optional<std::string_view> text = embedded_asset(path);
   if (!text) return std::nullopt;
-  return parse_anthropometry(*text, "assets/" + path);
+  return parsed.emplace(name, parse_anthropometry(*text, "assets/" + path)).first->second;
 }
 
 std::vector<body::Anthropometry> builtin_composites() {
