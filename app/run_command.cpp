@@ -99,16 +99,19 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
     }
     return frames;
   };
-  // states.csv on a second thread if the run has one and draws no frames, while this one writes
-  // the channels (frontal_belted: 4 ms beside 9; beside frames, which take seconds, it would
-  // not count, and a thread started before OSMesa is loaded made LeakSanitizer's tracer crash
-  // at the exit of a checked test process); a failure to write it is reported first, as it is
-  // written first without the thread.
+  // states.npz at once (copied: 0.07 ms); states.csv on a second thread if the run has one and
+  // draws no frames, while this one writes the channels (frontal_belted: 4 ms beside 9; beside
+  // frames, which take seconds, it would not count, and a thread started before OSMesa is loaded
+  // made LeakSanitizer's tracer crash at the exit of a checked test process); a failure to write
+  // it is reported first, as it is written first without the thread.
   const auto write_states = [&] {
-    dir.write("states.csv", states_csv(a->articulation, run.poses));
+    if (npz)
+      dir.write("states.npz", states_npz(a->articulation, run.poses));
+    else
+      dir.write("states.csv", states_csv(a->articulation, run.poses));
   };
   std::future<void> states;
-  if (threads >= 2 && !draws_frames)
+  if (threads >= 2 && !draws_frames && !npz)
     states = std::async(std::launch::async, write_states);
   else
     write_states();
@@ -158,8 +161,7 @@ struct FinishedRun {
 
 FinishedRun read_finished_run(const std::filesystem::path& dir) {
   const std::string scene_path = (dir / "scene.resolved.toml").string();
-  const std::string states_path = (dir / "states.csv").string();
-  for (const std::string& p : {scene_path, states_path})
+  for (const std::string& p : {scene_path, states_path(dir.string())})
     if (!std::filesystem::exists(p))
       throw scenes::InputError({{p, 0, "file",
                                  "is missing (allowed: a run directory written by "
@@ -168,9 +170,7 @@ FinishedRun read_finished_run(const std::filesystem::path& dir) {
   r.scene = scenes::read_scene_file(scene_path, {});
   r.model = scenes::occupant_model(r.scene.occupant, r.scene.file);
   r.articulation = engine::full_body_articulation(r.model);
-  r.poses =
-      read_states_csv(scenes::read_input_file(states_path, "a states.csv written by occsim run"),
-                      states_path, r.articulation, drawn_point_count(r.scene));
+  r.poses = read_run_states(dir.string(), r.articulation, drawn_point_count(r.scene));
   return r;
 }
 
@@ -209,8 +209,8 @@ int export_run(const ExportOptions& o, std::ostream& out) {
                                "\"" + o.format + "\" is not allowed (allowed: glb, isomme)"}});
   const FinishedRun r = read_finished_run(o.run_dir);
   if (r.poses.empty())
-    throw scenes::InputError({{(std::filesystem::path(o.run_dir) / "states.csv").string(), 0,
-                               "states", "has no recorded state (allowed: a run of occsim run)"}});
+    throw scenes::InputError({{states_path(o.run_dir), 0, "states",
+                               "has no recorded state (allowed: a run of occsim run)"}});
   const GltfRun g = gltf_run(
       run_scenery(r.scene, load_scene_meshes(r.scene), r.model, r.articulation, r.poses.front()),
       r.poses);

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs each libFuzzer target of the checked build (clang, address and undefined-behaviour
 # sanitizers) for a fixed budget on a seed corpus from the shipped scenes, subjects, pulses and
-# bad-input fixtures, and a states.csv, sweep.plan, settled state, channels.csv, channels.npz and
-# ISO-MME data set as occsim writes them.
+# bad-input fixtures, and a states.csv, states.npz, sweep.plan, settled state, channels.csv,
+# channels.npz and ISO-MME data set as occsim writes them.
 # Fails on any crash, hang, leak or sanitizer report; prints each target's executions. Targets
 # run side by side, one per core.
 #   bash scripts/fuzz.sh [seconds per target, default 30]
@@ -28,6 +28,7 @@ channels=$(seed channels_csv build-checked/corpus/run/channels.csv)
 ./build-checked/occsim run scenes/frontal_belted.toml --out build-checked/corpus/run_npz \
   --no-render --no-plot --set sim.duration_s=0.002 --set output.channels_format=npz > /dev/null
 archives=$(seed channels_npz build-checked/corpus/run_npz/channels.npz)
+cp build-checked/corpus/run_npz/states.npz "$states/"
 data_set=build-checked/corpus/run/isomme
 isomme=$(seed isomme "$data_set"/*.mme "$data_set"/Channel/*.chn "$data_set"/Channel/*.00[1-3] \
   "$data_set"/Channel/*.05[0-9])

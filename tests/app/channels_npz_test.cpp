@@ -12,9 +12,12 @@
 
 #include "app/channels_npz.h"
 #include "app/run_channels.h"
+#include "app/states_file.h"
 #include "io/output_file.h"
 #include "scenes/input_error.h"
+#include "scenes/scene_file.h"
 #include "tests/app/cli_runner.h"
+#include "tests/test_support.h"
 
 namespace occsim {
 namespace {
@@ -93,7 +96,7 @@ TEST_CASE("a channels.npz cut short or not occsim's is refused, naming what is w
   CHECK(problem(compressed).find("time_s.npy: is not a stored .npy entry") != std::string::npos);
 }
 
-TEST_CASE("a run written as channels.npz compares and exports like its channels.csv twin") {
+TEST_CASE("a run written as channels.npz compares, exports and draws like its channels.csv twin") {
   const std::string out = "/tmp/occsim_test_npz_run";
   for (const char* format : {"csv", "npz"}) {
     std::filesystem::remove_all(out + "_" + format);
@@ -115,6 +118,29 @@ TEST_CASE("a run written as channels.npz compares and exports like its channels.
   const test::Result exported =
       test::occsim_cli({"export", out + "_npz", "--format", "isomme", "--out", out + "_isomme"});
   CHECK(exported.code == 0);
+  // Its states are states.npz, the same poses bit for bit, and occsim render draws the same
+  // frames from them.
+  CHECK(std::filesystem::exists(out + "_npz/states.npz"));
+  CHECK(!std::filesystem::exists(out + "_npz/states.csv"));
+  const engine::Articulation& a = test::p50_articulation();
+  const std::size_t drawn =
+      app::drawn_point_count(scenes::read_scene_file(out + "_npz/scene.resolved.toml", {}));
+  const std::vector<engine::PoseFrame> csv_poses = app::read_run_states(out + "_csv", a, drawn);
+  const std::vector<engine::PoseFrame> npz_poses = app::read_run_states(out + "_npz", a, drawn);
+  REQUIRE(npz_poses.size() == csv_poses.size());
+  for (std::size_t i = 0; i < npz_poses.size(); ++i) {
+    CHECK(npz_poses[i].time_s == csv_poses[i].time_s);
+    CHECK(npz_poses[i].p_WScm_m == csv_poses[i].p_WScm_m);
+    CHECK(npz_poses[i].drawn_points_W == csv_poses[i].drawn_points_W);
+    for (std::size_t k = 0; k < a.links.size(); ++k)
+      CHECK(npz_poses[i].q_WS[k].coeffs() == csv_poses[i].q_WS[k].coeffs());
+  }
+  for (const char* format : {"csv", "npz"})
+    REQUIRE(test::occsim_cli(
+                {"render", out + "_" + format, "--fps", "200", "--width", "160", "--height", "90"})
+                .code == 0);
+  CHECK(test::read_text(out + "_npz/frames/frame_00001.png") ==
+        test::read_text(out + "_csv/frames/frame_00001.png"));
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
-// states.csv, the file occsim render and export read back: written poses read back exactly,
-// and every way a hand-edited or damaged file can be wrong is bad input with a pinned message.
+// states.csv and states.npz, the files occsim render and export read back: written poses read
+// back exactly, and every way a hand-edited or damaged file can be wrong is bad input with a
+// pinned message.
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,9 +19,8 @@ namespace {
 
 const engine::Articulation& p50() { return test::p50_articulation(); }
 
-// Returns a states.csv of two poses: every segment at one place, at t = 0 and 0.001 s, with two
-// drawn points.
-std::string two_poses() {
+// Returns two poses: every segment at one place, at t = 0 and 0.001 s, with two drawn points.
+std::vector<engine::PoseFrame> two_pose_frames() {
   engine::PoseFrame f;
   f.drawn_points_W = {Eigen::Vector3d(0.25, -0.5, 1.0 / 3), Eigen::Vector3d(-1e-7, 2, 0)};
   f.p_WScm_m.assign(p50().links.size(), Eigen::Vector3d(0.1, -0.2, 0.3));
@@ -26,8 +28,11 @@ std::string two_poses() {
                 Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.6, 0, 0.8))));
   engine::PoseFrame g = f;
   g.time_s = 0.001;
-  return app::states_csv(p50(), {f, g});
+  return {f, g};
 }
+
+// Returns a states.csv of two_pose_frames().
+std::string two_poses() { return app::states_csv(p50(), two_pose_frames()); }
 
 // Returns `text` with its line `n` (1-based) replaced by `line`.
 std::string with_line(const std::string& text, int n, const std::string& line) {
@@ -74,6 +79,57 @@ TEST_CASE("written poses read back exactly (shortest round-trip numbers)") {
   CHECK(poses[1].p_WScm_m[3] == Eigen::Vector3d(0.1, -0.2, 0.3));
   CHECK(poses[1].q_WS[3].angularDistance(
             Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.6, 0, 0.8)))) < 1e-15);
+}
+
+TEST_CASE("poses written as states.npz read back bit for bit, as from states.csv") {
+  const std::vector<engine::PoseFrame> written = two_pose_frames();
+  const std::vector<engine::PoseFrame> npz =
+      app::read_states_npz(app::states_npz(p50(), written), "s.npz", p50(), 2);
+  const std::vector<engine::PoseFrame> csv = app::read_states_csv(two_poses(), "s.csv", p50(), 2);
+  REQUIRE(npz.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(npz[i].time_s == written[i].time_s);
+    CHECK(npz[i].drawn_points_W == written[i].drawn_points_W);
+    CHECK(npz[i].p_WScm_m == written[i].p_WScm_m);
+    for (std::size_t k = 0; k < p50().links.size(); ++k)  // both normalized alike on reading
+      CHECK(npz[i].q_WS[k].coeffs() == csv[i].q_WS[k].coeffs());
+  }
+}
+
+TEST_CASE("a damaged states.npz is bad input naming the row and what is wrong") {
+  const std::size_t head = static_cast<std::size_t>(p50().link_of(body::Segment::head));
+  const auto damaged = [](const std::function<void(std::vector<engine::PoseFrame>&)>& edit) {
+    std::vector<engine::PoseFrame> poses = two_pose_frames();
+    edit(poses);
+    return app::states_npz(p50(), poses);
+  };
+  struct Case {
+    std::string bytes;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"PK",
+       "s.npz: archive: has no ZIP end record where occsim writes it (allowed: a "
+       "channels.npz of occsim)"},
+      // A file of another scene's belts (one drawn point fewer) has other entries.
+      {damaged([](auto& p) {
+         for (engine::PoseFrame& f : p) f.drawn_points_W.pop_back();
+       }),
+       "s.npz: states: the entries are not occsim's (allowed: a states.npz written by occsim "
+       "run)"},
+      {damaged([&](auto& p) { p[1].p_WScm_m[head].y() = std::nan(""); }),
+       "s.npz: states: row 2: value 3 is nan (allowed: finite numbers, as occsim run writes)"},
+      {damaged([](auto& p) { p[1].time_s = 0; }),
+       "s.npz: states: row 2: time 0 s does not follow 0 s (allowed: increasing times)"},
+      {damaged([&](auto& p) { p[1].q_WS[head].w() = 0; }),
+       "s.npz: states: row 2: head orientation has norm 0.247403959254523 (allowed: a unit "
+       "quaternion)"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.message);
+    CHECK_THROWS_WITH_AS(app::read_states_npz(c.bytes, "s.npz", p50(), 2), c.message.c_str(),
+                         scenes::InputError);
+  }
 }
 
 TEST_CASE("a damaged states.csv is bad input naming the line and what is wrong") {
