@@ -27,6 +27,9 @@ struct Coded {
   char direction;
   char filter_class;
   const char* unit;
+  // -1 where J211's polarity is the opposite of occsim's channel: the samples are negated and
+  // the channel is named "-<occsim name>", so that no reader pairs it with the occsim channel.
+  int polarity = 1;  // +1 or -1
 };
 
 const Coded kChannels[] = {
@@ -39,6 +42,11 @@ const Coded kChannels[] = {
     {"chest_ay_g", "chest_ay_unfiltered_g", "CHST0000", "", "AC", 'Y', 'C', "g"},
     {"chest_az_g", "chest_az_unfiltered_g", "CHST0000", "", "AC", 'Z', 'C', "g"},
     {"chest_ar_g", "", "CHST0000", "", "AC", 'R', 'C', "g"},
+    // The sternum's displacement relative to the spine along x, CFC 180 as the regulations filter
+    // it: J211 has compression (the sternum moving rearward) negative, occsim's deflection is
+    // positive in compression.
+    {"chest_deflection_mm", "chest_deflection_unfiltered_mm", "CHST0000", "", "DS", 'X', 'C', "mm",
+     -1},
     // Thoracic spine, fine location 1 the vertebra: T8.
     {"t8_ax_g", "t8_ax_unfiltered_g", "THSP0800", "", "AC", 'X', 'C', "g"},
     {"t8_ay_g", "t8_ay_unfiltered_g", "THSP0800", "", "AC", 'Y', 'C', "g"},
@@ -228,9 +236,12 @@ isomme::DataSet isomme_data_set(const scenes::Scene& scene, const Channels& chan
       if (!*name) continue;
       std::vector<double> v = channels.column_values(name);
       if (v.empty()) continue;
+      if (c.polarity < 0)
+        for (double& x : v) x = 0.0 - x;  // not -x: an undeflected chest stays 0, not -0
       set.channels.push_back(channel(
           code_of(c.location, c.site, c.dimension, c.direction, filtered ? c.filter_class : '0'),
-          name, c.unit, "simulation", t0, dt, std::move(v)));
+          (c.polarity < 0 ? "-" : "") + std::string(name), c.unit, "simulation", t0, dt,
+          std::move(v)));
     }
   }
   for (const Criterion& c : kCriteria)

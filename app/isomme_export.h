@@ -2,6 +2,9 @@
 // it). Vehicle 1 carries the occupant, whose seat (occupant.seat_position) is the codes' second
 // character. Channels, in SAE J211 axes with their filter classes:
 //   head, chest, pelvis accelerations (g)      1?HEAD0000..ACxA, 1?CHST0000..ACxC, 1?PELV0000..ACxA
+//   T8 acceleration (g)                        1?THSP0800..ACxC
+//   chest deflection (mm), J211's polarity:    1?CHST0000..DSXC, named -chest_deflection_mm
+//   compression negative, occsim's negated
 //   upper neck and lumbar forces, moments      1?NECKUP00..FOxA / MOyB, 1?LUSP0000..FOxA / MOyB
 //   femur axial forces                         1?FEMRRI00..FOZB, 1?FEMRLE00..FOZB
 //   belt forces at the sites B3 (shoulder, D-ring side), B4 (shoulder, buckle side), B5 (lap,
@@ -11,7 +14,8 @@
 // each also unfiltered (filter class 0, from occsim's *_unfiltered_* channels), Data source
 // simulation; and the criteria as one-sample channels with filter class X, Data source
 // calculation: HIC15 1?HICR0015..ACRX, HIC36 ..0036.., head and chest 3 ms (cumulative)
-// 1?HEAD003C..ACRX, 1?CHST003C..ACRX, Nij 1?NIJC0000..000X. The dummy code (characters 11-12,
+// 1?HEAD003C..ACRX, 1?CHST003C..ACRX, T8 3 ms 1?THSP083C..ACRX, Nij 1?NIJC0000..000X, the
+// viscous criterion's peak 1?VCCR0000..VE0X. The dummy code (characters 11-12,
 // ".." above) is 00: a human body model is no Hybrid III (H3), and no reader should take its
 // numbers for one. Channels occsim does not have (a run without belts) are left out.
 #pragma once

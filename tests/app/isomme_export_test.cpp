@@ -1,7 +1,9 @@
 // ISO-MME export of a crash run: the format's line rules, a byte-identical round trip through
-// the reader, exact times, NaN through NOVALUE, and channel codes that say what was measured.
+// the reader, exact times, NaN through NOVALUE, channel codes that say what was measured, and
+// J211's polarity where it is not occsim's (chest deflection).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -156,6 +158,35 @@ TEST_CASE("channel codes say where, which way and how filtered each channel is")
     CHECK(code->filter_class == e.filter_class);
     // A human body model carries no dummy code.
     if (std::string(e.location) != "SEBE") CHECK(code->fine_location_3 == "00");
+  }
+}
+
+TEST_CASE("chest deflection is exported as J211's x displacement: compression negative") {
+  const Channels run =
+      app::read_channels_csv(test::read_text(exported_run() / "channels.csv"), "channels.csv");
+  const isomme::DataSet set = isomme::read_data_set((exported_run() / "isomme").string());
+  for (const char* name : {"chest_deflection_mm", "chest_deflection_unfiltered_mm"}) {
+    CAPTURE(name);
+    // Named as the negated occsim channel, so that occsim compare does not pair the two.
+    const isomme::Channel* found = nullptr;
+    for (const isomme::Channel& c : set.channels)
+      if (isomme::value_of(c.header, "Name of the channel") == "-" + std::string(name)) found = &c;
+    REQUIRE(found != nullptr);
+    const auto code = isomme::decode_channel_code(*isomme::value_of(found->header, "Channel code"));
+    REQUIRE(code);
+    CHECK(code->main_location == "CHST");
+    CHECK(code->dimension == "DS");
+    CHECK(code->direction == 'X');
+    CHECK(code->filter_class == (std::string(name) == "chest_deflection_mm" ? 'C' : '0'));
+    CHECK(isomme::value_of(found->header, "Unit") == "mm");
+    const std::vector<double> deflection = run.column_values(name);
+    REQUIRE(found->samples.size() == deflection.size());
+    // %.6E keeps 7 significant digits: a relative error of at most 5e-7.
+    for (std::size_t k = 0; k < deflection.size(); ++k)
+      CHECK(std::abs(found->samples[k] + deflection[k]) <= 5e-7 * std::abs(deflection[k]));
+    // By 30 ms the pretensioned belt has pressed the sternum in by about 20 mm: the sign is
+    // checked on a real compression.
+    CHECK(*std::max_element(deflection.begin(), deflection.end()) > 10);
   }
 }
 
