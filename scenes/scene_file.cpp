@@ -719,12 +719,14 @@ const std::array<engine::JointResistance, body::kJointCount>& default_joint_resi
     read(kResistanceAsset, body::ModelKind::hanavan15, r);
     return r;
   }();
+  if (model != body::ModelKind::huston17) return hanavan;
+  // Read at the first huston17 scene only (a Hanavan run does not parse Huston's spine).
   static const auto huston = [&] {
     std::array<engine::JointResistance, body::kJointCount> r = hanavan;
     read(kHustonSpineAsset, body::ModelKind::huston17, r);
     return r;
   }();
-  return model == body::ModelKind::huston17 ? huston : hanavan;
+  return huston;
 }
 
 Scene parse_scene(std::string_view toml_text, const std::string& source,
