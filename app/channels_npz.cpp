@@ -154,7 +154,8 @@ std::string channels_npz(const Channels& channels) {
 Channels read_channels_npz(std::string_view bytes, const std::string& source) {
   if (bytes.size() < kEndBytes || get32(bytes, bytes.size() - kEndBytes) != kEndOfDirectory)
     refuse(source, "archive",
-           "has no ZIP end record where occsim writes it (allowed: a channels.npz of occsim)");
+           "has no ZIP end record where occsim writes it (allowed: a channels.npz or states.npz "
+           "of occsim)");
   const std::size_t end = bytes.size() - kEndBytes;
   const std::size_t entries = get16(bytes, end + 10);
   std::size_t at = get32(bytes, end + 16);
@@ -189,7 +190,8 @@ Channels read_channels_npz(std::string_view bytes, const std::string& source) {
     columns.push_back(npy.substr(header));
   }
   if (c.names.empty() || c.names.front() != "time_s")
-    refuse(source, "time_s", "is not the first entry (allowed: occsim's channels)");
+    refuse(source, "time_s",
+           "is not the first entry (allowed: occsim's channels or states, time_s first)");
   const std::size_t rows = columns.front().size() / sizeof(double);
   c.values.resize(rows * columns.size());
   for (std::size_t k = 0; k < columns.size(); ++k) {

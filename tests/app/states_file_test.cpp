@@ -110,7 +110,7 @@ TEST_CASE("a damaged states.npz is bad input naming the row and what is wrong") 
   const std::vector<Case> cases = {
       {"PK",
        "s.npz: archive: has no ZIP end record where occsim writes it (allowed: a "
-       "channels.npz of occsim)"},
+       "channels.npz or states.npz of occsim)"},
       // A file of another scene's belts (one drawn point fewer) has other entries.
       {damaged([](auto& p) {
          for (engine::PoseFrame& f : p) f.drawn_points_W.pop_back();
