@@ -241,7 +241,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   compare_cmd
       ->add_option("--channel", compare_options.channels,
                    "NAME=REF_NAME, a run channel and the reference's (repeatable; default: every "
-                   "name both have)")
+                   "name both have); NAME=-REF_NAME rates against the reference negated")
       ->take_all();
   compare_cmd->add_option("--out", compare_options.out_dir, "Output folder (default RUN_DIR/compare)");
   compare_cmd->add_flag("!--no-plot", compare_options.plot, "Do not draw the overlay plots");

@@ -64,8 +64,22 @@ struct Pair {
   std::string name, reference;
 };
 
+// Returns whether the reference has the curve `name`; "-NAME", where the reference has no
+// curve of that name, is NAME's curve negated (a record in J211's polarity against an occsim
+// channel signed otherwise: chest deflection), added to `reference`.
+bool find_reference(std::map<std::string, Curve>& reference, const std::string& name) {
+  if (reference.count(name)) return true;
+  if (name.size() < 2 || name.front() != '-') return false;
+  const auto negated = reference.find(name.substr(1));
+  if (negated == reference.end()) return false;
+  Curve c = negated->second;
+  for (double& y : c.y) y = 0.0 - y;  // not -y: a zero stays 0, not -0
+  reference[name] = std::move(c);
+  return true;
+}
+
 std::vector<Pair> pairs_of(const CompareOptions& o, const std::map<std::string, Curve>& run,
-                           const std::map<std::string, Curve>& reference) {
+                           std::map<std::string, Curve>& reference) {
   std::vector<Pair> pairs;
   std::vector<scenes::Diagnostic> problems;
   for (const std::string& spec : o.channels) {
@@ -76,7 +90,7 @@ std::vector<Pair> pairs_of(const CompareOptions& o, const std::map<std::string, 
       problems.push_back(
           {"command line", 0, "--channel",
            "\"" + p.name + "\" is no channel of the run (allowed: " + names_of(run) + ")"});
-    if (!reference.count(p.reference))
+    if (!find_reference(reference, p.reference))
       problems.push_back({"command line", 0, "--channel",
                           "\"" + p.reference + "\" is no channel of " + o.reference +
                               " (allowed: " + names_of(reference) + ")"});
@@ -98,7 +112,7 @@ std::vector<Pair> pairs_of(const CompareOptions& o, const std::map<std::string, 
 
 int compare_run(const CompareOptions& o, std::ostream& out, std::ostream& err) {
   const std::map<std::string, Curve> run = curves_of(read_run_channels(o.run_dir));
-  const std::map<std::string, Curve> reference = read_reference(o.reference);
+  std::map<std::string, Curve> reference = read_reference(o.reference);
   const std::vector<Pair> pairs = pairs_of(o, run, reference);
   std::vector<ComparedChannel> compared;
   for (const Pair& p : pairs)

@@ -60,6 +60,26 @@ TEST_CASE("a run rated against its own ISO-MME export is excellent on every chan
   }
 }
 
+TEST_CASE("a reference in J211's polarity is rated negated with NAME=-REF_NAME") {
+  // The export writes the chest deflection as J211's x displacement (compression negative) under
+  // its code, 13CHST000000DSXC (frontal_belted's occupant sits front right): negated, it is the
+  // run's own channel; as it is, it is not (its sign is the opposite while the belt presses the
+  // chest 20 mm).
+  const std::string code = "13CHST000000DSXC";
+  const auto rating_of = [&](const std::string& reference, const char* folder) {
+    const fs::path out = test::process_scratch_dir(folder);
+    const test::Result r = test::occsim_cli(
+        {"compare", rated_run().string(), (rated_run() / "isomme").string(), "--channel",
+         "chest_deflection_mm=" + reference, "--out", out.string(), "--no-plot"});
+    REQUIRE(r.code == app::kExitOk);
+    const auto rated = ratings(out);
+    REQUIRE(rated.count("chest_deflection_mm") == 1);
+    return rated.at("chest_deflection_mm");
+  };
+  CHECK(rating_of("-" + code, "compare_negated") > 0.999);  // 7 digits kept, as above
+  CHECK(rating_of(code, "compare_as_is") < 0.5);
+}
+
 TEST_CASE("a reference CSV from elsewhere, at a fifth of the rate, rates near 1") {
   const Channels run =
       app::read_channels_csv(test::read_text(rated_run() / "channels.csv"), "channels.csv");
