@@ -47,7 +47,7 @@ occsim_test_suite(scenes_tests
 )
 target_link_libraries(scenes_tests PRIVATE occsim_scenes occsim_app)
 
-# The kinematic sanity checks share one set of 28 crash runs (computed on every core at once):
+# The kinematic sanity checks share one set of 38 crash runs (computed on every core at once):
 # one program, registered as one ctest test, so that the runs are made once and not per case.
 add_executable(kinematic_sanity_tests test_main.cpp scenes/kinematic_sanity_test.cpp)
 target_link_libraries(kinematic_sanity_tests PRIVATE doctest::doctest occsim_warnings

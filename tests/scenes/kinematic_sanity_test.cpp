@@ -1,5 +1,6 @@
-// Kinematic sanity of every shipped crash scene and of the belted passenger swept over 20-64 km/h
-// with the p5, p50 and p95 subjects: no contact force out of nowhere, joints within their ranges,
+// Kinematic sanity of every shipped crash scene, of the belted passenger swept over 20-64 km/h
+// with the p5, p50 and p95 subjects and of Forman's buck at 32 and 64 km/h with either belt: no
+// contact force out of nowhere, joints within their ranges,
 // legs that stay in front of the seat, no chatter, contacts entered from the front, criteria that
 // do not depend on the time step, and the seating each scene describes.
 #include <doctest/doctest.h>
@@ -98,6 +99,13 @@ const std::vector<std::unique_ptr<Case>>& all_cases() {
             {"scenes/frontal_belted.toml",
              {std::string("pulse.speed_kmh=") + speed, std::string("occupant.subject=") + subject,
               std::string("occupant.seat_track_m=") + track}});
+    // Forman's rear-seat buck at a lower and a higher severity of its 20 g / 80 ms pulse (the
+    // same trapezoid's shape scaled by its speed), with either belt: published tests of the same
+    // set-up are run at other speeds, and the model must stay sane there too.
+    for (const char* f : {"scenes/validation/forman2009_standard_belt.toml",
+                          "scenes/validation/forman2009_limited_belt.toml"})
+      for (const char* speed : {"32", "64"})
+        runs.push_back({f, {std::string("pulse.speed_kmh=") + speed}});
     // The shipped scenes again at half the time step, for the time-step check.
     for (const char* f : kSceneFiles)
       runs.push_back({f, {"sim.time_step_s=5e-5", "sim.sample_rate_hz=20000"}});
