@@ -193,6 +193,25 @@ std::string isomme_test_number(const scenes::Scene& scene) {
   return t.empty() ? "occsim" : t;
 }
 
+std::optional<CodedChannel> coded_channel(std::string_view code) {
+  const std::optional<isomme::ChannelCode> c = isomme::decode_channel_code(code);
+  if (!c) return std::nullopt;
+  std::optional<CodedChannel> found;
+  int matches = 0;
+  for (const Coded& k : kChannels)
+    for (bool filtered : {true, false}) {
+      const char* name = filtered ? k.channel : k.unfiltered;
+      const std::string location = k.location;
+      if (!*name || c->main_location + c->fine_location_1 + c->fine_location_2 != location ||
+          (*k.site && c->fine_location_3 != k.site) || c->dimension != k.dimension ||
+          c->direction != k.direction || c->filter_class != (filtered ? k.filter_class : '0'))
+        continue;
+      ++matches;
+      found = CodedChannel{name, k.unit, k.polarity};
+    }
+  return matches == 1 ? found : std::nullopt;
+}
+
 isomme::DataSet isomme_data_set(const scenes::Scene& scene, const Channels& channels,
                                 const std::vector<SummaryValue>& summary) {
   isomme::DataSet set;

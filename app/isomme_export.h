@@ -20,7 +20,9 @@
 // numbers for one. Channels occsim does not have (a run without belts) are left out.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "channels/channels.h"
@@ -36,5 +38,18 @@ scenes::isomme::DataSet isomme_data_set(const scenes::Scene& scene, const Channe
 
 // Returns the data set's test number: the scene's name, letters, digits, - and _ only.
 std::string isomme_test_number(const scenes::Scene& scene);
+
+// The occsim channel that a channel code records, as the export above codes it.
+struct CodedChannel {
+  std::string name;  // occsim's channel
+  std::string unit;  // its unit: g, N, Nm, mm
+  int polarity = 1;  // -1 where the code's J211 values are the channel's negated
+};
+
+// Returns the occsim channel of another data set's channel code: the same main and fine
+// locations (a belt's site included), dimension, direction and filter class; its test object,
+// seat and dummy code are that test's own. Nothing for a code the export does not write, or for
+// one it writes for two channels (the belt spans without a site).
+std::optional<CodedChannel> coded_channel(std::string_view code);
 
 }  // namespace occsim::app

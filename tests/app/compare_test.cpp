@@ -1,4 +1,5 @@
-// occsim compare: a run against its own ISO-MME export (through the importer) and against a CSV
+// occsim compare: a run against its own ISO-MME export (through the importer), against that
+// export made into another tool's (paired by channel codes, units and signs) and against a CSV
 // from elsewhere (comments, CR LF, another sample rate), compare.csv's columns, the overlay
 // plots, and the messages for references and channels that do not fit.
 #include <doctest/doctest.h>
@@ -9,6 +10,9 @@
 
 #include "app/channels_csv.h"
 #include "app/exit_codes.h"
+#include "app/isomme_writer.h"
+#include "engine/pulse.h"
+#include "scenes/isomme_reader.h"
 #include "tests/app/cli_runner.h"
 
 namespace occsim {
@@ -57,6 +61,43 @@ TEST_CASE("a run rated against its own ISO-MME export is excellent on every chan
     const std::string& name = entry.first;  // a named variable: CAPTURE cannot take a binding
     CAPTURE(name);
     CHECK(entry.second > 0.999);
+  }
+}
+
+TEST_CASE("another tool's data set is paired by its channel codes, in occsim's units and signs") {
+  // The run's own export made into another tool's: no occsim names, the occupant in the front
+  // left seat, a Hybrid III's dummy code, and the head's x acceleration in m/s^2.
+  namespace isomme = scenes::isomme;
+  isomme::DataSet set = isomme::read_data_set((rated_run() / "isomme").string());
+  for (isomme::Channel& c : set.channels) {
+    std::string& code = c.header.front().value;  // the Channel code comes first
+    REQUIRE(c.header.front().name == "Channel code");
+    const std::string location = code.substr(2, 4);
+    if (location != "SEBE" && location != "VEHC")
+      code = code.substr(0, 1) + "1" + code.substr(2, 8) + "H3" + code.substr(12);
+    for (isomme::Field& f : c.header)
+      if (f.name == "Name of the channel") f.value = "NOVALUE";
+    if (code == "11HEAD0000H3ACXA") {
+      for (double& y : c.samples) y *= engine::kStandardGravity;
+      for (isomme::Field& f : c.header)
+        if (f.name == "Unit") f.value = "m/s**2";
+    }
+  }
+  const fs::path other = test::process_scratch_dir("compare_other_tool");
+  app::write_isomme(set, other);
+  const fs::path out = test::process_scratch_dir("compare_by_code");
+  const test::Result r = test::occsim_cli(
+      {"compare", rated_run().string(), other.string(), "--out", out.string(), "--no-plot"});
+  REQUIRE(r.code == app::kExitOk);
+  const auto rated = ratings(out);
+  CHECK(rated.size() > 30);  // every coded channel but the two belt spans without a site
+  CHECK(rated.count("head_ax_g") == 1);
+  CHECK(rated.count("chest_deflection_mm") == 1);
+  CHECK(rated.count("belt_shoulder_chest_N") == 0);  // its code is also belt_lap_front_N's
+  for (const auto& entry : rated) {
+    const std::string& name = entry.first;
+    CAPTURE(name);
+    CHECK(entry.second > 0.999);  // 7 digits kept, through m/s^2 and back for the head's x
   }
 }
 
@@ -134,7 +175,7 @@ TEST_CASE("compare names the channel or reference that does not fit") {
        no_time + ":1: header: \"t\" comes first (allowed: time_s first)\n"},
       {{"compare", run, late},
        "command line: --channel: missing: the run and " + late +
-           " have no channel name in common (allowed: NAME=REF_NAME, e.g. "
+           " have no channel name or code in common (allowed: NAME=REF_NAME, e.g. "
            "head_x_accel_g=test_1635)\n"},
       {{"compare", run, late, "--channel", "head_ax_g=x"},
        late + ": x: overlaps the run's head_ax_g in 0 samples (allowed: 3 or more, the same "
