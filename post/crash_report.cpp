@@ -1,6 +1,7 @@
 #include "post/crash_report.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -109,6 +110,34 @@ std::vector<double> forward_rotation_deg(const Post& post, const std::string& se
   return out;
 }
 
+// Returns a segment's angular velocity about its own axes (rad/s: w_S = R_WS^T w_W from the
+// recorded quaternion and angular velocity in W), each component at CFC `cfc`; empty without the
+// segment's channels.
+std::array<std::vector<double>, 3> own_angular_velocity_rad_s(const Post& post,
+                                                              const std::string& segment,
+                                                              double cfc) {
+  const std::vector<double> w = post.column(segment + "_qw"), x = post.column(segment + "_qx"),
+                            y = post.column(segment + "_qy"), z = post.column(segment + "_qz");
+  const std::vector<double> ox = post.column(segment + "_wx_rad_s"),
+                            oy = post.column(segment + "_wy_rad_s"),
+                            oz = post.column(segment + "_wz_rad_s");
+  std::array<std::vector<double>, 3> out;
+  if (w.empty() || ox.empty()) return out;
+  for (std::vector<double>& o : out) o.resize(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    // The columns of R_WS are the segment's axes in W; w_S = their dot products with w_W.
+    const double R[3][3] = {{1 - 2 * (y[i] * y[i] + z[i] * z[i]), 2 * (x[i] * y[i] - w[i] * z[i]),
+                             2 * (x[i] * z[i] + w[i] * y[i])},
+                            {2 * (x[i] * y[i] + w[i] * z[i]), 1 - 2 * (x[i] * x[i] + z[i] * z[i]),
+                             2 * (y[i] * z[i] - w[i] * x[i])},
+                            {2 * (x[i] * z[i] - w[i] * y[i]), 2 * (y[i] * z[i] + w[i] * x[i]),
+                             1 - 2 * (x[i] * x[i] + y[i] * y[i])}};
+    for (int k = 0; k < 3; ++k) out[k][i] = R[0][k] * ox[i] + R[1][k] * oy[i] + R[2][k] * oz[i];
+  }
+  for (std::vector<double>& o : out) o = cfc_filter(o, post.period(), cfc);
+  return out;
+}
+
 // Returns the largest of scale * x over both series.
 std::optional<double> max_of(const std::vector<double>& a, const std::vector<double>& b,
                              double scale) {
@@ -176,6 +205,10 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
     s.push_back({"head_peak_g", peak(head)});
     s.push_back({"head_3ms_g", cumulative_exceedance_g(head, T, 0.003)});
   }
+  // BrIC from the head's angular velocity about its own (J211) axes at CFC 60, the class of
+  // angular rate sensors in NHTSA's and Euro NCAP's THOR protocols as we read them.
+  if (const auto w_head = own_angular_velocity_rad_s(post, "head", 60); !w_head[0].empty())
+    s.push_back({"bric", bric(w_head[0], w_head[1], w_head[2])});
   if (!chest.empty()) {
     // FMVSS 208's cumulative definition; the continuous one for comparison.
     s.push_back({"chest_3ms_g", cumulative_exceedance_g(chest, T, 0.003)});

@@ -19,8 +19,9 @@
 namespace occsim::post {
 
 // Adds the filtered crash channels to `c` (belt channels are filtered in place) and returns the
-// crash summary values: HIC15/36, head, chest and T8 3 ms, peaks, excursions, belt peaks, neck
-// loads and Nij with Hybrid III 50th male intercepts.
+// crash summary values: HIC15/36, head, chest and T8 3 ms, BrIC (the head's angular velocity
+// about its own axes at CFC 60), peaks, excursions, belt peaks, neck loads and Nij with Hybrid
+// III 50th male intercepts.
 std::vector<SummaryValue> add_crash_channels(Channels& c);
 
 }  // namespace occsim::post

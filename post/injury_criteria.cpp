@@ -123,4 +123,16 @@ double viscous_criterion_mps(const std::vector<double>& d, const std::vector<dou
   return vc;
 }
 
+double bric(const std::vector<double>& wx, const std::vector<double>& wy,
+            const std::vector<double>& wz) {
+  double sum = 0;
+  const std::vector<double>* axes[] = {&wx, &wy, &wz};
+  for (int i = 0; i < 3; ++i) {
+    double most = 0;
+    for (double w : *axes[i]) most = std::max(most, std::abs(w));
+    sum += (most / kBricCritical_rad_s[i]) * (most / kBricCritical_rad_s[i]);
+  }
+  return std::sqrt(sum);
+}
+
 }  // namespace occsim::post

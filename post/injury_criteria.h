@@ -1,5 +1,5 @@
 // Injury criteria of crash testing (see the shared crash reference): HIC, the 3 ms criteria,
-// Nij and the viscous criterion. Times in s, accelerations in g, uniformly sampled.
+// Nij, the viscous criterion and BrIC. Times in s, accelerations in g, uniformly sampled.
 #pragma once
 
 #include <vector>
@@ -43,5 +43,16 @@ double nij(const std::vector<double>& fz_N, const std::vector<double>& my_Nm,
 // chest depth.
 double viscous_criterion_mps(const std::vector<double>& deflection_m,
                              const std::vector<double>& compression, double sample_period_s);
+
+// BrIC's critical angular velocities about the head's x, y and z axes (rad/s): Takhounts et al.
+// 2013, "Development of brain injury criteria (BrIC)", Stapp Car Crash Journal 57 (not among
+// occsim's sources: check them against your protocol).
+inline constexpr double kBricCritical_rad_s[3] = {66.25, 56.45, 42.87};
+
+// Returns the brain injury criterion BrIC = sqrt(sum over the head's axes i of
+// (max |w_i| / w_iC)^2), w_i the head's angular velocity about its own axis i (rad/s) and w_iC
+// kBricCritical_rad_s; 0 for empty series.
+double bric(const std::vector<double>& wx_rad_s, const std::vector<double>& wy_rad_s,
+            const std::vector<double>& wz_rad_s);
 
 }  // namespace occsim::post

@@ -157,5 +157,16 @@ TEST_CASE("the viscous criterion of a sinusoidal chest deflection matches its cl
   CHECK(viscous_criterion_mps(d, c, T) == doctest::Approx(D0 * D0 * w / (2 * depth)).epsilon(1e-3));
 }
 
+TEST_CASE("BrIC is 1 at the critical angular velocity about one axis and adds axes in quadrature") {
+  const double* wc = kBricCritical_rad_s;
+  CHECK(bric({wc[0]}, {0}, {0}) == doctest::Approx(1.0));
+  CHECK(bric({0}, {-wc[1]}, {0}) == doctest::Approx(1.0));  // a negative peak counts by its size
+  CHECK(bric({0}, {0}, {wc[2]}) == doctest::Approx(1.0));
+  // 0.6 and 0.8 of the critical values, at different instants: each axis's own peak counts,
+  // sqrt(0.6^2 + 0.8^2) = 1.
+  CHECK(bric({0.6 * wc[0], 0.1}, {0.2, 0.8 * wc[1]}, {0, 0}) == doctest::Approx(1.0));
+  CHECK(bric({}, {}, {}) == 0);
+}
+
 }  // namespace
 }  // namespace occsim::post

@@ -1,13 +1,15 @@
 // The crash report on channels it cannot judge: a run stopped before its first sample (an
 // interrupted occsim run) reports no criterion it has no sample for, and reads nothing past its
-// columns (the checked build's sanitizers watch the reads).
+// columns (the checked build's sanitizers watch the reads); and BrIC in the head's own axes.
 #include <doctest/doctest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "post/crash_report.h"
 #include "post/head_response.h"
+#include "post/injury_criteria.h"
 
 namespace occsim::post {
 namespace {
@@ -30,6 +32,24 @@ TEST_CASE("a run stopped before its first sample gets no criteria, not a read pa
     CHECK_FALSE(v.value.has_value());
   }
   CHECK(add_head_response_channels(c).empty());
+}
+
+TEST_CASE("BrIC takes the head's angular velocity about the head's own axes") {
+  // The head turned 120 degrees about W's (1, 1, 1) (q = (1/2, 1/2, 1/2, 1/2): its x, y and z
+  // axes lie along W's y, z and x) spins about W's x at BrIC's critical z rate: about its own
+  // axes that is z, so BrIC is 1 (about W's x it would be 42.87 / 66.25 = 0.65, and with the
+  // rotation taken the wrong way, about y, 42.87 / 56.45 = 0.76). A constant passes the CFC 60
+  // filter as it is.
+  Channels c;
+  c.names = {"time_s",  "head_qw",       "head_qx",       "head_qy",
+             "head_qz", "head_wx_rad_s", "head_wy_rad_s", "head_wz_rad_s"};
+  for (int i = 0; i <= 2000; ++i)
+    c.values.insert(c.values.end(), {i * 1e-4, 0.5, 0.5, 0.5, 0.5, kBricCritical_rad_s[2], 0, 0});
+  std::optional<double> value;
+  for (const SummaryValue& v : add_crash_channels(c))
+    if (v.name == "bric") value = v.value;
+  REQUIRE(value.has_value());
+  CHECK(*value == doctest::Approx(1.0).epsilon(1e-12));
 }
 
 }  // namespace
