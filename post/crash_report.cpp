@@ -205,8 +205,9 @@ std::vector<SummaryValue> add_crash_channels(Channels& c) {
     s.push_back({"head_peak_g", peak(head)});
     s.push_back({"head_3ms_g", cumulative_exceedance_g(head, T, 0.003)});
   }
-  // BrIC from the head's angular velocity about its own (J211) axes at CFC 60, the class of
-  // angular rate sensors in NHTSA's and Euro NCAP's THOR protocols as we read them.
+  // BrIC from the head's angular velocity about its own (J211) axes at CFC 60, the class NHTSA's
+  // THOR procedures give angular rate sensors (not among occsim's sources: check it against the
+  // protocol you follow).
   if (const auto w_head = own_angular_velocity_rad_s(post, "head", 60); !w_head[0].empty())
     s.push_back({"bric", bric(w_head[0], w_head[1], w_head[2])});
   if (!chest.empty()) {
