@@ -6,6 +6,8 @@
 //   3. the 12-case sweep's speedup from --jobs 1 to --jobs 2, with the default channels.csv (no
 //      target: one job already formats each case's channels.csv on the second core while it
 //      simulates, two jobs format theirs after; and both settle first, alone).
+//   4. the 12-case sweep's plots (occsim plot): drawn, and again with nothing changed (target:
+//      under 1 s, made once per changed sweep).
 // 1 and 2 with the default channels.csv and with output.channels_format = "npz" (NumPy's archive,
 // copied instead of formatted: app/channels_npz.h). Each sweep starts from an empty settle cache
 // (it settles once). Prints the figures; run from the build tree after building occsim.
@@ -128,5 +130,14 @@ int main() {
   const Sweep one = sweep("20:64:4", 1, dir / "one"), two = sweep("20:64:4", 2, dir / "two");
   std::printf("%d-case sweep: --jobs 1 %.2f s, --jobs 2 %.2f s, speedup %.2f\n", one.cases,
               one.wall_s, two.wall_s, one.wall_s / two.wall_s);
+  // 4. That sweep's plots (matplotlib through /usr/bin/python3): drawn, then asked for again with
+  // nothing changed, which draws nothing.
+  const fs::path swept = dir / "two" / "sweep";
+  const double drawn_s = seconds({"plot", swept.string()}, dir / "cache");
+  const double again_s = seconds({"plot", swept.string()}, dir / "cache");
+  std::printf(
+      "%d-case sweep plots: drawn in %.2f s, %.3f s again with nothing changed (target: "
+      "under 1 s, made once)\n",
+      two.cases, drawn_s, again_s);
   fs::remove_all(dir);
 }
