@@ -59,6 +59,12 @@ std::optional<double> unit_factor(std::string from, const std::string& to) {
   return std::nullopt;
 }
 
+// Returns the curve with its values times `factor` (a zero stays 0, not -0, where the sign turns).
+Curve scaled(Curve c, double factor) {
+  for (double& y : c.y) y = 0.0 + y * factor;
+  return c;
+}
+
 // A reference: its curves by name, and the pairs its channel codes make with occsim's channels.
 struct Reference {
   // By name: a CSV's columns; an ISO-MME channel under its code and its name, and in occsim's
@@ -97,10 +103,7 @@ Reference read_reference(const std::string& path) {
     if (!factor) continue;
     const std::string label =
         (occsim->polarity < 0 ? "-" : "") + *code + (*factor != 1 ? " in " + occsim->unit : "");
-    Curve scaled = curve;
-    // 0.0 + : a zero stays 0 (not -0) where the sign turns.
-    for (double& y : scaled.y) y = 0.0 + y * *factor * occsim->polarity;
-    r.curves[label] = std::move(scaled);
+    r.curves[label] = scaled(curve, *factor * occsim->polarity);
     r.coded.emplace_back(occsim->name, label);
   }
   return r;
@@ -127,9 +130,7 @@ bool find_reference(std::map<std::string, Curve>& reference, const std::string& 
   if (name.size() < 2 || name.front() != '-') return false;
   const auto negated = reference.find(name.substr(1));
   if (negated == reference.end()) return false;
-  Curve c = negated->second;
-  for (double& y : c.y) y = 0.0 - y;  // not -y: a zero stays 0, not -0
-  reference[name] = std::move(c);
+  reference[name] = scaled(negated->second, -1);
   return true;
 }
 
