@@ -284,7 +284,7 @@ TEST_CASE("a segment across a face's plane, idle out of contact, meets it as one
   CHECK(far.deepest_onset().depth_m <= speed * kDt);
   CHECK(far.deepest_onset().depth_m == near.deepest_onset().depth_m);
   CHECK(far_N == near_N);
-  CHECK(far_N.back() < -50);  // pressed in 10 mm or more: 100 N or more on the curve
+  CHECK(far_N.back() < -100);  // pressed in 10 mm or more: 100 N or more on the curve
 }
 
 TEST_CASE("a long segment keeps its contact while any part of it presses the face") {
