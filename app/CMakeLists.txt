@@ -22,6 +22,7 @@ add_library(occsim_app
   interrupt.cpp
   isomme_export.cpp
   isomme_writer.cpp
+  kinematic_sequence.cpp
   number_format.cpp
   output_memory.cpp
   plot.cpp

@@ -260,7 +260,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                            "Override a scene key in every case, e.g. --set occupant.model=huston17 "
                            "(repeatable)");
   validate_cmd->add_flag("!--no-plot", validate_options.plot,
-                         "Write the tables and report.md without drawing plots");
+                         "Write the tables and report.md without plots and kinematic sequences");
 
   ExportOptions export_options;
   CLI::App* export_cmd =

@@ -109,7 +109,14 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
   char line[200];
   for (ValidationCase c : validation_cases(o.root)) {
     c.sets.insert(c.sets.end(), o.sets.begin(), o.sets.end());
-    const CaseResult r = validate_case(c, err);
+    // Each case's section of the report: its kinematic sequence, then its plots.
+    const fs::path dir = out_dir / c.name;
+    std::string section;
+    if (o.plot) {
+      io::create_folders(dir);
+      section += "![" + c.name + ": kinematic sequence](" + c.name + "/sequence.png)\n\n";
+    }
+    const CaseResult r = validate_case(c, err, o.plot ? (dir / "sequence.png").string() : "");
     out << c.name << "\n";
     std::vector<ComparedChannel> compared;
     std::vector<std::string> plots;
@@ -123,10 +130,9 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
       plots.push_back("compare_" + channel + ".png");
     }
     if (!compared.empty()) {
-      const fs::path dir = out_dir / c.name;
       write_comparison(dir.string(), compared);
       plot("compare", dir);
-      sections += "## " + c.name + "\n\n" + images(out_dir, dir, plots);
+      section += images(out_dir, dir, plots);
     }
     for (const auto& [band, value] : r.bands) {
       const std::string verdict = band_verdict(band, value);
@@ -139,14 +145,14 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
                number(band.sd) + "," + verdict + "\n";
     }
     if (!r.regions.empty()) {
-      const fs::path dir = out_dir / c.name;
       write_regions(dir, r.regions);
       plot("regions", dir);
       std::vector<std::string> names;
       for (const CaseResult::JudgedRegion& j : r.regions)
         names.push_back("region_" + j.region.y_channel + "_vs_" + j.region.x_channel + ".png");
-      sections += "## " + c.name + "\n\n" + images(out_dir, dir, names);
+      section += images(out_dir, dir, names);
     }
+    if (!section.empty()) sections += "## " + c.name + "\n\n" + section;
     for (const CaseResult::JudgedRegion& j : r.regions) {
       const PublishedRegion& g = j.region;
       const std::string verdict = region_verdict(g, j.x_at, j.y_at);

@@ -3,8 +3,9 @@
 // grade, each published band with the run's value (inside: within one SD of the mean; near:
 // within two), each published trend (holds or fails), and the default joint resistance's passive
 // moments against Anderson's curves (app/passive_moment_check.h). Prints the table and writes
-// OUT/validate.csv (case, kind, item, value, reference, score, verdict), OUT/report.md (the table
-// and the plots), OUT/<case>/ (compare.csv, compare_curves.csv, plots/: each rated channel over its
+// OUT/validate.csv (case, kind, item, value, reference, score, verdict), OUT/report.md (the table,
+// the kinematic sequences and the plots), OUT/<case>/ (sequence.png: the run at 0-200 ms,
+// app/kinematic_sequence.h; compare.csv, compare_curves.csv, plots/: each rated channel over its
 // record), OUT/bands/ (bands.csv, plots/bands.png: every published band with the run's value) and
 // OUT/joint_moments/ (the curves, plots/: a moment-angle plot per joint axis), all
 // into a temporary folder that replaces OUT only once complete (app/run_directory.h). The
@@ -24,7 +25,9 @@ struct ValidateOptions {
   // Overrides for every case, after its own (e.g. occupant.model=huston17: the same validation
   // of another body or parameter set).
   std::vector<std::string> sets;
-  bool plot = true;  // draw the overlay and moment-angle plots (needs matplotlib)
+  // Draw the kinematic sequences (OSMesa) and the overlay, band and moment-angle plots (needs
+  // matplotlib).
+  bool plot = true;
 };
 
 // Runs occsim validate; returns the exit code. Throws scenes::InputError for bad input.

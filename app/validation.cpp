@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "app/channels_csv.h"
+#include "app/kinematic_sequence.h"
 #include "app/simulated_scene.h"
 #include "scenes/scene_file.h"
 #include "scenes/text_file.h"
@@ -80,9 +81,12 @@ std::vector<PublishedTrend> validation_trends() {
       {"torso_forward_rotation_peak_deg", "forman2009_standard_belt", "forman2009_limited_belt"}};
 }
 
-CaseResult validate_case(const ValidationCase& c, std::ostream& err) {
+CaseResult validate_case(const ValidationCase& c, std::ostream& err,
+                         const std::string& sequence_png) {
   SimulatedScene s = simulate_scene(
       scenes::read_scene_file(c.scene, c.sets), [] { return false; }, err);
+  if (!sequence_png.empty())
+    write_kinematic_sequence(s, sequence_png, kSequenceWidth, kSequenceHeight);
   CaseResult r;
   r.name = c.name;
   for (const SummaryValue& v : s.values)

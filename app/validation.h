@@ -71,9 +71,12 @@ struct CaseResult {
   std::vector<std::pair<std::string, double>> summary;     // the run's summary values
 };
 
-// Returns a case run (nothing written) and judged; warnings go to `err`. Throws
-// scenes::InputError for a scene or records file that cannot be read.
-CaseResult validate_case(const ValidationCase& c, std::ostream& err);
+// Returns a case run and judged; warnings go to `err`. With a `sequence_png` path the run's
+// kinematic sequence is drawn there (app/kinematic_sequence.h, kSequenceWidth x kSequenceHeight
+// a frame); nothing else is written. Throws scenes::InputError for a scene or records file that
+// cannot be read, io::OutputError for a picture that cannot be written.
+CaseResult validate_case(const ValidationCase& c, std::ostream& err,
+                         const std::string& sequence_png = "");
 
 // Returns the verdict of a distance from a published reference in its half widths (or SDs, or
 // tolerances): "inside" within 1, "near" within 2, "outside" beyond, "missing" for NaN.

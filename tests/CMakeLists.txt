@@ -132,6 +132,7 @@ target_link_libraries(restraints_tests PRIVATE occsim_restraints)
 
 occsim_test_suite(render_tests
   render/fxaa_test.cpp
+  render/kinematic_sequence_test.cpp
   render/mesh_test.cpp
   render/render_test.cpp
 )

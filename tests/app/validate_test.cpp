@@ -81,6 +81,9 @@ TEST_CASE("validate's report shows every item of validate.csv, the joint moments
   CHECK(std::filesystem::exists(out + "/joint_moments/joint_moments.csv"));
   CHECK(std::filesystem::exists(out + "/bands/bands.csv"));
   CHECK(std::filesystem::exists(out + "/nbdl_1635/compare_curves.csv"));
+  // --no-plot draws nothing: no plots and no kinematic sequences, none named in the report.
+  CHECK_FALSE(std::filesystem::exists(out + "/nbdl_1635/sequence.png"));
+  CHECK(report.find(".png") == std::string::npos);
 }
 
 }  // namespace
