@@ -53,6 +53,9 @@ double rim_clearance_m(const body::BodyModel& model, const engine::Articulation&
 constexpr double kScanStepRad = M_PI / 180;
 constexpr int kCoarseSteps = 5;  // the knee's lowest swing is sought on a 5 degree grid first
 constexpr int kBisections = 40;  // 1 degree / 2^40: far below a micrometre at the heel
+// The toes rest on the sole's face when their gap is within this of rests.gap_m: a nanometre,
+// far above the gap's round-off (1e-13 m) and far below any gap that matters.
+constexpr double kToeTouchM = 1e-9;
 
 // Returns the angle (rad) on the grid lo + k * kScanStepRad within [lo, hi] where g is smallest,
 // and g there: a scan at kCoarseSteps grid steps, then every grid point within kCoarseSteps of
@@ -164,7 +167,7 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
       continue;
     }
     // The ankle, with the knee following it, so that the toes rest against the sole's face: the
-    // root nearest to the posed ankle among those that keep the foot out of both rests; without
+    // ankle nearest to the posed one among those that keep the foot out of both rests; without
     // one (the face out of reach), the posed ankle.
     const double posed = ankle_flexion;
     auto toe_gap = [&](double flexion) {
@@ -173,15 +176,15 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
       return rim_clearance_m(model, a, state(), foot, *rests.sole, true) - rests.gap_m;
     };
     auto clear = [&] { return foot_gap() >= -1e-6; };
-    // The ankle's range on a 1 degree grid (the angles stepped as they always were, each from
-    // the last); the brackets between grid neighbours where the toes' gap changes sign hold the
-    // roots. They are searched nearest to the posed ankle first (by the bracket's nearest
-    // point), the gap at each grid point found once, and the search ends where no bracket left
-    // can hold a root nearer than the best clear one: the root a scan of every bracket finds,
-    // for a tenth of the gaps (each a search of the knee). Where the knee rests the foot on the
-    // sole's face by its toes, the gap is zero to round-off over a range of ankles, and which of
-    // its sign changes there is nearest is round-off's choice (frontal_belted's p50: -14.2
-    // degrees, where the toes first reach the face at -11.4): a known weakness of this rule.
+    // The toes rest on the face where their gap is zero within kToeTouchM: the knee that rests
+    // the foot on the nearer rest may rest it on the sole's face itself, by its toes, and then the
+    // gap is zero to round-off (1e-13 m) over a whole range of ankles. The ankle taken is the
+    // point of that set nearest to the posed one: the posed ankle if its toes rest, else where the
+    // gap first comes within kToeTouchM (or changes sign) going away from it. The ankle's range
+    // is scanned on a 1 degree grid (the angles stepped as they always were, each from the last),
+    // brackets between grid neighbours nearest to the posed ankle first (by the bracket's nearest
+    // point), the gap at each grid point found once; the search ends where no bracket left can
+    // hold a point nearer than the best clear one.
     std::vector<double> grid = {ar.min_rad};
     for (double f = ar.min_rad + kScanStepRad; f <= ar.max_rad + 1e-12; f += kScanStepRad)
       grid.push_back(f);
@@ -190,19 +193,45 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
       if (std::isnan(gap[k])) gap[k] = toe_gap(grid[k]);
       return gap[k];
     };
+    const auto touching = [](double g) { return std::abs(g) <= kToeTouchM; };
     std::vector<std::pair<double, std::size_t>> brackets;  // (distance from posed, upper index)
     for (std::size_t k = 1; k < grid.size(); ++k)
-      brackets.push_back({std::max({0.0, grid[k] - kScanStepRad - posed, posed - grid[k]}), k});
+      brackets.push_back({std::max({0.0, grid[k - 1] - posed, posed - grid[k]}), k});
     std::stable_sort(brackets.begin(), brackets.end(),
                      [](const auto& x, const auto& y) { return x.first < y.first; });
+    // The first ankle from `from` (toes off the face) toward `to` (toes on it) where they rest.
+    const auto first_resting = [&](double from, double to) {
+      for (int i = 0; i < kBisections; ++i) {
+        const double mid = 0.5 * (from + to);
+        (touching(toe_gap(mid)) ? to : from) = mid;
+      }
+      return to;
+    };
     double best = posed, best_distance = INFINITY;
+    if (ar.min_rad <= posed && posed <= ar.max_rad && touching(toe_gap(posed)) && clear())
+      best_distance = 0;
     for (const auto& [distance, k] : brackets) {
       if (distance >= best_distance) break;
-      if ((gap_at(k) < 0) == (gap_at(k - 1) < 0)) continue;
-      const double root = bisect(toe_gap, grid[k] - kScanStepRad, grid[k]);
-      toe_gap(root);
-      if (std::abs(root - posed) < best_distance && clear())
-        best = root, best_distance = std::abs(root - posed);
+      // The bracket's part on the far side of the posed ankle, from its end nearer to it.
+      const bool below = posed<grid[k - 1], above = posed> grid[k];
+      const double near = below ? grid[k - 1] : above ? grid[k] : posed;
+      const double g_near = below ? gap_at(k - 1) : above ? gap_at(k) : toe_gap(posed);
+      for (const std::size_t far_k : {k - 1, k}) {
+        if ((below && far_k == k - 1) || (above && far_k == k)) continue;
+        const double far = grid[far_k], g_far = gap_at(far_k);
+        double found = NAN;
+        if (touching(g_near))
+          found = near;
+        else if (touching(g_far))
+          found = first_resting(near, far);
+        else if ((g_near < 0) != (g_far < 0))
+          found = bisect(toe_gap, near, far);
+        if (std::isnan(found) || std::abs(found - posed) >= best_distance) continue;
+        // Taken if the toes rest there and the foot is clear of both rests: not where the gap
+        // jumps across zero as the knee's rest changes side.
+        if (touching(toe_gap(found)) && clear())
+          best = found, best_distance = std::abs(found - posed);
+      }
     }
     toe_gap(best);
   }

@@ -45,8 +45,11 @@ namespace {
 // the damping spread over the probes): criteria within 3 % (torso rotation 31.3 to 32.3 deg)
 // but the femur force, 0.37 to 0.29 kN, and its second moment was summed entry by entry (the
 // criteria within 4e-11), and its moment taken as n x (C (w x n)) instead of through a skew
-// matrix (the criteria within 4e-11 again).
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x81dd4b4ac694a3f5ull;
+// matrix (the criteria within 4e-11 again); then the seating took the ankle nearest the posed
+// one among those whose toes rest on the toe pan, -11.3 degrees (round-off had picked -14.2, the
+// heels 29 mm further forward): knee excursion 49.0 to 52.6 mm, lap belt 7.23 to 7.50 kN, femur
+// force 0.29 to 0.34 kN, HIC15 248.8 to 252.7, the other criteria within 2 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x28362cae929982c6ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
