@@ -259,6 +259,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   validate_cmd->add_option("--set", validate_options.sets,
                            "Override a scene key in every case, e.g. --set occupant.model=huston17 "
                            "(repeatable)");
+  validate_cmd->add_option("--case", validate_options.cases,
+                           "Run only the cases of this name or starting so, e.g. --case forman "
+                           "(repeatable; default: every case)");
   validate_cmd->add_flag("!--no-plot", validate_options.plot,
                          "Write the tables and report.md without plots and kinematic sequences");
 

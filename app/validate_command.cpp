@@ -1,5 +1,6 @@
 #include "app/validate_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -86,6 +87,27 @@ void write_regions(const fs::path& dir, const std::vector<CaseResult::JudgedRegi
   io::write_file((dir / "region_curves.csv").string(), curves);
 }
 
+// Returns the cases whose names equal or start with one of `chosen` (all of them if it is empty);
+// throws scenes::InputError for a choice that matches none.
+std::vector<ValidationCase> chosen_cases(std::vector<ValidationCase> all,
+                                         const std::vector<std::string>& chosen) {
+  if (chosen.empty()) return all;
+  std::string names;
+  for (const ValidationCase& c : all) names += (names.empty() ? "" : ", ") + c.name;
+  for (const std::string& choice : chosen)
+    if (std::none_of(all.begin(), all.end(),
+                     [&](const ValidationCase& c) { return c.name.rfind(choice, 0) == 0; }))
+      throw scenes::InputError({{"command line", 0, "--case",
+                                 "\"" + choice + "\" names no validation case (allowed: " + names +
+                                     ", or the start of one)"}});
+  std::vector<ValidationCase> kept;
+  for (ValidationCase& c : all)
+    if (std::any_of(chosen.begin(), chosen.end(),
+                    [&](const std::string& choice) { return c.name.rfind(choice, 0) == 0; }))
+      kept.push_back(std::move(c));
+  return kept;
+}
+
 }  // namespace
 
 int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err) {
@@ -94,6 +116,7 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
                                "\"" + o.root +
                                    "\" has no scenes/validation (allowed: occsim's source tree, "
                                    "where the validation cases and their data are)"}});
+  const std::vector<ValidationCase> cases = chosen_cases(validation_cases(o.root), o.cases);
   // Written whole or not at all: into a temporary folder that replaces OUT once complete.
   RunDirectory folder(o.out_dir);
   const fs::path out_dir = folder.temporary_path();
@@ -107,7 +130,7 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
   // Every published band with the run's value, for one plot of them all (plot kind "bands").
   std::string bands = "case,key,value,mean,sd,verdict\n";
   char line[200];
-  for (ValidationCase c : validation_cases(o.root)) {
+  for (ValidationCase c : cases) {
     c.sets.insert(c.sets.end(), o.sets.begin(), o.sets.end());
     // Each case's section of the report: its kinematic sequence, then its plots.
     const fs::path dir = out_dir / c.name;
@@ -170,6 +193,7 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
   }
   out << "trends\n";
   for (const PublishedTrend& t : validation_trends()) {
+    if (!results.count(t.lower) || !results.count(t.higher)) continue;
     const double lower = summary_value(results.at(t.lower), t.key);
     const double higher = summary_value(results.at(t.higher), t.key);
     const std::string verdict = lower < higher ? "holds" : "fails";
@@ -208,12 +232,13 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
   sections += "## Passive joint moments\n\n" + images(out_dir, moments_dir, moment_plots);
 
   folder.write("validate.csv", csv_of(rows));
-  std::string sets;
-  for (const std::string& s : o.sets) sets += " --set " + s;
-  folder.write("report.md", "# occsim validate" + sets + "\n\n" +
-                                "Verdicts and ISO/TS 18571 ratings of every validation case "
-                                "(docs/validation.md).\n\n" +
-                                markdown_of(rows) + "\n" + sections);
+  std::string options;
+  for (const std::string& s : o.sets) options += " --set " + s;
+  for (const std::string& c : o.cases) options += " --case " + c;
+  folder.write("report.md",
+               "# occsim validate" + options + "\n\n" + "Verdicts and ISO/TS 18571 ratings of " +
+                   (o.cases.empty() ? "every validation case" : "the validation cases chosen") +
+                   " (docs/validation.md).\n\n" + markdown_of(rows) + "\n" + sections);
   folder.commit();
   out << (folder.final_path() / "validate.csv").string() << ": " << results.size() << " cases; "
       << (folder.final_path() / "report.md").string() << "\n";

@@ -1,5 +1,6 @@
-// occsim validate: runs every shipped validation case (app/validation.h) and reports how the
-// occupant stands against the human data: each recorded channel's ISO/TS 18571 rating and
+// occsim validate: runs every shipped validation case (app/validation.h), or those --case names,
+// and reports how the occupant stands against the human data: each recorded channel's ISO/TS
+// 18571 rating and
 // grade, each published band with the run's value (inside: within one SD of the mean; near:
 // within two), each published trend (holds or fails), and the default joint resistance's passive
 // moments against Anderson's curves (app/passive_moment_check.h). Prints the table and writes
@@ -25,6 +26,9 @@ struct ValidateOptions {
   // Overrides for every case, after its own (e.g. occupant.model=huston17: the same validation
   // of another body or parameter set).
   std::vector<std::string> sets;
+  // The cases to run, each a case's name or the start of names (forman: both Forman cases); all
+  // when empty. A published trend is judged when both its cases run.
+  std::vector<std::string> cases;
   // Draw the kinematic sequences (OSMesa) and the overlay, band and moment-angle plots (needs
   // matplotlib).
   bool plot = true;

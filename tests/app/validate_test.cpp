@@ -1,5 +1,6 @@
 // occsim validate (app/validate_command.h): the verdict against a published band, a source root
-// without the validation cases refused, and the report holding every judged item. The cases
+// without the validation cases refused, --case choosing cases, and the report holding every
+// judged item. The cases
 // themselves run in tests/scenes/nbdl_validation_test.cpp (NBDL) and tests/scenes/crash_test.cpp
 // (Forman).
 #include <doctest/doctest.h>
@@ -51,6 +52,50 @@ TEST_CASE("validate --set overrides a key in every case") {
                         "/tmp/occsim_test_validate_set", "--set", "occupant.subject=nobody"});
   CHECK(r.code == app::kExitBadInput);
   CHECK(r.err.find("occupant.subject: \"nobody\" is not a built-in subject") != std::string::npos);
+}
+
+TEST_CASE("validate --case runs only the cases it names or starts, and the trends between them") {
+  const std::string out = "/tmp/occsim_test_validate_case";
+  std::filesystem::remove_all(out);
+  const test::Result r = test::occsim_cli(
+      {"validate", "--root", OCCSIM_SOURCE_DIR, "--out", out, "--no-plot", "--case", "forman"});
+  REQUIRE(r.code == app::kExitOk);
+  std::istringstream csv(test::read_text(out + "/validate.csv"));
+  std::string row;
+  std::getline(csv, row);  // the header
+  int bands = 0, trends = 0, onsets = 0;
+  while (std::getline(csv, row)) {
+    CAPTURE(row);
+    const std::string case_name = row.substr(0, row.find(','));
+    if (row.find(",band,") != std::string::npos) {
+      CHECK(case_name.rfind("forman2009_", 0) == 0);
+      ++bands;
+    } else if (row.find(",trend,") != std::string::npos) {
+      CHECK((case_name == "forman2009_standard_belt < forman2009_limited_belt" ||
+             case_name == "forman2009_limited_belt < forman2009_standard_belt"));
+      ++trends;
+    } else {
+      CHECK(row.rfind("passive joint moments,onset,", 0) == 0);
+      ++onsets;
+    }
+  }
+  // Two bands of each Forman case, their three trends, the joint moments as always.
+  CHECK(bands == 4);
+  CHECK(trends == 3);
+  CHECK(onsets == 18);
+  CHECK_FALSE(std::filesystem::exists(out + "/nbdl_1635"));
+}
+
+TEST_CASE("validate --case refuses a name that starts no case's") {
+  const test::Result r = test::occsim_cli({"validate", "--root", OCCSIM_SOURCE_DIR, "--out",
+                                           "/tmp/occsim_test_validate_nocase", "--case", "fornam"});
+  CHECK(r.code == app::kExitBadInput);
+  CHECK(r.err ==
+        "command line: --case: \"fornam\" names no validation case (allowed: nbdl_1635, "
+        "nbdl_1636, nbdl_1637, nbdl_1638, nbdl_1639, nbdl_1641, nbdl_1644, "
+        "forman2009_standard_belt, forman2009_limited_belt, kent2004_diagonal_belt, "
+        "haffner1996_pendulum, or the start of one)\n");
+  CHECK_FALSE(std::filesystem::exists("/tmp/occsim_test_validate_nocase"));
 }
 
 TEST_CASE("validate's report shows every item of validate.csv, the joint moments included") {
