@@ -30,7 +30,8 @@ std::vector<SummaryValue> add_head_response_channels(Channels& c) {
   const std::vector<double> t = c.column_values("time_s");
   const char* needed[] = {
       "head_x_m", "head_z_m",      "head_qw",      "head_qx",      "head_qy",
-      "head_qz",  "head_wy_rad_s", "head_ax_mps2", "head_az_mps2", "vehicle_ax_unfiltered_g"};
+      "head_qz",  "head_wy_rad_s", "head_ax_mps2", "head_az_mps2", "vehicle_ax_unfiltered_g",
+      "t1_x_m",   "t1_z_m"};
   std::vector<std::vector<double>> in;
   for (const char* n : needed) {
     in.push_back(c.column_values(n));
@@ -47,8 +48,8 @@ std::vector<SummaryValue> add_head_response_channels(Channels& c) {
     az[i] = -az[i] / kStandardGravity_mps2;
     const std::size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < n ? i + 1 : i;
     alpha[i] = -(wy[hi] - wy[lo]) / (t[hi] - t[lo]);
-    dx[i] = 1e3 * in[0][i];
-    dz[i] = -1e3 * in[1][i];
+    dx[i] = 1e3 * (in[0][i] - in[10][i]);
+    dz[i] = -1e3 * (in[1][i] - in[11][i]);
     // x' = R x: the first column of the turn's rotation matrix.
     const Quaternion r = product({in[2][i], in[3][i], in[4][i], in[5][i]}, q0_inverse);
     const double x_x = 1 - 2 * (r.y * r.y + r.z * r.z), x_z = 2 * (r.x * r.z - r.w * r.y);

@@ -1,6 +1,7 @@
 // The crash report on channels it cannot judge: a run stopped before its first sample (an
 // interrupted occsim run) reports no criterion it has no sample for, and reads nothing past its
-// columns (the checked build's sanitizers watch the reads); and BrIC in the head's own axes.
+// columns (the checked build's sanitizers watch the reads); BrIC in the head's own axes; and the
+// head's displacement in a sled test's frame.
 #include <doctest/doctest.h>
 
 #include <optional>
@@ -50,6 +51,38 @@ TEST_CASE("BrIC takes the head's angular velocity about the head's own axes") {
     if (v.name == "bric") value = v.value;
   REQUIRE(value.has_value());
   CHECK(*value == doctest::Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("the head's displacement in a sled test's frame is the head's relative to T1") {
+  // The head moving forward 0.3 m/s and down 0.1 m/s, T1 forward 0.1 m/s and up 0.05 m/s (SAE z
+  // down): the records' frame (x forward, z up, relative to T1) gives 200 mm/s forward and
+  // 150 mm/s down.
+  Channels c;
+  c.names = {"time_s",
+             "head_x_m",
+             "head_z_m",
+             "head_qw",
+             "head_qx",
+             "head_qy",
+             "head_qz",
+             "head_wy_rad_s",
+             "head_ax_mps2",
+             "head_az_mps2",
+             "vehicle_ax_unfiltered_g",
+             "t1_x_m",
+             "t1_z_m"};
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = i * 1e-4;
+    c.values.insert(c.values.end(),
+                    {t, 0.3 * t, 0.1 * t, 1, 0, 0, 0, 0, 0, 0, 0, 0.1 * t, -0.05 * t});
+  }
+  REQUIRE_FALSE(add_head_response_channels(c).empty());
+  const std::vector<double> t = c.column_values("time_s"), x = c.column_values("head_x_disp_mm"),
+                            z = c.column_values("head_z_disp_mm");
+  for (std::size_t i = 0; i < t.size(); i += 100) {
+    CHECK(x[i] == doctest::Approx(200 * t[i]).epsilon(1e-12));
+    CHECK(z[i] == doctest::Approx(-150 * t[i]).epsilon(1e-12));
+  }
 }
 
 }  // namespace
