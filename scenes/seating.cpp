@@ -213,7 +213,8 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
     for (const auto& [distance, k] : brackets) {
       if (distance >= best_distance) break;
       // The bracket's part on the far side of the posed ankle, from its end nearer to it.
-      const bool below = posed<grid[k - 1], above = posed> grid[k];
+      const bool below = posed < grid[k - 1];
+      const bool above = posed > grid[k];
       const double near = below ? grid[k - 1] : above ? grid[k] : posed;
       const double g_near = below ? gap_at(k - 1) : above ? gap_at(k) : toe_gap(posed);
       for (const std::size_t far_k : {k - 1, k}) {
