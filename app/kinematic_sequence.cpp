@@ -26,45 +26,39 @@ std::vector<std::size_t> sequence_pose_indices(const std::vector<engine::PoseFra
   return at;
 }
 
-std::vector<std::uint8_t> tile_frames(const std::vector<std::vector<std::uint8_t>>& frames,
-                                      int width, int height, int columns) {
+FrameSheet tile_frames(const std::vector<std::vector<std::uint8_t>>& frames, int width, int height,
+                       int columns) {
   const std::size_t w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
   const std::size_t across = static_cast<std::size_t>(columns);
   const std::size_t rows = (frames.size() + across - 1) / across;
+  FrameSheet sheet{std::vector<std::uint8_t>(across * w * rows * h * 4, 255), columns * width,
+                   static_cast<int>(rows) * height};
   const std::size_t sheet_w = across * w;
-  std::vector<std::uint8_t> sheet(sheet_w * rows * h * 4, 255);
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const std::size_t x0 = (f % across) * w, y0 = (f / across) * h;
     for (std::size_t y = 0; y < h; ++y)
-      std::memcpy(&sheet[((y0 + y) * sheet_w + x0) * 4], &frames[f][y * w * 4], w * 4);
+      std::memcpy(&sheet.rgba[((y0 + y) * sheet_w + x0) * 4], &frames[f][y * w * 4], w * 4);
   }
   return sheet;
 }
 
-std::vector<std::uint8_t> kinematic_sequence_image(const SimulatedScene& s, int width, int height,
-                                                   int& sheet_width, int& sheet_height) {
+FrameSheet kinematic_sequence_image(const SimulatedScene& s, int width, int height) {
   const std::vector<engine::PoseFrame>& poses = s.run.poses;
   const std::vector<std::size_t> at =
       sequence_pose_indices(poses, kSequenceSpan_s, kSequenceFrames);
-  sheet_width = sheet_height = 0;
   if (at.empty()) return {};
   // Framed from the pose at t = 0, as occsim run frames its camera presets.
   RunPainter painter(s.scene, load_scene_meshes(s.scene), s.assembly->model,
                      s.assembly->articulation, poses.front(), width, height, s.scene.render.camera);
   std::vector<std::vector<std::uint8_t>> frames;
   for (const std::size_t k : at) frames.push_back(painter.paint(poses[k]));
-  const int rows = (static_cast<int>(frames.size()) + kSequenceColumns - 1) / kSequenceColumns;
-  sheet_width = kSequenceColumns * width;
-  sheet_height = rows * height;
   return tile_frames(frames, width, height, kSequenceColumns);
 }
 
 void write_kinematic_sequence(const SimulatedScene& s, const std::string& path, int width,
                               int height) {
-  int sheet_width = 0, sheet_height = 0;
-  const std::vector<std::uint8_t> sheet =
-      kinematic_sequence_image(s, width, height, sheet_width, sheet_height);
-  if (!sheet.empty()) render::write_png(path, sheet, sheet_width, sheet_height);
+  const FrameSheet sheet = kinematic_sequence_image(s, width, height);
+  if (!sheet.rgba.empty()) render::write_png(path, sheet.rgba, sheet.width, sheet.height);
 }
 
 }  // namespace occsim::app

@@ -27,17 +27,20 @@ constexpr int kSequenceHeight = 360;
 std::vector<std::size_t> sequence_pose_indices(const std::vector<engine::PoseFrame>& poses,
                                                double span_s, int count);
 
-// Returns `frames` (each width x height RGBA8, top row first) tiled `columns` across, row after
-// row, as one RGBA8 image of columns * width by rows * height pixels; the tiles past the last
-// frame are white.
-std::vector<std::uint8_t> tile_frames(const std::vector<std::vector<std::uint8_t>>& frames,
-                                      int width, int height, int columns);
+// An image of frames tiled side by side: RGBA8, top row first, width x height pixels.
+struct FrameSheet {
+  std::vector<std::uint8_t> rgba;
+  int width = 0, height = 0;
+};
 
-// Returns the run's kinematic sequence, frames of width x height tiled kSequenceColumns across
-// (RGBA8, top row first), and sets `sheet_width` and `sheet_height` (pixels); empty for a run
-// without poses.
-std::vector<std::uint8_t> kinematic_sequence_image(const SimulatedScene& s, int width, int height,
-                                                   int& sheet_width, int& sheet_height);
+// Returns `frames` (each width x height RGBA8, top row first) tiled `columns` across, row after
+// row: columns * width by rows * height pixels; the tiles past the last frame are white.
+FrameSheet tile_frames(const std::vector<std::vector<std::uint8_t>>& frames, int width, int height,
+                       int columns);
+
+// Returns the run's kinematic sequence, frames of width x height tiled kSequenceColumns across;
+// empty (0 x 0) for a run without poses.
+FrameSheet kinematic_sequence_image(const SimulatedScene& s, int width, int height);
 
 // Writes the run's kinematic sequence to `path` as a PNG, frames of width x height; nothing for a
 // run without poses. Throws io::OutputError.

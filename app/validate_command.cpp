@@ -87,6 +87,11 @@ void write_regions(const fs::path& dir, const std::vector<CaseResult::JudgedRegi
   io::write_file((dir / "region_curves.csv").string(), curves);
 }
 
+// Returns whether --case `choice` names the case: its name equals or starts with it.
+bool names_case(const std::string& choice, const ValidationCase& c) {
+  return c.name.rfind(choice, 0) == 0;
+}
+
 // Returns the cases whose names equal or start with one of `chosen` (all of them if it is empty);
 // throws scenes::InputError for a choice that matches none.
 std::vector<ValidationCase> chosen_cases(std::vector<ValidationCase> all,
@@ -96,14 +101,14 @@ std::vector<ValidationCase> chosen_cases(std::vector<ValidationCase> all,
   for (const ValidationCase& c : all) names += (names.empty() ? "" : ", ") + c.name;
   for (const std::string& choice : chosen)
     if (std::none_of(all.begin(), all.end(),
-                     [&](const ValidationCase& c) { return c.name.rfind(choice, 0) == 0; }))
+                     [&](const ValidationCase& c) { return names_case(choice, c); }))
       throw scenes::InputError({{"command line", 0, "--case",
                                  "\"" + choice + "\" names no validation case (allowed: " + names +
                                      ", or the start of one)"}});
   std::vector<ValidationCase> kept;
   for (ValidationCase& c : all)
     if (std::any_of(chosen.begin(), chosen.end(),
-                    [&](const std::string& choice) { return c.name.rfind(choice, 0) == 0; }))
+                    [&](const std::string& choice) { return names_case(choice, c); }))
       kept.push_back(std::move(c));
   return kept;
 }

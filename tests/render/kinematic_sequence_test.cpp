@@ -43,7 +43,10 @@ TEST_CASE("tiled frames sit at their row and column, and the tiles past the last
   const std::vector<std::vector<std::uint8_t>> frames = {std::vector<std::uint8_t>(8, 10),
                                                          std::vector<std::uint8_t>(8, 20),
                                                          std::vector<std::uint8_t>(8, 30)};
-  const std::vector<std::uint8_t> sheet = app::tile_frames(frames, 2, 1, 2);
+  const app::FrameSheet tiled = app::tile_frames(frames, 2, 1, 2);
+  CHECK(tiled.width == 4);
+  CHECK(tiled.height == 2);
+  const std::vector<std::uint8_t>& sheet = tiled.rgba;
   REQUIRE(sheet.size() == 4 * 2 * 4);
   const int expected[2][4] = {{10, 10, 20, 20}, {30, 30, 255, 255}};
   for (int y = 0; y < 2; ++y)
@@ -59,9 +62,9 @@ TEST_CASE("a run's kinematic sequence is its poses drawn as occsim run draws the
                           {}),
       [] { return false; }, std::cerr);
   constexpr int kW = 96, kH = 54;
-  int sheet_w = 0, sheet_h = 0;
-  const std::vector<std::uint8_t> sheet =
-      app::kinematic_sequence_image(s, kW, kH, sheet_w, sheet_h);
+  const app::FrameSheet drawn = app::kinematic_sequence_image(s, kW, kH);
+  const std::vector<std::uint8_t>& sheet = drawn.rgba;
+  const int sheet_w = drawn.width, sheet_h = drawn.height;
   REQUIRE(sheet_w == 3 * kW);
   REQUIRE(sheet_h == 2 * kH);
   REQUIRE(sheet.size() == static_cast<std::size_t>(sheet_w) * sheet_h * 4);

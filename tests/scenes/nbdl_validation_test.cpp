@@ -11,6 +11,7 @@
 
 #include "app/channels_csv.h"
 #include "app/validation.h"
+#include "engine/linear_table.h"
 #include "scenes/text_file.h"
 
 namespace occsim {
@@ -116,14 +117,7 @@ TEST_CASE(
                               pa = pulse.column_values("accel_g");
     std::vector<double> rel_x(t.size()), up(t.size());
     for (std::size_t i = 0; i < t.size(); ++i) {
-      const std::size_t k =
-          static_cast<std::size_t>(std::lower_bound(pt.begin(), pt.end(), t[i]) - pt.begin());
-      double sled = pa.back();
-      if (k == 0)
-        sled = pa.front();
-      else if (k < pt.size())
-        sled = pa[k - 1] + (pa[k] - pa[k - 1]) * (t[i] - pt[k - 1]) / (pt[k] - pt[k - 1]);
-      rel_x[i] = 1e3 * kG * (ax[i] - sled);
+      rel_x[i] = 1e3 * kG * (ax[i] - engine::linear_table_clamped(pt, pa, t[i]));
       up[i] = 1e3 * kG * az[i];
     }
     const std::vector<double> x = twice_integrated(t, rel_x), z = twice_integrated(t, up),
