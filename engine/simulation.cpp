@@ -38,13 +38,14 @@ std::string find_runaway(const Articulation& a, const BodyState& s, const Runawa
 
 class StatisticsGatherer {
  public:
-  StatisticsGatherer(const Articulation& a, const BodyState& s) : a_(a) {
-    stats_.p_WCm_start_m = whole_body_motion(a, s).p_WCm_m;
+  StatisticsGatherer(const Articulation& a, const BodyState& s) {
+    const WholeBodyMotion w = whole_body_motion(a, s);
+    stats_.p_WCm_start_m = w.p_WCm_m;
     stats_.R_W_base_start = s.links[0].R_WS;
-    observe(s);
+    observe(s, w);
   }
-  void observe(const BodyState& s) {
-    const WholeBodyMotion w = whole_body_motion(a_, s);
+  // Updates the statistics with state s and its whole-body motion w.
+  void observe(const BodyState& s, const WholeBodyMotion& w) {
     stats_.max_angular_momentum_Nms =
         std::max(stats_.max_angular_momentum_Nms, w.angular_momentum_W_Nms.norm());
     stats_.max_segment_angular_momentum_Nms =
@@ -62,7 +63,6 @@ class StatisticsGatherer {
   RunStatistics& statistics() { return stats_; }
 
  private:
-  const Articulation& a_;
   RunStatistics stats_;
 };
 
@@ -150,8 +150,9 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
   Loads loads = Loads::zero(a.links.size());
   std::vector<Eigen::Vector3d> accel(a.links.size()), alpha(a.links.size());
   BodyState before;
-  const auto sample = [&](const BodyState& s, const StepRecord& step) {
-    recorder.sample(s, step);
+  const auto sample = [&](const BodyState& s, const StepRecord& step,
+                          const WholeBodyMotion* whole_body) {
+    recorder.sample(s, step, whole_body);
     gatherer.sampled(s);
     if (settings.sampled) {
       const Channels& c = recorder.channels();
@@ -170,17 +171,19 @@ RunResult simulate(World& world, std::vector<std::unique_ptr<ForceElement>>& ele
     }
     const StepRecord step{before, loads, accel, alpha};
     // The first row (t = 0) shows the first step's accelerations and loads.
-    if (n == 0) sample(before, step);
+    if (n == 0) sample(before, step, nullptr);
     ++gatherer.statistics().steps;
     result.failure = find_runaway(a, world.state(), settings.limits);
     if (!result.failure.empty()) {
       result.complete = false;
       break;
     }
-    gatherer.observe(world.state());
+    // The statistics and the recorder's whole-body channels share one evaluation.
+    const WholeBodyMotion whole_body = whole_body_motion(a, world.state());
+    gatherer.observe(world.state(), whole_body);
     if (settings.steps_per_pose > 0 && (n + 1) % settings.steps_per_pose == 0)
       result.poses.push_back(pose_of(world.state(), elements));
-    if ((n + 1) % settings.steps_per_sample == 0) sample(world.state(), step);
+    if ((n + 1) % settings.steps_per_sample == 0) sample(world.state(), step, &whole_body);
     if ((n + 1) % check_every == 0 && settings.stop_requested()) {
       result.stopped = true;
       break;
