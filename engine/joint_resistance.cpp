@@ -30,13 +30,24 @@ double stop_stiffness_Nm_per_rad(const StopEnd& end, double max_moment_Nm, doubl
   return end.moment_Nm / end.growth_rad * std::exp(e / end.growth_rad);
 }
 
+RangeLimit range_limit(const AxisResistance& axis, int end, const Eigen::Vector3d& a_rad) {
+  const double fixed = end == 0 ? axis.min_rad : axis.max_rad;
+  const LimitShift& s = axis.shift[end];
+  if (s.axis < 0) return {fixed, 0};
+  const double t = (a_rad[s.axis] - s.from_rad) / (s.to_rad - s.from_rad);
+  if (t <= 0) return {fixed, 0};
+  if (t >= 1) return {fixed + s.shift_rad, 0};
+  return {fixed + t * s.shift_rad, s.shift_rad / (s.to_rad - s.from_rad)};
+}
+
 Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vector3d& a_rad,
                                      const Eigen::Vector3d& a_dot_rad_s) {
   Eigen::Vector3d moment;
+  for (int i = 0; i < 3; ++i)
+    moment[i] = -r.axes[i].stiffness_Nm_per_rad * (a_rad[i] - r.axes[i].neutral_rad);
   for (int i = 0; i < 3; ++i) {
     const AxisResistance& ax = r.axes[i];
     const double a = a_rad[i];
-    double m = -ax.stiffness_Nm_per_rad * (a - ax.neutral_rad);
     // Past a limit the stop pushes back toward the range: e and its rate measured into the stop.
     auto stop = [&](const StopEnd& end, double e, double e_dot) {
       const double elastic = stop_moment_Nm(end, r.stop_max_moment_Nm, e);
@@ -46,9 +57,22 @@ Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vect
       const double viscous = damping_Nms_per_rad * e_dot;
       return std::max(0.0, elastic + viscous);
     };
-    if (a > ax.max_rad) m -= stop(ax.stop[1], a - ax.max_rad, a_dot_rad_s[i]);
-    if (a < ax.min_rad) m += stop(ax.stop[0], ax.min_rad - a, -a_dot_rad_s[i]);
-    moment[i] = m;
+    // A limit that moves with axis j: e's rate and the stop's moment on a_j take its slope in.
+    for (int end = 0; end < 2; ++end) {
+      const RangeLimit l = range_limit(ax, end, a_rad);
+      const int j = ax.shift[end].axis;
+      const double limit_rate = j < 0 ? 0 : l.slope * a_dot_rad_s[j];
+      if (end == 1 && a > l.limit_rad) {
+        const double F = stop(ax.stop[1], a - l.limit_rad, a_dot_rad_s[i] - limit_rate);
+        moment[i] -= F;
+        if (j >= 0) moment[j] += F * l.slope;
+      }
+      if (end == 0 && a < l.limit_rad) {
+        const double F = stop(ax.stop[0], l.limit_rad - a, limit_rate - a_dot_rad_s[i]);
+        moment[i] += F;
+        if (j >= 0) moment[j] -= F * l.slope;
+      }
+    }
   }
   return moment;
 }

@@ -19,6 +19,15 @@
 // twist at 1e-4 s), and more damping would change its motion little.
 // Added to all of it: -c w - f w / sqrt(|w|^2 + w_s^2) with w the child's angular velocity
 // relative to the parent in the child frame.
+//
+// Coupled ranges. A limit may move with another axis's angle a_j: L(a_j) = L_0 + s(a_j), s
+// rising linearly from 0 to its full shift between two angles of a_j and held beyond them (the
+// shoulder's adduction limit widens as the arm flexes forward, where it can cross the chest).
+// The stop's potential then depends on a_j through e = L(a_j) - a_i (at a min; a_i - U(a_j) at a
+// max), so with F = max(0, S(e) + tau S'(e) de/dt) it acts on both angles: Q = -F grad e, i.e.
+// Q_i = +F and Q_j = -F L' at a min, Q_i = -F and Q_j = +F U' at a max. The elastic part stays
+// the gradient of a potential (no work round a closed path), and the viscous part dissipates:
+// Q . da/dt = -F de/dt.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +45,15 @@ struct StopEnd {
   double growth_rad = 0.0873;  // g: the angle over which the moment grows e-fold
 };
 
+// How one end of an axis's range moves with another axis's angle: by shift_rad * t, t rising
+// linearly from 0 at from_rad to 1 at to_rad of that angle (from_rad < to_rad), held beyond.
+struct LimitShift {
+  int axis = -1;  // the other axis (kFlexion, kAbduction, kTwist); -1: the limit stays put
+  double from_rad = 0;
+  double to_rad = 0;
+  double shift_rad = 0;
+};
+
 struct AxisResistance {
   double min_rad = 0;               // range-of-motion limit (anatomical angle)
   double max_rad = 0;               // range-of-motion limit (anatomical angle)
@@ -46,6 +64,7 @@ struct AxisResistance {
   // explicit step holds for the axis's inertia (joint_axis_inertia.h), set with the body and the
   // time step (with_stop_damping_caps); unbounded by default.
   double stop_damping_cap_Nms_per_rad = std::numeric_limits<double>::infinity();
+  std::array<LimitShift, 2> shift{};  // how the limits move with another axis: at min, at max
 };
 
 struct JointResistance {
@@ -61,6 +80,15 @@ struct JointResistance {
 double stop_moment_Nm(const StopEnd& end, double max_moment_Nm, double e_rad);
 // Returns a stop's stiffness S'(e) (N m/rad) at penetration e >= 0 (rad).
 double stop_stiffness_Nm_per_rad(const StopEnd& end, double max_moment_Nm, double e_rad);
+
+// A range limit at given anatomical angles: where it is (rad) and how fast it moves with the
+// angle of the axis it follows (rad/rad; 0 where it does not move).
+struct RangeLimit {
+  double limit_rad = 0;
+  double slope = 0;
+};
+// Returns the limit of an axis's range at its end `end` (0: min, 1: max) at anatomical angles a.
+RangeLimit range_limit(const AxisResistance& axis, int end, const Eigen::Vector3d& a_rad);
 
 // Returns the generalized moments (N m) on the anatomical angles a with rates a_dot: the elastic
 // moment -k (a - n) plus each stop's moment, damping included.

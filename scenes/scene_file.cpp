@@ -160,7 +160,7 @@ class SceneReader {
       engine::AxisResistance& ax = r.axes[axis];
       in_.check_keys(a, ak,
                      {"min_deg", "max_deg", "neutral_deg", "stiffness_Nm_per_rad", "stop_Nm",
-                      "stop_growth_deg"});
+                      "stop_growth_deg", "min_shift", "max_shift"});
       ax.min_rad = kRadPerDeg * in_.number(a, ak, "min_deg", ax.min_rad / kRadPerDeg, kLimitDeg);
       ax.max_rad = kRadPerDeg * in_.number(a, ak, "max_deg", ax.max_rad / kRadPerDeg, kLimitDeg);
       ax.neutral_rad =
@@ -185,7 +185,41 @@ class SceneReader {
                     "is not [at min_deg, at max_deg] (allowed: two numbers)");
       if (moment.size() == 2 && growth.size() == 2)
         for (int end = 0; end < 2; ++end) ax.stop[end] = {moment[end], kRadPerDeg * growth[end]};
+      for (int end = 0; end < 2; ++end) limit_shift(a, ak, axis, end, ax);
     }
+  }
+
+  // [axis].min_shift or max_shift: how that end of the range moves with another axis's angle.
+  void limit_shift(const toml::table& a, const std::string& ak, int axis, int end,
+                   engine::AxisResistance& ax) {
+    const char* key = end == 0 ? "min_shift" : "max_shift";
+    if (!a.contains(key)) return;
+    const std::string sk = dotted(ak, key);
+    const toml::table& t = in_.table(a, ak, key);
+    in_.check_keys(t, sk, {"axis", "from_deg", "to_deg", "by_deg"});
+    engine::LimitShift& s = ax.shift[end];
+    const std::string fallback = s.axis < 0 ? "none" : engine::anatomical_axis_name(s.axis);
+    const std::string other =
+        in_.choice(t, sk, "axis", fallback, {"none", "flexion", "abduction", "twist"});
+    s.axis = -1;
+    for (int i = 0; i < 3; ++i)
+      if (other == engine::anatomical_axis_name(i)) s.axis = i;
+    if (s.axis == axis)
+      in_.error(t.get("axis"), dotted(sk, "axis"),
+                "is the axis whose limit it moves (allowed: another axis, or none)");
+    s.from_rad = kRadPerDeg * in_.number(t, sk, "from_deg", s.from_rad / kRadPerDeg, kLimitDeg);
+    s.to_rad = kRadPerDeg * in_.number(t, sk, "to_deg", s.to_rad / kRadPerDeg, kLimitDeg);
+    s.shift_rad = kRadPerDeg * in_.number(t, sk, "by_deg", s.shift_rad / kRadPerDeg, kLimitDeg);
+    if (s.axis >= 0 && !(s.from_rad < s.to_rad))
+      in_.error(t.get("to_deg"), dotted(sk, "to_deg"),
+                "is not above from_deg " + number_text(s.from_rad / kRadPerDeg) +
+                    " (allowed: from_deg < to_deg, deg)");
+    // The moved limit may not cross the other end of the range.
+    const double moved = (end == 0 ? ax.min_rad : ax.max_rad) + s.shift_rad;
+    if (s.axis >= 0 && (end == 0 ? moved > ax.max_rad : moved < ax.min_rad))
+      in_.error(t.get("by_deg"), dotted(sk, "by_deg"),
+                "moves the limit to " + number_text(moved / kRadPerDeg) +
+                    " deg, across the range's other end (allowed: min_deg <= max_deg throughout)");
   }
 
   // occupant.stature_m and mass_kg (both or neither, not with an anthropometry file), sex.

@@ -90,6 +90,16 @@ toml::table joints_table(const std::array<engine::JointResistance, body::kJointC
                      {"stop_Nm", toml::array{a.stop[0].moment_Nm, a.stop[1].moment_Nm}},
                      {"stop_growth_deg",
                       toml::array{degrees(a.stop[0].growth_rad), degrees(a.stop[1].growth_rad)}}};
+      for (int end = 0; end < 2; ++end) {
+        const engine::LimitShift& s = a.shift[end];
+        if (s.axis < 0) continue;
+        toml::table st{{"axis", engine::anatomical_axis_name(s.axis)},
+                       {"from_deg", degrees(s.from_rad)},
+                       {"to_deg", degrees(s.to_rad)},
+                       {"by_deg", degrees(s.shift_rad)}};
+        st.is_inline(true);
+        at.insert(end == 0 ? "min_shift" : "max_shift", std::move(st));
+      }
       at.is_inline(true);
       jt.insert(engine::anatomical_axis_name(axis), std::move(at));
     }

@@ -97,6 +97,7 @@ target_link_libraries(platform_tests PRIVATE occsim_engine PkgConfig::BULLET)
 occsim_test_suite(engine_tests
   engine/contact_friction_test.cpp
   engine/contact_test.cpp
+  engine/coupled_range_test.cpp
   engine/fluid_drag_test.cpp
   engine/joint_angles_test.cpp
   engine/joint_loads_test.cpp

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -16,6 +17,7 @@
 
 #include "engine/contact.h"
 #include "engine/joint_angles.h"
+#include "engine/joint_resistance.h"
 #include "engine/seated_pose.h"
 #include "post/cfc_filter.h"
 #include "post/crash_report.h"
@@ -187,14 +189,30 @@ TEST_CASE("every joint stays within its range of motion plus 15 degrees") {
     CAPTURE(c->label);
     for (body::Joint j : body::joints_of(c->scene.occupant.model)) {
       const engine::JointResistance& r = c->scene.joints[body::index_of(j)];
+      std::array<std::vector<double>, 3> angles_deg;
+      for (int axis = 0; axis < 3; ++axis)
+        angles_deg[axis] = c->column(std::string(body::name_of(j)) + "_" +
+                                     engine::anatomical_axis_name(axis) + "_deg");
       for (int axis = 0; axis < 3; ++axis) {
         const std::string name =
             std::string(body::name_of(j)) + "_" + engine::anatomical_axis_name(axis) + "_deg";
-        const std::vector<double> a = c->column(name);
-        const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
-        const double min_deg = r.axes[axis].min_rad * kRadToDeg - 15;
-        double max_deg = r.axes[axis].max_rad * kRadToDeg + 15;
-        if (j == body::Joint::neck && axis == engine::kFlexion) max_deg = neck_flexion_bound_deg;
+        // Each sample against its limits there (a limit may move with another axis: the
+        // shoulder's adduction with flexion), as the angle's least margin to them.
+        double lo = INFINITY, hi = -INFINITY;
+        for (std::size_t i = 0; i < angles_deg[axis].size(); ++i) {
+          const Eigen::Vector3d a_rad =
+              Eigen::Vector3d(angles_deg[0][i], angles_deg[1][i], angles_deg[2][i]) / kRadToDeg;
+          const double a_deg = angles_deg[axis][i];
+          lo = std::min(lo,
+                        a_deg - engine::range_limit(r.axes[axis], 0, a_rad).limit_rad * kRadToDeg);
+          hi = std::max(hi,
+                        a_deg - engine::range_limit(r.axes[axis], 1, a_rad).limit_rad * kRadToDeg);
+        }
+        // Bounds on those margins: 15 degrees past either limit.
+        const double min_margin_deg = -15;
+        double max_margin_deg = 15;
+        if (j == body::Joint::neck && axis == engine::kFlexion)
+          max_margin_deg = neck_flexion_bound_deg - r.axes[axis].max_rad * kRadToDeg;
         // The ankle's dorsiflexion stop is Anderson's curve: 66 N m 15 degrees past the range,
         // growing e-fold every 1.5 degrees to the end of its data (stop_max_moment_Nm, 150 N m,
         // 16.2 degrees past). The sleds' feet, flung off the foot rest as the legs kick up and the
@@ -203,11 +221,11 @@ TEST_CASE("every joint stays within its range of motion plus 15 degrees") {
           const engine::StopEnd& end = r.axes[axis].stop[1];
           const double data_end_rad =
               end.growth_rad * std::log(r.stop_max_moment_Nm / end.moment_Nm + 1);
-          max_deg = std::max(max_deg, (r.axes[axis].max_rad + data_end_rad) * kRadToDeg);
+          max_margin_deg = std::max(max_margin_deg, data_end_rad * kRadToDeg);
         }
         CAPTURE(name);
-        CHECK(*lo >= min_deg);
-        CHECK(*hi <= max_deg);
+        CHECK(lo >= min_margin_deg);
+        CHECK(hi <= max_margin_deg);
       }
     }
   }

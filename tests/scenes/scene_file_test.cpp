@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/joint_angles.h"
 #include "scenes/scene_file.h"
 #include "scenes/scene_writer.h"
 #include "tests/test_support.h"
@@ -62,6 +63,43 @@ TEST_CASE("the default joint resistance gives every joint a range, stiffness, st
   // Knees and elbows do not hyperextend.
   for (body::Joint j : {body::Joint::r_knee, body::Joint::l_elbow})
     CHECK(scenes::default_joint_resistance()[body::index_of(j)].axes[0].min_rad == 0);
+}
+
+TEST_CASE("a range limit's shift is read with the joint and rejected where it cannot be") {
+  // The shoulder's adduction limit follows flexion by default (assets/joints/resistance.toml).
+  const engine::LimitShift& s =
+      scenes::default_joint_resistance()[body::index_of(body::Joint::r_shoulder)]
+          .axes[engine::kAbduction]
+          .shift[0];
+  CHECK(s.axis == engine::kFlexion);
+  CHECK(s.shift_rad < 0);
+  // Another joint's limit made to follow, then three shifts that cannot be.
+  const auto shift = [](const std::string& table) {
+    return "joints.r_knee.flexion.max_shift=" + table;
+  };
+  const scenes::Scene knee = scenes::parse_scene(
+      "", "s.toml", {shift("{ axis = \"twist\", from_deg = 0, to_deg = 10, by_deg = -5 }")});
+  const engine::LimitShift& k =
+      knee.joints[body::index_of(body::Joint::r_knee)].axes[engine::kFlexion].shift[1];
+  CHECK(k.axis == engine::kTwist);
+  CHECK(k.shift_rad == doctest::Approx(-5 * M_PI / 180));
+  const std::pair<std::string, std::string> bad[] = {
+      {"{ axis = \"flexion\", from_deg = 0, to_deg = 10, by_deg = -5 }", "another axis"},
+      {"{ axis = \"twist\", from_deg = 10, to_deg = 10, by_deg = -5 }", "from_deg < to_deg"},
+      {"{ axis = \"twist\", from_deg = 0, to_deg = 10, by_deg = -170 }", "min_deg <= max_deg"}};
+  for (const auto& [table, allowed] : bad) {
+    const std::string expected = allowed;  // a named variable: CAPTURE cannot take a binding
+    CAPTURE(expected);
+    try {
+      scenes::parse_scene("", "s.toml", {shift(table)});
+      FAIL_CHECK("accepted " << table);
+    } catch (const scenes::InputError& e) {
+      const std::string message = e.what();
+      CAPTURE(message);
+      CHECK(message.find("joints.r_knee.flexion.max_shift") != std::string::npos);
+      CHECK(message.find(expected) != std::string::npos);
+    }
+  }
 }
 
 TEST_CASE("every shipped scene's resolved scene reads back to the same scene") {
