@@ -193,31 +193,34 @@ class SceneReader {
   void limit_shift(const toml::table& a, const std::string& ak, int axis, int end,
                    engine::AxisResistance& ax) {
     const char* key = end == 0 ? "min_shift" : "max_shift";
-    if (!a.contains(key)) return;
     const std::string sk = dotted(ak, key);
-    const toml::table& t = in_.table(a, ak, key);
-    in_.check_keys(t, sk, {"axis", "from_deg", "to_deg", "by_deg"});
     engine::LimitShift& s = ax.shift[end];
-    const std::string fallback = s.axis < 0 ? "none" : engine::anatomical_axis_name(s.axis);
-    const std::string other =
-        in_.choice(t, sk, "axis", fallback, {"none", "flexion", "abduction", "twist"});
-    s.axis = -1;
-    for (int i = 0; i < 3; ++i)
-      if (other == engine::anatomical_axis_name(i)) s.axis = i;
-    if (s.axis == axis)
-      in_.error(t.get("axis"), dotted(sk, "axis"),
-                "is the axis whose limit it moves (allowed: another axis, or none)");
-    s.from_rad = kRadPerDeg * in_.number(t, sk, "from_deg", s.from_rad / kRadPerDeg, kLimitDeg);
-    s.to_rad = kRadPerDeg * in_.number(t, sk, "to_deg", s.to_rad / kRadPerDeg, kLimitDeg);
-    s.shift_rad = kRadPerDeg * in_.number(t, sk, "by_deg", s.shift_rad / kRadPerDeg, kLimitDeg);
-    if (s.axis >= 0 && !(s.from_rad < s.to_rad))
-      in_.error(t.get("to_deg"), dotted(sk, "to_deg"),
-                "is not above from_deg " + number_text(s.from_rad / kRadPerDeg) +
-                    " (allowed: from_deg < to_deg, deg)");
-    // The moved limit may not cross the other end of the range.
+    const toml::node* given = a.get(key);
+    if (given) {
+      const toml::table& t = in_.table(a, ak, key);
+      in_.check_keys(t, sk, {"axis", "from_deg", "to_deg", "by_deg"});
+      const std::string fallback = s.axis < 0 ? "none" : engine::anatomical_axis_name(s.axis);
+      const std::string other =
+          in_.choice(t, sk, "axis", fallback, {"none", "flexion", "abduction", "twist"});
+      s.axis = -1;
+      for (int i = 0; i < 3; ++i)
+        if (other == engine::anatomical_axis_name(i)) s.axis = i;
+      if (s.axis == axis)
+        in_.error(t.get("axis"), dotted(sk, "axis"),
+                  "is the axis whose limit it moves (allowed: another axis, or none)");
+      s.from_rad = kRadPerDeg * in_.number(t, sk, "from_deg", s.from_rad / kRadPerDeg, kLimitDeg);
+      s.to_rad = kRadPerDeg * in_.number(t, sk, "to_deg", s.to_rad / kRadPerDeg, kLimitDeg);
+      s.shift_rad = kRadPerDeg * in_.number(t, sk, "by_deg", s.shift_rad / kRadPerDeg, kLimitDeg);
+      if (s.axis >= 0 && !(s.from_rad < s.to_rad))
+        in_.error(t.get("to_deg"), dotted(sk, "to_deg"),
+                  "is not above from_deg " + number_text(s.from_rad / kRadPerDeg) +
+                      " (allowed: from_deg < to_deg, deg)");
+    }
+    // The moved limit may not cross the other end of the range (a shift kept from the defaults
+    // is checked against the limits this scene sets).
     const double moved = (end == 0 ? ax.min_rad : ax.max_rad) + s.shift_rad;
     if (s.axis >= 0 && (end == 0 ? moved > ax.max_rad : moved < ax.min_rad))
-      in_.error(t.get("by_deg"), dotted(sk, "by_deg"),
+      in_.error(given ? given : a.get(end == 0 ? "min_deg" : "max_deg"), dotted(sk, "by_deg"),
                 "moves the limit to " + number_text(moved / kRadPerDeg) +
                     " deg, across the range's other end (allowed: min_deg <= max_deg throughout)");
   }
