@@ -9,6 +9,7 @@
 
 #include "post/cfc_filter.h"
 #include "post/injury_criteria.h"
+#include "post/recorded_quaternion.h"
 
 namespace occsim::post {
 namespace {
@@ -91,14 +92,6 @@ class Post {
   double period_;
 };
 
-// Returns R_WS, row by row, of a recorded unit quaternion (w, x, y, z): its columns are the
-// segment's axes in W.
-std::array<std::array<double, 3>, 3> rotation_WS(double w, double x, double y, double z) {
-  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
-}
-
 // Returns a segment's forward rotation (deg) from t = 0 in the vehicle's x-z plane: the turn of
 // its long axis toward the head (the segment frame's -z, W = R_WS (0, 0, -1) from the recorded
 // quaternion) from up toward forward (+x); empty without the segment's channels.
@@ -109,7 +102,7 @@ std::vector<double> forward_rotation_deg(const Post& post, const std::string& se
   std::vector<double> out(w.size());
   for (std::size_t i = 0; i < w.size(); ++i) {
     // The long axis toward the head, -(third column of R): forward -R_02, up R_22.
-    const std::array<std::array<double, 3>, 3> R = rotation_WS(w[i], x[i], y[i], z[i]);
+    const std::array<std::array<double, 3>, 3> R = rotation_WS({w[i], x[i], y[i], z[i]});
     out[i] = std::atan2(-R[0][2], R[2][2]) * (180 / M_PI);
   }
   const double start = out.front();
@@ -133,7 +126,7 @@ std::array<std::vector<double>, 3> own_angular_velocity_rad_s(const Post& post,
   for (std::vector<double>& o : out) o.resize(w.size());
   for (std::size_t i = 0; i < w.size(); ++i) {
     // w_S: the dot products of the segment's axes (R_WS's columns) with w_W.
-    const std::array<std::array<double, 3>, 3> R = rotation_WS(w[i], x[i], y[i], z[i]);
+    const std::array<std::array<double, 3>, 3> R = rotation_WS({w[i], x[i], y[i], z[i]});
     for (int k = 0; k < 3; ++k) out[k][i] = R[0][k] * ox[i] + R[1][k] * oy[i] + R[2][k] * oz[i];
   }
   for (std::vector<double>& o : out) o = cfc_filter(o, post.period(), cfc);

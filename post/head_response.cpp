@@ -6,23 +6,13 @@
 #include <utility>
 
 #include "post/cfc_filter.h"
+#include "post/recorded_quaternion.h"
 
 namespace occsim::post {
 namespace {
 
 constexpr double kStandardGravity_mps2 = 9.80665;
 constexpr double kCfc = 180;
-
-struct Quaternion {
-  double w, x, y, z;
-};
-
-// Returns a b (the rotation b, then a).
-Quaternion product(const Quaternion& a, const Quaternion& b) {
-  return {
-      a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-      a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
 
 }  // namespace
 
@@ -42,7 +32,7 @@ std::vector<SummaryValue> add_head_response_channels(Channels& c) {
   std::vector<double> ax = cfc_filter(in[7], T, kCfc), az = cfc_filter(in[8], T, kCfc);
   const std::vector<double> wy = cfc_filter(in[6], T, kCfc);
   std::vector<double> alpha(n), dx(n), dz(n), rotation(n);
-  const Quaternion q0_inverse{in[2][0], -in[3][0], -in[4][0], -in[5][0]};
+  const RecordedQuaternion q0_inverse{in[2][0], -in[3][0], -in[4][0], -in[5][0]};
   for (std::size_t i = 0; i < n; ++i) {
     ax[i] = ax[i] / kStandardGravity_mps2 + in[9][i];
     az[i] = -az[i] / kStandardGravity_mps2;
@@ -51,9 +41,8 @@ std::vector<SummaryValue> add_head_response_channels(Channels& c) {
     dx[i] = 1e3 * (in[0][i] - in[10][i]);
     dz[i] = -1e3 * (in[1][i] - in[11][i]);
     // x' = R x: the first column of the turn's rotation matrix.
-    const Quaternion r = product({in[2][i], in[3][i], in[4][i], in[5][i]}, q0_inverse);
-    const double x_x = 1 - 2 * (r.y * r.y + r.z * r.z), x_z = 2 * (r.x * r.z - r.w * r.y);
-    rotation[i] = std::atan2(x_z, x_x) * 180 / M_PI;
+    const auto R = rotation_WS(product({in[2][i], in[3][i], in[4][i], in[5][i]}, q0_inverse));
+    rotation[i] = std::atan2(R[2][0], R[0][0]) * 180 / M_PI;
   }
   const std::size_t peak = static_cast<std::size_t>(
       std::max_element(rotation.begin(), rotation.end()) - rotation.begin());
