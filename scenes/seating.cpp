@@ -208,7 +208,8 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
       return to;
     };
     double best = posed, best_distance = INFINITY;
-    if (ar.min_rad <= posed && posed <= ar.max_rad && touching(toe_gap(posed)) && clear())
+    const double posed_gap = toe_gap(posed);  // and the foot posed there, for clear()
+    if (ar.min_rad <= posed && posed <= ar.max_rad && touching(posed_gap) && clear())
       best_distance = 0;
     for (const auto& [distance, k] : brackets) {
       if (distance >= best_distance) break;
@@ -216,7 +217,7 @@ std::array<Eigen::Vector3d, body::kJointCount> rest_feet(
       const bool below = posed < grid[k - 1];
       const bool above = posed > grid[k];
       const double near = below ? grid[k - 1] : above ? grid[k] : posed;
-      const double g_near = below ? gap_at(k - 1) : above ? gap_at(k) : toe_gap(posed);
+      const double g_near = below ? gap_at(k - 1) : above ? gap_at(k) : posed_gap;
       for (const std::size_t far_k : {k - 1, k}) {
         if ((below && far_k == k - 1) || (above && far_k == k)) continue;
         const double far = grid[far_k], g_far = gap_at(far_k);
