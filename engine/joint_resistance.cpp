@@ -100,14 +100,28 @@ double effective_damping_Nms_per_rad(const JointResistance& r) {
   return r.damping_Nms_per_rad + r.friction_Nm / r.friction_speed_rad_per_s;
 }
 
+double stop_inertia_kg_m2(const body::BodyModel& model, body::Joint j, const JointResistance& r,
+                          int axis, int end) {
+  const double own = joint_axis_inertia_kg_m2(model, j, axis);
+  const LimitShift& s = r.axes[axis].shift[end];
+  if (s.axis < 0) return own;
+  const double slope = s.shift_rad / (s.to_rad - s.from_rad);
+  return 1 / (1 / own + slope * slope / joint_axis_inertia_kg_m2(model, j, s.axis));
+}
+
 std::array<JointResistance, body::kJointCount> with_stop_damping_caps(
     std::array<JointResistance, body::kJointCount> r, const body::BodyModel& model, double dt_s) {
   for (const body::JointModel& jm : model.joints) {
     JointResistance& j = r[static_cast<std::size_t>(body::index_of(jm.joint))];
-    for (int axis = 0; axis < 3; ++axis)
-      j.axes[axis].stop_damping_cap_Nms_per_rad = std::max(
-          0.0, kDampingStabilityLimit * joint_axis_inertia_kg_m2(model, jm.joint, axis) / dt_s -
-                   j.damping_Nms_per_rad);
+    for (int axis = 0; axis < 3; ++axis) {
+      double cap = INFINITY;
+      for (int end = 0; end < 2; ++end)
+        cap = std::min(
+            cap, std::max(0.0, kDampingStabilityLimit *
+                                       stop_inertia_kg_m2(model, jm.joint, j, axis, end) / dt_s -
+                                   j.damping_Nms_per_rad));
+      j.axes[axis].stop_damping_cap_Nms_per_rad = cap;
+    }
   }
   return r;
 }

@@ -95,8 +95,17 @@ RangeLimit range_limit(const AxisResistance& axis, int end, const Eigen::Vector3
 Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vector3d& a_rad,
                                      const Eigen::Vector3d& a_dot_rad_s);
 
+// Returns the inertia (kg m^2) the stop at end `end` (0: min, 1: max) of an axis of joint j acts
+// against: the axis's own I_i (joint_axis_inertia.h) or, for a limit that follows axis j with
+// slope s, 1 / (1 / I_i + s^2 / I_j): such a stop pushes along the gradient of e, (1, -s) over
+// (a_i, a_j) up to sign, and an explicit step holds its stiffness k while
+// k dt^2 (1 / I_i + s^2 / I_j) stays within the limit.
+double stop_inertia_kg_m2(const body::BodyModel& model, body::Joint j, const JointResistance& r,
+                          int axis, int end);
+
 // Returns the joints' resistance with each axis's stop damping capped for explicit steps of
-// dt (s): c_cap = I / dt - damping, I that axis's inertia (joint_axis_inertia.h), not below 0.
+// dt (s): c_cap = I / dt - damping, I the least of its stops' inertias (stop_inertia_kg_m2), not
+// below 0.
 std::array<JointResistance, body::kJointCount> with_stop_damping_caps(
     std::array<JointResistance, body::kJointCount> r, const body::BodyModel& model, double dt_s);
 

@@ -615,9 +615,10 @@ class SceneReader {
       if (const toml::node* joints = root.get("joints"); joints && joints->as_table())
         if (const toml::node* n = joints->as_table()->get(body::name_of(j))) jt = n->as_table();
       for (int axis = 0; axis < 3; ++axis) {
-        const double inertia = engine::joint_axis_inertia_kg_m2(model, j, axis);
         const std::string ak = jk + "." + engine::anatomical_axis_name(axis);
-        for (const engine::StopEnd& end : r.axes[axis].stop) {
+        for (int e = 0; e < 2; ++e) {
+          const engine::StopEnd& end = r.axes[axis].stop[e];
+          const double inertia = engine::stop_inertia_kg_m2(model, j, r, axis, e);
           // The linear part's slope: the stiffest the stop gets.
           const double k = engine::stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, INFINITY);
           if (k * dt * dt / inertia <= kStiffnessStabilityLimit) continue;
@@ -628,7 +629,8 @@ class SceneReader {
                   << "sim.time_step_s = " << dt << " s about this axis (allowed: up to "
                   << kStiffnessStabilityLimit * inertia / (dt * dt) << " N m/rad for the "
                   << "limiting inertia " << inertia << " kg m^2, the lighter segment's about "
-                  << "this axis, a hand's or foot's counted twice: a larger growth angle, a "
+                  << "this axis (with the axis a moving limit follows), a hand's or foot's "
+                  << "counted twice: a larger growth angle, a "
                   << "smaller stop_max_moment_Nm or a smaller time step)";
           const toml::node* here = nullptr;
           if (jt) {

@@ -7,8 +7,10 @@
 #include <cmath>
 
 #include "engine/joint_angles.h"
+#include "engine/joint_axis_inertia.h"
 #include "engine/joint_resistance.h"
 #include "scenes/scene_file.h"
+#include "tests/test_support.h"
 
 namespace occsim::engine {
 namespace {
@@ -129,6 +131,26 @@ TEST_CASE("the shoulder's adduction limit is AAOS's: 30 at the side, 45 degrees 
     CHECK(hanging[kAbduction] == doctest::Approx(-30 * kDeg));
     CHECK(range_limit(r.axes[kAbduction], 0, hanging).limit_rad == doctest::Approx(-30 * kDeg));
   }
+}
+
+TEST_CASE("a moving limit's stop is held to the explicit step by the inertias of both its axes") {
+  // The shoulder's adduction limit falls 1 degree per degree of flexion: its stop pushes both
+  // angles alike, so an explicit step sees 1 / I_abduction + 1 / I_flexion.
+  const body::BodyModel model = test::composite_model("p50");
+  const body::Joint j = body::Joint::r_shoulder;
+  const JointResistance& r = scenes::default_joint_resistance()[body::index_of(j)];
+  const double I_abduction = joint_axis_inertia_kg_m2(model, j, kAbduction);
+  const double I_flexion = joint_axis_inertia_kg_m2(model, j, kFlexion);
+  CHECK(stop_inertia_kg_m2(model, j, r, kAbduction, 0) ==
+        doctest::Approx(1 / (1 / I_abduction + 1 / I_flexion)));
+  CHECK(stop_inertia_kg_m2(model, j, r, kAbduction, 1) == I_abduction);
+  CHECK(stop_inertia_kg_m2(model, j, r, kFlexion, 0) == I_flexion);
+  // The axis's stop damping is capped by the lesser: c dt / I <= 1 with the joint's damping.
+  const double dt = 1e-4;
+  const auto capped = with_stop_damping_caps(scenes::default_joint_resistance(), model, dt);
+  CHECK(
+      capped[body::index_of(j)].axes[kAbduction].stop_damping_cap_Nms_per_rad ==
+      doctest::Approx(stop_inertia_kg_m2(model, j, r, kAbduction, 0) / dt - r.damping_Nms_per_rad));
 }
 
 }  // namespace
