@@ -629,8 +629,7 @@ class SceneReader {
                   << "sim.time_step_s = " << dt << " s about this axis (allowed: up to "
                   << kStiffnessStabilityLimit * inertia / (dt * dt) << " N m/rad for the "
                   << "limiting inertia " << inertia << " kg m^2, the lighter segment's about "
-                  << "this axis (with the axis a moving limit follows), a hand's or foot's "
-                  << "counted twice: a larger growth angle, a "
+                  << "this axis, a hand's or foot's counted twice: a larger growth angle, a "
                   << "smaller stop_max_moment_Nm or a smaller time step)";
           const toml::node* here = nullptr;
           if (jt) {
