@@ -119,6 +119,7 @@ TEST_CASE("the shoulder's adduction limit is AAOS's: 30 at the side, 45 degrees 
                                                   side * std::cos(e) * std::sin(c), -std::sin(e)}));
       };
       const Eigen::Vector3d on = arm(45);
+      // Equal by the geometry: the tolerances leave room for the rotation's round-off only.
       CHECK(-on[kAbduction] == doctest::Approx(on[kFlexion]).epsilon(1e-12));
       CHECK(on[kAbduction] - range_limit(r.axes[kAbduction], 0, on).limit_rad ==
             doctest::Approx(0).epsilon(1e-9).scale(1));
