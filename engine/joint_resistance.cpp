@@ -37,7 +37,7 @@ RangeLimit range_limit(const AxisResistance& axis, int end, const Eigen::Vector3
   const double t = (a_rad[s.axis] - s.from_rad) / (s.to_rad - s.from_rad);
   if (t <= 0) return {fixed, 0};
   if (t >= 1) return {fixed + s.shift_rad, 0};
-  return {fixed + t * s.shift_rad, s.shift_rad / (s.to_rad - s.from_rad)};
+  return {fixed + t * s.shift_rad, s.slope()};
 }
 
 Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vector3d& a_rad,
@@ -57,21 +57,18 @@ Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vect
       const double viscous = damping_Nms_per_rad * e_dot;
       return std::max(0.0, elastic + viscous);
     };
-    // A limit that moves with axis j: e's rate and the stop's moment on a_j take its slope in.
+    // Into the stop is up from the min (sign +1) and down from the max (-1). A limit that moves
+    // with axis j: e's rate and the stop's moment on a_j take its slope in.
     for (int end = 0; end < 2; ++end) {
+      const double into = end == 0 ? 1 : -1;
       const RangeLimit l = range_limit(ax, end, a_rad);
       const int j = ax.shift[end].axis;
       const double limit_rate = j < 0 ? 0 : l.slope * a_dot_rad_s[j];
-      if (end == 1 && a > l.limit_rad) {
-        const double F = stop(ax.stop[1], a - l.limit_rad, a_dot_rad_s[i] - limit_rate);
-        moment[i] -= F;
-        if (j >= 0) moment[j] += F * l.slope;
-      }
-      if (end == 0 && a < l.limit_rad) {
-        const double F = stop(ax.stop[0], l.limit_rad - a, limit_rate - a_dot_rad_s[i]);
-        moment[i] += F;
-        if (j >= 0) moment[j] -= F * l.slope;
-      }
+      const double e = into * (l.limit_rad - a);
+      if (e <= 0) continue;
+      const double F = stop(ax.stop[end], e, into * (limit_rate - a_dot_rad_s[i]));
+      moment[i] += into * F;
+      if (j >= 0) moment[j] -= into * F * l.slope;
     }
   }
   return moment;
@@ -105,8 +102,7 @@ double stop_inertia_kg_m2(const body::BodyModel& model, body::Joint j, const Joi
   const double own = joint_axis_inertia_kg_m2(model, j, axis);
   const LimitShift& s = r.axes[axis].shift[end];
   if (s.axis < 0) return own;
-  const double slope = s.shift_rad / (s.to_rad - s.from_rad);
-  return 1 / (1 / own + slope * slope / joint_axis_inertia_kg_m2(model, j, s.axis));
+  return 1 / (1 / own + s.slope() * s.slope() / joint_axis_inertia_kg_m2(model, j, s.axis));
 }
 
 std::array<JointResistance, body::kJointCount> with_stop_damping_caps(

@@ -52,6 +52,8 @@ struct LimitShift {
   double from_rad = 0;
   double to_rad = 0;
   double shift_rad = 0;
+  // Returns the limit's rate along the ramp (rad per rad of the other axis).
+  double slope() const { return shift_rad / (to_rad - from_rad); }
 };
 
 struct AxisResistance {

@@ -189,13 +189,13 @@ TEST_CASE("every joint stays within its range of motion plus 15 degrees") {
     CAPTURE(c->label);
     for (body::Joint j : body::joints_of(c->scene.occupant.model)) {
       const engine::JointResistance& r = c->scene.joints[body::index_of(j)];
+      const auto column_name = [&](int axis) {
+        return std::string(body::name_of(j)) + "_" + engine::anatomical_axis_name(axis) + "_deg";
+      };
       std::array<std::vector<double>, 3> angles_deg;
-      for (int axis = 0; axis < 3; ++axis)
-        angles_deg[axis] = c->column(std::string(body::name_of(j)) + "_" +
-                                     engine::anatomical_axis_name(axis) + "_deg");
+      for (int axis = 0; axis < 3; ++axis) angles_deg[axis] = c->column(column_name(axis));
       for (int axis = 0; axis < 3; ++axis) {
-        const std::string name =
-            std::string(body::name_of(j)) + "_" + engine::anatomical_axis_name(axis) + "_deg";
+        const std::string name = column_name(axis);
         // Each sample against its limits there (a limit may move with another axis: the
         // shoulder's adduction with flexion), as the angle's least margin to them.
         double lo = INFINITY, hi = -INFINITY;
