@@ -52,8 +52,8 @@ std::string capped_stop_damping(const scenes::Scene& scene, const body::BodyMode
     const engine::JointResistance& r = capped[static_cast<std::size_t>(body::index_of(jm.joint))];
     for (int axis = 0; axis < 3; ++axis)
       for (const engine::StopEnd& end : r.axes[axis].stop)
-        if (r.stop_damping_time_s *
-                engine::stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, INFINITY) >
+        if (engine::stop_damping_Nms_per_rad(end, r.stop_max_moment_Nm, r.stop_damping_time_s,
+                                             INFINITY) >
             r.axes[axis].stop_damping_cap_Nms_per_rad) {
           list += (list.empty() ? " " : ", ") + std::string(body::name_of(jm.joint)) + " " +
                   engine::anatomical_axis_name(axis);

@@ -30,6 +30,12 @@ double stop_stiffness_Nm_per_rad(const StopEnd& end, double max_moment_Nm, doubl
   return end.moment_Nm / end.growth_rad * std::exp(e / end.growth_rad);
 }
 
+double stop_damping_Nms_per_rad(const StopEnd& end, double max_moment_Nm, double damping_time_s,
+                                double e_rad) {
+  return damping_time_s * (stop_stiffness_Nm_per_rad(end, max_moment_Nm, e_rad) -
+                           stop_stiffness_Nm_per_rad(end, max_moment_Nm, 0));
+}
+
 RangeLimit range_limit(const AxisResistance& axis, int end, const Eigen::Vector3d& a_rad) {
   const double fixed = end == 0 ? axis.min_rad : axis.max_rad;
   const LimitShift& s = axis.shift[end];
@@ -52,7 +58,7 @@ Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vect
     auto stop = [&](const StopEnd& end, double e, double e_dot) {
       const double elastic = stop_moment_Nm(end, r.stop_max_moment_Nm, e);
       const double damping_Nms_per_rad =
-          std::min(r.stop_damping_time_s * stop_stiffness_Nm_per_rad(end, r.stop_max_moment_Nm, e),
+          std::min(stop_damping_Nms_per_rad(end, r.stop_max_moment_Nm, r.stop_damping_time_s, e),
                    ax.stop_damping_cap_Nms_per_rad);
       const double viscous = damping_Nms_per_rad * e_dot;
       return std::max(0.0, elastic + viscous);

@@ -11,10 +11,16 @@
 // V(a) = sum_i (k_i (a_i - n_i)^2 / 2 + integral of S), so its torque on the child, in the
 // child's frame, is -M^-T P^T dV/da (exactly conservative; a = P q, omega = M dq/dt, see
 // joint_angles.h). Inside a stop the tissue is also
-// viscous (Kelvin-Voigt): the stop's moment is max(0, S(e) + min(tau S'(e), c_cap) de/dt), tau
-// the stop's damping time, so a stop dissipates in proportion to how hard it is pressed and never
-// pulls. c_cap = I / dt - c (I the axis's inertia, dt the step, c the joint's damping) caps the
-// tissue damping where an explicit step would overshoot; there the stop is already damped
+// viscous (Kelvin-Voigt): the stop's moment is max(0, S(e) + min(c_s(e), c_cap) de/dt) with
+//   c_s(e) = tau (S'(e) - S'(0))   (= tau S(e) / g while S <= M_max),
+// tau the stop's damping time: damping in proportion to the stiffness the tissue has gained since
+// the limit (in the exponential part Hunt and Crossley's damping, 1975, in proportion to the
+// elastic moment: S (1 + tau / g de/dt)), so a stop dissipates as hard as it is pressed, never
+// pulls, and engages without a step. (With tau S'(e), the stiffness S'(0) = M_0 / g that the exponential starts with at the
+// limit gave a step of tau S'(0) de/dt as the limit was crossed: 88 N m at the neck's flexion
+// limit in Forman's standard belt, crossed at 33 rad/s.)
+// c_cap = I / dt - c (I the axis's inertia, dt the step, c the joint's damping) caps the tissue
+// damping where an explicit step would overshoot; there the stop is already damped
 // 1 / (2 w dt) times critically (w = sqrt(S' / I) the stop's frequency: about 5 for a shank's
 // twist at 1e-4 s), and more damping would change its motion little.
 // Added to all of it: -c w - f w / sqrt(|w|^2 + w_s^2) with w the child's angular velocity
@@ -24,7 +30,7 @@
 // rising linearly from 0 to its full shift between two angles of a_j and held beyond them (the
 // shoulder's adduction limit widens as the arm flexes forward, where it can cross the chest).
 // The stop's potential then depends on a_j through e = L(a_j) - a_i (at a min; a_i - U(a_j) at a
-// max), so with F = max(0, S(e) + tau S'(e) de/dt) it acts on both angles: Q = -F grad e, i.e.
+// max), so with F = max(0, S(e) + c_s(e) de/dt) it acts on both angles: Q = -F grad e, i.e.
 // Q_i = +F and Q_j = -F L' at a min, Q_i = -F and Q_j = +F U' at a max. The elastic part stays
 // the gradient of a potential (no work round a closed path), and the viscous part dissipates:
 // Q . da/dt = -F de/dt.
@@ -62,7 +68,7 @@ struct AxisResistance {
   double neutral_rad = 0;           // angle of zero elastic torque
   double stiffness_Nm_per_rad = 0;  // elastic stiffness about the neutral angle
   std::array<StopEnd, 2> stop;      // at min, at max
-  // The most tissue damping tau S'(e) the stops may have about this axis (N m s/rad): what an
+  // The most tissue damping c_s(e) the stops may have about this axis (N m s/rad): what an
   // explicit step holds for the axis's inertia (joint_axis_inertia.h), set with the body and the
   // time step (with_stop_damping_caps); unbounded by default.
   double stop_damping_cap_Nms_per_rad = std::numeric_limits<double>::infinity();
@@ -82,6 +88,10 @@ struct JointResistance {
 double stop_moment_Nm(const StopEnd& end, double max_moment_Nm, double e_rad);
 // Returns a stop's stiffness S'(e) (N m/rad) at penetration e >= 0 (rad).
 double stop_stiffness_Nm_per_rad(const StopEnd& end, double max_moment_Nm, double e_rad);
+// Returns a stop's tissue damping c_s(e) = tau (S'(e) - S'(0)) (N m s/rad) at penetration
+// e >= 0 (rad), tau = damping_time_s, before any cap.
+double stop_damping_Nms_per_rad(const StopEnd& end, double max_moment_Nm, double damping_time_s,
+                                double e_rad);
 
 // A range limit at given anatomical angles: where it is (rad) and how fast it moves with the
 // angle of the axis it follows (rad/rad; 0 where it does not move).

@@ -191,19 +191,19 @@ TEST_CASE("the elbow's range-of-motion stop holds the forearm against gravity at
 
 TEST_CASE("a stop damped beyond what the time step holds is capped and still comes to rest") {
   Rig rig;
-  // The elbow's bony stop as above, its tissue damping time a thousand times the default's
-  // 5 ms: 5 s. At its rest depth (1 degree in) the stop's stiffness is 2 / g exp(e / g) =
-  // 120 N m/rad, so its damping would be 600 N m s/rad: c dt / I = 2.2 for the forearm (I about
-  // the elbow 0.028 kg m^2), past explicit Euler's limit of 2 (the velocity would flip and grow
-  // each step).
+  // The elbow's bony stop as above, its tissue damping time four thousand times the default's
+  // 5 ms: 20 s. At its rest depth (1 degree in) the stop's stiffness is 2 / g exp(e / g) =
+  // 120 N m/rad, 53 more than at the limit, so its damping would be 1050 N m s/rad:
+  // c dt / I = 3.8 for the forearm (I about the elbow 0.028 kg m^2), past explicit Euler's limit
+  // of 2 (the velocity would flip and grow each step).
   std::array<JointResistance, body::kJointCount> joints{};
   JointResistance& r = joints[body::index_of(Joint::r_elbow)];
   r.axes[kFlexion] = {0, 150 * M_PI / 180, 0, 0, {StopEnd{2, 1.7 * M_PI / 180}, StopEnd{}}};
   r.damping_Nms_per_rad = 0.3;
-  r.stop_damping_time_s = 5;
-  const double k =
-      stop_stiffness_Nm_per_rad(r.axes[kFlexion].stop[0], r.stop_max_moment_Nm, 1 * M_PI / 180);
-  CHECK(r.stop_damping_time_s * k * kDt / rig.inertia_about_elbow() > 2);
+  r.stop_damping_time_s = 20;
+  const double c = stop_damping_Nms_per_rad(r.axes[kFlexion].stop[0], r.stop_max_moment_Nm,
+                                            r.stop_damping_time_s, 1 * M_PI / 180);
+  CHECK(c * kDt / rig.inertia_about_elbow() > 2);
   const JointResistance capped =
       with_stop_damping_caps(joints, rig.model, kDt)[body::index_of(Joint::r_elbow)];
   CHECK(capped.axes[kFlexion].stop_damping_cap_Nms_per_rad * kDt /
@@ -231,6 +231,33 @@ TEST_CASE("a stop damped beyond what the time step holds is capped and still com
   CHECK(stop == doctest::Approx(gravity_moment).epsilon(1e-3));
 }
 
+TEST_CASE("a stop pressed fast engages without a step: its moment starts from zero at the limit") {
+  const StopEnd end{96.0, 10.4 * M_PI / 180};  // the neck's flexion stop (resistance.toml)
+  JointResistance r;
+  r.axes[kFlexion] = {-1, 1, 0, 0, {end, end}};
+  r.stop_max_moment_Nm = 400;
+  r.stop_damping_time_s = 0.005;
+  // Crossing the limit at 33 rad/s, as the head does in Forman's standard belt. Just inside the
+  // range nothing acts; a micro-radian past it the moment is still of the order of the stop's
+  // own rise (S' e and its damping, both proportional to e), not the tau S'(0) de/dt = 88 N m
+  // that damping on the whole stiffness S'(e) puts there at once.
+  const double rate = 33;
+  CHECK(anatomical_moment_Nm(r, {1 - 1e-6, 0, 0}, {rate, 0, 0})[kFlexion] == 0);
+  const double e = 1e-6;
+  const double moment = -anatomical_moment_Nm(r, {1 + e, 0, 0}, {rate, 0, 0})[kFlexion];
+  const double S_prime_0 = end.moment_Nm / end.growth_rad;
+  CHECK(moment == doctest::Approx(S_prime_0 * e * (1 + 0.005 * rate / end.growth_rad))
+                      .epsilon(1e-4));  // to first order in e / g = 5.5e-6
+  CHECK(moment < 1e-2);
+  CHECK(r.stop_damping_time_s * S_prime_0 * rate == doctest::Approx(87.3).epsilon(1e-3));
+  // Past its data the stop is linear, and its damping is tau times what it has gained: k_max -
+  // S'(0).
+  const double e_max = end.growth_rad * std::log1p(r.stop_max_moment_Nm / end.moment_Nm);
+  const double k_max = (r.stop_max_moment_Nm + end.moment_Nm) / end.growth_rad;
+  CHECK(stop_damping_Nms_per_rad(end, r.stop_max_moment_Nm, 0.005, e_max + 0.2) ==
+        doctest::Approx(0.005 * (k_max - S_prime_0)));
+}
+
 TEST_CASE(
     "an end-of-range stop grows exponentially, then linearly past its data, and never pulls") {
   const StopEnd end{2.0, 5 * M_PI / 180};  // M_0 = 2 N m, growth 5 degrees
@@ -250,9 +277,10 @@ TEST_CASE(
   r.stop_damping_time_s = 0.005;
   const double e = 10 * M_PI / 180;
   const Eigen::Vector3d past(1 + e, 0, 0);
-  // Pressed further in at 2 rad/s the tissue adds tau S'(e) 2 (Kelvin-Voigt), against the motion.
+  // Pressed further in at 2 rad/s the tissue adds tau (S'(e) - S'(0)) 2 (Kelvin-Voigt on the
+  // stiffness gained past the limit), against the motion: tau S(e) / g 2 in the exponential part.
   const double S = stop_moment_Nm(end, max_moment, e);
-  const double viscous = 0.005 * stop_stiffness_Nm_per_rad(end, max_moment, e) * 2;
+  const double viscous = 0.005 * S / end.growth_rad * 2;
   CHECK(anatomical_moment_Nm(r, past, {2, 0, 0})[kFlexion] == doctest::Approx(-(S + viscous)));
   // Leaving fast the viscous part would pull the joint back into the stop: the stop lets go.
   CHECK(anatomical_moment_Nm(r, past, {-200, 0, 0})[kFlexion] == 0);

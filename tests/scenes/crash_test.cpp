@@ -48,8 +48,13 @@ namespace {
 // matrix (the criteria within 4e-11 again); then the seating took the ankle nearest the posed
 // one among those whose toes rest on the toe pan, -11.3 degrees (round-off had picked -14.2, the
 // heels 29 mm further forward): knee excursion 49.0 to 52.6 mm, lap belt 7.23 to 7.50 kN, femur
-// force 0.29 to 0.34 kN, HIC15 248.8 to 252.7, the other criteria within 2 %.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x28362cae929982c6ull;
+// force 0.29 to 0.34 kN, HIC15 248.8 to 252.7, the other criteria within 2 %; then the stops'
+// tissue damping grew with the stiffness gained past the limit (no step as a stop engages: the
+// neck's flexion moment had stepped by 101 N m at 71.7 ms) and the neck's damping went from 2
+// to 3 N m s/rad: HIC15 252.7 to 231.7, Nij 0.81 to 0.78, neck tension 2.80 to 3.08 kN, neck
+// flexion moment 176 to 163 N m, torso rotation 32.6 to 34.6 deg, femur force 0.34 to 0.29 kN,
+// belt peaks within 1 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xf46bef232831c579ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(

@@ -1,6 +1,6 @@
 // Kinematic sanity of every shipped crash scene, of the belted passenger swept over 20-64 km/h
 // with the p5, p50 and p95 subjects and of Forman's buck at 32 and 64 km/h with either belt: no
-// contact force out of nowhere, joints within their ranges,
+// contact force or joint moment out of nowhere, joints within their ranges,
 // legs that stay in front of the seat, no chatter, contacts entered from the front, criteria that
 // do not depend on the time step, and the seating each scene describes.
 #include <doctest/doctest.h>
@@ -177,6 +177,35 @@ TEST_CASE("no contact force rises by more than 2 kN within one step") {
     // The bound: a 0.1 ms step of any contact is at most 2 kN (the landed program's edge
     // entries made 23-83 kN in one step).
     CHECK(largest <= 2000);
+  }
+}
+
+TEST_CASE(
+    "no joint moment steps: each step's change is within twice the steps' beside, plus 5 N m") {
+  for (const Case* c : checked_cases()) {
+    CAPTURE(c->label);
+    REQUIRE(c->scene.sim.sample_rate_hz * c->scene.sim.time_step_s == doctest::Approx(1));
+    // A step is a change in one step far beyond the changes on either side of it; a stop pressed
+    // fast rises steeply (a thousand N m/s and more) but changes about as much step to step.
+    double largest = 0, when_s = 0;
+    std::string where;
+    const std::vector<double> t = c->column("time_s");
+    for (const std::string& name : c->result.channels.names) {
+      if (name.size() < 10 || name.compare(name.size() - 10, 10, "_torque_Nm") != 0) continue;
+      const std::vector<double> m = c->column(name);
+      for (std::size_t i = 2; i + 1 < m.size(); ++i) {
+        const double change = std::abs(m[i] - m[i - 1]);
+        const double beside = std::max(std::abs(m[i - 1] - m[i - 2]), std::abs(m[i + 1] - m[i]));
+        if (change - 2 * beside > largest)
+          largest = change - 2 * beside, where = name, when_s = t[i];
+      }
+    }
+    MESSAGE(c->label << ": largest step " << largest << " N m (" << where << " at " << when_s
+                     << " s)");
+    // The bound: the stops' tissue damping once came in whole at the limit, a step of tau S'(0)
+    // de/dt: 40-101 N m at the neck in every belted crash scene (the head crossing its 60 degrees
+    // of flexion at 30-35 rad/s). 5 N m is a few percent of the neck's moments there.
+    CHECK(largest <= 5);
   }
 }
 
