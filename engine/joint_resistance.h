@@ -16,9 +16,9 @@
 // tau the stop's damping time: damping in proportion to the stiffness the tissue has gained since
 // the limit (in the exponential part Hunt and Crossley's damping, 1975, in proportion to the
 // elastic moment: S (1 + tau / g de/dt)), so a stop dissipates as hard as it is pressed, never
-// pulls, and engages without a step. (With tau S'(e), the stiffness S'(0) = M_0 / g that the exponential starts with at the
-// limit gave a step of tau S'(0) de/dt as the limit was crossed: 88 N m at the neck's flexion
-// limit in Forman's standard belt, crossed at 33 rad/s.)
+// pulls, and engages without a step. (With tau S'(e), the stiffness S'(0) = M_0 / g that the
+// exponential starts with at the limit gave a step of tau S'(0) de/dt as the limit was crossed:
+// 89 N m at the neck's flexion limit in Forman's standard belt, crossed at 33 rad/s.)
 // c_cap = I / dt - c (I the axis's inertia, dt the step, c the joint's damping) caps the tissue
 // damping where an explicit step would overshoot; there the stop is already damped
 // 1 / (2 w dt) times critically (w = sqrt(S' / I) the stop's frequency: about 5 for a shank's
