@@ -239,7 +239,7 @@ TEST_CASE("a stop pressed fast engages without a step: its moment starts from ze
   r.stop_damping_time_s = 0.005;
   // Crossing the limit at 33 rad/s, as the head does in Forman's standard belt. Just inside the
   // range nothing acts; a micro-radian past it the moment is still of the order of the stop's
-  // own rise (S' e and its damping, both proportional to e), not the tau S'(0) de/dt = 88 N m
+  // own rise (S' e and its damping, both proportional to e), not the tau S'(0) de/dt = 87 N m
   // that damping on the whole stiffness S'(e) puts there at once.
   const double rate = 33;
   CHECK(anatomical_moment_Nm(r, {1 - 1e-6, 0, 0}, {rate, 0, 0})[kFlexion] == 0);

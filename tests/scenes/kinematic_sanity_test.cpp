@@ -203,8 +203,8 @@ TEST_CASE(
     MESSAGE(c->label << ": largest step " << largest << " N m (" << where << " at " << when_s
                      << " s)");
     // The bound: the stops' tissue damping once came in whole at the limit, a step of tau S'(0)
-    // de/dt: 40-101 N m at the neck in every belted crash scene (the head crossing its 60 degrees
-    // of flexion at 30-35 rad/s). 5 N m is a few percent of the neck's moments there.
+    // de/dt: 40-101 N m at the neck in every belted crash scene (the head crossing its flexion or
+    // bending limit at up to 37 rad/s). 5 N m is a few percent of the neck's moments there.
     CHECK(largest <= 5);
   }
 }
