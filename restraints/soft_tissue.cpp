@@ -29,6 +29,10 @@ double SoftTissue::force_N(double d, double dt_s) const {
   return std::max(0.0, elastic + viscous);
 }
 
+double SoftTissue::surface_deflection_m() const {
+  return std::max(d_, d_max_ * (1 - 1 / spec_.unloading_ratio));
+}
+
 void SoftTissue::accept(double d, double dt_s) {
   f_ = force_N(d, dt_s);
   d_ = d;

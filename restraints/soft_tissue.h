@@ -41,8 +41,13 @@ class SoftTissue {
   double force_N(double deflection_m, double dt_s) const;
   // Accepts deflection d (m), reached over dt (s), as the state at the end of a step.
   void accept(double deflection_m, double dt_s);
-  // Returns the last accepted deflection (m).
+  // Returns the last accepted deflection (m): how deep the belt's point or impactor's face sits.
   double deflection_m() const { return d_; }
+  // Returns the tissue's own deflection (m): the accepted one while it is pressed in beyond the
+  // set, else the set d_max (1 - 1 / r) where the unloading line reaches zero force and the
+  // tissue rests once the load has lifted off (the law has no recovery; a load pressing again
+  // meets no resistance until it passes the set).
+  double surface_deflection_m() const;
   // Returns the resisting force (N) at the last accepted deflection: the belt's normal load.
   double last_force_N() const { return f_; }
   const SoftTissueSpec& spec() const { return spec_; }

@@ -39,6 +39,26 @@ TEST_CASE("unloading along the steeper line dissipates 1 - 1/r of a linear loadi
   CHECK(1 - unloading_J / loading_J == doctest::Approx(2.0 / 3).epsilon(1e-3));
 }
 
+TEST_CASE("once the load lifts off, the tissue keeps the set where its unloading line ends") {
+  SoftTissue chest(chest_tissue());
+  chest.accept(0.03, 0);  // pressed 30 mm in
+  CHECK(chest.surface_deflection_m() == 0.03);
+  // Unloaded along the line of slope r K(d_max) / d_max, the force reaches zero at
+  // d_max (1 - 1 / r): 20 mm for r = 3.
+  const double set_m = 0.03 * (1 - 1 / chest_tissue().unloading_ratio);
+  CHECK(chest.force_N(set_m, 0) == doctest::Approx(0).scale(1));
+  CHECK(chest.force_N(set_m + 1e-4, 0) > 0);
+  // The belt's point goes on out to the undeformed surface, pressing nothing (its own deflection
+  // 0); the tissue stays at its set, and a load pressing again meets nothing above it.
+  chest.accept(0, 1e-4);
+  CHECK(chest.deflection_m() == 0);
+  CHECK(chest.surface_deflection_m() == doctest::Approx(set_m));
+  CHECK(chest.force_N(set_m - 1e-3, 0) == 0);
+  // Pressed beyond it again, the tissue's deflection is the load's.
+  chest.accept(0.025, 0);
+  CHECK(chest.surface_deflection_m() == 0.025);
+}
+
 TEST_CASE("the thorax's resistance grows with the rate of deflection") {
   SoftTissue chest(chest_tissue());
   chest.accept(0.01, 0);
