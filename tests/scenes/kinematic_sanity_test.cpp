@@ -1,8 +1,8 @@
 // Kinematic sanity of every shipped crash scene, of the belted passenger swept over 20-64 km/h
-// with the p5, p50 and p95 subjects and of Forman's buck at 32 and 64 km/h with either belt: no
-// contact force or joint moment out of nowhere, joints within their ranges,
-// legs that stay in front of the seat, no chatter, contacts entered from the front, criteria that
-// do not depend on the time step, and the seating each scene describes.
+// with the p5, p50 and p95 subjects, of Forman's buck at 32 and 64 km/h with either belt and of
+// Haffner's pendulum at 6.7 m/s: no contact force or joint moment out of nowhere, joints within
+// their ranges, legs that stay in front of the seat, no chatter, contacts entered from the front,
+// criteria that do not depend on the time step, and the seating each scene describes.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -108,6 +108,9 @@ const std::vector<std::unique_ptr<Case>>& all_cases() {
                           "scenes/validation/forman2009_limited_belt.toml"})
       for (const char* speed : {"32", "64"})
         runs.push_back({f, {std::string("pulse.speed_kmh=") + speed}});
+    // Haffner's pendulum at 6.7 m/s, the thoracic probe speed of the Hybrid III's calibration
+    // (49 CFR 572.34) and of the faster PMHS pendulum tests.
+    runs.push_back({"scenes/validation/haffner1996_pendulum.toml", {"impactor.speed_mps=6.7"}});
     // The shipped scenes again at half the time step, for the time-step check.
     for (const char* f : kSceneFiles)
       runs.push_back({f, {"sim.time_step_s=5e-5", "sim.sample_rate_hz=20000"}});
