@@ -524,7 +524,7 @@ void Belts::channel_values(std::vector<double>& out) const {
   }
   if (const SoftTissue* c = chest(); c != nullptr) {
     // The chest's own deflection, as a dummy's sensor or a chestband reads it: once the belt has
-    // lifted off, the set its tissue keeps, not the belt's point.
+    // lifted off, the tissue coming back to its set, not the belt's point.
     out.push_back(1e3 * c->surface_deflection_m());
     out.push_back(c->surface_deflection_m() / c->spec().depth_m);
     out.push_back(c->last_force_N());

@@ -105,9 +105,9 @@ class Belts : public engine::ForceElement {
   // the segment's sagittal plane between the belt's line at the point, the sum of its two span
   // directions, and the track: 0 pulled along it, up the pelvis, 90 square to it, 180 down it),
   // for abdomen points belt_<belt>_<point>_abdomen_penetration_mm, and, with a chest point,
-  // chest_deflection_unfiltered_mm (the chest's own: the sternum point's, or the set its tissue
-  // keeps once the belt has lifted off), chest_compression_unfiltered (deflection over chest
-  // depth) and chest_force_unfiltered_N (the thorax's resistance; crash_report adds them at
+  // chest_deflection_unfiltered_mm (the chest's own: the sternum point's, or, once the belt has
+  // lifted off, its tissue coming back to its set), chest_compression_unfiltered (deflection over
+  // chest depth) and chest_force_unfiltered_N (the thorax's resistance; crash_report adds them at
   // CFC 180).
   std::vector<std::string> channel_names() const override;
   void channel_values(std::vector<double>& out) const override;

@@ -1,6 +1,7 @@
 #include "restraints/soft_tissue.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "restraints/origin_curve.h"
 
@@ -29,14 +30,20 @@ double SoftTissue::force_N(double d, double dt_s) const {
   return std::max(0.0, elastic + viscous);
 }
 
-double SoftTissue::surface_deflection_m() const {
-  return std::max(d_, d_max_ * (1 - 1 / spec_.unloading_ratio));
-}
-
 void SoftTissue::accept(double d, double dt_s) {
   f_ = force_N(d, dt_s);
   d_ = d;
   d_max_ = std::max(d_max_, d);
+  if (d >= s_ || d_max_ <= 0) {
+    s_ = d;
+    return;
+  }
+  // Lifted off: the exact solution of c ds/dt = -k_u (s - s_set) over the step.
+  const double set_m = d_max_ * (1 - 1 / spec_.unloading_ratio);
+  const double k_u = spec_.unloading_ratio * loading_N(d_max_) / d_max_;
+  const double c = spec_.damping_Ns_per_m;
+  const double decay = c > 0 && dt_s > 0 ? std::exp(-k_u * dt_s / c) : 0;
+  s_ = std::max(d, set_m + (std::max(s_, set_m) - set_m) * decay);
 }
 
 }  // namespace occsim::restraints

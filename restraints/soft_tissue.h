@@ -43,11 +43,13 @@ class SoftTissue {
   void accept(double deflection_m, double dt_s);
   // Returns the last accepted deflection (m): how deep the belt's point or impactor's face sits.
   double deflection_m() const { return d_; }
-  // Returns the tissue's own deflection (m): the accepted one while it is pressed in beyond the
-  // set, else the set d_max (1 - 1 / r) where the unloading line reaches zero force and the
-  // tissue rests once the load has lifted off (the law has no recovery; a load pressing again
-  // meets no resistance until it passes the set).
-  double surface_deflection_m() const;
+  // Returns the tissue's own deflection s (m): where the load holds it; once the load has lifted
+  // off (the accepted deflection below s), s comes back along the unloading line against the
+  // damping, c ds/dt = -k_u (s - s_set), k_u = r K(d_max) / d_max, toward the set
+  // s_set = d_max (1 - 1 / r) where the line reaches zero force: exponentially, with the time
+  // constant c / k_u (2.6 ms for the chest pressed 30 mm), and instantly without damping. The law
+  // has no recovery beyond the set.
+  double surface_deflection_m() const { return s_; }
   // Returns the resisting force (N) at the last accepted deflection: the belt's normal load.
   double last_force_N() const { return f_; }
   const SoftTissueSpec& spec() const { return spec_; }
@@ -58,6 +60,7 @@ class SoftTissue {
   SoftTissueSpec spec_;
   double d_ = 0;      // last accepted deflection
   double d_max_ = 0;  // largest so far
+  double s_ = 0;      // the tissue's own deflection (surface_deflection_m)
   double f_ = 0;      // force at d_
 };
 

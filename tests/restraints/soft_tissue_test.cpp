@@ -39,24 +39,43 @@ TEST_CASE("unloading along the steeper line dissipates 1 - 1/r of a linear loadi
   CHECK(1 - unloading_J / loading_J == doctest::Approx(2.0 / 3).epsilon(1e-3));
 }
 
-TEST_CASE("once the load lifts off, the tissue keeps the set where its unloading line ends") {
+TEST_CASE(
+    "lifted off, the tissue comes back along its unloading line against its damping to the set") {
   SoftTissue chest(chest_tissue());
   chest.accept(0.03, 0);  // pressed 30 mm in
   CHECK(chest.surface_deflection_m() == 0.03);
-  // Unloaded along the line of slope r K(d_max) / d_max, the force reaches zero at
+  // Unloaded along the line of slope k_u = r K(d_max) / d_max, the force reaches zero at the set,
   // d_max (1 - 1 / r): 20 mm for r = 3.
-  const double set_m = 0.03 * (1 - 1 / chest_tissue().unloading_ratio);
+  const double r = chest_tissue().unloading_ratio;
+  const double set_m = 0.03 * (1 - 1 / r);
   CHECK(chest.force_N(set_m, 0) == doctest::Approx(0).scale(1));
   CHECK(chest.force_N(set_m + 1e-4, 0) > 0);
   // The belt's point goes on out to the undeformed surface, pressing nothing (its own deflection
-  // 0); the tissue stays at its set, and a load pressing again meets nothing above it.
-  chest.accept(0, 1e-4);
-  CHECK(chest.deflection_m() == 0);
-  CHECK(chest.surface_deflection_m() == doctest::Approx(set_m));
+  // 0). The tissue follows c ds/dt = -k_u (s - set): after t, s = set + (d_max - set) e^(-t / T),
+  // T = c / k_u (K(30 mm) = 1150 N: k_u = 115 kN/m, T = 2.6 ms), step by step exactly.
+  const double k_u = r * 1150 / 0.03;
+  const double T = chest_tissue().damping_Ns_per_m / k_u;
+  const double dt = 1e-4;
+  for (int i = 1; i <= 30; ++i) {
+    chest.accept(0, dt);
+    CHECK(chest.deflection_m() == 0);
+    CHECK(chest.surface_deflection_m() ==
+          doctest::Approx(set_m + (0.03 - set_m) * std::exp(-i * dt / T)).epsilon(1e-9));
+  }
+  // After 40 time constants it rests at the set, and a load pressing again meets nothing above it.
+  for (int i = 0; i < 1000; ++i) chest.accept(0, dt);
+  CHECK(chest.surface_deflection_m() == doctest::Approx(set_m).epsilon(1e-12));
   CHECK(chest.force_N(set_m - 1e-3, 0) == 0);
   // Pressed beyond it again, the tissue's deflection is the load's.
-  chest.accept(0.025, 0);
+  chest.accept(0.025, dt);
   CHECK(chest.surface_deflection_m() == 0.025);
+  // Without damping nothing holds it back: it is at the set at once.
+  SoftTissueSpec undamped = chest_tissue();
+  undamped.damping_Ns_per_m = 0;
+  SoftTissue quick(undamped);
+  quick.accept(0.03, 0);
+  quick.accept(0, dt);
+  CHECK(quick.surface_deflection_m() == doctest::Approx(set_m));
 }
 
 TEST_CASE("the thorax's resistance grows with the rate of deflection") {

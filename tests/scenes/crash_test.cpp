@@ -53,10 +53,11 @@ namespace {
 // neck's flexion moment had stepped by 101 N m at 71.7 ms) and the neck's damping went from 2
 // to 3 N m s/rad: HIC15 252.7 to 231.7, Nij 0.81 to 0.78, neck tension 2.80 to 3.08 kN, neck
 // flexion moment 176 to 163 N m, torso rotation 32.6 to 34.6 deg, femur force 0.34 to 0.29 kN,
-// belt peaks within 1 %; then the chest's deflection and compression kept the set its tissue is
-// left with once the belt lifts off (17.2 mm from 118 ms, where the belt's point had gone back
-// to 0), every other column byte-identical.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xa740f3be07ec8fc1ull;
+// belt peaks within 1 %; then the chest's deflection and compression became the tissue's own:
+// once the belt lifts off (118 ms) it comes back along its unloading line against its damping to
+// its set, 17.2 mm by 130 ms, where the belt's point had gone back to 0; every other column
+// byte-identical.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x4330db3fdab8cc01ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
