@@ -17,14 +17,16 @@ double SoftTissue::loading_N(double d) const {
   return origin_curve(spec_.deflection_m, spec_.force_N, d);
 }
 
+double SoftTissue::unloading_slope_N_per_m() const {
+  return spec_.unloading_ratio * loading_N(d_max_) / d_max_;
+}
+
 double SoftTissue::force_N(double d, double dt_s) const {
   double elastic = 0;
   if (d >= d_max_) {
     elastic = loading_N(d);
   } else {
-    const double peak = loading_N(d_max_);
-    const double slope = spec_.unloading_ratio * peak / d_max_;
-    elastic = std::max(0.0, peak - slope * (d_max_ - d));
+    elastic = std::max(0.0, loading_N(d_max_) - unloading_slope_N_per_m() * (d_max_ - d));
   }
   const double viscous = dt_s > 0 ? spec_.damping_Ns_per_m * (d - d_) / dt_s : 0;
   return std::max(0.0, elastic + viscous);
@@ -40,7 +42,7 @@ void SoftTissue::accept(double d, double dt_s) {
   }
   // Lifted off: the exact solution of c ds/dt = -k_u (s - s_set) over the step.
   const double set_m = d_max_ * (1 - 1 / spec_.unloading_ratio);
-  const double k_u = spec_.unloading_ratio * loading_N(d_max_) / d_max_;
+  const double k_u = unloading_slope_N_per_m();
   const double c = spec_.damping_Ns_per_m;
   const double decay = c > 0 && dt_s > 0 ? std::exp(-k_u * dt_s / c) : 0;
   s_ = std::max(d, set_m + (std::max(s_, set_m) - set_m) * decay);

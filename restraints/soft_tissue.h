@@ -57,6 +57,8 @@ class SoftTissue {
  private:
   // Returns K(d) through the loading table (linear from 0 and past the last point).
   double loading_N(double d) const;
+  // Slope of the unloading line from the largest deflection so far, N/m.
+  double unloading_slope_N_per_m() const;
   SoftTissueSpec spec_;
   double d_ = 0;      // last accepted deflection
   double d_max_ = 0;  // largest so far
