@@ -1,7 +1,9 @@
 #include "app/channels_csv.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <charconv>
+#include <cmath>
 
 #include "scenes/input_error.h"
 
@@ -12,8 +14,13 @@ constexpr std::size_t kPieceBytes = 256 * 1024;
 
 }  // namespace
 
-ChannelsCsvPieces::ChannelsCsvPieces(const Channels& channels)
+CsvPrecision csv_precision(const std::string& name) {
+  return name == "float64" ? CsvPrecision::float64 : CsvPrecision::float32;
+}
+
+ChannelsCsvPieces::ChannelsCsvPieces(const Channels& channels, CsvPrecision precision)
     : channels_(channels),
+      precision_(precision),
       rows_per_piece_(std::max<std::size_t>(
           1, kPieceBytes / (kCsvNumberChars * std::max<std::size_t>(1, columns())))) {
   header_ = channels_csv_header(channels);
@@ -27,12 +34,26 @@ std::string channels_csv_header(const Channels& channels) {
   return header + '\n';
 }
 
-char* format_csv_numbers(const double* v, std::size_t n, char* out) {
+char* format_csv_numbers(const double* v, std::size_t n, CsvPrecision precision, char* out) {
+  const bool float32 = precision == CsvPrecision::float32;
   for (std::size_t i = 0; i < n; ++i) {
-    out = std::to_chars(out, out + kCsvNumberChars, v[i] == 0 ? 0.0 : v[i]).ptr;
+    const double x = v[i];
+    // Within a float's normal range (false for 0, NaN and infinities): as a float.
+    if (const double m = std::abs(x); float32 && m >= FLT_MIN && m <= FLT_MAX)
+      out = std::to_chars(out, out + kCsvNumberChars, static_cast<float>(x)).ptr;
+    else
+      out = std::to_chars(out, out + kCsvNumberChars, x == 0 ? 0.0 : x).ptr;
     if (i + 1 < n) *out++ = ',';
   }
   return out;
+}
+
+char* format_csv_row(const double* row, std::size_t n, CsvPrecision precision, char* out) {
+  if (n == 0) return out;
+  out = format_csv_numbers(row, 1, CsvPrecision::float64, out);
+  if (n == 1) return out;
+  *out++ = ',';
+  return format_csv_numbers(row + 1, n - 1, precision, out);
 }
 
 std::string_view ChannelsCsvPieces::next() {
@@ -44,16 +65,16 @@ std::string_view ChannelsCsvPieces::next() {
   char* const start = buffer_.data();
   char* p = start;
   for (std::size_t r = next_row_; r < end_row; ++r) {
-    p = format_csv_numbers(&channels_.values[r * columns()], columns(), p);
+    p = format_csv_row(&channels_.values[r * columns()], columns(), precision_, p);
     *p++ = '\n';
   }
   next_row_ = end_row;
   return {start, static_cast<std::size_t>(p - start)};
 }
 
-std::string channels_csv(const Channels& channels) {
+std::string channels_csv(const Channels& channels, CsvPrecision precision) {
   std::string text;
-  ChannelsCsvPieces pieces(channels);
+  ChannelsCsvPieces pieces(channels, precision);
   for (std::string_view piece = pieces.next(); !piece.empty(); piece = pieces.next()) text += piece;
   return text;
 }

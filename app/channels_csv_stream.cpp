@@ -27,7 +27,8 @@ std::uint64_t values_hash(const double* v, std::size_t n) {
 
 }  // namespace
 
-ChannelsCsvStream::ChannelsCsvStream() : thread_([this] { run(); }) {}
+ChannelsCsvStream::ChannelsCsvStream(CsvPrecision precision)
+    : precision_(precision), thread_([this] { run(); }) {}
 
 ChannelsCsvStream::~ChannelsCsvStream() { finish(); }
 
@@ -69,7 +70,7 @@ void ChannelsCsvStream::run() {
     char* const start = text_room(b.values.size() * kCsvNumberChars);
     char* p = start;
     for (std::size_t r = 0; r < rows; ++r) {
-      p = format_csv_numbers(&b.values[r * columns], columns, p);
+      p = format_csv_row(&b.values[r * columns], columns, precision_, p);
       *p++ = '\n';
       b.row_end.push_back(static_cast<std::size_t>(p - start));
     }
@@ -135,7 +136,7 @@ std::string_view ChannelsCsvStream::next(const Channels& channels) {
   if (!header_given_) {
     header_given_ = true;
     if (!fits(channels)) {
-      whole_ = std::make_unique<ChannelsCsvPieces>(channels);
+      whole_ = std::make_unique<ChannelsCsvPieces>(channels, precision_);
       return whole_->next();
     }
     header_ = channels_csv_header(channels);
@@ -159,7 +160,8 @@ std::string_view ChannelsCsvStream::next(const Channels& channels) {
     std::memcpy(p, b.text + begin, length);
     p += length;
     p[-1] = ',';
-    p = format_csv_numbers(&channels.values[(first_row + r) * width + b.columns], added, p);
+    p = format_csv_numbers(&channels.values[(first_row + r) * width + b.columns], added, precision_,
+                           p);
     *p++ = '\n';
     begin = b.row_end[r];
   }

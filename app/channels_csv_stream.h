@@ -1,8 +1,9 @@
 // channels.csv of a run formatted while the run goes on. Each row the recorder samples is copied
 // and formatted on a thread of the stream's own (the second core, while the first simulates:
-// formatting frontal_belted's million numbers takes 60 ms, more than half its simulation); the
-// columns post-processing adds at the table's end after the run are formatted as the text is
-// written. The text is, byte for byte, what ChannelsCsvPieces makes of the final channels.
+// formatting frontal_belted's million numbers takes 45 ms as floats' digits, 55 as doubles',
+// about as long as its simulation); the columns post-processing adds at the table's end after
+// the run are formatted as the text is written. The text is, byte for byte, what
+// ChannelsCsvPieces makes of the final channels.
 #pragma once
 
 #include <condition_variable>
@@ -24,8 +25,8 @@ namespace occsim::app {
 
 class ChannelsCsvStream {
  public:
-  // Starts the formatting thread.
-  ChannelsCsvStream();
+  // Starts the formatting thread, which writes the numbers with `precision`.
+  explicit ChannelsCsvStream(CsvPrecision precision);
   // Stops it (a run that ended by an exception may have left it waiting).
   ~ChannelsCsvStream();
   ChannelsCsvStream(const ChannelsCsvStream&) = delete;
@@ -63,6 +64,7 @@ class ChannelsCsvStream {
   // Returns room for `bytes` of text after the text formatted so far (the thread's).
   char* text_room(std::size_t bytes);
 
+  CsvPrecision precision_;
   std::size_t columns_ = 0;        // of the rows being gathered (the simulating thread's)
   std::vector<double> gathering_;  // rows taken, not yet handed over
   std::mutex mutex_;
@@ -74,8 +76,8 @@ class ChannelsCsvStream {
   // The formatted text, batch after batch (the thread's), in chunks of 16 MiB or more on 2 MiB
   // boundaries: left uninitialised (zeroing the room a row could take, four times what it does
   // take, cost a tenth of a frontal_belted run in memset and page faults), and on huge pages
-  // where the kernel grants them (frontal_belted's 20 MB of text faulted in 4 KiB pages cost the
-  // thread 15 ms, longer than the simulation it keeps pace with).
+  // where the kernel grants them (frontal_belted's 20 MB of text at float64, faulted in 4 KiB
+  // pages, cost the thread 15 ms; at float32 it is 11 MB).
   struct Free {
     void operator()(char* p) const { std::free(p); }
   };

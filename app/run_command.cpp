@@ -66,7 +66,8 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       o.threads > 0 ? static_cast<unsigned>(o.threads) : std::thread::hardware_concurrency();
   const bool npz = read.channels_format == "npz";
   std::optional<ChannelsCsvStream> streamed;
-  if (threads >= 2 && !npz) streamed.emplace();
+  const CsvPrecision precision = csv_precision(read.channels_csv_precision);
+  if (threads >= 2 && !npz) streamed.emplace(precision);
   SimulatedScene simulated =
       simulate_scene(std::move(read), interrupt_requested, err, streamed ? &*streamed : nullptr);
   throw_if_interrupted();
@@ -94,7 +95,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
     } else if (streamed) {
       dir.write("channels.csv", [&] { return streamed->next(run.channels); });
     } else {
-      ChannelsCsvPieces pieces(run.channels);
+      ChannelsCsvPieces pieces(run.channels, precision);
       dir.write("channels.csv", [&] { return pieces.next(); });
     }
     return frames;

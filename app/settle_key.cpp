@@ -79,6 +79,7 @@ std::string settle_key(const scenes::Scene& scene) {
   s.output = defaults.output;
   s.isomme = defaults.isomme;
   s.channels_format = defaults.channels_format;
+  s.channels_csv_precision = defaults.channels_csv_precision;
   s.occupant.seat_position = defaults.occupant.seat_position;
   s.render = defaults.render;
   s.meshes.clear();

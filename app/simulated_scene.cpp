@@ -60,10 +60,11 @@ SimulatedScene simulate_scene(scenes::Scene scene, const std::function<bool()>& 
     for (SummaryValue& v : engine::add_walking_channels(s.run.channels, s.assembly->model, gait,
                                                         s.scene.sim.gravity_mps2.norm()))
       s.values.push_back(std::move(v));
-  // channels.csv's formatter finishes its last rows while the post-processing above runs (it
-  // formats copies of the rows; the channels widen meanwhile).
-  if (csv) csv->finish();
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // channels.csv's formatter finishes its last rows while the post-processing above runs (it
+  // formats copies of the rows; the channels widen meanwhile); what it takes longer is the
+  // output's time, not the simulation's.
+  if (csv) csv->finish();
   return s;
 }
 

@@ -106,15 +106,15 @@ std::string states_csv(const engine::Articulation& a, const std::vector<engine::
   const std::string head = header(a, poses.empty() ? 0 : poses.front().drawn_points_W.size());
   const std::vector<double> rows = pose_rows(a, poses);
   const std::size_t columns = poses.empty() ? 0 : rows.size() / poses.size();
-  // Each row formatted as channels.csv's are, into room made for the longest (the text is cut to
-  // what they took).
+  // Each row formatted as channels.csv's are at float64 (exact: the poses a replay draws), into
+  // room made for the longest (the text is cut to what they took).
   std::string out;
   out.reserve(head.size() + 1 + poses.size() * (columns * kCsvNumberChars + 1));
   out = head + "\n";
   for (std::size_t r = 0; r < poses.size(); ++r) {
     const std::size_t at = out.size();
     out.resize(at + columns * kCsvNumberChars + 1);
-    char* end = format_csv_numbers(&rows[r * columns], columns, &out[at]);
+    char* end = format_csv_numbers(&rows[r * columns], columns, CsvPrecision::float64, &out[at]);
     *end++ = '\n';
     out.resize(static_cast<std::size_t>(end - out.data()));
   }

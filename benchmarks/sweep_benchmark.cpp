@@ -8,9 +8,11 @@
 //      simulates, two jobs format theirs after; and both settle first, alone).
 //   4. the 12-case sweep's plots (occsim plot): drawn, and again with nothing changed (target:
 //      under 1 s, made once per changed sweep).
-// 1 and 2 with the default channels.csv and with output.channels_format = "npz" (NumPy's archive,
-// copied instead of formatted: app/channels_npz.h). Each sweep starts from an empty settle cache
-// (it settles once). Prints the figures; run from the build tree after building occsim.
+// 1 and 2 with the default channels.csv (float32 digits), with channels.csv at float64
+// (output.channels_csv_precision: exact, twice the text) and with output.channels_format = "npz"
+// (NumPy's archive, copied instead of formatted: app/channels_npz.h). Each sweep starts from an
+// empty settle cache (it settles once). Prints the figures; run from the build tree after
+// building occsim.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -23,6 +25,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 extern char** environ;
@@ -97,9 +100,12 @@ Sweep sweep(const std::string& values, int jobs, const fs::path& dir,
 int main() {
   const fs::path dir = fs::temp_directory_path() / "occsim_sweep_benchmark";
   fs::remove_all(dir);
-  for (const char* format : {"csv", "npz"}) {
-    std::printf("channels.%s:\n", format);
-    const std::string set = std::string("output.channels_format=") + format;
+  const std::pair<const char*, const char*> outputs[] = {
+      {"channels.csv (float32, the default)", "output.channels_csv_precision=float32"},
+      {"channels.csv at float64", "output.channels_csv_precision=float64"},
+      {"channels.npz", "output.channels_format=npz"}};
+  for (const auto& [output, set] : outputs) {
+    std::printf("%s:\n", output);
     // 1. One run as a process, its settled state already cached (the first run settles).
     const std::vector<std::string> run = {
         "run", kScene, "--set", set, "--no-render", "--no-plot", "--out", (dir / "run").string()};

@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const Channels c = app::read_channels_csv(text, "fuzz.csv");
     if (c.names.empty() || c.values.size() != c.rows() * c.names.size()) std::abort();
-    const Channels back = app::read_channels_csv(app::channels_csv(c), "back.csv");
+    const Channels back =
+        app::read_channels_csv(app::channels_csv(c, app::CsvPrecision::float64), "back.csv");
     if (back.names != c.names || back.values.size() != c.values.size()) std::abort();
     for (std::size_t i = 0; i < c.values.size(); ++i)
       if (!(back.values[i] == c.values[i] ||

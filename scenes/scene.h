@@ -250,6 +250,10 @@ struct Scene {
   // output.channels_format: "csv" (channels.csv) or "npz" (channels.npz, NumPy's archive of
   // arrays: app/channels_npz.h)
   std::string channels_format = "csv";
+  // output.channels_csv_precision: "float32" (each channel of channels.csv but time_s as the
+  // shortest text that reads back as the same 32-bit float) or "float64" (as the same double);
+  // app/channels_csv.h.
+  std::string channels_csv_precision = "float32";
 };
 
 }  // namespace occsim::scenes

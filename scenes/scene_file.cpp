@@ -132,7 +132,8 @@ class SceneReader {
     read_tissue(in_, in_.table(root, "", "abdomen"), "abdomen", s.abdomen);
     read_meshes(in_, root.get("mesh"), file_, s.surfaces, s.meshes);
     render(in_.table(root, "", "render"), s.sim, s.render);
-    output(in_.table(root, "", "output"), s.sim, s.output, s.isomme, s.channels_format);
+    output(in_.table(root, "", "output"), s.sim, s.output, s.isomme, s.channels_format,
+           s.channels_csv_precision);
     in_.throw_if_any();
     check_with_body(root, s);
     in_.throw_if_any();
@@ -446,10 +447,13 @@ class SceneReader {
   }
 
   void output(const toml::table& t, const SimSpec& sim, engine::ChannelGroups& g, bool& isomme,
-              std::string& channels_format) {
-    in_.check_keys(t, "output", {"channels", "isomme", "channels_format"});
+              std::string& channels_format, std::string& csv_precision) {
+    in_.check_keys(t, "output",
+                   {"channels", "isomme", "channels_format", "channels_csv_precision"});
     isomme = in_.boolean(t, "output", "isomme", isomme);
     channels_format = in_.choice(t, "output", "channels_format", channels_format, {"csv", "npz"});
+    csv_precision =
+        in_.choice(t, "output", "channels_csv_precision", csv_precision, {"float32", "float64"});
     if (!t.contains("channels")) return;
     g = {false, false, false, false};
     for (const std::string& n : in_.strings(t, "output", "channels", {})) {

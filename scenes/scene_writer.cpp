@@ -372,14 +372,16 @@ toml::table tissue_table(const restraints::SoftTissueSpec& t) {
 }
 
 toml::table output_table(const engine::ChannelGroups& g, bool isomme,
-                         const std::string& channels_format) {
+                         const std::string& channels_format, const std::string& csv_precision) {
   toml::array channels;
   if (g.segments) channels.push_back("segments");
   if (g.joints) channels.push_back("joints");
   if (g.whole_body) channels.push_back("whole_body");
   if (g.crash) channels.push_back("crash");
-  return toml::table{
-      {"channels", std::move(channels)}, {"isomme", isomme}, {"channels_format", channels_format}};
+  return toml::table{{"channels", std::move(channels)},
+                     {"isomme", isomme},
+                     {"channels_format", channels_format},
+                     {"channels_csv_precision", csv_precision}};
 }
 
 toml::table resolved_table(const Scene& scene) {
@@ -416,7 +418,8 @@ toml::table resolved_table(const Scene& scene) {
                              {"camera_position_m", array3(scene.render.camera_position_m)},
                              {"camera_target_m", array3(scene.render.camera_target_m)},
                              {"fov_deg", scene.render.fov_deg}}},
-      {"output", output_table(scene.output, scene.isomme, scene.channels_format)}};
+      {"output", output_table(scene.output, scene.isomme, scene.channels_format,
+                              scene.channels_csv_precision)}};
 }
 
 // Feeds a TOML node to h: its kind, then its value (a number's bits, a text's bytes) or its

@@ -61,6 +61,7 @@ add_test(NAME ${kinematic_sanity} COMMAND kinematic_sanity_tests)
 set_tests_properties(${kinematic_sanity} PROPERTIES PROCESSORS 2)
 
 occsim_test_suite(app_tests
+  app/channels_csv_precision_test.cpp
   app/channels_csv_stream_test.cpp
   app/case_worker_test.cpp
   app/channels_npz_test.cpp

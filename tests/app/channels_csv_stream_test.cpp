@@ -28,9 +28,13 @@ Channels sampled_table(std::size_t rows) {
   return c;
 }
 
-// Returns everything a stream that took `c`'s rows writes for `written`.
-std::string streamed_text(const Channels& c, const Channels& written) {
-  app::ChannelsCsvStream stream;
+// Both precisions of output.channels_csv_precision.
+constexpr app::CsvPrecision kPrecisions[] = {app::CsvPrecision::float32,
+                                             app::CsvPrecision::float64};
+
+// Returns everything a stream that took `c`'s rows writes for `written` with `precision`.
+std::string streamed_text(const Channels& c, const Channels& written, app::CsvPrecision precision) {
+  app::ChannelsCsvStream stream(precision);
   for (std::size_t r = 0; r < c.rows(); ++r)
     stream.sampled(&c.values[r * c.names.size()], c.names.size());
   stream.finish();
@@ -43,7 +47,8 @@ std::string streamed_text(const Channels& c, const Channels& written) {
 TEST_CASE("rows formatted as they are sampled give the channels' text") {
   // 100 rows: three whole batches of 32 and a part one.
   const Channels c = sampled_table(100);
-  CHECK(streamed_text(c, c) == app::channels_csv(c));
+  for (const app::CsvPrecision p : kPrecisions)
+    CHECK(streamed_text(c, c, p) == app::channels_csv(c, p));
 }
 
 TEST_CASE("columns added after the run follow the rows formatted during it") {
@@ -55,23 +60,26 @@ TEST_CASE("columns added after the run follow the rows formatted during it") {
     criterion.push_back(r == 3 ? -0.0 : 1.0 / static_cast<double>(r + 1));
   }
   post.add_columns({{"a_cfc60_m", filtered}, {"d_g", criterion}});
-  CHECK(streamed_text(c, post) == app::channels_csv(post));
+  for (const app::CsvPrecision p : kPrecisions)
+    CHECK(streamed_text(c, post, p) == app::channels_csv(post, p));
 }
 
 TEST_CASE("a table that is not the rows taken is written whole, as it is") {
   const Channels c = sampled_table(40);
   Channels other = c;
   other.values[5 * other.names.size() + 2] = 42;  // a value changed since
-  CHECK(streamed_text(c, other) == app::channels_csv(other));
   const Channels shorter = sampled_table(39);
-  CHECK(streamed_text(c, shorter) == app::channels_csv(shorter));
-  // Nothing taken at all: a run that ended before its first sample.
-  app::ChannelsCsvStream unused;
-  unused.finish();
-  std::string text;
-  for (std::string_view piece = unused.next(c); !piece.empty(); piece = unused.next(c))
-    text += piece;
-  CHECK(text == app::channels_csv(c));
+  for (const app::CsvPrecision p : kPrecisions) {
+    CHECK(streamed_text(c, other, p) == app::channels_csv(other, p));
+    CHECK(streamed_text(c, shorter, p) == app::channels_csv(shorter, p));
+    // Nothing taken at all: a run that ended before its first sample.
+    app::ChannelsCsvStream unused(p);
+    unused.finish();
+    std::string text;
+    for (std::string_view piece = unused.next(c); !piece.empty(); piece = unused.next(c))
+      text += piece;
+    CHECK(text == app::channels_csv(c, p));
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "app/channels_npz.h"
 #include "app/run_channels.h"
@@ -98,12 +99,17 @@ TEST_CASE("a channels.npz cut short or not occsim's is refused, naming what is w
 
 TEST_CASE("a run written as channels.npz compares, exports and draws like its channels.csv twin") {
   const std::string out = "/tmp/occsim_test_npz_run";
-  for (const char* format : {"csv", "npz"}) {
-    std::filesystem::remove_all(out + "_" + format);
+  // The twins: channels.csv at float64 (exact), channels.npz, and channels.csv at the default
+  // float32.
+  const std::pair<const char*, const char*> runs[] = {
+      {"csv", "output.channels_csv_precision=float64"},
+      {"npz", "output.channels_format=npz"},
+      {"csv32", "output.channels_format=csv"}};
+  for (const auto& [name, set] : runs) {
+    std::filesystem::remove_all(out + "_" + name);
     const test::Result r = test::occsim_cli(
         {"run", std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml", "--no-render",
-         "--no-plot", "--set", "sim.duration_s=0.01", "--set",
-         std::string("output.channels_format=") + format, "--out", out + "_" + format});
+         "--no-plot", "--set", "sim.duration_s=0.01", "--set", set, "--out", out + "_" + name});
     REQUIRE(r.code == 0);
   }
   CHECK(std::filesystem::exists(out + "_npz/channels.npz"));
@@ -111,7 +117,17 @@ TEST_CASE("a run written as channels.npz compares, exports and draws like its ch
   const Channels csv = app::read_run_channels(out + "_csv");
   const Channels npz = app::read_run_channels(out + "_npz");
   CHECK(npz.names == csv.names);
-  CHECK(npz.values == csv.values);  // channels.csv's shortest round-trip digits are exact too
+  CHECK(npz.values == csv.values);  // channels.csv's float64 shortest round-trip digits are exact
+  // At float32, time_s exact and every other value the same 32-bit float.
+  const Channels csv32 = app::read_run_channels(out + "_csv32");
+  REQUIRE(csv32.values.size() == npz.values.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < npz.values.size(); ++i)
+    if (i % npz.names.size() == 0
+            ? csv32.values[i] != npz.values[i]
+            : static_cast<float>(csv32.values[i]) != static_cast<float>(npz.values[i]))
+      ++differ;
+  CHECK(differ == 0);
   // Python's zipfile checks every entry's CRC-32 (the run's entries span several pieces).
   CHECK(output_of("/usr/bin/python3 -c \"import zipfile; print(zipfile.ZipFile('" + out +
                   "_npz/channels.npz').testzip())\"") == "None\n");

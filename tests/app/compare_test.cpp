@@ -152,7 +152,8 @@ TEST_CASE("a table's CR ends, blank lines and # lines are skipped, and it writes
                                   std::string("1,.1,.\r\r")}) {
     const Channels c = app::read_channels_csv(text, "t.csv");
     for (const std::string& name : c.names) CHECK(name.find('\r') == std::string::npos);
-    const Channels back = app::read_channels_csv(app::channels_csv(c), "back.csv");
+    const Channels back =
+        app::read_channels_csv(app::channels_csv(c, app::CsvPrecision::float64), "back.csv");
     CHECK(back.names == c.names);
     CHECK(back.values == c.values);
   }

@@ -22,9 +22,13 @@ namespace fs = std::filesystem;
 namespace isomme = scenes::isomme;
 
 // A 30 ms frontal_belted run with its data set (RUN/isomme), run once for these tests.
+// channels.csv at float64: occsim export reads it back exactly, so the data set it writes is the
+// run's own byte for byte (from float32 digits, %.6E would round a second time, and a value's
+// seventh digit could differ by one).
 const fs::path& exported_run() {
-  static const fs::path run =
-      test::frontal_belted_run("isomme_run", {"sim.duration_s=0.03", "output.isomme=true"});
+  static const fs::path run = test::frontal_belted_run(
+      "isomme_run",
+      {"sim.duration_s=0.03", "output.isomme=true", "output.channels_csv_precision=float64"});
   return run;
 }
 

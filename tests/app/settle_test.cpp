@@ -28,10 +28,15 @@ test::ProgramResult occsim(std::vector<std::string> args, const std::string& cac
 }
 
 // Runs the frontal crash for 50 ms into dir/name with the cache (or "off"); returns its run.log.
+// channels.csv at float64: byte for byte is then bit for bit (and the precision, an output, is
+// not part of the settled state's key).
 std::string run(const fs::path& dir, const std::string& name, const std::string& cache,
                 std::vector<std::string> sets = {}) {
-  std::vector<std::string> args = {"run", kFrontal, "--out", (dir / name).string(),
-                                   "--no-render", "--no-plot", "--set", kShort};
+  std::vector<std::string> args = {"run",         kFrontal,
+                                   "--out",       (dir / name).string(),
+                                   "--no-render", "--no-plot",
+                                   "--set",       kShort,
+                                   "--set",       "output.channels_csv_precision=float64"};
   for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
   const test::ProgramResult r = occsim(args, cache, dir);
   CAPTURE(r.err);

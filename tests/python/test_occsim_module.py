@@ -24,15 +24,28 @@ def read_channels_csv(path):
     return names, np.array(rows)
 
 
+def program_channels_csv(out, precision):
+    subprocess.run([BINARY, "run", SCENE, "--out", str(out), "--no-render", "--no-plot",
+                    "--set", "sim.duration_s=0.03",
+                    "--set", "output.channels_csv_precision=" + precision],
+                   check=True, capture_output=True)
+    return read_channels_csv(out / "channels.csv")
+
+
 def test_channels_equal_the_programs_channels_csv_bit_for_bit(tmp_path):
     run = occsim.run(SCENE, set=SHORT)
     out = tmp_path / "cli"
-    subprocess.run([BINARY, "run", SCENE, "--out", str(out), "--no-render", "--no-plot",
-                    "--set", "sim.duration_s=0.03"], check=True, capture_output=True)
-    names, values = read_channels_csv(out / "channels.csv")
+    names, values = program_channels_csv(out, "float64")
     assert list(run.channels.keys()) == names
     for i, name in enumerate(names):
         assert np.array_equal(run.channels[name], values[:, i]), name
+    # At the default float32, time_s exact and every other channel the same 32-bit floats.
+    names32, values32 = program_channels_csv(tmp_path / "cli32", "float32")
+    assert names32 == names
+    assert np.array_equal(run.channels["time_s"], values32[:, 0])
+    for i, name in enumerate(names[1:], start=1):
+        assert np.array_equal(run.channels[name].astype(np.float32),
+                              values32[:, i].astype(np.float32)), name
     import json
     summary = json.load(open(out / "summary.json"))
     for key, value in run.summary.items():
@@ -41,11 +54,17 @@ def test_channels_equal_the_programs_channels_csv_bit_for_bit(tmp_path):
 
 
 def test_a_run_written_to_a_folder_gives_what_the_run_in_memory_gives(tmp_path):
-    written = occsim.run(SCENE, set=SHORT, out=str(tmp_path / "run"))
+    # channels.csv at float64, read back exactly; at the default float32 the same 32-bit floats.
+    written = occsim.run(SCENE, set={**SHORT, "output.channels_csv_precision": "float64"},
+                         out=str(tmp_path / "run"))
     alone = occsim.run(SCENE, set=SHORT)
     assert (tmp_path / "run" / "channels.csv").exists()
     assert written.summary == alone.summary
     assert np.array_equal(written.channels["neck_fz_N"], alone.channels["neck_fz_N"])
+    written32 = occsim.run(SCENE, set=SHORT, out=str(tmp_path / "run32"))
+    assert written32.summary == alone.summary
+    assert np.array_equal(written32.channels["neck_fz_N"].astype(np.float32),
+                          alone.channels["neck_fz_N"].astype(np.float32))
 
 
 def test_a_run_written_as_channels_npz_reads_back_as_numpy_and_the_module_read_it(tmp_path):

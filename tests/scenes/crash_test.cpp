@@ -325,7 +325,8 @@ TEST_CASE("two runs of the same scene give byte-identical channels") {
       test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
   const test::SceneRun b =
       test::run_scene_file("scenes/frontal_belted.toml", {"sim.duration_s=0.05"});
-  CHECK(app::channels_csv(a.result.channels) == app::channels_csv(b.result.channels));
+  CHECK(app::channels_csv(a.result.channels, app::CsvPrecision::float64) ==
+        app::channels_csv(b.result.channels, app::CsvPrecision::float64));
 }
 
 TEST_CASE("frontal_belted's channels hash to the value pinned for this build configuration") {
@@ -333,7 +334,7 @@ TEST_CASE("frontal_belted's channels hash to the value pinned for this build con
   // Bullet 3.24 float64); a change of physics, order of operations or compiler moves the hash.
   // Update the pinned value deliberately, with the reason, when such a change is intended.
   const test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml");
-  const std::string csv = app::channels_csv(run.result.channels);
+  const std::string csv = app::channels_csv(run.result.channels, app::CsvPrecision::float64);
   const std::uint64_t hash = io::ContentHash().add(csv).value();
   MESSAGE("frontal_belted channels.csv: " << csv.size() << " bytes, FNV-1a " << hash);
 #if defined(__OPTIMIZE__) && !defined(__clang__) && !defined(OCCSIM_SANITIZED)
