@@ -142,7 +142,9 @@ def run_plots(directory):
         ax2.set_ylabel("My (N m), flexion > 0")
         ax.text(0.01, 0.97, "Nij %.2f (Hybrid III 50th intercepts)" % (summary.get("nij") or 0),
                 transform=ax.transAxes, va="top", bbox=TEXT_BOX)
-        ax.legend(loc="upper right")
+        # One legend for both axes' lines (My is drawn on the right-hand axis).
+        lines = ax.get_lines() + ax2.get_lines()
+        ax2.legend(lines, [line.get_label() for line in lines], loc="upper right")
         save(fig, out, "neck.png")
         made.append("neck.png")
     if "vehicle_ax_g" in c:
