@@ -22,11 +22,14 @@ const Range kTissueDeflection{1e-4, 0.3, "m"};
 const Range kTissueForce{1, 1e5, "N"};
 const Range kUnloadingRatio{1, 100, "(unloading slope over loading secant)"};
 
-// Default friction (static, dynamic) of webbing over a vehicle ring and over the body: starting
-// values of docs/restraints.md (D-ring and buckle 0.1-0.3, polished rings at the low end; body
-// about 0.8; dynamic 2/3 to 3/4 of static).
-constexpr double kRingFrictionStatic = 0.15, kRingFrictionDynamic = 0.1;
-constexpr double kBodyFrictionStatic = 0.8, kBodyFrictionDynamic = 0.6;
+// Default friction (static, dynamic) of webbing over a vehicle ring and over the body: one
+// coefficient each, the sliding webbing's (docs/restraints.md: D-ring and buckle 0.1-0.3,
+// polished rings at the low end; body about 0.8 at the start of a slide, 0.6 sliding). The
+// webbing is massless: a static coefficient above the dynamic one would make it slip from one
+// balance to the other within a step (in frontal_belted 150-420 N tension steps), where real
+// webbing's mass and the clothing's give spread the slip over milliseconds.
+constexpr double kRingFrictionStatic = 0.1, kRingFrictionDynamic = 0.1;
+constexpr double kBodyFrictionStatic = 0.6, kBodyFrictionDynamic = 0.6;
 
 std::vector<std::string> default_span_names(const std::string& belt, std::size_t spans) {
   if (belt == "shoulder" && spans == 3)

@@ -155,6 +155,40 @@ TEST_CASE("capstan: the webbing sticks while the ratio lies within exp(+-mu beta
         doctest::Approx(std::exp(mu * beta)).epsilon(1e-4));
 }
 
+// Returns the largest rise (N) of the ring belt's slack side in one step as its body end (wrap
+// 90 degrees) is pulled out from the ring by 0.1 mm a step for 60 steps (the webbing slides),
+// eased back 0.5 mm (it sticks) and pulled out again for 60 steps, with those frictions.
+double largest_slack_side_rise_N(double mu_static, double mu_dynamic) {
+  const double beta = M_PI / 2;
+  Belts belts({ring_belt(mu_static, mu_dynamic)}, nullptr, no_tissue(), no_tissue());
+  engine::Loads loads = engine::Loads::zero(1);
+  belts.add_loads(body_at(beyond_ring(beta, 1.0), 0), loads);
+  double reach_m = 1.0, t_s = 0, last = 0, largest = 0;
+  const auto step = [&](double by_m) {
+    reach_m += by_m;
+    t_s += 1e-4;
+    belts.add_loads(body_at(beyond_ring(beta, reach_m), t_s), loads);
+    largest = std::max(largest, belts.tension_N(0, 0) - last);
+    last = belts.tension_N(0, 0);
+  };
+  for (int i = 0; i < 60; ++i) step(1e-4);
+  step(-5e-4);
+  for (int i = 0; i < 60; ++i) step(1e-4);
+  return largest;
+}
+
+TEST_CASE("webbing with one friction coefficient starts to slide without a tension step") {
+  // The tight side's 1 m span stretches by the pull's 0.1 mm a step: 1e5 N/m x 1e-4 m = 10 N a
+  // step. Sliding passes part of it to the slack side, never more: with one coefficient the slack
+  // side rises by at most that in any step, also where the webbing, stuck after the ease, starts
+  // to slide again. With static friction above dynamic, the massless webbing slips there from
+  // the sticking balance (ratio exp(mu_s beta)) to the sliding one (exp(mu_d beta)) within one
+  // step: the slack side jumps, by more than twice what one step's pull can pass on
+  // (docs/restraints.md: why the defaults have one coefficient).
+  CHECK(largest_slack_side_rise_N(0.3, 0.3) <= 10 * (1 + 1e-9));
+  CHECK(largest_slack_side_rise_N(0.3, 0.2) > 2 * 10);
+}
+
 TEST_CASE("webbing slides without being made or lost: its free length is conserved") {
   BeltSpec b = ring_belt(0.1, 0.05);
   b.points.push_back({-1, {0, -1, 0}, "anchor"});  // the body point inside, an anchor at the end

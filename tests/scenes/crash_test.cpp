@@ -56,8 +56,11 @@ namespace {
 // belt peaks within 1 %; then the chest's deflection and compression became the tissue's own:
 // once the belt lifts off (118 ms) it comes back along its unloading line against its damping to
 // its set, 17.2 mm by 130 ms, where the belt's point had gone back to 0; every other column
-// byte-identical.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x4330db3fdab8cc01ull;
+// byte-identical; then the webbing's default friction became one coefficient, the sliding one
+// (rings 0.1, body 0.6: no slip from one balance to another within a step, which had stepped the
+// shoulder belt by 419 N at 94.9 ms): HIC15 231.7 to 229.8, torso rotation 34.6 to 35.1 deg, lap
+// belt 7.44 to 7.55 kN, femur force 0.29 to 0.36 kN, the other criteria within 1 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x54e8387dde1b6751ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
