@@ -34,6 +34,13 @@ CHEST_3MS_LIMIT_G = 60.0
 NECK_TENSION_LIMIT_N = 4170.0
 # Behind the criteria's text on a plot, so that curves and limit lines do not cross it.
 TEXT_BOX = {"facecolor": "white", "edgecolor": "none", "alpha": 0.85}
+
+
+def headroom(ax, fraction=0.12):
+    """Raises the axes' top by `fraction` of its span, so that a caption at the top covers no
+    line (a limit drawn at the data's top included)."""
+    bottom, top = ax.get_ylim()
+    ax.set_ylim(bottom, top + fraction * (top - bottom))
 # Summary keys that describe the run, not the occupant: not plotted against the swept value.
 RUN_FACTS = ("sim_time_s", "steps", "settle_steps")
 
@@ -105,6 +112,7 @@ def run_plots(directory):
             if name in c:
                 ax.plot(t, c[name], label=label)
         ax.axhline(CHEST_3MS_LIMIT_G, color="k", ls="--", lw=0.8, label="chest 3 ms limit 60 g")
+        headroom(ax)
         ax.text(0.01, 0.97,
                 "HIC15 %.0f   HIC36 %.0f   head 3 ms %.1f g   chest 3 ms %.1f g   T8 3 ms %.1f g" % (
                     summary.get("hic15") or 0, summary.get("hic36") or 0,
@@ -140,6 +148,8 @@ def run_plots(directory):
         ax2 = ax.twinx()
         ax2.plot(t, c["neck_my_Nm"], label="My", color="C3")
         ax2.set_ylabel("My (N m), flexion > 0")
+        headroom(ax)
+        headroom(ax2)
         ax.text(0.01, 0.97, "Nij %.2f (Hybrid III 50th intercepts)" % (summary.get("nij") or 0),
                 transform=ax.transAxes, va="top", bbox=TEXT_BOX)
         # One legend for both axes' lines (My is drawn on the right-hand axis).
