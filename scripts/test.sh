@@ -3,7 +3,7 @@
 # the whole test suite and occsim validate, then the whole suite again in the checked build (AddressSanitizer,
 # UndefinedBehaviorSanitizer, leak checking), then each parser's fuzz target for a fixed budget.
 #   bash scripts/test.sh [fuzz seconds per target, default 30]
-# 16-25 min on a clean clone on 2 cores once the packages are installed; the Release suite alone is
+# 16-26 min on a clean clone on 2 cores once the packages are installed; the Release suite alone is
 #   bash scripts/build.sh && ctest --test-dir build --output-on-failure -j2
 set -euo pipefail
 cd "$(dirname "$0")/.."
