@@ -34,13 +34,6 @@ CHEST_3MS_LIMIT_G = 60.0
 NECK_TENSION_LIMIT_N = 4170.0
 # Behind the criteria's text on a plot, so that curves and limit lines do not cross it.
 TEXT_BOX = {"facecolor": "white", "edgecolor": "none", "alpha": 0.85}
-
-
-def headroom(ax, fraction=0.12):
-    """Raises the axes' top by `fraction` of its span, so that a caption at the top covers no
-    line (a limit drawn at the data's top included)."""
-    bottom, top = ax.get_ylim()
-    ax.set_ylim(bottom, top + fraction * (top - bottom))
 # Summary keys that describe the run, not the occupant: not plotted against the swept value.
 RUN_FACTS = ("sim_time_s", "steps", "settle_steps")
 
@@ -69,6 +62,13 @@ def new_figure(width_in, height_in):
     fig = Figure(figsize=(width_in, height_in))
     FigureCanvasAgg(fig)
     return fig, fig.add_subplot()
+
+
+def headroom(ax, fraction=0.12):
+    """Raises the axes' top by `fraction` of its span, so that a caption at the top covers no
+    line (a limit drawn at the data's top included)."""
+    bottom, top = ax.get_ylim()
+    ax.set_ylim(bottom, top + fraction * (top - bottom))
 
 
 def figure(title, ylabel, xlabel="time (ms)", size_in=(8, 4.5)):
