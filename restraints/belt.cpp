@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "restraints/scalar_root.h"
@@ -41,6 +42,13 @@ constexpr double kSinkTolerance_m = 1e-9;
 constexpr int kSinkSweeps = 8;
 // A sinking point's balance: its deflection (m) within this of the root.
 constexpr double kSinkRootTolerance_m = 1e-9;
+// A tracked point's ride: its place (m) within this of its balance, or the excess of its pull
+// over its friction (N) under this (the pull changes by 1e4-1e5 N/m as a point rides: 0.1 N is
+// within 10 um, a thousandth of the webbing's width), and the Gauss-Seidel sweeps over a belt's
+// tracked points (they couple through the tensions, as the sinking points do).
+constexpr double kRideTolerance_m = 1e-7;
+constexpr double kRideTolerance_N = 0.1;
+constexpr int kRideSweeps = 8;
 
 // Returns the tension T (N) at which a span group's free length material(T) (m, falling with T)
 // is U (m) < material(0) = slack_m: bracketed from the last step's tension (`last_N`, 0 for
@@ -255,38 +263,69 @@ void Belts::keep_balance(Live& belt, std::size_t first, std::size_t last) {
   b.spool = belt.trial.spool;
 }
 
-void Belts::ride(Live& belt, const engine::BodyState& state) {
+void Belts::ride(Live& belt, const engine::BodyState& state, double t_s, double dt_s) {
   const BeltSpec& b = belt.spec;
-  for (std::size_t k = 1; k + 1 < b.points.size(); ++k) {
-    const BeltPoint& p = b.points[k];
-    if (!p.tracked) continue;
-    const engine::LinkState& ls = state.links[p.link];
-    const Eigen::Vector3d track_S = p.track_end_m - p.p_m;
-    const double length = track_S.norm();
-    const Eigen::Vector3d tau_W = ls.R_WS * (track_S / length);
-    const auto neighbour_W = [&](std::size_t j) {
-      const BeltPoint& q = b.points[j];
-      if (q.link < 0) return Eigen::Vector3d(q.p_m);
-      const engine::LinkState& lq = state.links[q.link];
-      return Eigen::Vector3d(lq.p_WScm_m + lq.R_WS * track_point_m(q, belt.track_m[j]));
-    };
-    const Eigen::Vector3d before_W = neighbour_W(k - 1), after_W = neighbour_W(k + 1);
-    const double ta = belt.tension_N[k - 1], tb = belt.tension_N[k];
-    // The webbing's pull on the point at `along` on the track: its part along the track less
-    // the friction its part across the track can hold, in the direction of the pull.
-    const auto excess = [&](double along, double sign) {
-      const Eigen::Vector3d x_W = ls.p_WScm_m + ls.R_WS * track_point_m(p, along);
-      const Eigen::Vector3d f_W =
-          ta * (before_W - x_W).normalized() + tb * (after_W - x_W).normalized();
-      const double along_N = f_W.dot(tau_W);
-      return sign * along_N - p.track_friction * (f_W - along_N * tau_W).norm();
-    };
-    double& s = belt.track_m[k];
-    // Moving with the pull turns the spans toward the track's normal: the excess falls.
-    if (excess(s, 1) > 0)
-      s = decreasing_root([&](double x) { return excess(x, 1); }, s, length, 1e-7);
-    else if (excess(s, -1) > 0)
-      s = -decreasing_root([&](double x) { return excess(-x, -1); }, -s, 0, 1e-7);
+  for (int sweep = 0; sweep < kRideSweeps; ++sweep) {
+    double change_m = 0;
+    for (std::size_t k = 1; k + 1 < b.points.size(); ++k) {
+      const BeltPoint& p = b.points[k];
+      if (!p.tracked) continue;
+      const engine::LinkState& ls = state.links[p.link];
+      const Eigen::Vector3d track_S = p.track_end_m - p.p_m;
+      const double length = track_S.norm();
+      const Eigen::Vector3d tau_W = ls.R_WS * (track_S / length);
+      const auto neighbour_W = [&](std::size_t j) {
+        const BeltPoint& q = b.points[j];
+        if (q.link < 0) return Eigen::Vector3d(q.p_m);
+        const engine::LinkState& lq = state.links[q.link];
+        return Eigen::Vector3d(lq.p_WScm_m + lq.R_WS * track_point_m(q, belt.track_m[j]));
+      };
+      double& s = belt.track_m[k];
+      const double from_m = s;
+      // The webbing's pull on the point at `along` on the track under the tensions last solved,
+      // along the track (sign: 1 forward, -1 backward) less the friction its part across the
+      // track can hold.
+      const auto excess = [&](double along, double sign) {
+        const Eigen::Vector3d x_W = ls.p_WScm_m + ls.R_WS * track_point_m(p, along);
+        const Eigen::Vector3d f_W =
+            belt.tension_N[k - 1] * (neighbour_W(k - 1) - x_W).normalized() +
+            belt.tension_N[k] * (neighbour_W(k + 1) - x_W).normalized();
+        const double along_N = f_W.dot(tau_W);
+        return sign * along_N - p.track_friction * (f_W - along_N * tau_W).norm();
+      };
+      for (const double sign : {1.0, -1.0}) {
+        const double f0 = excess(from_m, sign);
+        if (f0 <= kRideTolerance_N) continue;
+        const double room_m = sign > 0 ? length - from_m : from_m;
+        // Riding with the pull turns the spans toward the track's normal and slackens the span
+        // it pulls along: the excess falls. The first trial is the ride under the tensions held
+        // (they fall as it rides: mostly beyond the balance); then a root between, each distance
+        // x ridden balanced once, and again at the root only if the search did not end there.
+        const double held_m =
+            decreasing_root([&](double x) { return excess(from_m + sign * x, sign); }, 0.0, room_m,
+                            f0, excess(from_m + sign * room_m, sign), kRideTolerance_m);
+        // Where the webbing has gone slack on both sides it pulls nothing: the point has ridden
+        // past where its pull ran out, and the search closes on that place from before it.
+        double solved_at = 0;
+        const auto unbalance = [&](double x) {
+          s = from_m + sign * x;
+          balance(belt, state, t_s, dt_s);
+          solved_at = x;
+          const bool slack = belt.tension_N[k - 1] <= 0 && belt.tension_N[k] <= 0;
+          return slack ? -std::numeric_limits<double>::infinity() : excess(s, sign);
+        };
+        const double f_held = unbalance(held_m);
+        const DecreasingBracket r =
+            f_held > 0 ? bracket_decreasing(unbalance, held_m, f_held, held_m, 0.0, room_m)
+                       : DecreasingBracket{0.0, held_m, f0, f_held};
+        const double x = decreasing_root(unbalance, r.lo, r.hi, r.f_lo, r.f_hi, kRideTolerance_m,
+                                         kRideTolerance_N);
+        if (x != solved_at) unbalance(x);
+        break;
+      }
+      change_m = std::max(change_m, std::abs(s - from_m));
+    }
+    if (change_m < kRideTolerance_m) break;
   }
 }
 
@@ -358,7 +397,47 @@ void Belts::sink(Live& belt, double t_s, double dt_s) {
     }
     if (active == 1 || change_m < kSinkTolerance_m) break;
   }
-  for (Sink& sink : belt.sinks) sink.tissue.accept(sink.trial_m, dt_s);
+}
+
+void Belts::place(Live& belt, const engine::BodyState& state) {
+  const BeltSpec& b = belt.spec;
+  Geometry& g = belt.g;
+  for (std::size_t k = 0; k < b.points.size(); ++k) {
+    const BeltPoint& p = b.points[k];
+    if (p.link < 0) {
+      g.p_W[k] = p.p_m;
+      g.v_W[k].setZero();
+      g.r_W[k].setZero();
+      continue;
+    }
+    const engine::LinkState& ls = state.links[p.link];
+    g.r_W[k] = ls.R_WS * track_point_m(p, belt.track_m[k]);
+    g.v_W[k] = ls.v_WScm_mps + ls.w_WS_rad_s.cross(g.r_W[k]);
+    g.p_W[k] = ls.p_WScm_m + g.r_W[k];
+  }
+  for (std::size_t j = 0; j < belt.sinks.size(); ++j) {
+    Sink& sink = belt.sinks[j];
+    const BeltPoint& p = b.points[sink.point];
+    const engine::LinkState& ls = state.links[p.link];
+    g.cm_W[j] = ls.p_WScm_m;
+    g.r0_W[j] = g.r_W[sink.point];
+    g.sink_W[j] = ls.R_WS * p.sink_S;
+    const double depth = kDeepest * sink.tissue.spec().depth_m;
+    // The chest gives anywhere; the abdomen only above the ASIS, over the iliac crest's band.
+    sink.most_m =
+        p.abdomen
+            ? depth * std::clamp((belt.track_m[sink.point] - p.mark_m) / kAbdomenBand_m, 0.0, 1.0)
+            : depth;
+    sink.trial_m = std::min(sink.trial_m, sink.most_m);
+  }
+  const BucklePretensioner& bp = b.buckle_pretensioner;
+  if (bp.enabled) g.p_W[bp.point] += belt.buckle_stroke_m * bp.direction_W;
+  for (std::size_t i = 0; i + 1 < b.points.size(); ++i) g.update_span(i);
+}
+
+void Belts::balance(Live& belt, const engine::BodyState& state, double t_s, double dt_s) {
+  place(belt, state);
+  sink(belt, t_s, dt_s);
 }
 
 void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
@@ -370,50 +449,23 @@ void Belts::add_loads(const engine::BodyState& state, engine::Loads& loads) {
     const BeltSpec& b = belt.spec;
     const std::size_t points = b.points.size();
     Geometry& g = belt.g;
-    if (started_) ride(belt, state);
-    for (std::size_t k = 0; k < points; ++k) {
-      const BeltPoint& p = b.points[k];
-      if (p.link < 0) {
-        g.p_W[k] = p.p_m;
-        g.v_W[k].setZero();
-        g.r_W[k].setZero();
-        continue;
-      }
-      const engine::LinkState& ls = state.links[p.link];
-      g.r_W[k] = ls.R_WS * track_point_m(p, belt.track_m[k]);
-      g.v_W[k] = ls.v_WScm_mps + ls.w_WS_rad_s.cross(g.r_W[k]);
-      g.p_W[k] = ls.p_WScm_m + g.r_W[k];
-    }
-    for (std::size_t j = 0; j < belt.sinks.size(); ++j) {
-      Sink& sink = belt.sinks[j];
-      const BeltPoint& p = b.points[sink.point];
-      const engine::LinkState& ls = state.links[p.link];
-      g.cm_W[j] = ls.p_WScm_m;
-      g.r0_W[j] = g.r_W[sink.point];
-      g.sink_W[j] = ls.R_WS * p.sink_S;
-      const double depth = kDeepest * sink.tissue.spec().depth_m;
-      // The chest gives anywhere; the abdomen only above the ASIS, over the iliac crest's band.
-      sink.most_m =
-          p.abdomen
-              ? depth * std::clamp((belt.track_m[sink.point] - p.mark_m) / kAbdomenBand_m, 0.0, 1.0)
-              : depth;
-      sink.trial_m = std::min(sink.tissue.deflection_m(), sink.most_m);
-    }
     const BucklePretensioner& bp = b.buckle_pretensioner;
     if (bp.enabled && t >= bp.fire_s) {
       const double due = bp.pull_in_m * std::min(1.0, (t - bp.fire_s) / bp.duration_s);
       const double held_N = belt.tension_N[bp.point - 1] + belt.tension_N[bp.point];
       if (held_N < bp.force_cap_N) belt.buckle_stroke_m = std::max(belt.buckle_stroke_m, due);
-      g.p_W[bp.point] += belt.buckle_stroke_m * bp.direction_W;
     }
-    for (std::size_t i = 0; i + 1 < points; ++i) g.update_span(i);
     if (!started_) {
+      place(belt, state);
       belt.at.free_m = g.l_m;
       belt.at.free_m[0] += b.slack_m;
     }
     if (belt.retractor) belt.retractor->sense(belt.at.spool, t, decel_g);
     belt.balances_used = 0;  // a new step: the balances depend on its start
-    sink(belt, t, dt);
+    for (Sink& sink : belt.sinks) sink.trial_m = sink.tissue.deflection_m();
+    balance(belt, state, t, dt);
+    if (started_) ride(belt, state, t, dt);
+    for (Sink& sink : belt.sinks) sink.tissue.accept(sink.trial_m, dt);
     for (std::size_t k = 1; k + 1 < points; ++k) {
       const BeltPoint& p = b.points[k];
       if (!p.tracked || p.mark.empty()) continue;

@@ -17,8 +17,9 @@
 // belt's push balances the thorax, an outer root on the deflection; a lap-belt point that has
 // ridden over the ASIS sinks into the abdomen the same way, as deep as the pelvis lets it: not at
 // all at the ASIS, fully kAbdomenBand_m above it (several sinking points: Gauss-Seidel sweeps of
-// those roots). Points on tracks (the lap belt on the pelvis) first ride across the body to where
-// the webbing's pull along the track meets its friction, with the last step's tensions. Forces act
+// those roots). Points on tracks (the lap belt on the pelvis) ride across the body to where the
+// webbing's pull along the track meets its friction, under the tensions balanced with the point
+// there (a root on each point's ride, Gauss-Seidel sweeps over several). Forces act
 // at the body points along the spans, with their moments about the segments' centres of mass;
 // nothing acts before t = 0, when the belt is snugged.
 #pragma once
@@ -189,9 +190,16 @@ class Belts : public engine::ForceElement {
     std::vector<Sink> sinks;                // chest and abdomen points
     std::vector<double> angle_deg;          // per point with a mark: its track angle
   };
+  // Puts belt b's points (W) where the body's state, their tracks and the buckle's stroke put
+  // them, its sinking points undeflected (their trial deflection the tissue's last), and its
+  // spans between them.
+  static void place(Live& belt, const engine::BodyState& state);
+  // Places belt b and solves it there at t, sinking its points: belt.trial and belt.tension_N.
+  void balance(Live& belt, const engine::BodyState& state, double t_s, double dt_s);
   // Moves belt b's tracked points to where the webbing's pull along each track balances its
-  // friction, with the last step's tensions, and updates the geometry.
-  void ride(Live& belt, const engine::BodyState& state);
+  // friction under the tensions the belt has with the point there (each place tried balanced
+  // again), and leaves the belt balanced at the last.
+  void ride(Live& belt, const engine::BodyState& state, double t_s, double dt_s);
   // Finds belt b's balance of spool and sliding on its geometry at t, from its last step, in
   // belt.trial.
   void solve(Live& belt, double t_s);
@@ -203,7 +211,8 @@ class Belts : public engine::ForceElement {
   // Returns the span tensions (N) of belt.trial, with damping (dt: the step).
   void span_tensions(const Live& belt, double dt_s, std::vector<double>& out) const;
   // Sinks belt b's chest and abdomen points until the belt's push on each balances its tissue,
-  // solving the belt at those deflections into belt.trial and belt.tension_N.
+  // solving the belt at those deflections into belt.trial and belt.tension_N (the tissues take
+  // the deflections when add_loads accepts them).
   void sink(Live& belt, double t_s, double dt_s);
   // Returns the deflection (m) of the belt's point k into its tissue (0 for other points).
   static double deflection_m_of(const Live& belt, std::size_t k);

@@ -45,21 +45,23 @@ DecreasingBracket bracket_decreasing(F&& f, double x0, double f0, double step, d
 }
 
 // Returns x in [lo, hi] where f (non-increasing) changes sign, to within tolerance (in x), given
-// f's values at the ends (f_lo = f(lo), f_hi = f(hi)): lo if f_lo <= 0, hi if f_hi >= 0; or an
-// x where |f(x)| <= f_tolerance (for an f known to fall at least s per unit of x, an
-// f_tolerance of s times the tolerance puts the root within the tolerance of that x).
+// f's values at the ends (f_lo = f(lo), f_hi = f(hi)): lo if f_lo <= 0, hi if f_hi > 0; or an
+// x where |f(x)| < f_tolerance (for an f known to fall at least s per unit of x, an
+// f_tolerance of s times the tolerance puts the root within the tolerance of that x). Where f
+// falls to 0 and stays there (a webbing gone slack), the root without an f_tolerance is where
+// f first reaches 0; f may be -infinity beyond a root (bisection closes on it).
 template <class F>
 double decreasing_root(F&& f, double lo, double hi, double f_lo, double f_hi, double tolerance,
                        double f_tolerance = 0) {
   if (f_lo <= 0) return lo;
-  if (f_hi >= 0) return hi;
+  if (f_hi > 0) return hi;
   int side = 0;  // which end moved last (Illinois: halve the other's value when it repeats)
   // 200 iterations: far beyond what the bracket needs (Illinois converges superlinearly).
   for (int i = 0; i < 200 && hi - lo > tolerance; ++i) {
     double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
     if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
     const double fx = f(x);
-    if (std::abs(fx) <= f_tolerance) return x;
+    if (std::abs(fx) < f_tolerance) return x;
     if (fx > 0) {
       lo = x;
       f_lo = fx;

@@ -297,39 +297,103 @@ TEST_CASE("a buckle pretensioner draws its ring until the two spans carry its fo
         doctest::Approx(1e5 * (std::hypot(1.0, stroke) - 1)).epsilon(1e-6));
 }
 
-TEST_CASE("webbing on a track rides across the body until its pull along it meets friction") {
+// A belt from an anchor behind the body at (-1, 0, -1) to one at (-1, 0, 1), through a point on
+// the body that rides along z from `from_m` to `to_m` (body frame) with Coulomb friction mu on
+// the body, and that the webbing slides through without friction (`slides`) or is tied to.
+BeltSpec track_belt(const Eigen::Vector3d& from_m, const Eigen::Vector3d& to_m, double mu,
+                    bool slides) {
+  BeltSpec b;
+  b.name = "track";
+  BeltPoint p{0, from_m, "body", slides, 0, 0};
+  p.tracked = true;
+  p.track_end_m = to_m;
+  p.track_friction = mu;
+  b.points = {{-1, {-1, 0, -1}, "anchor"}, p, {-1, {-1, 0, 1}, "anchor"}};
+  b.span_names = {"a", "b"};
+  b.material = linear_webbing();
+  b.damping_Ns_per_m = 0;
+  return b;
+}
+
+TEST_CASE("webbing on a track rides across the body until its pull meets friction or goes") {
   // A point on the body, free to ride along z from its start (0, 0, 0.5) to (0, 0, -0.5), between
   // anchors behind it at (-1, 0, -1) and (-1, 0, 1); frictionless along the webbing, so both
   // spans carry one tension T. At height z the pull is T (e_a + e_b): along z it is
   // T ((-1 - z) / r_a + (1 - z) / r_b), across it T (1 / r_a + 1 / r_b), r the spans' lengths.
-  // With friction mu the point comes to rest where the first is mu times the second.
+  // Riding down toward the middle shortens the webbing's path r_a + r_b, so its tension falls as
+  // it rides: the point comes to rest where the first is mu times the second, or, if the
+  // webbing goes slack first (its path as long as its free length), there.
   for (double mu : {0.0, 0.2}) {
     CAPTURE(mu);
-    BeltSpec b;
-    b.name = "track";
-    BeltPoint p{0, {0, 0, 0.5}, "body", true, 0, 0};
-    p.tracked = true;
-    p.track_end_m = {0, 0, -0.5};
-    p.track_friction = mu;
-    b.points = {{-1, {-1, 0, -1}, "anchor"}, p, {-1, {-1, 0, 1}, "anchor"}};
-    b.span_names = {"a", "b"};
-    b.material = linear_webbing();
-    b.damping_Ns_per_m = 0;
-    Belts belts({b}, nullptr, no_tissue(), no_tissue());
+    Belts belts({track_belt({0, 0, 0.5}, {0, 0, -0.5}, mu, true)}, nullptr, no_tissue(),
+                no_tissue());
     engine::Loads loads = engine::Loads::zero(1);
-    belts.add_loads(body_at(0.0, 0), loads);      // snug
+    belts.add_loads(body_at(0.0, 0), loads);  // snug
+    const double free_m = belts.free_length_m(0);
     belts.add_loads(body_at(0.05, 1e-4), loads);  // into the webbing: it is tensioned
     for (int i = 2; i < 50; ++i) belts.add_loads(body_at(0.05, 1e-4 * i), loads);
     const double z = 0.5 - belts.track_m(0, 1);  // where the point came to rest
     const double x = 0.05;                       // the body's, and so the point's, x
     const double ra = std::hypot(1 + x, 1 + z), rb = std::hypot(1 + x, 1 - z);
     const double along = (-1 - z) / ra + (1 - z) / rb, across = (1 + x) * (1 / ra + 1 / rb);
-    MESSAGE("rests at z = " << z);
-    // The webbing rides down toward the middle (z = 0 with no friction); with friction it stops
-    // where |along| = mu across, to the track solver's 0.1 um.
+    const double tension = belts.tension_N(0, 0);
+    MESSAGE("rests at z = " << z << " under " << tension << " N");
     CHECK(z < 0.5);
-    CHECK(std::abs(along) == doctest::Approx(mu * across).epsilon(1e-4).scale(1e-6));
+    if (mu == 0) {
+      // No friction: it rides until the webbing goes slack, and no pull is left to carry it on
+      // to the middle, z = 0. The ride ends where its pull, about a third of the tension here,
+      // is under 0.1 N: the tension under 1 N, the path its free length stretched by it.
+      CHECK(z > 0);
+      CHECK(tension < 1.0);
+      CHECK(std::abs(ra + rb - free_m * (1 + tension / 1e5)) < 1e-9);
+    } else {
+      // Friction holds it while the webbing is still taut, where |along| = mu across, to the
+      // track solver's 0.1 um.
+      CHECK(tension > 100);
+      CHECK(std::abs(along) == doctest::Approx(mu * across).epsilon(1e-4).scale(1e-6));
+    }
   }
+}
+
+TEST_CASE("webbing on a track rests where friction holds the pull of the tensions it leaves") {
+  // A point tied to the webbing (each span stretches on its own), free to ride down a track from
+  // (0, 0, -0.2) toward (0, 0, -0.9), between anchors behind it at (-1, 0, -1) and (-1, 0, 1).
+  // As the body moves forward 1 mm a step the shorter, lower span (a) stretches more and pulls
+  // the point down the track; riding down shortens that span and lengthens the other, so the
+  // pull that moves the point falls as it rides. Wherever it stands after a step, the tensions the
+  // belt reports must hold it: the pull along the track at most mu times the pull across it, and
+  // equal to it where the point rode (Coulomb friction of the webbing on the body, the law the ride
+  // solves).
+  const double mu = 0.05;
+  Belts belts({track_belt({0, 0, -0.2}, {0, 0, -0.9}, mu, false)}, nullptr, no_tissue(),
+              no_tissue());
+  engine::Loads loads = engine::Loads::zero(1);
+  double rode_m = 0, worst_N = 0;
+  int rides = 0;
+  for (int i = 0; i <= 60; ++i) {
+    const double x = 1e-3 * i, before_m = belts.track_m(0, 1);
+    belts.add_loads(body_at(x, 1e-4 * i), loads);
+    const double z = -0.2 - belts.track_m(0, 1);
+    const Eigen::Vector3d at{x, 0, z};
+    const Eigen::Vector3d f =
+        belts.tension_N(0, 0) * (Eigen::Vector3d(-1, 0, -1) - at).normalized() +
+        belts.tension_N(0, 1) * (Eigen::Vector3d(-1, 0, 1) - at).normalized();
+    const double along = -f.z(), across = std::hypot(f.x(), f.y());
+    CHECK(along <= mu * across + 0.1);  // the ride's force tolerance (below)
+    if (belts.track_m(0, 1) > before_m + 1e-9) {
+      ++rides;
+      rode_m += belts.track_m(0, 1) - before_m;
+      worst_N = std::max(worst_N, std::abs(along - mu * across));
+    }
+  }
+  MESSAGE("rode " << 1e3 * rode_m << " mm in " << rides << " steps; worst |along - mu across| "
+                  << worst_N << " N at tensions of " << belts.tension_N(0, 0) << " N");
+  CHECK(rides > 10);
+  CHECK(rode_m > 1e-3);
+  // The ride stops within 0.1 N of the balance (or 0.1 um of it: the pull changes about
+  // EA / l = 7e4 N/m with the ride, 7 mN); riding under the last step's tensions instead, the
+  // point is left with 3-20 N more pull than its friction holds after every step.
+  CHECK(worst_N <= 0.1);
 }
 
 TEST_CASE("an emergency-locking retractor reels freely until 0.7 g, then locks within 25 mm") {

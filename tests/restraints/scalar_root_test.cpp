@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "restraints/scalar_root.h"
 
@@ -49,8 +50,23 @@ TEST_CASE("the search ends where |f| is under its tolerance, which for a known s
   CHECK(std::abs(early - kRoot) <= kTol);
   CHECK(std::abs(closed - kRoot) <= kTol);
   CHECK(with < without);
-  // Without an f tolerance only an exact zero ends it early: the result is the same as before.
+  // Without an f tolerance nothing ends it early: the result is the same as before.
   CHECK(decreasing_root(f, lo, hi, f(lo), f(hi), kTol, 0.0) == closed);
+}
+
+TEST_CASE("where f falls to zero and stays there, the root is where it first reaches zero") {
+  // A pull that vanishes once its webbing goes slack at x = 0.3 and stays 0 beyond: every x past
+  // 0.3 zeroes f, but what rides with the pull stops at the first, 0.3.
+  const auto f = [](double x) { return std::max(0.0, 0.3 - x); };
+  for (const double hi : {0.5, 1.0, 7.0}) {
+    CAPTURE(hi);
+    CHECK(std::abs(decreasing_root(f, 0.0, hi, 1e-9) - 0.3) <= 1e-9);
+  }
+  // The same with the flat marked -infinity (past the root, nothing to balance): bisection.
+  const auto g = [](double x) {
+    return x < 0.3 ? 0.3 - x : -std::numeric_limits<double>::infinity();
+  };
+  CHECK(std::abs(decreasing_root(g, 0.0, 1.0, g(0.0), g(1.0), 1e-9, 1e-3) - 0.3) <= 1e-3);
 }
 
 TEST_CASE("a bracket that reaches a limit without a sign change ends at the limit") {

@@ -59,8 +59,10 @@ namespace {
 // byte-identical; then the webbing's default friction became one coefficient, the sliding one
 // (rings 0.1, body 0.6: no slip from one balance to another within a step, which had stepped the
 // shoulder belt by 419 N at 94.9 ms): HIC15 231.7 to 229.8, torso rotation 34.6 to 35.1 deg, lap
-// belt 7.44 to 7.55 kN, femur force 0.29 to 0.36 kN, the other criteria within 1 %.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x54e8387dde1b6751ull;
+// belt 7.44 to 7.55 kN, femur force 0.29 to 0.36 kN, the other criteria within 1 %; then points
+// on tracks rode under the tensions balanced with them there, not the last step's (no sawtooth
+// as the shoulder belt rides in the rebound): spans within 27 N, every criterion within 0.1 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x952ef57500e0a408ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
