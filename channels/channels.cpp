@@ -16,6 +16,7 @@ std::vector<double> Channels::column_values(const std::string& name) const {
   const int c = column(name);
   std::vector<double> out;
   if (c < 0) return out;
+  out.reserve(rows());
   for (std::size_t r = 0; r < rows(); ++r) out.push_back(at(r, static_cast<std::size_t>(c)));
   return out;
 }

@@ -332,9 +332,12 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
       if (a != ProbeState::in_contact && b != ProbeState::in_contact) continue;
       // The part between a probe in contact and its neighbour is the same surface of the
       // segment. Toward a neighbour in contact or slid off an edge it is pressed as they are
-      // (interpolated); toward one in front or behind the plane, no deeper and no more
-      // compressed before than the probe in contact (what came round the edge from behind was
-      // not pressed from the front).
+      // (interpolated); toward one in front or behind the plane, no deeper than the probe in
+      // contact. Its memory of compression is interpolated too, a neighbour in front of the
+      // plane remembering none (it comes into contact so: the memory does not change as it
+      // does, which had stepped a knee bolster's force by 2 kN in a step), one behind as much as
+      // the probe in contact (what came round the edge from behind was not pressed from the
+      // front, and joins the patch with its memory).
       auto has_memory = [](ProbeState x) {
         return x == ProbeState::in_contact || x == ProbeState::slid_off;
       };
@@ -347,11 +350,12 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
       for (double ti : t) {
         if (ti <= 0 || ti >= 1) continue;
         double d_t = d[i] + ti * (d[i + 1] - d[i]);
-        double memory_t = probe[pressed].delta_max_m;
-        if (joined)
-          memory_t = (1 - ti) * probe[i].delta_max_m + ti * probe[i + 1].delta_max_m;
-        else
-          d_t = std::min(d_t, d[pressed]);
+        const auto memory = [&](std::size_t j) {
+          if (joined || j == pressed) return probe[j].delta_max_m;
+          return probe[j].state == ProbeState::in_front ? 0.0 : probe[pressed].delta_max_m;
+        };
+        const double memory_t = (1 - ti) * memory(i) + ti * memory(i + 1);
+        if (!joined) d_t = std::min(d_t, d[pressed]);
         consider(1, d_t, memory_t);
       }
     }
@@ -416,7 +420,12 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   }
   if (const int col = surfaces_[s].column; col >= 0)
     v -= column_state_[col].rate_mps * columns_[col].axis_W;
-  const double ramp = std::min(1.0, delta / c.damping_ramp_m);
+  // The damping ramps in with the elastic force: no force at first touch, nor once the surface
+  // has unloaded to its set (the deflection alone would keep it there, as when a segment
+  // pressing a face's edge band slides off it: 530 N of damping on 4 N of elastic force at a
+  // knee bolster, gone in one step as the contact ended).
+  const double ramp_N = loading_force_N(c, c.damping_ramp_m);
+  const double ramp = ramp_N > 0 ? std::min(1.0, elastic / ramp_N) : 1.0;
   const double normal = std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v));
   // The damping spread over the points as they are weighted resists the segment's rocking about
   // the contact point: -c [n]x C [n]x^T w, C the points' weighted covariance (W), w the angular

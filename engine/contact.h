@@ -30,14 +30,27 @@
 // a flipping corner.
 //
 // Normal force, along n:
-//   F = max(0, max_i w_i f_e(d_i) + c min(1, delta / delta_c) d(delta)/dt), where
+//   F = max(0, F_e + c r d(delta)/dt),  F_e = max_i w_i f_e(d_i),  r = min(1, F_e / f(delta_c)),
+//   where
 //   f_e(d_i) is the loading curve f(d_i), or below the probe's deepest compression d_max,i of
 //     this contact the unloading line f(d_max,i) - k_u (d_max,i - d_i) (hysteresis, kept where
 //     the surface was pressed and of how far it was pressed, not of the edge's weight: a long
 //     segment whose deepest part slides off an edge loads the rest of the face along its own
 //     curve, and a segment sliding along an edge does not reload a steep unloading line);
-//   d(delta)/dt = -n . v at the contact point, and the damping c ramps in over the first delta_c
-//     of deflection: no force at first touch.
+//   d(delta)/dt = -n . v at the contact point, and the damping c ramps in with the elastic
+//     force F_e up to the loading force at delta_c: no force at first touch, nor once the
+//     surface has unloaded to its set (on the loading curve's first, linear piece, where delta_c
+//     lies by default, r = delta / delta_c; ramped by the deflection instead, a segment that slid
+//     off a knee bolster's edge band carried 530 N of damping on 4 N of elastic force, gone in
+//     one step as the contact ended).
+//   Besides the probes, the points where the line between a probe in contact and its neighbour
+//     enters the face's inner edge band count in F_e and delta at weight 1 (the part of a
+//     segment over the face when a section is beyond its edge), at the line's depth (no deeper
+//     than the probe in contact unless both are in contact or slid off), remembering the two
+//     probes' compressions interpolated, a neighbour in front of the face remembering none, one
+//     behind as much as the probe in contact (as each comes into contact so: a neighbour in
+//     front that took the pressed probe's whole memory had stepped a knee bolster by 2 kN as it
+//     touched).
 // Friction: each pair in contact is anchored where it touched by a tangential spring and damper
 // (Cundall and Strack's contact model, as in discrete-element codes; the elastic-plastic
 // friction of penalty contacts), so that it holds (sticks) under a tangential load below mu F and
@@ -63,7 +76,7 @@
 // Rocking. The force acts at one point, and its damping on that point's normal velocity, which
 // rocking about it leaves near zero; so the damping is also spread over the points as they are
 // weighted, as a distributed contact's dampers are, giving a moment about the contact point:
-//   M = -c min(1, delta / delta_c) [n]x C [n]x^T w_rel,
+//   M = -c r [n]x C [n]x^T w_rel,
 // C the points' w d-weighted covariance about the contact point (W), w_rel the segment's angular
 // velocity relative to the surface (dissipative: M . w_rel <= 0), at most F sqrt(tr C) (the
 // force's point may not leave the patch). Without it a segment lying on a face rocked nearly
@@ -95,7 +108,7 @@ struct ContactCharacteristic {
   std::vector<double> deflection_m;  // increasing, starting at 0
   std::vector<double> force_N;       // loading force at each deflection (extrapolated linearly)
   double unloading_stiffness_N_per_m = 0;  // k_u; must be >= the curve's slopes
-  double damping_Ns_per_m = 0;             // c, reached at damping_ramp_m of deflection
+  double damping_Ns_per_m = 0;             // c, reached at the loading force at damping_ramp_m
   double damping_ramp_m = 0.01;            // delta_c > 0
   double friction_coefficient = 0;
 };

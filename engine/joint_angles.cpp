@@ -93,8 +93,9 @@ Eigen::Matrix3d anatomical_from_joint_coordinates(Joint j) {
 
 JointCoordinates joint_coordinates(const Eigen::Matrix3d& R) {
   // The swing takes z to the child's axis a = R z along the great circle: about z x a.
+  // (a is a unit vector: its planar part needs none of hypot's care against overflow.)
   const Eigen::Vector3d a = R.col(2);
-  const double planar = std::hypot(a.x(), a.y());
+  const double planar = std::sqrt(a.x() * a.x() + a.y() * a.y());
   const double angle = std::atan2(planar, a.z());
   JointCoordinates c;
   if (planar > 0) c.q_rad.head<2>() = angle / planar * Eigen::Vector2d(-a.y(), a.x());

@@ -91,6 +91,22 @@ TEST_CASE("contact damping ramps in over the first deflection instead of acting 
   CHECK(rig.force(c, {0, 0, -r + 0.019}, {0, 0, -5}).norm() == 0);
 }
 
+TEST_CASE("contact damping fades with the elastic force as the surface unloads to its set") {
+  Rig rig(body::Segment::r_hand);
+  rig.add(floor_face()).characteristic.damping_Ns_per_m = 1000;
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const double r = rig.radius();
+  const Eigen::Vector3d in(0, 0, 0.1);  // pressing in at 0.1 m/s
+  rig.force(c, {0, 0, -r - 0.001});
+  rig.force(c, {0, 0, -r + 0.02});  // 20 mm: 400 N; its unloading line reaches 0 at 12 mm
+  // At 12.5 mm on the unloading line the elastic force is 400 - 50000 * 0.0075 = 25 N, a
+  // quarter of the loading force at the 10 mm ramp: a quarter of the damping, 25 N.
+  CHECK(-rig.force(c, {0, 0, -r + 0.0125}, in).z() == doctest::Approx(25 + 25));
+  // Below the set the surface has not come back: nothing pushes, nothing damps (the damping
+  // ramped by the deflection alone, 11.9 mm, would push with 100 N).
+  CHECK(rig.force(c, {0, 0, -r + 0.0119}, in).norm() == 0);
+}
+
 // A hand pressed 0.05 mm into a hard floor (5 kN at 50 mm: 500 N) with friction 0.5, for the
 // friction tests: its contacts start with the hand just above the floor.
 struct FrictionRig {
@@ -320,6 +336,48 @@ TEST_CASE("a long segment keeps its contact while any part of it presses the fac
   // The edge band fades a probe over 10 mm, the probes lie 60 mm apart: a 1 mm move changes the
   // force by at most a tenth of the deepest probe's, with margin for the tilt.
   CHECK(largest_step < 0.15 * peak);
+}
+
+TEST_CASE("a probe coming into contact beside one pressed in a face's edge band steps nothing") {
+  // A shank along x, its distal end down (toward +x), the deepest point of its distal section in
+  // the support's edge band (10 mm inside the edge at x = 0), pressed 9 mm and eased to 8 mm (on
+  // its unloading line), its neighbour section 67 mm inboard still in front of the plane. Tilted
+  // back toward level about that point, the neighbour comes down and touches. Between the two,
+  // the part of the shank over the face where their line enters the inner band presses with
+  // the line's depth and their interpolated memory: the neighbour in front remembers none, as
+  // it has none once it touches, so its touching changes nothing at once.
+  Rig rig(body::Segment::r_shank);
+  rig.add(floor_face(0.3, -0.3));
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const body::Frustum& f = std::get<body::Frustum>(rig.model.segment(body::Segment::r_shank).solid);
+  const double distal_m = f.length_m - body::centroid_from_proximal_end_m(f);
+  const Eigen::Matrix3d along_x = (Eigen::Matrix3d() << 0, 0, 1, 0, 1, 0, -1, 0, 0).finished();
+  // Returns the upward force with the shank tilted by theta (rad) and the distal section's centre
+  // at x = -2 mm, its deepest point `depth_m` below the plane.
+  const auto press = [&](double theta, double depth_m) {
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()).toRotationMatrix() * along_x;
+    const Eigen::Vector3d centre(0.005, 0, depth_m - f.distal_radius_m * std::cos(theta));
+    return -rig.force(c, centre - distal_m * R.col(2), Eigen::Vector3d::Zero(), R).z();
+  };
+  const double from = 16 * M_PI / 180, step = 0.02 * M_PI / 180;
+  press(from, -0.01);
+  press(from, 0.009);
+  double previous = press(from, 0.008), largest_step = 0, least = previous;
+  for (double theta = from - step; theta > 9 * M_PI / 180; theta -= step) {
+    const double F = press(theta, 0.008);
+    largest_step = std::max(largest_step, std::abs(F - previous));
+    least = std::min(least, F);
+    previous = F;
+  }
+  MESSAGE("least " << least << " N (the pressed section nearing the edge), at 9 degrees "
+                   << previous << " N, largest change in a step " << largest_step << " N");
+  // The neighbour has come into contact and carries load.
+  CHECK(previous > 2 * least);
+  // Each 0.02 degree lowers the neighbour about 0.02 mm: 0.2 N on the 10 N/mm curve, 1 N on the
+  // 50 N/mm unloading line. Taking the pressed section's whole memory until it touched, the
+  // interpolated point had stepped the force from 6 to 35 N in the step it did.
+  CHECK(largest_step < 2);
 }
 
 TEST_CASE("a closed box pushes a segment out through the face it entered") {

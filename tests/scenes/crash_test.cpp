@@ -61,8 +61,12 @@ namespace {
 // shoulder belt by 419 N at 94.9 ms): HIC15 231.7 to 229.8, torso rotation 34.6 to 35.1 deg, lap
 // belt 7.44 to 7.55 kN, femur force 0.29 to 0.36 kN, the other criteria within 1 %; then points
 // on tracks rode under the tensions balanced with them there, not the last step's (no sawtooth
-// as the shoulder belt rides in the rebound): spans within 27 N, every criterion within 0.1 %.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x952ef57500e0a408ull;
+// as the shoulder belt rides in the rebound): spans within 27 N, every criterion within 0.1 %;
+// then contact damping ramped in with the elastic force, not the deflection, and the edge band's
+// interpolated points remembered a neighbour in front as having no compression (no 537 N step
+// of the knee bolster at 51.5 ms): femur force 0.36 to 0.35 kN, neck tension 3075 to 3070 N,
+// the other criteria within 0.2 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xe66f0bb12d2bd28full;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
