@@ -397,9 +397,11 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   };
   for (std::size_t i = 0; i < probes.size(); ++i) {
     if (probe[i].state != ProbeState::in_contact) continue;
-    add(q_S[i], d[i], w[i]);
     const ContactProbe& section = probes[i];
-    if (section.rim_m.empty()) continue;
+    if (section.rim_m.empty()) {
+      add(q_S[i], d[i], w[i]);
+      continue;
+    }
     // A section wholly within the face's inner band (its centre farther inside the edges than
     // its rim reaches, with room for rounding) has all its rim at edge weight 1.
     const double rim_reach_m = std::max(section.semi_axis_x_m, section.semi_axis_y_m);
@@ -407,10 +409,18 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
         !bounded(f) ||
         (f.half_size_m - plane(Eigen::Vector3d(0, 0, section.z_m)).cwiseAbs()).minCoeff() >
             kEdgeBandM + rim_reach_m + 1e-9;
+    double deepest_rim = 0;
     for (const Eigen::Vector3d& r : section.rim_m) {
       const double depth = depth_of_centre - n_S.dot(r);
+      deepest_rim = std::max(deepest_rim, depth);
       if (depth > 0) add(r, depth, inner ? 1.0 : edge_weight(f, plane(r)));
     }
+    // The section's deepest point, between its rim points, by as much as it is deeper than the
+    // deepest of them: all of the section's load while none of them touches, none once one is
+    // as deep. (At its full depth it jumped across the ellipse as a section lying parallel to
+    // the face tilted through it, and the contact point with it: 16 mm under a pitching pelvis
+    // in one step, 190 N of the seat's damping.)
+    add(q_S[i], d[i] - deepest_rim, w[i]);
   }
   const Eigen::Vector3d r_W = ls.R_WS * (weighted / total);
   Eigen::Vector3d v = ls.v_WScm_mps + ls.w_WS_rad_s.cross(r_W);

@@ -27,7 +27,9 @@
 // as a segment slides off); the contact's deflection is delta = max w d.
 // The force acts at the w d-weighted centre of the penetrating rim points and support points of
 // the probes in contact, so a face or a side lying on the plane is loaded in its middle, not at
-// a flipping corner.
+// a flipping corner; a section's support point (its deepest, between its rim points) weighs
+// only its depth beyond the deepest rim point's, so that it carries a section no rim point
+// touches yet and nothing of one lying flat, whose deepest point jumps across it as it tilts.
 //
 // Normal force, along n:
 //   F = max(0, F_e + c r d(delta)/dt),  F_e = max_i w_i f_e(d_i),  r = min(1, F_e / f(delta_c)),

@@ -36,19 +36,24 @@ struct Rig {
   double radius() const {
     return std::get<body::Sphere>(model.segment(body::Segment::r_hand).solid).radius_m;
   }
-  // Returns the force the surfaces exert on the segment with its centre at p, one step later
-  // than the previous call.
-  Eigen::Vector3d force(Contacts& c, const Eigen::Vector3d& p,
-                        const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
-                        const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+  // Returns the loads the surfaces exert on the segment with its centre at p (W, N and N m
+  // about the centre), one step later than the previous call.
+  Loads loads(Contacts& c, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+              const Eigen::Matrix3d& R) {
     BodyState s;
     s.time_s = t;
     t += kDt;
     s.links.push_back({R, p, v, Eigen::Vector3d::Zero()});
     s.joints.resize(1);
-    Loads loads = Loads::zero(1);
-    c.add_loads(s, loads);
-    return loads.force_W_N[0];
+    Loads out = Loads::zero(1);
+    c.add_loads(s, out);
+    return out;
+  }
+  // Returns the force (W, N) of loads().
+  Eigen::Vector3d force(Contacts& c, const Eigen::Vector3d& p,
+                        const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
+                        const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+    return loads(c, p, v, R).force_W_N[0];
   }
 };
 
@@ -378,6 +383,39 @@ TEST_CASE("a probe coming into contact beside one pressed in a face's edge band 
   // 50 N/mm unloading line. Taking the pressed section's whole memory until it touched, the
   // interpolated point had stepped the force from 6 to 35 N in the step it did.
   CHECK(largest_step < 2);
+}
+
+TEST_CASE("a section lying flat on a face moves its contact point smoothly as it tilts through") {
+  // The lower torso upright on a floor, its bottom section 10 mm into it and parallel to it,
+  // pitched from -0.5 to +0.5 degrees in 0.01 degree steps. Its deepest point jumps from the
+  // back of the ellipse to the front as it passes level; the rim points around it hold the
+  // load there, so the force's point, and its moment about the centre, must move smoothly.
+  Rig rig(body::Segment::lower_torso);
+  rig.add(floor_face());
+  Contacts c(rig.model, rig.a, rig.surfaces, kDt);
+  const auto& cyl =
+      std::get<body::EllipticalCylinder>(rig.model.segment(body::Segment::lower_torso).solid);
+  const auto pitched = [&](double theta) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    // The bottom end (+z of the segment) 10 mm below the plane at its middle.
+    return rig.loads(c, {0, 0, 0.01 - cyl.length_m / 2 * std::cos(theta)}, Eigen::Vector3d::Zero(),
+                     R);
+  };
+  rig.force(c, {0, 0, -cyl.length_m});  // from above: contact from the front
+  double previous = NAN, largest_step = 0, largest = 0;
+  for (int i = -50; i <= 50; ++i) {
+    const Loads l = pitched(i * 0.01 * M_PI / 180);
+    const double My = l.torque_W_Nm[0].y();
+    if (!std::isnan(previous)) largest_step = std::max(largest_step, std::abs(My - previous));
+    largest = std::max(largest, std::abs(My));
+    previous = My;
+  }
+  MESSAGE("pitching moment up to " << largest << " N m, largest change in a step " << largest_step
+                                   << " N m");
+  // 0.01 degree tilts the ellipse's ends (0.16 m) by 0.03 mm, a few tenths of a percent of the
+  // rim points' 10 mm: the moment moves by 3 % of its largest a step. Counted at its full depth,
+  // the deepest point's jump across the ellipse had moved it by 0.68 of its 1.48 N m at once.
+  CHECK(largest_step < 0.1 * largest);
 }
 
 TEST_CASE("a closed box pushes a segment out through the face it entered") {

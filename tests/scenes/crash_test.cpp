@@ -65,8 +65,11 @@ namespace {
 // then contact damping ramped in with the elastic force, not the deflection, and the edge band's
 // interpolated points remembered a neighbour in front as having no compression (no 537 N step
 // of the knee bolster at 51.5 ms): femur force 0.36 to 0.35 kN, neck tension 3075 to 3070 N,
-// the other criteria within 0.2 %.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xe66f0bb12d2bd28full;
+// the other criteria within 0.2 %; then a section's deepest point weighed in a contact's point
+// only as much as it is deeper than the section's rim points (the point no longer jumps as a
+// section lying parallel to a face tilts through it): HIC15 229.9 to 231.5, lap belt 7.55 to
+// 7.48 kN, neck tension 3070 to 3085 N, femur force 0.35 to 0.34 kN, the rest within 1 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x82ec286893be3c99ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
