@@ -114,6 +114,8 @@ Contacts::Contacts(const body::BodyModel& model, const Articulation& a,
   for (std::size_t i = 0; i < surfaces_.size(); ++i) {
     for (std::size_t f = 0; f < surfaces_[i].faces.size(); ++f) face_surface_.push_back(i);
     faces_W_.push_back(surfaces_[i].faces);
+    const ContactCharacteristic& c = surfaces_[i].characteristic;
+    damping_full_N_.push_back(loading_force_N(c, c.damping_ramp_m));
   }
   for (const Link& l : a.links) {
     const body::Solid& solid = model.segment(l.segment).solid;
@@ -350,9 +352,10 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
       for (double ti : t) {
         if (ti <= 0 || ti >= 1) continue;
         double d_t = d[i] + ti * (d[i + 1] - d[i]);
+        // (A probe in front keeps none: its own memory is 0.)
         const auto memory = [&](std::size_t j) {
-          if (joined || j == pressed) return probe[j].delta_max_m;
-          return probe[j].state == ProbeState::in_front ? 0.0 : probe[pressed].delta_max_m;
+          return probe[j].state == ProbeState::behind ? probe[pressed].delta_max_m
+                                                      : probe[j].delta_max_m;
         };
         const double memory_t = (1 - ti) * memory(i) + ti * memory(i + 1);
         if (!joined) d_t = std::min(d_t, d[pressed]);
@@ -434,8 +437,8 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // has unloaded to its set (the deflection alone would keep it there, as when a segment
   // pressing a face's edge band slides off it: 530 N of damping on 4 N of elastic force at a
   // knee bolster, gone in one step as the contact ended).
-  const double ramp_N = loading_force_N(c, c.damping_ramp_m);
-  const double ramp = ramp_N > 0 ? std::min(1.0, elastic / ramp_N) : 1.0;
+  const double full_N = damping_full_N_[s];
+  const double ramp = full_N > 0 ? std::min(1.0, elastic / full_N) : 1.0;
   const double normal = std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v));
   // The damping spread over the points as they are weighted resists the segment's rocking about
   // the contact point: -c [n]x C [n]x^T w, C the points' weighted covariance (W), w the angular

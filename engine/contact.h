@@ -281,6 +281,8 @@ class Contacts : public ForceElement {
   std::vector<double> inverse_mass_per_kg_;        // per link
   std::vector<Eigen::Vector3d> inverse_inertia_per_kg_m2_;  // per link, principal, segment frame
   double time_step_s_;
+  // Per surface: the loading force (N) at its damping_ramp_m, from which its damping is in full.
+  std::vector<double> damping_full_N_;
   std::vector<std::size_t> face_surface_;  // per face (all surfaces' faces in order): surface
   std::vector<Pair> pairs_;                // [link * faces + face]
   std::vector<Probe> probe_state_;

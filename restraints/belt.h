@@ -191,8 +191,8 @@ class Belts : public engine::ForceElement {
     std::vector<double> angle_deg;          // per point with a mark: its track angle
   };
   // Puts belt b's points (W) where the body's state, their tracks and the buckle's stroke put
-  // them, its sinking points undeflected (their trial deflection the tissue's last), and its
-  // spans between them.
+  // them, its sinking points undeflected (their trial deflections kept, within the most the body
+  // lets each sink now), and its spans between them.
   static void place(Live& belt, const engine::BodyState& state);
   // Places belt b and solves it there at t, sinking its points: belt.trial and belt.tension_N.
   void balance(Live& belt, const engine::BodyState& state, double t_s, double dt_s);
