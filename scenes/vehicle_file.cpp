@@ -157,6 +157,10 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
              "a " + shape + " pulse needs a duration" +
                  (p.shape == engine::PulseShape::half_sine ? std::string(" or crush_m") : "") +
                  " (allowed: above 0 to 10 s)");
+  if (p.shape == engine::PulseShape::half_sine && p.crush_m > 0 && p.duration_s > 0)
+    in.error(t.get("duration_s"), "pulse.duration_s",
+             "has no effect while crush_m sets the half-sine's duration, 2 crush_m / speed "
+             "(allowed: duration_s with crush_m = 0, or crush_m alone)");
   if (p.shape == engine::PulseShape::trapezoid && p.rise_s + p.fall_s >= p.duration_s)
     in.error(t.get("rise_s") ? t.get("rise_s") : where, "pulse.rise_s",
              "rise_s + fall_s leave no plateau within duration_s (allowed: rise_s + fall_s < "
@@ -187,6 +191,12 @@ void read_pulse(TomlReader& in, const toml::table& t, const std::string& scene_f
       in.error(t.get("speed_kmh") ? t.get("speed_kmh") : t.get("table"), "pulse.speed_kmh",
                "scaling the table to a speed needs one (allowed: above 0 to 200 km/h, or "
                "scale_table_to_speed = false)");
+    // A speed the table is not scaled to would change nothing: a sweep over it would run the
+    // same case again and again.
+    if (!p.scale_table_to_speed && p.speed_kmh > 0)
+      in.error(t.get("speed_kmh"), "pulse.speed_kmh",
+               "has no effect: the table keeps its own velocity change (allowed: no speed_kmh, "
+               "or scale_table_to_speed = true to scale the table to it)");
   }
 }
 
