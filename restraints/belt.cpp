@@ -50,17 +50,18 @@ constexpr double kRideTolerance_m = 1e-7;
 constexpr double kRideTolerance_N = 0.1;
 constexpr int kRideSweeps = 8;
 
-// Returns the tension T (N) at which a span group's free length material(T) (m, falling with T)
-// is U (m) < material(0) = slack_m: bracketed from the last step's tension (`last_N`, 0 for
-// none) outward, 1 % or 1 N first and doubling, then closed to kTensionTolerance_N.
-template <class Material>
-double group_tension_N(const Material& material, double U, double slack_m, double last_N) {
-  const auto excess = [&](double T) { return material(T) - U; };  // falls with T
-  const double from_N = std::max(last_N, 0.0);
-  const DecreasingBracket b =
-      bracket_decreasing(excess, from_N, from_N > 0 ? excess(from_N) : slack_m - U,
-                         std::max(1.0, 0.01 * from_N), 0.0, 1e9);
-  return decreasing_root(excess, b.lo, b.hi, b.f_lo, b.f_hi, kTensionTolerance_N);
+// Returns the tension T (N) at which a span group's free length material(T) (m, falling with T;
+// `material_and_slope` returns it with its slope, m/N) is U (m) < material(0): by
+// Newton's method from the last step's tension (`last_N`, 0 for none), which the step has changed
+// little (2.5 evaluations a group, where a bracket from it closed by regula falsi took 7.7 in
+// frontal_belted), within (0, 1e9 N), to kTensionTolerance_N.
+template <class MaterialAndSlope>
+double group_tension_N(const MaterialAndSlope& material_and_slope, double U, double last_N) {
+  const auto excess = [&](double T) {  // falls with T
+    const std::pair<double, double> m = material_and_slope(T);
+    return std::pair<double, double>{m.first - U, m.second};
+  };
+  return decreasing_root_newton(excess, std::max(last_N, 0.0), 0.0, 1e9, kTensionTolerance_N);
 }
 
 // Returns a body point's place in its segment frame after riding `along_m` along its track.
@@ -171,6 +172,17 @@ void Belts::solve(Live& belt, double t_s) {
           sum += g.l_m[i] / (1 + m.strain_at(scale[i] * T));
         return sum;
       };
+      // The same with its slope, -sum l_i s_i e'(s_i T) / (1 + e_i)^2 (m/N).
+      const auto material_and_slope = [&](double T) {
+        double sum = 0, slope = 0;
+        for (std::size_t i = first; i <= last; ++i) {
+          const OriginCurvePoint e = m.strain_and_compliance_at(scale[i] * T);
+          const double free_m = g.l_m[i] / (1 + e.y);
+          sum += free_m;
+          slope -= free_m * scale[i] * e.slope / (1 + e.y);
+        }
+        return std::pair<double, double>{sum, slope};
+      };
       double U = 0;
       for (std::size_t i = first; i <= last; ++i) U += s.free_m[i];
       if (first == 0 && belt.retractor) U = belt.retractor->take_up(s.spool, material, U, t_s);
@@ -178,7 +190,7 @@ void Belts::solve(Live& belt, double t_s) {
       double T = 0;
       if (U < slack_length) {
         const double last_N = first < at.elastic_N.size() ? at.elastic_N[first] : 0.0;
-        T = group_tension_N(material, U, slack_length, last_N);
+        T = group_tension_N(material_and_slope, U, last_N);
       }
       if (T > 0) {
         // Free lengths at that tension, scaled to hold U exactly (webbing is conserved).

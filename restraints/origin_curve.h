@@ -8,15 +8,29 @@
 
 namespace occsim::restraints {
 
-// Returns y at x (x >= 0) of the curve through (0, 0) and the points (xs[i], ys[i]).
-inline double origin_curve(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+// A point of the curve and the curve's slope there (on the piece that holds x: at a table point,
+// the piece that ends there).
+struct OriginCurvePoint {
+  double y = 0;
+  double slope = 0;  // dy/dx
+};
+
+// Returns y and dy/dx at x (x >= 0) of the curve through (0, 0) and the points (xs[i], ys[i]).
+inline OriginCurvePoint origin_curve_point(const std::vector<double>& xs,
+                                           const std::vector<double>& ys, double x) {
   double x0 = 0, y0 = 0;
   for (std::size_t i = 0; i < xs.size(); ++i) {
-    if (x <= xs[i] || i + 1 == xs.size()) return y0 + (ys[i] - y0) * (x - x0) / (xs[i] - x0);
+    if (x <= xs[i] || i + 1 == xs.size())
+      return {y0 + (ys[i] - y0) * (x - x0) / (xs[i] - x0), (ys[i] - y0) / (xs[i] - x0)};
     x0 = xs[i];
     y0 = ys[i];
   }
-  return 0;  // no points
+  return {};  // no points
+}
+
+// Returns y at x (x >= 0) of the curve through (0, 0) and the points (xs[i], ys[i]).
+inline double origin_curve(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+  return origin_curve_point(xs, ys, x).y;
 }
 
 }  // namespace occsim::restraints

@@ -1,11 +1,15 @@
 // Root of a scalar function that does not increase on an interval, by the Illinois variant of
 // regula falsi (Dowell & Jarratt 1971): superlinear on the smooth pieces of the belt's
 // piecewise-linear laws, and always bracketed, so it cannot cycle at their kinks as Newton's
-// method can. The solver of the belt's tension, retractor and chest balances (restraints/belt.h).
+// method can; and, where the slope is at hand, by Newton's method kept inside a bracket that
+// every evaluation narrows (a step leaving it bisects: Press et al., Numerical Recipes, rtsafe),
+// quadratic on the smooth pieces. The solver of the belt's tension, retractor and chest balances
+// (restraints/belt.h).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace occsim::restraints {
 
@@ -75,6 +79,27 @@ double decreasing_root(F&& f, double lo, double hi, double f_lo, double f_hi, do
     }
   }
   return 0.5 * (lo + hi);
+}
+
+// Returns x in [lo, hi] where f (non-increasing, f(lo) > 0 >= f(hi)) changes sign, to within
+// tolerance (in x), by Newton's method from x0 in [lo, hi]: `f_and_slope(x)` returns the pair
+// {f(x), f'(x)}. Each evaluation moves the end on its side of the root to it; a Newton step that
+// would not land strictly inside (at a kink, or on a flat) bisects instead. Ends when a step is
+// under the tolerance (quadratic convergence: the next would be far below it) or the bracket is.
+template <class F>
+double decreasing_root_newton(F&& f_and_slope, double x0, double lo, double hi, double tolerance) {
+  double x = std::clamp(x0, lo, hi);
+  // 200 iterations: far beyond what bisection alone needs from any bracket of doubles.
+  for (int i = 0; i < 200; ++i) {
+    const std::pair<double, double> f = f_and_slope(x);
+    if (f.first == 0) return x;
+    (f.first > 0 ? lo : hi) = x;
+    double next = f.second < 0 ? x - f.first / f.second : lo;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - x) < tolerance || hi - lo < tolerance) return next;
+    x = next;
+  }
+  return x;
 }
 
 // The same with f evaluated at the ends here.

@@ -1,6 +1,6 @@
 #include "restraints/webbing_material.h"
 
-#include "restraints/origin_curve.h"
+#include <algorithm>
 
 namespace occsim::restraints {
 
@@ -10,6 +10,11 @@ double WebbingMaterial::tension_N(double e) const {
 
 double WebbingMaterial::strain_at(double f) const {
   return f <= 0 ? 0 : origin_curve(force_N, strain, f);
+}
+
+OriginCurvePoint WebbingMaterial::strain_and_compliance_at(double f) const {
+  const OriginCurvePoint p = origin_curve_point(force_N, strain, std::max(f, 0.0));
+  return {f <= 0 ? 0 : p.y, p.slope};
 }
 
 }  // namespace occsim::restraints

@@ -7,6 +7,8 @@
 
 #include <vector>
 
+#include "restraints/origin_curve.h"
+
 namespace occsim::restraints {
 
 struct WebbingMaterial {
@@ -18,6 +20,9 @@ struct WebbingMaterial {
   double tension_N(double strain) const;
   // Returns the strain at which the tension is force_N (>= 0): the inverse of tension_N.
   double strain_at(double force_N) const;
+  // Returns that strain and the compliance de/dT (1/N) there (0 and the first piece's at and
+  // below 0 N).
+  OriginCurvePoint strain_and_compliance_at(double force_N) const;
 };
 
 }  // namespace occsim::restraints

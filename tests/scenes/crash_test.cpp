@@ -68,8 +68,10 @@ namespace {
 // the other criteria within 0.2 %; then a section's deepest point weighed in a contact's point
 // only as much as it is deeper than the section's rim points (the point no longer jumps as a
 // section lying parallel to a face tilts through it): HIC15 229.9 to 231.5, lap belt 7.55 to
-// 7.48 kN, neck tension 3070 to 3085 N, femur force 0.35 to 0.34 kN, the rest within 1 %.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x82ec286893be3c99ull;
+// 7.48 kN, neck tension 3070 to 3085 N, femur force 0.35 to 0.34 kN, the rest within 1 %; then a
+// belt group's tension was found by Newton's method kept in its bracket, not regula falsi, to the
+// same 1e-6 N: every criterion within 1e-9.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x3b5da91a951ebe8bull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
