@@ -437,8 +437,14 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // has unloaded to its set (the deflection alone would keep it there, as when a segment
   // pressing a face's edge band slides off it: 530 N of damping on 4 N of elastic force at a
   // knee bolster, gone in one step as the contact ended).
+  // Damping up to kRestingDampingN is always in full, so that a segment resting on a surface is
+  // damped as the surface says however lightly it presses (the ramp had left a foot on a toe pan
+  // at 2 % of it, and a p95's feet rocked there at 90 Hz, 0 to 360 N, all through settling).
   const double full_N = damping_full_N_[s];
-  const double ramp = full_N > 0 ? std::min(1.0, elastic / full_N) : 1.0;
+  const double damping_N = c.damping_Ns_per_m * std::abs(n.dot(v));
+  const double ramp = damping_N <= kRestingDampingN
+                          ? 1.0
+                          : std::min(1.0, std::max(elastic / full_N, kRestingDampingN / damping_N));
   const double normal = std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v));
   // The damping spread over the points as they are weighted resists the segment's rocking about
   // the contact point: -c [n]x C [n]x^T w, C the points' weighted covariance (W), w the angular

@@ -32,8 +32,8 @@
 // touches yet and nothing of one lying flat, whose deepest point jumps across it as it tilts.
 //
 // Normal force, along n:
-//   F = max(0, F_e + c r d(delta)/dt),  F_e = max_i w_i f_e(d_i),  r = min(1, F_e / f(delta_c)),
-//   where
+//   F = max(0, F_e + c r d(delta)/dt),  F_e = max_i w_i f_e(d_i),
+//   r = min(1, max(F_e / f(delta_c), F_rest / (c |d(delta)/dt|))),  where
 //   f_e(d_i) is the loading curve f(d_i), or below the probe's deepest compression d_max,i of
 //     this contact the unloading line f(d_max,i) - k_u (d_max,i - d_i) (hysteresis, kept where
 //     the surface was pressed and of how far it was pressed, not of the edge's weight: a long
@@ -44,7 +44,15 @@
 //     surface has unloaded to its set (on the loading curve's first, linear piece, where delta_c
 //     lies by default, r = delta / delta_c; ramped by the deflection instead, a segment that slid
 //     off a knee bolster's edge band carried 530 N of damping on 4 N of elastic force, gone in
-//     one step as the contact ended).
+//     one step as the contact ended); but a damping force up to F_rest = kRestingDampingN is
+//     always in full while the contact lasts (r = 1 while c |d(delta)/dt| <= F_rest, even where
+//     the unloading line is back at zero force), so that a touch at any speed, and the contact's
+//     end, step the force by at most F_rest, and a segment at rest is damped as c says however
+//     lightly it presses: ramped alone, a foot resting on a toe pan (2000 N at 10 mm, 0.2-0.5 mm
+//     deep under 40-100 N, on an unloading line 10 times as stiff) had 1-5 % of its damping, and
+//     a p95's feet, held on the slope by friction near its limit, rocked and slipped there at
+//     90 Hz between 0 and 360 N all through settling (with the F_rest only where F_e > 0, in
+//     bursts of 40-50 N in 1 ms as they lifted off its set between rocks).
 //   Besides the probes, the points where the line between a probe in contact and its neighbour
 //     enters the face's inner edge band count in F_e and delta at weight 1 (the part of a
 //     segment over the face when a section is beyond its edge), at the line's depth (no deeper
@@ -162,6 +170,10 @@ double loading_force_N(const ContactCharacteristic& c, double delta_m);
 
 // Width (m) of the band inside a face's edges over which contact fades out.
 inline constexpr double kEdgeBandM = 0.01;
+// The damping force (N) that a contact has in full however lightly it presses (F_rest above): a
+// tenth of the lightest load a segment rests with in the shipped scenes (a foot on a floor,
+// 40-100 N), far below what a crash loads; with c = 400 N s/m, motions under 25 mm/s.
+inline constexpr double kRestingDampingN = 10;
 // Depth within which a probe found behind a face at the first step is taken as touching it.
 inline constexpr double kStartToleranceM = 1e-3;
 // Natural frequency (Hz) of the tangential spring that holds a contact that sticks.

@@ -105,11 +105,17 @@ TEST_CASE("contact damping fades with the elastic force as the surface unloads t
   rig.force(c, {0, 0, -r - 0.001});
   rig.force(c, {0, 0, -r + 0.02});  // 20 mm: 400 N; its unloading line reaches 0 at 12 mm
   // At 12.5 mm on the unloading line the elastic force is 400 - 50000 * 0.0075 = 25 N, a
-  // quarter of the loading force at the 10 mm ramp: a quarter of the damping, 25 N.
+  // quarter of the loading force at the 10 mm ramp: a quarter of the damping, 25 N (above the
+  // 10 N that is always in full, kRestingDampingN).
   CHECK(-rig.force(c, {0, 0, -r + 0.0125}, in).z() == doctest::Approx(25 + 25));
-  // Below the set the surface has not come back: nothing pushes, nothing damps (the damping
-  // ramped by the deflection alone, 11.9 mm, would push with 100 N).
-  CHECK(rig.force(c, {0, 0, -r + 0.0119}, in).norm() == 0);
+  // At 12.05 mm, 2.5 N elastic: a fortieth of the damping would be 2.5 N; the 10 N in full holds.
+  CHECK(-rig.force(c, {0, 0, -r + 0.01205}, in).z() == doctest::Approx(2.5 + 10));
+  // Below the set the surface has not come back: no elastic force, and of the damping only the
+  // 10 N always in full while the contact lasts (the damping ramped by the deflection alone,
+  // 11.9 mm, would push with 100 N).
+  CHECK(-rig.force(c, {0, 0, -r + 0.0119}, in).z() == doctest::Approx(10));
+  // Moving out, the damping pulls nothing: the force is 0.
+  CHECK(rig.force(c, {0, 0, -r + 0.0118}, -in).norm() == 0);
 }
 
 // A hand pressed 0.05 mm into a hard floor (5 kN at 50 mm: 500 N) with friction 0.5, for the

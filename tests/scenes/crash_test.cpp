@@ -70,8 +70,10 @@ namespace {
 // section lying parallel to a face tilts through it): HIC15 229.9 to 231.5, lap belt 7.55 to
 // 7.48 kN, neck tension 3070 to 3085 N, femur force 0.35 to 0.34 kN, the rest within 1 %; then a
 // belt group's tension was found by Newton's method kept in its bracket, not regula falsi, to the
-// same 1e-6 N: every criterion within 1e-9.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0x3b5da91a951ebe8bull;
+// same 1e-6 N: every criterion within 1e-9; then a contact's damping up to 10 N was in full however
+// lightly it pressed (a resting foot is damped; the p95's feet had rocked on the toe pan): HIC15
+// 231.5 to 231.0, head 3 ms 50.4 to 50.1 g, neck tension 3085 to 3079 N, the rest within 0.5 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xbcab3ebd7ec4a0ffull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(

@@ -1,6 +1,7 @@
 // Where the seating search puts the feet (scenes/seating.h), as a seating engineer checks it.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "engine/seated_pose.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
+#include "tests/scene_runner.h"
 
 namespace occsim {
 namespace {
@@ -58,6 +60,32 @@ TEST_CASE("the seated feet move steadily with stature, the toes resting on the t
     CHECK(step_m < 0.020);
     CHECK(step_m > -0.003);
     CHECK(floor_gap_m[i] <= floor_gap_m[i - 1] + 1e-4);
+  }
+}
+
+TEST_CASE("a tall occupant's feet come to rest on the toe pan instead of rocking on it") {
+  // frontal_belted's p95, let go in his seated pose without settling or a pulse: his heels clear
+  // the floor, and his toes rest on the 45-degree toe pan (about 90 N), held there by friction
+  // near its limit. At rest a contact's force changes only as the body creeps: over the last
+  // 0.3 s of 1 s, by under 1 N in any 1 ms (it drifts by under 0.1 N). With the damping ramped in
+  // only by the elastic force the feet had 1-5 % of the toe pan's damping and rocked and slipped
+  // at 90 Hz, the toe pan's force swinging between 0 and 360 N, 212 N in 1 ms.
+  const test::SceneRun run = test::run_scene_file(
+      "scenes/frontal_belted.toml", {"occupant.subject=p95", "settle.max_s=0", "pulse.shape=none",
+                                     "pulse.speed_kmh=0", "pulse.crush_m=0", "sim.duration_s=1.0"});
+  REQUIRE(run.result.complete);
+  const std::vector<double> t = run.result.channels.column_values("time_s");
+  for (const std::string surface : {"toe_pan", "seat_cushion"}) {
+    CAPTURE(surface);
+    const std::vector<double> f = run.result.channels.column_values("contact_" + surface + "_N");
+    double most_N = 0, least_N = INFINITY;
+    for (std::size_t i = 0; i + 10 < f.size(); ++i) {
+      if (t[i] < 0.7) continue;
+      most_N = std::max(most_N, std::abs(f[i + 10] - f[i]));
+      least_N = std::min(least_N, f[i]);
+    }
+    CHECK(least_N > 50);  // resting on it
+    CHECK(most_N < 1);
   }
 }
 
