@@ -117,7 +117,7 @@ void FrontalBeltedAirbagEvent(benchmark::State& state) {
 }
 BENCHMARK(FrontalBeltedAirbagEvent)->Unit(benchmark::kMillisecond);
 
-// Settling frontal_belted's occupant into the seat before the pulse (up to 0.6 s of dynamics).
+// Settling frontal_belted's occupant into the seat before the pulse (1.04 s of dynamics).
 void FrontalBeltedSettling(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
