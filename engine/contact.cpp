@@ -442,7 +442,7 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
   // at 2 % of it, and a p95's feet rocked there at 90 Hz, 0 to 360 N, all through settling).
   const double full_N = damping_full_N_[s];
   const double damping_N = c.damping_Ns_per_m * std::abs(n.dot(v));
-  const double ramp = damping_N <= kRestingDampingN
+  const double ramp = damping_N <= kRestingDampingN || full_N <= 0
                           ? 1.0
                           : std::min(1.0, std::max(elastic / full_N, kRestingDampingN / damping_N));
   const double normal = std::max(0.0, elastic - ramp * c.damping_Ns_per_m * n.dot(v));

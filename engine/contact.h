@@ -48,7 +48,7 @@
 //     always in full while the contact lasts (r = 1 while c |d(delta)/dt| <= F_rest, even where
 //     the unloading line is back at zero force), so that a touch at any speed, and the contact's
 //     end, step the force by at most F_rest, and a segment at rest is damped as c says however
-//     lightly it presses: ramped alone, a foot resting on a toe pan (2000 N at 10 mm, 0.2-0.5 mm
+//     lightly it presses: ramped alone, feet resting on a toe pan (2000 N at 10 mm, 0.2-0.5 mm
 //     deep under 40-100 N, on an unloading line 10 times as stiff) had 1-5 % of its damping, and
 //     a p95's feet, held on the slope by friction near its limit, rocked and slipped there at
 //     90 Hz between 0 and 360 N all through settling (with the F_rest only where F_e > 0, in
@@ -170,9 +170,9 @@ double loading_force_N(const ContactCharacteristic& c, double delta_m);
 
 // Width (m) of the band inside a face's edges over which contact fades out.
 inline constexpr double kEdgeBandM = 0.01;
-// The damping force (N) that a contact has in full however lightly it presses (F_rest above): a
-// tenth of the lightest load a segment rests with in the shipped scenes (a foot on a floor,
-// 40-100 N), far below what a crash loads; with c = 400 N s/m, motions under 25 mm/s.
+// The damping force (N) that a contact has in full however lightly it presses (F_rest above):
+// below the lightest loads segments rest with in the shipped scenes (the two feet on a floor or a
+// toe pan, 40-100 N), far below what a crash loads; with c = 400 N s/m, motions under 25 mm/s.
 inline constexpr double kRestingDampingN = 10;
 // Depth within which a probe found behind a face at the first step is taken as touching it.
 inline constexpr double kStartToleranceM = 1e-3;

@@ -94,8 +94,9 @@ double decreasing_root_newton(F&& f_and_slope, double x0, double lo, double hi, 
     const std::pair<double, double> f = f_and_slope(x);
     if (f.first == 0) return x;
     (f.first > 0 ? lo : hi) = x;
-    double next = f.second < 0 ? x - f.first / f.second : lo;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    double next = 0.5 * (lo + hi);
+    if (const double step = f.second < 0 ? x - f.first / f.second : next; step > lo && step < hi)
+      next = step;
     if (std::abs(next - x) < tolerance || hi - lo < tolerance) return next;
     x = next;
   }
