@@ -20,9 +20,12 @@
 //     tension at the spool, and through the D-ring's friction that of the whole belt.
 #pragma once
 
-#include <functional>
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
+
+#include "restraints/scalar_root.h"
 
 namespace occsim::restraints {
 
@@ -82,8 +85,9 @@ class Retractor {
   // Returns the free length U (m) of the spans the spool feeds, given as free_m, after the spool
   // has reeled, pulled in or yielded webbing at t (s) under the law above; material_at_tension_m
   // is M (N -> m, non-increasing, M(infinity) = 0).
-  double take_up(State& state, const std::function<double(double)>& material_at_tension_m,
-                 double free_m, double t_s) const;
+  template <class Material>
+  double take_up(State& state, const Material& material_at_tension_m, double free_m,
+                 double t_s) const;
   // Returns the spool's resistance (N) after yielding y at t: min(film spool, load limiter).
   double resistance_N(double yielded_m, double t_s) const;
 
@@ -92,5 +96,39 @@ class Retractor {
   Pretensioner pretensioner_;
   LoadLimiter limiter_;
 };
+
+template <class Material>
+double Retractor::take_up(State& s, const Material& M, double U, double t_s) const {
+  s.limiting = false;
+  if (!s.locked) {
+    s.reeled_m += M(0) - U;
+    return M(0);
+  }
+  const Pretensioner& pt = pretensioner_;
+  if (pt.enabled && t_s >= pt.fire_s) {
+    const double due =
+        pt.pull_in_m * std::min(1.0, (t_s - pt.fire_s) / pt.duration_s) - s.pulled_in_m;
+    const double pull = std::min(due, U - M(pt.force_cap_N));  // not past the cap
+    if (pull > 0) {
+      s.pulled_in_m += pull;
+      U -= pull;
+    }
+  }
+  const auto held = [&](double y) {  // free length at which the tension is R(y)
+    const double r = resistance_N(y, t_s);
+    return std::isinf(r) ? 0.0 : M(r);
+  };
+  if (U < held(s.yielded_m)) {
+    // Yield d so that U + d = M(R(y + d)), d in [0, M(0) - U]: the left side rises with d, the
+    // right does not (R does not fall).
+    const double y = s.yielded_m;
+    const double d =
+        decreasing_root([&](double x) { return held(y + x) - U - x; }, 0, M(0) - U, 1e-12);
+    s.yielded_m += d;
+    U += d;
+    s.limiting = limiter_.enabled;
+  }
+  return U;
+}
 
 }  // namespace occsim::restraints
