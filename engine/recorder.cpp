@@ -43,8 +43,20 @@ void add_xyz(std::vector<std::string>& names, const std::string& stem, const std
   for (const char* axis : {"x", "y", "z"}) names.push_back(stem + axis + "_" + unit);
 }
 
-void push(std::vector<double>& v, const Eigen::Vector3d& x) {
-  v.insert(v.end(), {x.x(), x.y(), x.z()});
+// Returns room for n more values at the end of v, which grows by n (one growth for a group of
+// channels instead of one per value: a tenth of the recorder's instructions went to inserting).
+double* grow(std::vector<double>& v, std::size_t n) {
+  const std::size_t at = v.size();
+  v.resize(at + n);
+  return v.data() + at;
+}
+
+// Writes x's components at p; returns the place after them.
+double* put(double* p, const Eigen::Vector3d& x) {
+  p[0] = x.x();
+  p[1] = x.y();
+  p[2] = x.z();
+  return p + 3;
 }
 
 }  // namespace
@@ -168,45 +180,53 @@ void Recorder::sample(const BodyState& s, const StepRecord& step,
   }
   std::vector<double>& v = channels_.values;
   v.push_back(s.time_s);
+  const std::size_t joints_n = s.links.size() - 1;
   if (groups_.segments) {
+    double* p = grow(v, 16 * segment_order_.size());
     for (const int k : segment_order_) {
       const LinkState& ls = s.links[k];
-      push(v, ls.p_WScm_m - p_start_W_m_[k]);
+      p = put(p, ls.p_WScm_m - p_start_W_m_[k]);
       const Eigen::Quaterniond q(ls.R_WS);
-      v.insert(v.end(), {q.w(), q.x(), q.y(), q.z()});
-      push(v, ls.v_WScm_mps);
-      push(v, ls.w_WS_rad_s);
-      push(v, step.accel_W_mps2[k]);
+      *p++ = q.w();
+      p = put(p, q.vec());
+      p = put(p, ls.v_WScm_mps);
+      p = put(p, ls.w_WS_rad_s);
+      p = put(p, step.accel_W_mps2[k]);
     }
   }
   if (groups_.joints) {
+    double* p = grow(v, 6 * joints_n);
     for (std::size_t k = 1; k < s.links.size(); ++k)
-      push(v, kDegPerRad * (anatomical_axes_[k] * s.joints[k].q_rad));
+      p = put(p, kDegPerRad * (anatomical_axes_[k] * s.joints[k].q_rad));
     for (std::size_t k = 1; k < s.links.size(); ++k)
-      push(v, anatomical_axes_[k] * step.loads.joint_torque_C_Nm[k]);
+      p = put(p, anatomical_axes_[k] * step.loads.joint_torque_C_Nm[k]);
   }
   std::vector<SectionLoad>& joints = joint_loads_;
   if (groups_.joints || groups_.crash)
     joint_loads(articulation_, step.before, step.loads, step.accel_W_mps2, step.alpha_W_rad_s2,
                 joints);
   if (groups_.joints) {
+    double* p = grow(v, 6 * joints_n);
     for (std::size_t k = 1; k < s.links.size(); ++k) {
-      push(v, joints[k].force_N);
-      push(v, joints[k].moment_Nm);
+      p = put(p, joints[k].force_N);
+      p = put(p, joints[k].moment_Nm);
     }
   }
   if (groups_.whole_body) {
     const WholeBodyMotion w = whole_body ? *whole_body : whole_body_motion(articulation_, s);
-    push(v, w.p_WCm_m);
-    push(v, w.linear_momentum_W_Ns);
-    push(v, w.angular_momentum_W_Nms);
-    v.push_back(w.kinetic_energy_J);
+    double* p = grow(v, 10);
+    p = put(p, w.p_WCm_m);
+    p = put(p, w.linear_momentum_W_Ns);
+    p = put(p, w.angular_momentum_W_Nms);
+    *p = w.kinetic_energy_J;
   }
   for (const auto& e : elements_) e->channel_values(v);
   if (groups_.crash) {
     // The step's accelerations belong to the step's start time, like its loads.
     const Eigen::Vector3d frame_accel = frame_accel_W_mps2_(step.before.time_s);
-    v.push_back(frame_accel.x() / kStandardGravity);
+    double* p = grow(v, 1 + 3 * accelerometers_.size() + 6 * section_links_.size() +
+                            sensors_.femurs.size() + 3 * landmarks_.size());
+    *p++ = frame_accel.x() / kStandardGravity;
     // A point P of a rigid body: a_P = a_cm + alpha x r + w x (w x r), r from the centre of mass.
     for (const Accelerometer& m : accelerometers_) {
       const LinkState& ls = s.links[m.link];
@@ -214,20 +234,20 @@ void Recorder::sample(const BodyState& s, const StepRecord& step,
       const Eigen::Vector3d a_W = step.accel_W_mps2[m.link] +
                                   step.alpha_W_rad_s2[m.link].cross(r_W) +
                                   ls.w_WS_rad_s.cross(ls.w_WS_rad_s.cross(r_W));
-      push(v, ls.R_WS.transpose() * (a_W + frame_accel) / kStandardGravity);
+      p = put(p, ls.R_WS.transpose() * (a_W + frame_accel) / kStandardGravity);
     }
     for (const int k : section_links_) {
       const SectionLoad load = head_on_t1(articulation_, k) ? moved_to(joints[k], articulation_, k,
                                                                        kOccipitalCondyleInHead_m)
                                                             : joints[k];
-      push(v, load.force_N);
-      push(v, load.moment_Nm);
+      p = put(p, load.force_N);
+      p = put(p, load.moment_Nm);
     }
     for (const MidShaftCut& cut : sensors_.femurs)
-      v.push_back(-mid_shaft_force_N(articulation_, cut, step.before, step.loads, step.accel_W_mps2,
-                                     step.alpha_W_rad_s2, sensors_.gravity_W_mps2 - frame_accel)
-                       .z());
-    for (const Landmark& l : landmarks_) push(v, landmark_W(s, l) - l.start_W_m);
+      *p++ = -mid_shaft_force_N(articulation_, cut, step.before, step.loads, step.accel_W_mps2,
+                                step.alpha_W_rad_s2, sensors_.gravity_W_mps2 - frame_accel)
+                  .z();
+    for (const Landmark& l : landmarks_) p = put(p, landmark_W(s, l) - l.start_W_m);
   }
 }
 
