@@ -83,7 +83,10 @@ std::string RunPainter::caption(double t_s) const {
 
 std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
   const render::Camera camera = camera_for(pose);
-  std::vector<render::Instance> items;
+  // What stays put in W (the interior and mesh files, not riding a segment) is the backdrop of
+  // a camera that stays put too; a camera that follows the body draws everything every frame.
+  const bool still_camera = camera_.rfind("follow", 0) != 0;
+  std::vector<render::Instance> backdrop, items;
   for (std::size_t i = 0; i < scenery_.pieces.size(); ++i) {
     const SceneryPiece& p = scenery_.pieces[i];
     if (std::find(p.hidden_from.begin(), p.hidden_from.end(), camera_) != p.hidden_from.end())
@@ -92,7 +95,8 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
     // from behind it and see a box from every side.
     if (p.kind == SceneryPiece::Kind::interior && p.facing_W.dot(camera.eye_W - p.point_W) <= 0)
       continue;
-    items.push_back({meshes_[i], placement_W(p, pose), p.colour});
+    (still_camera && p.link < 0 ? backdrop : items)
+        .push_back({meshes_[i], placement_W(p, pose), p.colour});
   }
   for (std::size_t b = 0; b < scenery_.belts.size(); ++b) {
     renderer_.replace(belt_meshes_[b], render::ribbon_mesh(webbing_spans(scenery_, b, pose),
@@ -107,7 +111,7 @@ std::vector<std::uint8_t> RunPainter::paint(const engine::PoseFrame& pose) {
   }
   if (const std::optional<Eigen::Matrix4f> m = impactor_placement_W(scenery_, pose))
     items.push_back({impactor_mesh_, *m, scenery_.impactor_colour});
-  std::vector<std::uint8_t> rgba = renderer_.draw(items, camera);
+  std::vector<std::uint8_t> rgba = renderer_.draw(backdrop, items, camera);
   const int margin = renderer_.height() / 40;
   captioner_.draw(rgba, renderer_.width(), renderer_.height(), margin, margin,
                   caption(pose.time_s));

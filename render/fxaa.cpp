@@ -1,7 +1,11 @@
 #include "render/fxaa.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <iterator>
+#include <memory>
 
 namespace occsim::render {
 namespace {
@@ -11,15 +15,34 @@ constexpr float kEdgeThresholdMin = 1.0f / 32.0f;  // and absolute, so dark nois
 constexpr float kSubpixelQuality = 0.75f;
 constexpr float kSearchSteps[] = {1, 1, 1, 1, 1, 1.5f, 2, 2, 2, 2, 4, 8};
 
+// A frame's rows in top-down order whichever way they are stored.
+class RowsTopDown {
+ public:
+  RowsTopDown(const std::vector<std::uint8_t>& rgba, int width, int height, bool bottom_up)
+      : rgba_(rgba), width_(width), height_(height), bottom_up_(bottom_up) {}
+  // Returns the first byte of row y (0: the top).
+  const std::uint8_t* operator()(int y) const {
+    const int stored = bottom_up_ ? height_ - 1 - y : y;
+    return &rgba_[static_cast<std::size_t>(stored) * width_ * 4];
+  }
+
+ private:
+  const std::vector<std::uint8_t>& rgba_;
+  int width_, height_;
+  bool bottom_up_;
+};
+
 // Luma of every pixel, 0..1, with a one-pixel border repeating the edge pixels, so that
 // neighbours need no bounds checks.
 class LumaGrid {
  public:
-  LumaGrid(const std::vector<std::uint8_t>& rgba, int width, int height)
+  // `image` is the frame in top-down order: its row y.
+  LumaGrid(const RowsTopDown& image, int width, int height)
       : stride_(static_cast<std::size_t>(width) + 2),
-        l_(stride_ * (static_cast<std::size_t>(height) + 2)) {
+        // Every entry is written below: no zeroing first (a 3.7 MB clear at 1280x720).
+        l_(new float[stride_ * (static_cast<std::size_t>(height) + 2)]) {
     for (int y = 0; y < height; ++y) {
-      const std::uint8_t* p = &rgba[static_cast<std::size_t>(y) * width * 4];
+      const std::uint8_t* p = image(y);
       float* row = &l_[(static_cast<std::size_t>(y) + 1) * stride_];
       for (int x = 0; x < width; ++x)
         row[x + 1] = (0.299f / 255) * p[4 * x] + (0.587f / 255) * p[4 * x + 1] +
@@ -27,7 +50,7 @@ class LumaGrid {
       row[0] = row[1];
       row[width + 1] = row[width];
     }
-    std::copy_n(&l_[stride_], stride_, &l_[0]);
+    std::copy_n(&l_[stride_], stride_, l_.get());
     std::copy_n(&l_[static_cast<std::size_t>(height) * stride_], stride_,
                 &l_[(static_cast<std::size_t>(height) + 1) * stride_]);
   }
@@ -40,16 +63,49 @@ class LumaGrid {
 
  private:
   std::size_t stride_;
-  std::vector<float> l_;
+  std::unique_ptr<float[]> l_;
 };
 
-// Returns the luma at `along` pixels from (x, y) along the edge, on the line midway between
+// A place on the edge's line, `along` pixels from the pixel: the whole pixel at or before it,
+// k = floor(along), and the fraction t = along - k beyond it.
+struct Along {
+  int k;
+  float t;
+};
+
+// Returns the place `along` pixels away (computed once per search step, not per pixel).
+Along along_at(float along) {
+  const float a = std::floor(along);
+  return {static_cast<int>(a), along - a};
+}
+
+// The search's places both ways: the running sums of kSearchSteps (1, 2, 3, 4, 5, 6.5, 8.5, ...),
+// toward positive and negative x or y.
+struct SearchPlaces {
+  std::array<float, std::size(kSearchSteps)> distance{};
+  std::array<Along, std::size(kSearchSteps)> positive{}, negative{};
+};
+
+const SearchPlaces& search_places() {
+  static const SearchPlaces places = [] {
+    SearchPlaces p;
+    float d = 0;
+    for (std::size_t i = 0; i < std::size(kSearchSteps); ++i) {
+      d += kSearchSteps[i];
+      p.distance[i] = d;
+      p.positive[i] = along_at(d);
+      p.negative[i] = along_at(-d);
+    }
+    return p;
+  }();
+  return places;
+}
+
+// Returns the luma at the place `p` from (x, y) along the edge, on the line midway between
 // the pixel's row (or column) and the other side's, clamped to the frame.
 float mid_luma(const LumaGrid& l, int x, int y, int width, int height, bool horizontal, int side,
-               float along) {
+               Along p) {
   // The search steps are whole pixels but 1.5: half-pixel positions interpolate linearly.
-  const float a = std::floor(along);
-  const float t = along - a;
   auto at = [&](int k) {
     if (horizontal) {
       const int xx = std::clamp(x + k, 0, width - 1);
@@ -58,8 +114,7 @@ float mid_luma(const LumaGrid& l, int x, int y, int width, int height, bool hori
     const int yy = std::clamp(y + k, 0, height - 1);
     return 0.5f * (l.at(x, yy) + l.at(std::clamp(x + side, 0, width - 1), yy));
   };
-  const int k = static_cast<int>(a);
-  return t == 0 ? at(k) : (1 - t) * at(k) + t * at(k + 1);
+  return p.t == 0 ? at(p.k) : (1 - p.t) * at(p.k) + p.t * at(p.k + 1);
 }
 
 // Returns the fraction (0..1) by which pixel (x, y) blends toward its neighbour across the
@@ -91,17 +146,20 @@ Blend edge_blend(const LumaGrid& l, int x, int y, int width, int height) {
   const float gradient_quarter = 0.25f * std::max(std::abs(before - m), std::abs(after - m));
   const float local_average = 0.5f * (m + (before_steeper ? before : after));
   // Follow the edge both ways to where the mid-line luma leaves the local average.
+  const SearchPlaces& places = search_places();
   float end_neg = 0, end_pos = 0, d_neg = 0, d_pos = 0;
   bool done_neg = false, done_pos = false;
-  for (float step : kSearchSteps) {
+  for (std::size_t i = 0; i < places.distance.size(); ++i) {
     if (!done_neg) {
-      d_neg += step;
-      end_neg = mid_luma(l, x, y, width, height, b.horizontal, b.side, -d_neg) - local_average;
+      d_neg = places.distance[i];
+      end_neg = mid_luma(l, x, y, width, height, b.horizontal, b.side, places.negative[i]) -
+                local_average;
       done_neg = std::abs(end_neg) >= gradient_quarter;
     }
     if (!done_pos) {
-      d_pos += step;
-      end_pos = mid_luma(l, x, y, width, height, b.horizontal, b.side, d_pos) - local_average;
+      d_pos = places.distance[i];
+      end_pos = mid_luma(l, x, y, width, height, b.horizontal, b.side, places.positive[i]) -
+                local_average;
       done_pos = std::abs(end_pos) >= gradient_quarter;
     }
     if (done_neg && done_pos) break;
@@ -122,9 +180,15 @@ Blend edge_blend(const LumaGrid& l, int x, int y, int width, int height) {
 
 }  // namespace
 
-std::vector<std::uint8_t> fxaa(const std::vector<std::uint8_t>& rgba, int width, int height) {
-  const LumaGrid l(rgba, width, height);
-  std::vector<std::uint8_t> out = rgba;
+std::vector<std::uint8_t> fxaa(const std::vector<std::uint8_t>& rgba, int width, int height,
+                               bool bottom_up) {
+  const RowsTopDown image(rgba, width, height, bottom_up);
+  const LumaGrid l(image, width, height);
+  // The frame, top row first, to blend in place.
+  std::vector<std::uint8_t> out(rgba.size());
+  const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y)
+    std::memcpy(&out[static_cast<std::size_t>(y) * row_bytes], image(y), row_bytes);
   std::vector<std::uint8_t> edge(static_cast<std::size_t>(width));
   for (int y = 0; y < height; ++y) {
     const float* up = l.row(y - 1);
@@ -138,13 +202,17 @@ std::vector<std::uint8_t> fxaa(const std::vector<std::uint8_t>& rgba, int width,
                                 row[x + 1]);
       edge[x] = hi - lo >= std::max(kEdgeThresholdMin, hi * kEdgeThreshold);
     }
-    for (int x = 0; x < width; ++x) {
-      if (!edge[x]) continue;
+    // Few pixels are on an edge: find each with memchr rather than testing every byte.
+    const std::uint8_t* const first = edge.data();
+    for (const void* at = std::memchr(first, 1, edge.size()); at != nullptr;
+         at = std::memchr(static_cast<const std::uint8_t*>(at) + 1, 1,
+                          edge.size() - (static_cast<const std::uint8_t*>(at) + 1 - first))) {
+      const int x = static_cast<int>(static_cast<const std::uint8_t*>(at) - first);
       const Blend b = edge_blend(l, x, y, width, height);
       const int ox = b.horizontal ? x : std::clamp(x + b.side, 0, width - 1);
       const int oy = b.horizontal ? std::clamp(y + b.side, 0, height - 1) : y;
-      const std::uint8_t* p = &rgba[(static_cast<std::size_t>(y) * width + x) * 4];
-      const std::uint8_t* q = &rgba[(static_cast<std::size_t>(oy) * width + ox) * 4];
+      const std::uint8_t* p = image(y) + static_cast<std::size_t>(x) * 4;
+      const std::uint8_t* q = image(oy) + static_cast<std::size_t>(ox) * 4;
       std::uint8_t* o = &out[(static_cast<std::size_t>(y) * width + x) * 4];
       for (int c = 0; c < 3; ++c)
         o[c] = static_cast<std::uint8_t>((1 - b.amount) * p[c] + b.amount * q[c] + 0.5f);

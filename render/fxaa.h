@@ -24,7 +24,10 @@
 
 namespace occsim::render {
 
-// Returns the frame (RGBA8, width x height, any row order) anti-aliased; alpha is kept.
-std::vector<std::uint8_t> fxaa(const std::vector<std::uint8_t>& rgba, int width, int height);
+// Returns the frame (RGBA8, width x height) anti-aliased, top row first; alpha is kept. The rows
+// of `rgba` run top-down, or bottom-up (as OpenGL reads them back) if `bottom_up`: the result is
+// the same as for the flipped frame, without flipping it first.
+std::vector<std::uint8_t> fxaa(const std::vector<std::uint8_t>& rgba, int width, int height,
+                               bool bottom_up = false);
 
 }  // namespace occsim::render

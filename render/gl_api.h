@@ -17,14 +17,16 @@
 namespace occsim::render::gl {
 
 // X(name) for every function used: glName, or OSMesaName for the OSMesa ones.
+// clang-format off
 #define OCCSIM_GL_FUNCTIONS(X)                                                                   \
   X(AttachShader) X(BindBuffer) X(BindFramebuffer) X(BindRenderbuffer) X(BindVertexArray)        \
-  X(BufferData) X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(CompileShader)                \
-  X(CreateProgram) X(CreateShader) X(DrawElements) X(Enable) X(EnableVertexAttribArray)         \
-  X(FramebufferRenderbuffer) X(GenBuffers) X(GenFramebuffers) X(GenRenderbuffers)               \
-  X(GenVertexArrays) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv) X(GetUniformLocation)   \
-  X(LinkProgram) X(ReadPixels) X(RenderbufferStorage) X(ShaderSource) X(Uniform3fv)             \
-  X(UniformMatrix4fv) X(UseProgram) X(VertexAttribPointer) X(Viewport)
+  X(BlitFramebuffer) X(BufferData) X(CheckFramebufferStatus) X(Clear) X(ClearColor)              \
+  X(CompileShader) X(CreateProgram) X(CreateShader) X(DrawElements) X(Enable)                    \
+  X(EnableVertexAttribArray) X(FramebufferRenderbuffer) X(GenBuffers) X(GenFramebuffers)         \
+  X(GenRenderbuffers) X(GenVertexArrays) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv)      \
+  X(GetUniformLocation) X(LinkProgram) X(ReadPixels) X(RenderbufferStorage) X(ShaderSource)      \
+  X(Uniform3fv) X(UniformMatrix4fv) X(UseProgram) X(VertexAttribPointer) X(Viewport)
+// clang-format on
 #define OCCSIM_OSMESA_FUNCTIONS(X) X(CreateContextAttribs) X(DestroyContext) X(MakeCurrent)
 
 #define OCCSIM_GL_POINTER(name) inline decltype(&::gl##name) name = nullptr;

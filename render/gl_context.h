@@ -21,6 +21,11 @@ class GlContext {
 
   // Binds the framebuffer (colour and depth) and clears it to the colour (RGB 0..1).
   void begin_frame(float r, float g, float b);
+  // Keeps a copy of what has been drawn since begin_frame, colour and depth: the backdrop.
+  void keep_backdrop();
+  // Binds the framebuffer and fills it with the backdrop kept last (colour and depth), instead
+  // of clearing it: what is drawn next lies in front of it or behind it as if drawn after it.
+  void begin_frame_on_backdrop();
   // Returns the frame drawn since begin_frame, anti-aliased, rows top to bottom, RGBA8.
   std::vector<std::uint8_t> end_frame();
   int width() const { return width_; }

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -117,13 +118,42 @@ Eigen::Matrix4f perspective(float fov_y_deg, float aspect, float near_m, float f
   return p;
 }
 
+// Returns true where the two would draw the same pixels.
+bool same(const Instance& a, const Instance& b) {
+  return a.mesh == b.mesh && a.model_W == b.model_W && a.colour == b.colour;
+}
+
+bool same(const Camera& a, const Camera& b) {
+  return a.eye_W == b.eye_W && a.target_W == b.target_W && a.up_W == b.up_W &&
+         a.fov_y_deg == b.fov_y_deg;
+}
+
+bool same(const std::vector<Instance>& a, const std::vector<Instance>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [](const Instance& x, const Instance& y) { return same(x, y); });
+}
+
 }  // namespace
 
 struct Renderer::Impl {
   GlContext context;
   GLuint program = 0;
   std::vector<GpuMesh> meshes;
+  // The backdrop the context keeps, what it was drawn from, and whether it is kept at all.
+  bool has_backdrop = false;
+  std::vector<Instance> backdrop;
+  Camera backdrop_camera;
   Impl(int w, int h) : context(w, h) {}
+  // Draws the instances with the program's uniforms set.
+  void draw_instances(const std::vector<Instance>& instances, GLint model, GLint colour) const {
+    for (const Instance& i : instances) {
+      const GpuMesh& g = meshes[i.mesh];
+      gl::UniformMatrix4fv(model, 1, GL_FALSE, i.model_W.data());
+      gl::Uniform3fv(colour, 1, i.colour.data());
+      gl::BindVertexArray(g.vao);
+      gl::DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+    }
+  }
 };
 
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>(width, height)) {
@@ -153,17 +183,28 @@ int Renderer::upload(const Mesh& mesh) {
   return static_cast<int>(impl_->meshes.size()) - 1;
 }
 
-void Renderer::replace(int id, const Mesh& mesh) { fill(impl_->meshes[id], mesh); }
+void Renderer::replace(int id, const Mesh& mesh) {
+  fill(impl_->meshes[id], mesh);
+  for (const Instance& i : impl_->backdrop)
+    if (i.mesh == id) impl_->has_backdrop = false;
+}
 
 Eigen::Matrix4f Renderer::view_projection(const Camera& camera) const {
   const float aspect = static_cast<float>(width()) / static_cast<float>(height());
   return perspective(camera.fov_y_deg, aspect, 0.05f, 50.0f) * look_at(camera);
 }
 
-std::vector<std::uint8_t> Renderer::draw(const std::vector<Instance>& instances,
+std::vector<std::uint8_t> Renderer::draw(const std::vector<Instance>& backdrop,
+                                         const std::vector<Instance>& instances,
                                          const Camera& camera) {
-  impl_->context.begin_frame(kBackground[0], kBackground[1], kBackground[2]);
-  const GLuint p = impl_->program;
+  Impl& r = *impl_;
+  const bool on_backdrop =
+      r.has_backdrop && same(camera, r.backdrop_camera) && same(backdrop, r.backdrop);
+  if (on_backdrop)
+    r.context.begin_frame_on_backdrop();
+  else
+    r.context.begin_frame(kBackground[0], kBackground[1], kBackground[2]);
+  const GLuint p = r.program;
   gl::UseProgram(p);
   const Eigen::Matrix4f vp = view_projection(camera);
   gl::UniformMatrix4fv(gl::GetUniformLocation(p, "view_projection"), 1, GL_FALSE, vp.data());
@@ -177,14 +218,15 @@ std::vector<std::uint8_t> Renderer::draw(const std::vector<Instance>& instances,
   gl::Uniform3fv(gl::GetUniformLocation(p, "fill_direction"), 1, fill.data());
   const GLint model = gl::GetUniformLocation(p, "model");
   const GLint colour = gl::GetUniformLocation(p, "colour");
-  for (const Instance& i : instances) {
-    const GpuMesh& g = impl_->meshes[i.mesh];
-    gl::UniformMatrix4fv(model, 1, GL_FALSE, i.model_W.data());
-    gl::Uniform3fv(colour, 1, i.colour.data());
-    gl::BindVertexArray(g.vao);
-    gl::DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+  if (!on_backdrop && !backdrop.empty()) {
+    r.draw_instances(backdrop, model, colour);
+    r.context.keep_backdrop();
+    r.has_backdrop = true;
+    r.backdrop = backdrop;
+    r.backdrop_camera = camera;
   }
-  return impl_->context.end_frame();
+  r.draw_instances(instances, model, colour);
+  return r.context.end_frame();
 }
 
 }  // namespace occsim::render

@@ -38,8 +38,13 @@ class Renderer {
   int upload(const Mesh& mesh);
   // Replaces the vertices of an uploaded mesh (belts change shape every frame).
   void replace(int id, const Mesh& mesh);
-  // Returns the frame of the instances seen by the camera, rows top to bottom, RGBA8.
-  std::vector<std::uint8_t> draw(const std::vector<Instance>& instances, const Camera& camera);
+  // Returns the frame of the instances seen by the camera, rows top to bottom, RGBA8. The
+  // backdrop's instances (a vehicle's interior from a camera riding with it) are drawn once and
+  // kept as pixels and depths, and the next frames start from them while they and the camera
+  // stay the same (a sixth of a crash frame's drawing, the interior's, done once); the others
+  // are drawn every frame, in front of the backdrop or behind it as its depths say.
+  std::vector<std::uint8_t> draw(const std::vector<Instance>& backdrop,
+                                 const std::vector<Instance>& instances, const Camera& camera);
   // Returns the matrix taking W points to clip space for this camera (for tests: projections).
   Eigen::Matrix4f view_projection(const Camera& camera) const;
   int width() const;

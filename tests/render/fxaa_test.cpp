@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace occsim {
@@ -73,6 +74,18 @@ TEST_CASE("FXAA brings a stair-stepped edge closer to its exact pixel coverage")
         if (distance > 2) CHECK(smoothed[(y * kSize + x) * 4] == aliased[(y * kSize + x) * 4]);
       }
   }
+}
+
+TEST_CASE("FXAA of a frame stored bottom-up is FXAA of the frame turned top-down") {
+  // An edge that is neither vertical nor symmetric under a flip, so that the rows' order matters.
+  const std::vector<std::uint8_t> top_down = half_plane(0.45, false);
+  std::vector<std::uint8_t> bottom_up(top_down.size());
+  const std::size_t row = kSize * 4;
+  for (int y = 0; y < kSize; ++y)
+    std::copy_n(&top_down[y * row], row, &bottom_up[(kSize - 1 - y) * row]);
+  const std::vector<std::uint8_t> expected = render::fxaa(top_down, kSize, kSize);
+  CHECK(expected != top_down);
+  CHECK(render::fxaa(bottom_up, kSize, kSize, true) == expected);
 }
 
 }  // namespace

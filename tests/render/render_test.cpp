@@ -112,6 +112,30 @@ TEST_CASE("rendering the same state twice gives identical pixels") {
   CHECK(again.paint(s.pose) == painter.paint(s.pose));
 }
 
+TEST_CASE("frames drawn on the interior kept as a backdrop are the frames drawn whole") {
+  // frontal_belted's occupant in its seat, unsettled, and the same with the head and upper torso
+  // moved 60 mm forward: the seat and panel hide parts of the body from the side, so the kept
+  // depths decide what shows.
+  const scenes::Scene scene =
+      scenes::read_scene_file(std::string(OCCSIM_SOURCE_DIR) + "/scenes/frontal_belted.toml", {});
+  const std::unique_ptr<scenes::Assembly> a = scenes::assemble(scene);
+  const engine::PoseFrame first = engine::pose_of(a->world->state());
+  engine::PoseFrame moved = first;
+  for (const body::Segment s : {body::Segment::head, body::Segment::upper_torso})
+    moved.p_WScm_m[a->articulation.link_of(s)].x() += 0.06;
+  const std::vector<render::Mesh> meshes = app::load_scene_meshes(scene);
+  for (const char* camera : {"side", "iso"}) {
+    CAPTURE(camera);
+    app::RunPainter kept(scene, meshes, a->model, a->articulation, first, kWidth, kHeight, camera);
+    const std::vector<std::uint8_t> at_first = kept.paint(first);  // draws the interior, keeps it
+    const std::vector<std::uint8_t> on_backdrop = kept.paint(moved);
+    app::RunPainter whole(scene, meshes, a->model, a->articulation, first, kWidth, kHeight, camera);
+    CHECK(on_backdrop == whole.paint(moved));
+    CHECK(on_backdrop != at_first);
+    CHECK(kept.paint(first) == at_first);
+  }
+}
+
 // Returns the RGB pixels of a PNG written by occsim.
 std::vector<std::uint8_t> read_rgb_png(const std::string& path, int& w, int& h) {
   FILE* f = std::fopen(path.c_str(), "rb");
