@@ -2,6 +2,8 @@
 
 #include <png.h>
 
+#include <algorithm>
+
 #include <stdexcept>
 
 #include "io/output_file.h"
@@ -58,7 +60,13 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, i
   io::write_file(path, encode_png(rgba, width, height));
 }
 
-PngWriter::PngWriter() : thread_([this] { run(); }) {}
+PngWriter::PngWriter() {
+  // One encoder per core, at most kMaxQueued: encoding (about 9 ms a 1280x720 frame) was the
+  // slowest stage of a run's frames once the interior was kept as a backdrop (7 ms a frame).
+  const unsigned threads =
+      std::clamp(std::thread::hardware_concurrency(), 1u, static_cast<unsigned>(kMaxQueued));
+  for (unsigned i = 0; i < threads; ++i) threads_.emplace_back([this] { run(); });
+}
 
 PngWriter::~PngWriter() {
   {
@@ -66,7 +74,7 @@ PngWriter::~PngWriter() {
     stopping_ = true;
   }
   changed_.notify_all();
-  thread_.join();
+  for (std::thread& t : threads_) t.join();
 }
 
 void PngWriter::write(std::string path, std::vector<std::uint8_t> rgba, int width, int height) {
@@ -79,34 +87,35 @@ void PngWriter::write(std::string path, std::vector<std::uint8_t> rgba, int widt
 
 void PngWriter::finish() {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [this] { return jobs_.empty() && !busy_; });
+  changed_.wait(lock, [this] { return jobs_.empty() && busy_ == 0; });
   if (error_) std::rethrow_exception(error_);
 }
 
 void PngWriter::run() {
   for (;;) {
     Job job;
+    bool failed = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
       if (jobs_.empty()) return;
       job = std::move(jobs_.front());
       jobs_.pop_front();
-      busy_ = true;
+      ++busy_;
+      failed = error_ != nullptr;
     }
     changed_.notify_all();
     std::exception_ptr error;
     try {
       // After a failure the remaining frames are dropped: finish() reports the first.
-      if (!failed_) write_png(job.path, job.rgba, job.width, job.height);
+      if (!failed) write_png(job.path, job.rgba, job.width, job.height);
     } catch (...) {
       error = std::current_exception();
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      busy_ = false;
+      --busy_;
       if (error && !error_) error_ = error;
-      failed_ = error_ != nullptr;
     }
     changed_.notify_all();
   }

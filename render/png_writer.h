@@ -1,7 +1,8 @@
 // PNG frames written with libpng at settings chosen for speed (zlib level 1, the Sub filter,
-// RGB without alpha: about 10 ms for 1280x720), on a second thread so that encoding overlaps
-// rendering. Each file is encoded in memory and written by io::write_file (a temporary name
-// renamed when complete; io::OutputError with the OS's reason when it cannot be written).
+// RGB without alpha: about 9 ms for 1280x720), on threads of their own (one per core) so that
+// encoding overlaps rendering and frames are encoded side by side. Each file is encoded in memory
+// and written by io::write_file (a temporary name renamed when complete; io::OutputError with the
+// OS's reason when it cannot be written).
 #pragma once
 
 #include <condition_variable>
@@ -22,7 +23,7 @@ std::string encode_png(const std::vector<std::uint8_t>& rgba, int width, int hei
 void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width,
                int height);
 
-// A queue of frames written by one background thread.
+// A queue of frames written by background threads, one per core (at most a few).
 class PngWriter {
  public:
   PngWriter();
@@ -48,10 +49,9 @@ class PngWriter {
   std::condition_variable changed_;
   std::deque<Job> jobs_;
   bool stopping_ = false;
-  bool busy_ = false;
+  int busy_ = 0;  // frames being encoded
   std::exception_ptr error_;
-  bool failed_ = false;  // used by the writer thread only
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace occsim::render
