@@ -35,7 +35,10 @@ pid_t start_program(std::vector<std::string> args, const std::string& stdout_pat
 
 int run_program(std::vector<std::string> args, const std::string& stdout_path,
                 const std::string& stderr_path) {
-  const pid_t pid = start_program(std::move(args), stdout_path, stderr_path);
+  return wait_program(start_program(std::move(args), stdout_path, stderr_path));
+}
+
+int wait_program(pid_t pid) {
   int status = 0;
   if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status)) return -1;
   return WEXITSTATUS(status);

@@ -20,6 +20,10 @@ pid_t start_program(std::vector<std::string> args, const std::string& stdout_pat
 int run_program(std::vector<std::string> args, const std::string& stdout_path = "",
                 const std::string& stderr_path = "");
 
+// Returns the exit code of a program start_program started, once it has exited (waiting for it),
+// or -1 for no program (pid < 0) or one that did not exit normally.
+int wait_program(pid_t pid);
+
 // Returns true if `program` is an executable on PATH.
 bool on_path(const std::string& program);
 

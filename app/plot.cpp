@@ -8,6 +8,8 @@
 #include "io/output_file.h"
 #include "scenes/input_error.h"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -64,32 +66,57 @@ void write_stamp(const fs::path& plots, const std::string& hash) {
   io::write_file(plots / kStampName, text);
 }
 
+// The script and its log, beside the files it plots.
+fs::path script_path(const std::string& dir) { return fs::path(dir) / ".occsim_plot.py"; }
+fs::path log_path(const std::string& dir) { return fs::path(dir) / ".occsim_plot.log"; }
+
 }  // namespace
 
-PlotOutcome make_plots(const std::string& kind, const std::string& dir, std::ostream& err) {
-  const fs::path plots = fs::path(dir) / "plots";
-  const std::string hash = source_hash(kind, dir);
-  if (up_to_date(plots, hash)) return PlotOutcome::up_to_date;
-  const fs::path script = fs::path(dir) / ".occsim_plot.py";
-  const fs::path log = fs::path(dir) / ".occsim_plot.log";
-  io::write_file(script, kPlotScript);
-  const int code = run_program({kPython, script.string(), kind, dir}, "/dev/null", log.string());
+PlotsInProgress::PlotsInProgress(std::string kind, std::string dir)
+    : dir_(std::move(dir)), hash_(source_hash(kind, dir_)) {
+  up_to_date_ = up_to_date(fs::path(dir_) / "plots", hash_);
+  if (up_to_date_) return;
+  io::write_file(script_path(dir_), kPlotScript);
+  pid_ = start_program({kPython, script_path(dir_).string(), kind, dir_}, "/dev/null",
+                       log_path(dir_).string());
+}
+
+PlotsInProgress::~PlotsInProgress() {
+  if (finished_ || up_to_date_) return;
+  if (pid_ > 0) {
+    ::kill(pid_, SIGTERM);
+    wait_program(pid_);
+  }
   std::error_code ignored;
-  fs::remove(script, ignored);
+  fs::remove(script_path(dir_), ignored);
+  fs::remove(log_path(dir_), ignored);
+}
+
+PlotOutcome PlotsInProgress::finish(std::ostream& err) {
+  if (up_to_date_) return PlotOutcome::up_to_date;
+  finished_ = true;
+  const int code = wait_program(pid_);
+  std::error_code ignored;
+  fs::remove(script_path(dir_), ignored);
+  const fs::path plots = fs::path(dir_) / "plots";
   PlotOutcome outcome = PlotOutcome::made;
   if (code == kScriptNoMatplotlib || code == -1) {  // -1: no /usr/bin/python3 to start
     outcome = PlotOutcome::no_matplotlib;
   } else if (code != 0) {
     outcome = PlotOutcome::failed;
-    std::istringstream in(io::read_own_file(log.string()).value_or(""));
+    std::istringstream in(io::read_own_file(log_path(dir_).string()).value_or(""));
     std::string last, line;
     while (std::getline(in, line)) last = line;
     err << "occsim: plots failed: " << last << '\n';
   } else {
-    write_stamp(plots, hash);
+    write_stamp(plots, hash_);
   }
-  fs::remove(log, ignored);
+  fs::remove(log_path(dir_), ignored);
   return outcome;
+}
+
+PlotOutcome make_plots(const std::string& kind, const std::string& dir, std::ostream& err) {
+  return PlotsInProgress(kind, dir).finish(err);
 }
 
 int plot_directory(const std::string& dir, std::ostream& out, std::ostream& err) {

@@ -24,6 +24,25 @@ enum class PlotOutcome {
 // (kind "bands": bands.csv of occsim validate) unless they are up to date; returns what happened.
 PlotOutcome make_plots(const std::string& kind, const std::string& dir, std::ostream& err);
 
+// make_plots in two halves, so that something else runs while Python draws: the plots of DIR
+// being drawn by a child process (or already settled: up to date, or Python could not start).
+// Dropping them unfinished stops the child and removes its files.
+class PlotsInProgress {
+ public:
+  PlotsInProgress(std::string kind, std::string dir);
+  ~PlotsInProgress();
+  PlotsInProgress(const PlotsInProgress&) = delete;
+  PlotsInProgress& operator=(const PlotsInProgress&) = delete;
+  // Waits for the child and returns what came of the plots (once; as make_plots, a failure's
+  // last line written to `err`).
+  PlotOutcome finish(std::ostream& err);
+
+ private:
+  std::string dir_, hash_;
+  int pid_ = -1;
+  bool up_to_date_ = false, finished_ = false;
+};
+
 // occsim plot DIR: plots a sweep (DIR/sweep.csv) or a run (DIR/channels.csv or .npz); returns the
 // exit code (1 when the plotting tool is missing). Throws scenes::InputError for another folder.
 int plot_directory(const std::string& dir, std::ostream& out, std::ostream& err);

@@ -78,17 +78,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
   const double wall_s = simulated.wall_s;
 
   const bool draws_frames = o.render && scene.render.enabled;
-  const auto write_frames_and_channels = [&] {
-    int frames = 0;
-    if (draws_frames) {
-      try {
-        frames = render_frames(scene, mesh_assets, a->model, a->articulation, run.poses,
-                               (dir.temporary_path() / "frames").string(), scene.render.width,
-                               scene.render.height, scene.render.camera);
-      } catch (const io::OutputError& e) {
-        throw dir.shown_as_final(e);
-      }
-    }
+  const auto write_channels = [&] {
     if (npz) {
       ChannelsNpzPieces pieces(run.channels);
       dir.write("channels.npz", [&] { return pieces.next(); });
@@ -98,7 +88,6 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       ChannelsCsvPieces pieces(run.channels, precision);
       dir.write("channels.csv", [&] { return pieces.next(); });
     }
-    return frames;
   };
   // states.npz at once (copied: 0.07 ms); states.csv on a second thread if the run has one and
   // draws no frames, while this one writes the channels (frontal_belted: 4 ms beside 9; beside
@@ -116,16 +105,30 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
     states = std::async(std::launch::async, write_states);
   else
     write_states();
-  int frames = 0;
   std::exception_ptr failure;
   try {
-    frames = write_frames_and_channels();
+    write_channels();
   } catch (...) {
     failure = std::current_exception();
   }
   if (states.valid()) states.get();
   if (failure) std::rethrow_exception(failure);
   dir.write("summary.json", summary_json(scene, run, values, wall_s));
+  // The plots (Python, one core, frontal_belted's 1.3 s) are drawn from the channels and the
+  // summary while the frames are (llvmpipe and the PNG encoders, 4.5 s of processor time over
+  // both cores): the main job 3.7 to 2.9 s on 2 cores.
+  std::optional<PlotsInProgress> plots;
+  if (o.plot) plots.emplace("run", dir.temporary_path().string());
+  int frames = 0;
+  if (draws_frames) {
+    try {
+      frames = render_frames(scene, mesh_assets, a->model, a->articulation, run.poses,
+                             (dir.temporary_path() / "frames").string(), scene.render.width,
+                             scene.render.height, scene.render.camera);
+    } catch (const io::OutputError& e) {
+      throw dir.shown_as_final(e);
+    }
+  }
   dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
   dir.write("run.log", run_log(o.scene_path, o.sets, scene, simulated.subject, *a, run, wall_s,
                                simulated.settled_from));
@@ -136,7 +139,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       throw dir.shown_as_final(e);
     }
   }
-  if (o.plot) make_plots("run", dir.temporary_path().string(), err);
+  if (plots) plots->finish(err);
   throw_if_interrupted();
   dir.commit();
   if (o.video && frames > 0) write_video(dir.final_path().string(), err);

@@ -119,8 +119,9 @@ TEST_CASE("SIGKILL leaves only a folder named unfinished, which the next run to 
   CHECK_FALSE(fs::exists(out));
   const std::vector<fs::path> left = partial_folders(dir);
   REQUIRE(left.size() == 1);
-  // summary.json is the last file written: the unfinished folder has none.
-  CHECK_FALSE(fs::exists(left.front() / "summary.json"));
+  // Killed while drawing frames: run.log, written after them, is not there (the channels and
+  // summary.json, written before them for the plots drawn meanwhile, may be).
+  CHECK_FALSE(fs::exists(left.front() / "run.log"));
   earlier_run(out);
   CHECK(partial_folders(dir).empty());
   CHECK(fs::exists(out / "summary.json"));

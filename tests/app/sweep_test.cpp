@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "app/plot.h"
 #include "tests/app/cli_runner.h"
 #include "tests/app/program_runner.h"
 
@@ -205,6 +206,32 @@ TEST_CASE("runs and sweeps are plotted through matplotlib when it is installed")
   fs::remove_all(run / "plots");
   CHECK(sh(kOccsim + " plot " + run.string()) == 0);
   CHECK(fs::exists(run / "plots" / "neck.png"));
+}
+
+TEST_CASE(
+    "a run's plots are drawn while its frames are, and plots dropped unfinished leave nothing") {
+  if (sh("/usr/bin/python3 -c 'import matplotlib'") != 0) {
+    MESSAGE("matplotlib is not installed: occsim makes no plots");
+    return;
+  }
+  const fs::path dir = scratch("plots_beside_frames");
+  const fs::path run = dir / "run";
+  REQUIRE(sh(kOccsim + " run " + kScene + " --set sim.duration_s=0.02 --out " + run.string()) == 0);
+  CHECK(fs::file_size(run / "plots" / "accelerations.png") > 10000);
+  CHECK(fs::exists(run / "plots" / ".made_from"));
+  CHECK(fs::exists(run / "frames" / "frame_00020.png"));
+  CHECK_FALSE(fs::exists(run / ".occsim_plot.py"));
+  // Started and dropped (as when drawing the frames fails): the child is stopped, its script and
+  // log removed, and no stamp says plots were made.
+  fs::remove_all(run / "plots");
+  { app::PlotsInProgress dropped("run", run.string()); }
+  CHECK_FALSE(fs::exists(run / ".occsim_plot.py"));
+  CHECK_FALSE(fs::exists(run / ".occsim_plot.log"));
+  CHECK_FALSE(fs::exists(run / "plots" / ".made_from"));
+  // Finished, they are made as make_plots makes them.
+  std::ostringstream err;
+  CHECK(app::PlotsInProgress("run", run.string()).finish(err) == app::PlotOutcome::made);
+  CHECK(fs::exists(run / "plots" / ".made_from"));
 }
 
 TEST_CASE("Huston's lift and waitron are plotted: the ground's reaction and the arm's moments") {
