@@ -54,7 +54,7 @@ class RunPainter {
 // scenes::InputError naming the file, line and key of each one assimp cannot read.
 std::vector<render::Mesh> load_scene_meshes(const scenes::Scene& scene);
 
-// Renders one PNG per pose into `dir` (frame_00000.png, ...), encoding on a second thread;
+// Renders one PNG per pose into `dir` (frame_00000.png, ...), encoding on a thread per core;
 // returns the number of frames. `mesh_assets` as for RunPainter.
 int render_frames(const scenes::Scene& scene, const std::vector<render::Mesh>& mesh_assets,
                   const body::BodyModel& model, const engine::Articulation& a,
