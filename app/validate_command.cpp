@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "app/comparison_files.h"
@@ -68,6 +70,17 @@ std::string images(const fs::path& out, const fs::path& dir,
   return md.empty() ? md : md + "\n";
 }
 
+// A piece of the report's sections: text, or the images a plot kind makes in `dir` (put in once
+// every plot has been drawn, only those drawn).
+struct ReportPiece {
+  std::string text;
+  fs::path dir;
+  std::vector<std::string> images;
+};
+
+// Returns a piece of text of the report.
+ReportPiece text_piece(std::string text) { return {std::move(text), {}, {}}; }
+
 // Writes DIR/regions.csv (each region with the run's point) and DIR/region_curves.csv (the run's
 // y against x, every 10th sample), which make_plots("regions") draws.
 void write_regions(const fs::path& dir, const std::vector<CaseResult::JudgedRegion>& regions) {
@@ -126,10 +139,20 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
   RunDirectory folder(o.out_dir);
   const fs::path out_dir = folder.temporary_path();
   std::vector<Row> rows;
-  std::string sections;
+  std::vector<ReportPiece> sections;
   bool plots_failed = false;
+  // Each case's plots are drawn by Python on the other core while the next cases simulate on
+  // this one, up to kPlotsAtOnce at a time; all are collected before the report is written.
+  constexpr std::size_t kPlotsAtOnce = 3;
+  std::deque<PlotsInProgress> plotting;
+  const auto collect_oldest = [&] {
+    if (plotting.front().finish(err) == PlotOutcome::failed) plots_failed = true;
+    plotting.pop_front();
+  };
   const auto plot = [&](const std::string& kind, const fs::path& dir) {
-    if (o.plot && make_plots(kind, dir.string(), err) == PlotOutcome::failed) plots_failed = true;
+    if (!o.plot) return;
+    if (plotting.size() >= kPlotsAtOnce) collect_oldest();
+    plotting.emplace_back(kind, dir.string());
   };
   std::map<std::string, CaseResult> results;
   // Every published band with the run's value, for one plot of them all (plot kind "bands").
@@ -139,10 +162,11 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
     c.sets.insert(c.sets.end(), o.sets.begin(), o.sets.end());
     // Each case's section of the report: its kinematic sequence, then its plots.
     const fs::path dir = out_dir / c.name;
-    std::string section;
+    std::vector<ReportPiece> section;
     if (o.plot) {
       io::create_folders(dir);
-      section += "![" + c.name + ": kinematic sequence](" + c.name + "/sequence.png)\n\n";
+      section.push_back(
+          text_piece("![" + c.name + ": kinematic sequence](" + c.name + "/sequence.png)\n\n"));
     }
     const CaseResult r = validate_case(c, err, o.plot ? (dir / "sequence.png").string() : "");
     out << c.name << "\n";
@@ -160,7 +184,7 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
     if (!compared.empty()) {
       write_comparison(dir.string(), compared);
       plot("compare", dir);
-      section += images(out_dir, dir, plots);
+      section.push_back({"", dir, plots});
     }
     for (const auto& [band, value] : r.bands) {
       const std::string verdict = band_verdict(band, value);
@@ -178,9 +202,12 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
       std::vector<std::string> names;
       for (const CaseResult::JudgedRegion& j : r.regions)
         names.push_back("region_" + j.region.y_channel + "_vs_" + j.region.x_channel + ".png");
-      section += images(out_dir, dir, names);
+      section.push_back({"", dir, names});
     }
-    if (!section.empty()) sections += "## " + c.name + "\n\n" + section;
+    if (!section.empty()) {
+      sections.push_back(text_piece("## " + c.name + "\n\n"));
+      sections.insert(sections.end(), section.begin(), section.end());
+    }
     for (const CaseResult::JudgedRegion& j : r.regions) {
       const PublishedRegion& g = j.region;
       const std::string verdict = region_verdict(g, j.x_at, j.y_at);
@@ -212,7 +239,8 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
   io::create_folders(bands_dir);
   io::write_file((bands_dir / "bands.csv").string(), bands);
   plot("bands", bands_dir);
-  sections += "## Published bands\n\n" + images(out_dir, bands_dir, {"bands.png"});
+  sections.push_back(text_piece("## Published bands\n\n"));
+  sections.push_back({"", bands_dir, {"bands.png"}});
   // The passive joint moments of the defaults (with the overrides) against Anderson's curves.
   out << "passive joint moments (onset at " << kOnsetMoment_Nm << " N m, deg)\n";
   const std::vector<PassiveMomentCurve> moments =
@@ -234,16 +262,21 @@ int validate_run(const ValidateOptions& o, std::ostream& out, std::ostream& err)
     moment_plots.push_back("joint_moment_" + m.joint + "_" + m.axis + ".png");
   }
   plot("joint_moments", moments_dir);
-  sections += "## Passive joint moments\n\n" + images(out_dir, moments_dir, moment_plots);
+  sections.push_back(text_piece("## Passive joint moments\n\n"));
+  sections.push_back({"", moments_dir, moment_plots});
 
   folder.write("validate.csv", csv_of(rows));
+  while (!plotting.empty()) collect_oldest();
+  std::string report_sections;
+  for (const ReportPiece& piece : sections)
+    report_sections += piece.images.empty() ? piece.text : images(out_dir, piece.dir, piece.images);
   std::string options;
   for (const std::string& s : o.sets) options += " --set " + s;
   for (const std::string& c : o.cases) options += " --case " + c;
   folder.write("report.md",
                "# occsim validate" + options + "\n\n" + "Verdicts and ISO/TS 18571 ratings of " +
                    (o.cases.empty() ? "every validation case" : "the validation cases chosen") +
-                   " (docs/validation.md).\n\n" + markdown_of(rows) + "\n" + sections);
+                   " (docs/validation.md).\n\n" + markdown_of(rows) + "\n" + report_sections);
   folder.commit();
   out << (folder.final_path() / "validate.csv").string() << ": " << results.size() << " cases; "
       << (folder.final_path() / "report.md").string() << "\n";

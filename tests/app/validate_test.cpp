@@ -6,6 +6,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include "app/exit_codes.h"
@@ -129,6 +131,44 @@ TEST_CASE("validate's report shows every item of validate.csv, the joint moments
   // --no-plot draws nothing: no plots and no kinematic sequences, none named in the report.
   CHECK_FALSE(std::filesystem::exists(out + "/nbdl_1635/sequence.png"));
   CHECK(report.find(".png") == std::string::npos);
+}
+
+TEST_CASE("validate's report names every plot it drew, drawn while later cases simulate") {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") != 0) {
+    MESSAGE("matplotlib is not installed: occsim makes no plots");
+    return;
+  }
+  const std::string out = "/tmp/occsim_test_validate_plots";
+  std::filesystem::remove_all(out);
+  const test::Result r = test::occsim_cli({"validate", "--root", OCCSIM_SOURCE_DIR, "--out", out,
+                                           "--case", "nbdl_1635", "--case", "kent"});
+  REQUIRE(r.code == app::kExitOk);
+  const std::string report = test::read_text(out + "/report.md");
+  // NBDL's six rated channels, Kent's region, the bands and the joint moments: each plot drawn
+  // and named, and every image the report names is there.
+  for (const char* plot :
+       {"nbdl_1635/plots/compare_head_x_accel_g.png",
+        "nbdl_1635/plots/compare_head_y_rotation_deg.png",
+        "kent2004_diagonal_belt/plots/region_belt_kent_on_body_N_vs_chest_deflection_mm.png",
+        "bands/plots/bands.png", "joint_moments/plots/joint_moment_r_knee_flexion.png"}) {
+    CAPTURE(plot);
+    CHECK(std::filesystem::exists(out + "/" + plot));
+    CHECK(report.find("](" + std::string(plot) + ")") != std::string::npos);
+  }
+  int named = 0;
+  for (std::size_t at = report.find("]("); at != std::string::npos;
+       at = report.find("](", at + 2)) {
+    const std::string path = report.substr(at + 2, report.find(')', at) - at - 2);
+    CAPTURE(path);
+    CHECK(std::filesystem::exists(out + "/" + path));
+    ++named;
+  }
+  // 2 sequences, 6 NBDL channels, Kent's region, the bands, 9 joint axes (8 fitted, the seated
+  // hip).
+  CHECK(named == 2 + 6 + 1 + 1 + 9);
+  // No plotting scripts or logs are left behind.
+  CHECK_FALSE(std::filesystem::exists(out + "/nbdl_1635/.occsim_plot.py"));
+  CHECK_FALSE(std::filesystem::exists(out + "/nbdl_1635/.occsim_plot.log"));
 }
 
 }  // namespace
