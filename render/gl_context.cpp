@@ -82,7 +82,6 @@ GlContext::GlContext(int width, int height)
   if (!gl::OSMesaMakeCurrent(impl_->context, impl_->dummy.data(), GL_UNSIGNED_BYTE, 1, 1))
     throw std::runtime_error("OSMesa could not make its context current");
   Impl& g = *impl_;
-  g.backdrop_fbo = make_framebuffer(width, height, g.backdrop_colour, g.backdrop_depth);
   g.fbo = make_framebuffer(width, height, g.colour, g.depth);
 }
 
@@ -97,8 +96,12 @@ void GlContext::begin_frame(float r, float g, float b) {
 }
 
 void GlContext::keep_backdrop() {
-  copy_framebuffer(impl_->fbo, impl_->backdrop_fbo, width_, height_);
-  gl::BindFramebuffer(GL_FRAMEBUFFER, impl_->fbo);
+  Impl& g = *impl_;
+  // Made at the first backdrop: frames that keep none (a camera following the body) need none.
+  if (g.backdrop_fbo == 0)
+    g.backdrop_fbo = make_framebuffer(width_, height_, g.backdrop_colour, g.backdrop_depth);
+  copy_framebuffer(g.fbo, g.backdrop_fbo, width_, height_);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, g.fbo);
 }
 
 void GlContext::begin_frame_on_backdrop() {
