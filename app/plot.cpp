@@ -70,6 +70,13 @@ void write_stamp(const fs::path& plots, const std::string& hash) {
 fs::path script_path(const std::string& dir) { return fs::path(dir) / ".occsim_plot.py"; }
 fs::path log_path(const std::string& dir) { return fs::path(dir) / ".occsim_plot.log"; }
 
+// Removes the script and its log, if they are there.
+void remove_script_and_log(const std::string& dir) {
+  std::error_code ignored;
+  fs::remove(script_path(dir), ignored);
+  fs::remove(log_path(dir), ignored);
+}
+
 }  // namespace
 
 PlotsInProgress::PlotsInProgress(std::string kind, std::string dir)
@@ -87,17 +94,13 @@ PlotsInProgress::~PlotsInProgress() {
     ::kill(pid_, SIGTERM);
     wait_program(pid_);
   }
-  std::error_code ignored;
-  fs::remove(script_path(dir_), ignored);
-  fs::remove(log_path(dir_), ignored);
+  remove_script_and_log(dir_);
 }
 
 PlotOutcome PlotsInProgress::finish(std::ostream& err) {
   if (up_to_date_) return PlotOutcome::up_to_date;
   finished_ = true;
   const int code = wait_program(pid_);
-  std::error_code ignored;
-  fs::remove(script_path(dir_), ignored);
   const fs::path plots = fs::path(dir_) / "plots";
   PlotOutcome outcome = PlotOutcome::made;
   if (code == kScriptNoMatplotlib || code == -1) {  // -1: no /usr/bin/python3 to start
@@ -111,7 +114,7 @@ PlotOutcome PlotsInProgress::finish(std::ostream& err) {
   } else {
     write_stamp(plots, hash_);
   }
-  fs::remove(log_path(dir_), ignored);
+  remove_script_and_log(dir_);
   return outcome;
 }
 
