@@ -48,6 +48,7 @@ add_library(occsim_app
 )
 target_include_directories(occsim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(occsim_app PUBLIC occsim_io occsim_scenes occsim_body occsim_post occsim_render
+                             dragonbox::dragonbox
                       PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::LIBDEFLATE
                               occsim_warnings)
 

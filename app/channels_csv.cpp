@@ -5,12 +5,14 @@
 #include <charconv>
 #include <cmath>
 
+#include "app/float_text.h"
 #include "scenes/input_error.h"
 
 namespace occsim::app {
 namespace {
 
 constexpr std::size_t kPieceBytes = 256 * 1024;
+static_assert(kFloat32TextRoom <= kCsvNumberChars, "a number's room holds the float text's");
 
 }  // namespace
 
@@ -40,7 +42,7 @@ char* format_csv_numbers(const double* v, std::size_t n, CsvPrecision precision,
     const double x = v[i];
     // Within a float's normal range (false for 0, NaN and infinities): as a float.
     if (const double m = std::abs(x); float32 && m >= FLT_MIN && m <= FLT_MAX)
-      out = std::to_chars(out, out + kCsvNumberChars, static_cast<float>(x)).ptr;
+      out = write_float32_text(static_cast<float>(x), out);
     else
       out = std::to_chars(out, out + kCsvNumberChars, x == 0 ? 0.0 : x).ptr;
     if (i + 1 < n) *out++ = ',';

@@ -18,3 +18,8 @@ target_link_libraries(sweep_benchmark PRIVATE nlohmann_json::nlohmann_json occsi
 add_dependencies(sweep_benchmark occsim)
 target_compile_definitions(sweep_benchmark PRIVATE OCCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            OCCSIM_BINARY="$<TARGET_FILE:occsim>")
+
+add_executable(float_text_check float_text_check.cpp)
+target_link_libraries(float_text_check PRIVATE dragonbox::dragonbox Threads::Threads
+                      occsim_warnings)
+target_include_directories(float_text_check PRIVATE ${PROJECT_SOURCE_DIR})

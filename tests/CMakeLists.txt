@@ -65,6 +65,7 @@ occsim_test_suite(app_tests
   app/channels_csv_stream_test.cpp
   app/case_worker_test.cpp
   app/channels_npz_test.cpp
+  app/float_text_test.cpp
   app/cli_test.cpp
   app/compare_test.cpp
   app/validate_test.cpp
