@@ -61,52 +61,63 @@ void ChannelsCsvStream::hand_over() {
 void ChannelsCsvStream::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    wake_.wait(lock, [this] { return finishing_ || formatted_ < batches_.size(); });
-    if (formatted_ == batches_.size()) return;  // finishing, all formatted
-    Batch& b = batches_[formatted_];
-    const std::size_t columns = b.columns;
+    wake_.wait(lock,
+               [this] { return finishing_ || begun_in_front_ + begun_behind_ < batches_.size(); });
+    if (begun_in_front_ + begun_behind_ == batches_.size()) return;  // finishing, all begun
+    Batch& b = batches_[begun_in_front_++];
     lock.unlock();
-    const std::size_t rows = b.values.size() / columns;
-    char* const start = text_room(b.values.size() * kCsvNumberChars);
-    char* p = start;
-    for (std::size_t r = 0; r < rows; ++r) {
-      p = format_csv_row(&b.values[r * columns], columns, precision_, p);
-      *p++ = '\n';
-      b.row_end.push_back(static_cast<std::size_t>(p - start));
-    }
-    b.text = start;
-    b.text_size = static_cast<std::size_t>(p - start);
-    text_end_ = p;
-    b.rows = rows;
-    b.hash = values_hash(b.values.data(), b.values.size());
+    format(b, thread_text_);
     lock.lock();
-    spare_.push_back(std::move(b.values));
-    b.values = {};
-    ++formatted_;
   }
 }
 
-char* ChannelsCsvStream::text_room(std::size_t bytes) {
-  if (static_cast<std::size_t>(text_chunk_end_ - text_end_) < bytes) {
+void ChannelsCsvStream::format(Batch& b, TextArena& arena) {
+  const std::size_t columns = b.columns;
+  const std::size_t rows = b.values.size() / columns;
+  char* const start = arena.room(b.values.size() * kCsvNumberChars);
+  char* p = start;
+  for (std::size_t r = 0; r < rows; ++r) {
+    p = format_csv_row(&b.values[r * columns], columns, precision_, p);
+    *p++ = '\n';
+    b.row_end.push_back(static_cast<std::size_t>(p - start));
+  }
+  arena.keep(p);
+  b.text = start;
+  b.text_size = static_cast<std::size_t>(p - start);
+  b.rows = rows;
+  b.hash = values_hash(b.values.data(), b.values.size());
+  const std::lock_guard<std::mutex> lock(mutex_);
+  spare_.push_back(std::move(b.values));
+  b.values = {};
+}
+
+char* ChannelsCsvStream::TextArena::room(std::size_t bytes) {
+  if (static_cast<std::size_t>(chunk_end_ - end_) < bytes) {
     constexpr std::size_t kHugePage = std::size_t{1} << 21;
     const std::size_t size = (std::max(bytes, 8 * kHugePage) + kHugePage - 1) & ~(kHugePage - 1);
-    text_chunks_.emplace_back(static_cast<char*>(std::aligned_alloc(kHugePage, size)));
-    if (!text_chunks_.back()) throw std::bad_alloc();
-    advise_huge_pages(text_chunks_.back().get(), size);
-    text_end_ = text_chunks_.back().get();
-    text_chunk_end_ = text_end_ + size;
+    chunks_.emplace_back(static_cast<char*>(std::aligned_alloc(kHugePage, size)));
+    if (!chunks_.back()) throw std::bad_alloc();
+    advise_huge_pages(chunks_.back().get(), size);
+    end_ = chunks_.back().get();
+    chunk_end_ = end_ + size;
   }
-  return text_end_;
+  return end_;
 }
 
 void ChannelsCsvStream::finish() {
   if (!thread_.joinable()) return;
   hand_over();
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    finishing_ = true;
-  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  finishing_ = true;
   wake_.notify_one();
+  // Batches are no longer handed over: they stay where they are while both format them.
+  while (begun_in_front_ + begun_behind_ < batches_.size()) {
+    Batch& b = batches_[batches_.size() - 1 - begun_behind_++];
+    lock.unlock();
+    format(b, helper_text_);
+    lock.lock();
+  }
+  lock.unlock();
   thread_.join();
 }
 

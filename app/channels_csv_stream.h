@@ -34,7 +34,9 @@ class ChannelsCsvStream {
   // Takes a copy of the row just sampled, `columns` values (engine::SimulationSettings::sampled;
   // on the simulating thread).
   void sampled(const double* row, std::size_t columns);
-  // Waits until every row taken is formatted and stops the thread.
+  // Formats the rows taken that the thread has not begun, from the last batch back, while the
+  // thread goes on from the front (at the end of a run the thread may be several batches
+  // behind: 4-14 ms of frontal_belted's, on these machines); then stops the thread.
   void finish();
   // After finish(): returns the next piece of channels.csv of `channels`, the header first, empty
   // after the last; valid until the next call. `channels` are the rows taken, with columns
@@ -55,14 +57,34 @@ class ChannelsCsvStream {
     std::size_t text_size = 0;
     std::vector<std::size_t> row_end;  // offset in text just after each row's '\n'
   };
-  // The thread's loop: formats handed-over batches in order until finish().
+  // Formatted text, batch after batch, in chunks of 16 MiB or more on 2 MiB boundaries: left
+  // uninitialised (zeroing the room a row could take, four times what it does take, cost a
+  // tenth of a frontal_belted run in memset and page faults), and on huge pages where the
+  // kernel grants them (frontal_belted's 20 MB of text at float64, faulted in 4 KiB pages, cost
+  // the thread 15 ms; at float32 it is 11 MB). One for the thread, one for finish()'s help.
+  class TextArena {
+   public:
+    // Returns room for `bytes` of text after the text kept so far.
+    char* room(std::size_t bytes);
+    // Keeps the text up to `end` (within the last room given).
+    void keep(char* end) { end_ = end; }
+
+   private:
+    struct Free {
+      void operator()(char* p) const { std::free(p); }
+    };
+    std::vector<std::unique_ptr<char[], Free>> chunks_;
+    char* end_ = nullptr;        // just after the last text kept
+    char* chunk_end_ = nullptr;  // of the last chunk
+  };
+  // The thread's loop: formats handed-over batches from the front until finish().
   void run();
+  // Formats batch b's rows into `arena`, hands its values back to be filled again (locking).
+  void format(Batch& b, TextArena& arena);
   // Hands the rows being gathered over to the thread.
   void hand_over();
   // Returns true if `channels` start with the rows taken, column for column.
   bool fits(const Channels& channels) const;
-  // Returns room for `bytes` of text after the text formatted so far (the thread's).
-  char* text_room(std::size_t bytes);
 
   CsvPrecision precision_;
   std::size_t columns_ = 0;        // of the rows being gathered (the simulating thread's)
@@ -71,19 +93,10 @@ class ChannelsCsvStream {
   std::condition_variable wake_;
   std::deque<Batch> batches_;  // handed over (guarded by mutex_; elements stay where they are)
   std::vector<std::vector<double>> spare_;  // formatted batches' values, to fill again (guarded)
-  std::size_t formatted_ = 0;  // batches formatted (guarded)
-  bool finishing_ = false;     // guarded
-  // The formatted text, batch after batch (the thread's), in chunks of 16 MiB or more on 2 MiB
-  // boundaries: left uninitialised (zeroing the room a row could take, four times what it does
-  // take, cost a tenth of a frontal_belted run in memset and page faults), and on huge pages
-  // where the kernel grants them (frontal_belted's 20 MB of text at float64, faulted in 4 KiB
-  // pages, cost the thread 15 ms; at float32 it is 11 MB).
-  struct Free {
-    void operator()(char* p) const { std::free(p); }
-  };
-  std::vector<std::unique_ptr<char[], Free>> text_chunks_;
-  char* text_end_ = nullptr;        // just after the last batch's text
-  char* text_chunk_end_ = nullptr;  // of the last chunk
+  // Batches begun by the thread (the first ones) and by finish() (the last ones; guarded).
+  std::size_t begun_in_front_ = 0, begun_behind_ = 0;
+  bool finishing_ = false;  // guarded
+  TextArena thread_text_, helper_text_;
   std::thread thread_;
   // Writing.
   bool header_given_ = false;

@@ -51,6 +51,17 @@ TEST_CASE("rows formatted as they are sampled give the channels' text") {
     CHECK(streamed_text(c, c, p) == app::channels_csv(c, p));
 }
 
+TEST_CASE("rows still unformatted when the run ends are formatted from both ends, in order") {
+  // 20000 rows, 625 batches, taken faster than one thread formats them: finish() formats the
+  // last batches while the thread goes on with the first; the text is the rows in order. Run
+  // ten times, so that the two meet at many places.
+  const Channels c = sampled_table(20000);
+  for (const app::CsvPrecision p : kPrecisions) {
+    const std::string whole = app::channels_csv(c, p);
+    for (int run = 0; run < 10; ++run) CHECK(streamed_text(c, c, p) == whole);
+  }
+}
+
 TEST_CASE("columns added after the run follow the rows formatted during it") {
   const Channels c = sampled_table(70);
   Channels post = c;
