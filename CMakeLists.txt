@@ -42,7 +42,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
-# app/float_text.h: the shortest digits of channels.csv's float32 numbers (header only).
+# app/float_text.h: the shortest digits of channels.csv's and states.csv's numbers (header only).
 find_package(dragonbox 1.1 REQUIRED)
 # render/: OSMesa only, never libGL as well (with libGL first every gl call goes to glvnd).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

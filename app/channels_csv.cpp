@@ -12,7 +12,8 @@ namespace occsim::app {
 namespace {
 
 constexpr std::size_t kPieceBytes = 256 * 1024;
-static_assert(kFloat32TextRoom <= kCsvNumberChars, "a number's room holds the float text's");
+static_assert(kFloat32TextRoom <= kCsvNumberChars && kFloat64TextRoom <= kCsvNumberChars,
+              "a number's room holds its text");
 
 }  // namespace
 
@@ -43,8 +44,12 @@ char* format_csv_numbers(const double* v, std::size_t n, CsvPrecision precision,
     // Within a float's normal range (false for 0, NaN and infinities): as a float.
     if (const double m = std::abs(x); float32 && m >= FLT_MIN && m <= FLT_MAX)
       out = write_float32_text(static_cast<float>(x), out);
+    else if (x == 0)
+      *out++ = '0';
+    else if (m <= DBL_MAX)
+      out = write_float64_text(x, out);
     else
-      out = std::to_chars(out, out + kCsvNumberChars, x == 0 ? 0.0 : x).ptr;
+      out = std::to_chars(out, out + kCsvNumberChars, x).ptr;  // inf, -inf, nan
     if (i + 1 < n) *out++ = ',';
   }
   return out;

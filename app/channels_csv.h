@@ -1,10 +1,10 @@
 // channels.csv: one row per sample, one column per channel, header of channel names with units;
-// numbers in shortest round-trip form as std::to_chars writes them, never "-0": time_s (the
-// first column) as the shortest text that reads back as the same double (std::to_chars), every
-// other channel as the same 32-bit float (float32: 6-9 significant digits, within a part in
-// 8.4e6 of the value; frontal_belted's text 11 MB against 20, its run 0.84-0.89 times as long;
-// written by app/float_text.h, the same text in 0.65 times the time) or the same double (float64:
-// up to 17 digits, exact; std::to_chars). float32 keeps
+// numbers in shortest round-trip form as std::to_chars writes them (written by app/float_text.h,
+// the same text in two thirds of the time), never "-0": time_s (the first column) as the
+// shortest text that reads back as the same double, every other channel as the same 32-bit
+// float (float32: 6-9 significant digits, within a part in 8.4e6 of the value; frontal_belted's
+// text 11 MB against 20, its run 0.84-0.89 times as long) or the same double (float64: up to 17
+// digits, exact). float32 keeps
 // every value in a float's normal range (1.2e-38 to 3.4e38 in magnitude); zeros, values outside
 // it and non-numbers are written as doubles, so none turns into 0 or infinity.
 #pragma once

@@ -1,7 +1,10 @@
-// app/float_text.h against std::to_chars: (1) the text of every float of a normal magnitude
-// (FLT_MIN to FLT_MAX, both signs: 4.26e9), compared byte for byte on every core (a few minutes
-// on 2 cores); (2) the time a number takes each way, over the numbers of a channels.csv if one
-// is given (the mix of magnitudes and digits a run has), else over a spread of all floats.
+// app/float_text.h against std::to_chars: (1) the time a number takes each way, as a float and
+// as a double, over the numbers of a channels.csv if one is given (the mix of magnitudes and
+// digits a run has: a float64 one for the doubles' figure), else over a spread of all floats;
+// (2) the text of every float of a normal magnitude (FLT_MIN to FLT_MAX, both signs: 4.26e9)
+// and of a billion doubles at random (half of them any finite nonzero bit pattern, half with a
+// magnitude where fixed notation is written; both signs), compared byte for byte on every core
+// (about 3 minutes on 2 cores).
 // Prints the figures; exits 1 if any text differs.
 //   build/benchmarks/float_text_check [CHANNELS_CSV] [--no-exhaustive]
 #include <atomic>
@@ -13,9 +16,11 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "app/float_text.h"
@@ -45,39 +50,88 @@ std::uint64_t differing(std::uint64_t first, std::uint64_t last) {
   return count;
 }
 
-// Returns the channels of a channels.csv after time_s, each as channels.csv's float32 writes
-// it (normal magnitudes only: the others are written as doubles).
-std::vector<float> channel_numbers(const char* path) {
+// Returns the number of `count` random doubles (finite, not zero) from `seed` whose texts
+// differ, printing the first few.
+std::uint64_t differing_doubles(std::uint64_t count, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::uint64_t differ = 0;
+  char a[64], b[occsim::app::kFloat64TextRoom];
+  for (std::uint64_t i = 0; i < count;) {
+    // Every other one with a magnitude from 2^-17 to 2^75 (about 1e-5 to 4e22): where
+    // std::to_chars writes fixed notation, and whole numbers beyond 2^53 with their own digits.
+    std::uint64_t bits = random();
+    if (i % 2)
+      bits = (bits & 0x800fffffffffffffull) | (std::uint64_t{1006 + (bits >> 52) % 92} << 52);
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    if (!std::isfinite(x) || x == 0) continue;
+    ++i;
+    const char* end_a = std::to_chars(a, a + sizeof a, x).ptr;
+    const char* end_b = occsim::app::write_float64_text(x, b);
+    if (end_a - a != end_b - b || std::memcmp(a, b, static_cast<std::size_t>(end_a - a)) != 0) {
+      if (differ++ < 5)
+        std::printf("differs at bits %016llx: to_chars %.*s, float_text %.*s\n",
+                    static_cast<unsigned long long>(bits), static_cast<int>(end_a - a), a,
+                    static_cast<int>(end_b - b), b);
+    }
+  }
+  return differ;
+}
+
+// Returns the channels of a channels.csv after time_s (finite, not zero).
+std::vector<double> channel_numbers(const char* path) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
-  std::vector<float> numbers;
+  std::vector<double> numbers;
   while (std::getline(in, line)) {
     std::stringstream row(line);
     std::string cell;
     for (bool first = true; std::getline(row, cell, ','); first = false) {
-      const float x = static_cast<float>(std::stod(cell));
-      if (!first && normal(x)) numbers.push_back(x);
+      const double x = std::stod(cell);
+      if (!first && x != 0 && std::isfinite(x)) numbers.push_back(x);
     }
   }
   return numbers;
 }
 
-template <class Write>
-double ns_per_number(const std::vector<float>& numbers, std::vector<char>& text, Write write) {
-  double best = 1e30;
-  for (int round = 0; round < 5; ++round) {
+// Returns the best time (ns a number) of writing `numbers` with each of two writers, over 7
+// rounds that alternate them (so that a drift of the machine's speed falls on both).
+template <class Float, class A, class B>
+std::pair<double, double> ns_per_number(const std::vector<Float>& numbers, std::vector<char>& text,
+                                        A a, B b) {
+  const auto seconds = [&](auto write) {
     const auto start = std::chrono::steady_clock::now();
     char* p = text.data();
-    for (const float x : numbers) {
+    for (const Float x : numbers) {
       p = write(x, p);
       *p++ = ',';
     }
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    best = std::min(best, s);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  double best_a = 1e30, best_b = 1e30;
+  for (int round = 0; round < 7; ++round) {
+    best_a = std::min(best_a, seconds(a));
+    best_b = std::min(best_b, seconds(b));
   }
-  return 1e9 * best / static_cast<double>(numbers.size());
+  const double n = static_cast<double>(numbers.size());
+  return {1e9 * best_a / n, 1e9 * best_b / n};
+}
+
+char* ours(float x, char* p) { return occsim::app::write_float32_text(x, p); }
+char* ours(double x, char* p) { return occsim::app::write_float64_text(x, p); }
+
+// Prints the times (ns a number) of writing `numbers` (`kind`, from `source`) both ways.
+template <class Float>
+void print_times(const std::vector<Float>& numbers, std::vector<char>& text, const char* kind,
+                 const char* source) {
+  const auto [mine, standard] = ns_per_number(
+      numbers, text, [](Float x, char* p) { return ours(x, p); },
+      [](Float x, char* p) { return std::to_chars(p, p + 64, x).ptr; });
+  std::printf(
+      "%zu %s (%s), best of 7 alternating rounds: float_text %.1f ns, std::to_chars %.1f "
+      "ns a number: %.2f\n",
+      numbers.size(), kind, source, mine, standard, mine / standard);
 }
 
 }  // namespace
@@ -91,40 +145,52 @@ int main(int argc, char** argv) {
     else
       csv = argv[i];
   }
-  std::vector<float> numbers;
+  std::vector<double> doubles;
   if (csv) {
-    numbers = channel_numbers(csv);
+    doubles = channel_numbers(csv);
   } else {
     for (std::uint64_t bits = 0; bits <= 0xffffffffu; bits += 4099) {
       const std::uint32_t u = static_cast<std::uint32_t>(bits);
       float x;
       std::memcpy(&x, &u, sizeof x);
-      if (normal(x)) numbers.push_back(x);
+      if (normal(x)) doubles.push_back(x);
     }
   }
-  std::vector<char> text(numbers.size() * occsim::app::kFloat32TextRoom + 64);
-  const double ours = ns_per_number(
-      numbers, text, [](float x, char* p) { return occsim::app::write_float32_text(x, p); });
-  const double standard = ns_per_number(
-      numbers, text, [](float x, char* p) { return std::to_chars(p, p + 64, x).ptr; });
-  std::printf(
-      "%zu numbers (%s), best of 5 rounds: float_text %.1f ns, std::to_chars %.1f ns a "
-      "number: %.2f\n",
-      numbers.size(), csv ? csv : "every 4099th float", ours, standard, ours / standard);
+  std::vector<float> floats;
+  for (const double x : doubles)
+    if (normal(static_cast<float>(x))) floats.push_back(static_cast<float>(x));
+  std::vector<char> text(doubles.size() * occsim::app::kFloat64TextRoom + 64);
+  const char* source = csv ? csv : "every 4099th float";
+  print_times(floats, text, "floats", source);
+  print_times(doubles, text, "doubles", source);
   if (!exhaustive) return 0;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> threads;
-  std::atomic<std::uint64_t> total{0};
-  const std::uint64_t patterns = std::uint64_t{1} << 32;
-  const auto start = std::chrono::steady_clock::now();
+  std::atomic<std::uint64_t> floats_differing{0}, doubles_differing{0};
+  const std::uint64_t patterns = std::uint64_t{1} << 32, random_doubles = 1000000000;
+  auto start = std::chrono::steady_clock::now();
   for (unsigned k = 0; k < cores; ++k)
-    threads.emplace_back(
-        [&, k] { total += differing(patterns * k / cores, patterns * (k + 1) / cores); });
+    threads.emplace_back([&, k] {
+      floats_differing += differing(patterns * k / cores, patterns * (k + 1) / cores);
+    });
   for (std::thread& t : threads) t.join();
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  threads.clear();
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   std::printf(
       "every float of a normal magnitude, both signs (%.0f s on %u cores): %llu texts "
       "differ from std::to_chars's\n",
-      s, cores, static_cast<unsigned long long>(total.load()));
-  return total == 0 ? 0 : 1;
+      seconds_since(start), cores, static_cast<unsigned long long>(floats_differing.load()));
+  start = std::chrono::steady_clock::now();
+  for (unsigned k = 0; k < cores; ++k)
+    threads.emplace_back(
+        [&, k] { doubles_differing += differing_doubles(random_doubles / cores, 1000 + k); });
+  for (std::thread& t : threads) t.join();
+  std::printf(
+      "%llu doubles at random, both signs (%.0f s on %u cores): %llu texts differ from "
+      "std::to_chars's\n",
+      static_cast<unsigned long long>(random_doubles / cores * cores), seconds_since(start), cores,
+      static_cast<unsigned long long>(doubles_differing.load()));
+  return floats_differing == 0 && doubles_differing == 0 ? 0 : 1;
 }

@@ -11,7 +11,7 @@ packages=(
   libtomlplusplus-dev                # scenes/: scene and anthropometry files
   nlohmann-json3-dev                 # app/: JSON output
   libcli11-dev                       # app/: command line
-  libdragonbox-dev                   # app/: shortest digits of channels.csv's float32 numbers
+  libdragonbox-dev                   # app/: shortest digits of channels.csv's and states.csv's numbers
   doctest-dev                        # tests/
   libbenchmark-dev                   # benchmarks/
   libosmesa6-dev                     # render/: off-screen OpenGL (llvmpipe)

@@ -1,7 +1,8 @@
-// The float32 text of channels.csv (app/float_text.h): std::to_chars's text, byte for byte, and
-// the shortest text that reads back as the same float, in every layout std::to_chars chooses.
-// The whole range of floats is checked by benchmarks/float_text_check.cpp (minutes); these
-// checks take a spread sample of it and every boundary between layouts.
+// The number text of channels.csv and states.csv (app/float_text.h): std::to_chars's text, byte
+// for byte, and the shortest text that reads back as the same float or double, in every layout
+// std::to_chars chooses. The whole range of floats, and a billion doubles, are checked by
+// benchmarks/float_text_check.cpp (minutes); these checks take a spread sample and every
+// boundary between layouts.
 #include <doctest/doctest.h>
 
 #include <cfloat>
@@ -9,6 +10,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -22,9 +25,32 @@ std::string ours(float x) {
   return std::string(text, app::write_float32_text(x, text));
 }
 
-std::string standard(float x) {
+std::string ours(double x) {
+  char text[app::kFloat64TextRoom];
+  return std::string(text, app::write_float64_text(x, text));
+}
+
+template <class Float>
+std::string standard(Float x) {
   char text[64];
   return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
+}
+
+// Returns the number of doubles among `xs` (and their negatives) whose text is not
+// std::to_chars's or does not read back as the same double.
+std::size_t doubles_astray(const std::vector<double>& xs) {
+  std::size_t astray = 0;
+  for (const double magnitude : xs)
+    for (const double x : {magnitude, -magnitude}) {
+      const std::string text = ours(x);
+      double back = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), back);
+      if (text != standard(x) || error != std::errc() || end != text.data() + text.size() ||
+          back != x) {
+        if (astray++ < 5) CHECK_MESSAGE(false, x << ": " << text << " against " << standard(x));
+      }
+    }
+  return astray;
 }
 
 float from_bits(std::uint32_t bits) {
@@ -80,6 +106,55 @@ TEST_CASE(
   CHECK(checked > 1000000);
   CHECK(differing == 0);
   CHECK(not_read_back == 0);
+}
+
+TEST_CASE("float64 text is std::to_chars's text at every layout boundary and across the range") {
+  std::vector<double> x = {std::numeric_limits<double>::denorm_min(),
+                           DBL_MIN,
+                           DBL_MAX,
+                           1.0,
+                           0.1,
+                           9007199254740992.0,
+                           9007199254740993.0,
+                           18446744073709551616.0,
+                           1e21,
+                           1e22,
+                           9.999999999999999e21,
+                           123456789012345678.0,
+                           0.30000000000000004,
+                           1e-5,
+                           1e-4,
+                           1.5e-4,
+                           2.2250738585072009e-308};
+  // Powers of ten and their neighbours, 1e-323 to 1e308.
+  for (int p = -323; p <= 308; ++p) {
+    const double ten = std::pow(10.0, p);
+    for (const double v : {ten, 2.5 * ten, 9.99999 * ten})
+      if (std::isfinite(v) && v > 0)
+        x.insert(x.end(), {v, std::nextafter(v, 0.0), std::nextafter(v, DBL_MAX)});
+  }
+  // Whole numbers: below 2^53 every one is a double; above it, to 10^22 (written whole in fixed
+  // notation), they are spaced apart, and the shortest digits are not the value's own.
+  std::mt19937_64 random(20261225);
+  for (int i = 0; i < 200000; ++i) {
+    x.push_back(static_cast<double>(random() >> (11 + i % 40)));
+    x.push_back(std::ldexp(static_cast<double>(random() >> 11), i % 22));
+  }
+  // Every bit pattern at a stride that visits every exponent (313,000 of them), and a million
+  // at random: subnormals and every digit count.
+  for (std::uint64_t bits = 1; bits < 0x7ff0000000000000ull; bits += 0x00001abcdef12345ull) {
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    x.push_back(v);
+  }
+  for (int i = 0; i < 1000000; ++i) {
+    const std::uint64_t bits = random() & 0x7fffffffffffffffull;
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (std::isfinite(v) && v != 0) x.push_back(v);
+  }
+  CHECK(x.size() > 1700000);
+  CHECK(doubles_astray(x) == 0);
 }
 
 TEST_CASE("float32 text writes within its room") {
