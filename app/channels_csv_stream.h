@@ -1,6 +1,6 @@
 // channels.csv of a run formatted while the run goes on. Each row the recorder samples is copied
 // and formatted on a thread of the stream's own (the second core, while the first simulates:
-// formatting frontal_belted's million numbers takes about 30 ms as floats' digits, 55 as
+// formatting frontal_belted's million numbers takes about 30 ms as floats' digits, 40 as
 // doubles', half to all of its simulation); the columns post-processing adds at the table's end
 // after the run are formatted as the text is written. The text is, byte for byte, what
 // ChannelsCsvPieces makes of the final channels.
