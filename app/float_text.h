@@ -12,9 +12,9 @@
 // core: floats 0.66, doubles 0.70 times std::to_chars's time (29 against 44 ns, 30-39 against
 // 43-58; benchmarks/float_text_check.cpp, alternating rounds). The text is byte for byte
 // std::to_chars's for every float of a normal magnitude (FLT_MIN to FLT_MAX, either sign: all
-// 4.26e9 of them) and for a billion random doubles (benchmarks/float_text_check.cpp, about five
-// minutes on 2 cores), and for a sample of each layout in tests/app/float_text_test.cpp. Zeros,
-// infinities and NaNs are not for these functions (nor, for floats, subnormals).
+// 4.26e9 of them) and for a billion random doubles (benchmarks/float_text_check.cpp, two to
+// three minutes on 2 cores), and for a sample of each layout in tests/app/float_text_test.cpp.
+// Zeros, infinities and NaNs are not for these functions (nor, for floats, subnormals).
 #pragma once
 
 #include <dragonbox/dragonbox.h>

@@ -4,9 +4,10 @@
 // (2) the text of every float of a normal magnitude (FLT_MIN to FLT_MAX, both signs: 4.26e9)
 // and of a billion doubles at random (half of them any finite nonzero bit pattern, half with a
 // magnitude where fixed notation is written; both signs), compared byte for byte on every core
-// (about 3 minutes on 2 cores).
+// (two to three minutes on 2 cores).
 // Prints the figures; exits 1 if any text differs.
 //   build/benchmarks/float_text_check [CHANNELS_CSV] [--no-exhaustive]
+#include <algorithm>
 #include <atomic>
 #include <cfloat>
 #include <charconv>
@@ -29,33 +30,42 @@ namespace {
 
 bool normal(float x) { return std::abs(x) >= FLT_MIN && std::abs(x) <= FLT_MAX; }
 
-// Returns the number of floats with bit patterns in [first, last) whose texts differ, printing
-// the first few.
+char* ours(float x, char* p) { return occsim::app::write_float32_text(x, p); }
+char* ours(double x, char* p) { return occsim::app::write_float64_text(x, p); }
+
+// Returns true if x's text (its bit pattern `bits`) differs from std::to_chars's, printing it
+// if it is among the first few of `count_so_far`.
+template <class Float>
+bool differs(Float x, std::uint64_t bits, std::uint64_t count_so_far) {
+  char a[64], b[std::max(occsim::app::kFloat32TextRoom, occsim::app::kFloat64TextRoom)];
+  const char* end_a = std::to_chars(a, a + sizeof a, x).ptr;
+  const char* end_b = ours(x, b);
+  if (end_a - a == end_b - b && std::memcmp(a, b, static_cast<std::size_t>(end_a - a)) == 0)
+    return false;
+  if (count_so_far < 5)
+    std::printf("differs at bits %0*llx: to_chars %.*s, float_text %.*s\n",
+                static_cast<int>(2 * sizeof(Float)), static_cast<unsigned long long>(bits),
+                static_cast<int>(end_a - a), a, static_cast<int>(end_b - b), b);
+  return true;
+}
+
+// Returns the number of floats with bit patterns in [first, last) whose texts differ.
 std::uint64_t differing(std::uint64_t first, std::uint64_t last) {
   std::uint64_t count = 0;
-  char a[64], b[occsim::app::kFloat32TextRoom];
   for (std::uint64_t bits = first; bits < last; ++bits) {
     const std::uint32_t u = static_cast<std::uint32_t>(bits);
     float x;
     std::memcpy(&x, &u, sizeof x);
-    if (!normal(x)) continue;
-    const char* end_a = std::to_chars(a, a + sizeof a, x).ptr;
-    const char* end_b = occsim::app::write_float32_text(x, b);
-    if (end_a - a != end_b - b || std::memcmp(a, b, static_cast<std::size_t>(end_a - a)) != 0) {
-      if (count++ < 5)
-        std::printf("differs at bits %08x: to_chars %.*s, float_text %.*s\n", u,
-                    static_cast<int>(end_a - a), a, static_cast<int>(end_b - b), b);
-    }
+    if (normal(x) && differs(x, bits, count)) ++count;
   }
   return count;
 }
 
 // Returns the number of `count` random doubles (finite, not zero) from `seed` whose texts
-// differ, printing the first few.
+// differ.
 std::uint64_t differing_doubles(std::uint64_t count, std::uint64_t seed) {
   std::mt19937_64 random(seed);
   std::uint64_t differ = 0;
-  char a[64], b[occsim::app::kFloat64TextRoom];
   for (std::uint64_t i = 0; i < count;) {
     // Every other one with a magnitude from 2^-17 to 2^75 (about 1e-5 to 4e22): where
     // std::to_chars writes fixed notation, and whole numbers beyond 2^53 with their own digits.
@@ -66,14 +76,7 @@ std::uint64_t differing_doubles(std::uint64_t count, std::uint64_t seed) {
     std::memcpy(&x, &bits, sizeof x);
     if (!std::isfinite(x) || x == 0) continue;
     ++i;
-    const char* end_a = std::to_chars(a, a + sizeof a, x).ptr;
-    const char* end_b = occsim::app::write_float64_text(x, b);
-    if (end_a - a != end_b - b || std::memcmp(a, b, static_cast<std::size_t>(end_a - a)) != 0) {
-      if (differ++ < 5)
-        std::printf("differs at bits %016llx: to_chars %.*s, float_text %.*s\n",
-                    static_cast<unsigned long long>(bits), static_cast<int>(end_a - a), a,
-                    static_cast<int>(end_b - b), b);
-    }
+    if (differs(x, bits, differ)) ++differ;
   }
   return differ;
 }
@@ -117,9 +120,6 @@ std::pair<double, double> ns_per_number(const std::vector<Float>& numbers, std::
   const double n = static_cast<double>(numbers.size());
   return {1e9 * best_a / n, 1e9 * best_b / n};
 }
-
-char* ours(float x, char* p) { return occsim::app::write_float32_text(x, p); }
-char* ours(double x, char* p) { return occsim::app::write_float64_text(x, p); }
 
 // Prints the times (ns a number) of writing `numbers` (`kind`, from `source`) both ways.
 template <class Float>

@@ -36,21 +36,22 @@ std::string standard(Float x) {
   return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
 }
 
-// Returns the number of doubles among `xs` (and their negatives) whose text is not
-// std::to_chars's or does not read back as the same double.
-std::size_t doubles_astray(const std::vector<double>& xs) {
-  std::size_t astray = 0;
-  for (const double magnitude : xs)
-    for (const double x : {magnitude, -magnitude}) {
+// Returns the number of numbers among `xs` (and their negatives) whose text is not
+// std::to_chars's or does not read back as the same number, reporting the first few.
+template <class Float>
+std::size_t astray(const std::vector<Float>& xs) {
+  std::size_t count = 0;
+  for (const Float magnitude : xs)
+    for (const Float x : {magnitude, -magnitude}) {
       const std::string text = ours(x);
-      double back = 0;
+      Float back = 0;
       const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), back);
       if (text != standard(x) || error != std::errc() || end != text.data() + text.size() ||
           back != x) {
-        if (astray++ < 5) CHECK_MESSAGE(false, x << ": " << text << " against " << standard(x));
+        if (count++ < 5) CHECK_MESSAGE(false, x << ": " << text << " against " << standard(x));
       }
     }
-  return astray;
+  return count;
 }
 
 float from_bits(std::uint32_t bits) {
@@ -92,20 +93,13 @@ TEST_CASE(
     "float32 text is std::to_chars's text and reads back as the same float, across the range") {
   // Every 4099th bit pattern (a prime stride: every exponent, both signs, significands spread
   // over their range; 1.05 million floats), normal magnitudes only, as channels.csv uses it.
-  std::size_t checked = 0, differing = 0, not_read_back = 0;
+  std::vector<float> x;
   for (std::uint64_t bits = 0; bits <= 0xffffffffu; bits += 4099) {
-    const float x = from_bits(static_cast<std::uint32_t>(bits));
-    if (!(std::abs(x) >= FLT_MIN && std::abs(x) <= FLT_MAX)) continue;
-    ++checked;
-    const std::string text = ours(x);
-    if (text != standard(x)) ++differing;
-    float back = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), back);
-    if (error != std::errc() || end != text.data() + text.size() || back != x) ++not_read_back;
+    const float v = from_bits(static_cast<std::uint32_t>(bits));
+    if (std::abs(v) >= FLT_MIN && std::abs(v) <= FLT_MAX) x.push_back(v);
   }
-  CHECK(checked > 1000000);
-  CHECK(differing == 0);
-  CHECK(not_read_back == 0);
+  CHECK(x.size() > 1000000);
+  CHECK(astray(x) == 0);
 }
 
 TEST_CASE("float64 text is std::to_chars's text at every layout boundary and across the range") {
@@ -154,7 +148,7 @@ TEST_CASE("float64 text is std::to_chars's text at every layout boundary and acr
     if (std::isfinite(v) && v != 0) x.push_back(v);
   }
   CHECK(x.size() > 1700000);
-  CHECK(doubles_astray(x) == 0);
+  CHECK(astray(x) == 0);
 }
 
 TEST_CASE("float32 text writes within its room") {
