@@ -3,11 +3,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "app/channels_csv.h"
 #include "app/channels_npz.h"
@@ -52,6 +54,29 @@ std::string summary_json(const scenes::Scene& scene, const engine::RunResult& ru
   return j.dump(2) + "\n";
 }
 
+// Runs `main` on this thread and the `beside` steps, in order, on a second one (a step's failure
+// ends that thread); rethrows the failure that running beside[0], main and the rest of beside one
+// after another would have met first.
+void write_beside(const std::function<void()>& main,
+                  const std::vector<std::function<void()>>& beside) {
+  std::size_t failed_step = beside.size();
+  std::future<void> second = std::async(std::launch::async, [&] {
+    for (failed_step = 0; failed_step < beside.size(); ++failed_step) beside[failed_step]();
+  });
+  std::exception_ptr failure;
+  try {
+    main();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  try {
+    second.get();
+  } catch (...) {
+    if (failed_step == 0 || !failure) failure = std::current_exception();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
@@ -89,31 +114,33 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       dir.write("channels.csv", [&] { return pieces.next(); });
     }
   };
-  // states.npz at once (copied: 0.07 ms); states.csv on a second thread if the run has one and
-  // draws no frames, while this one writes the channels (frontal_belted: 4 ms beside 9; beside
-  // frames, which take seconds, it would not count, and a thread started before OSMesa is loaded
-  // made LeakSanitizer's tracer crash at the exit of a checked test process); a failure to write
-  // it is reported first, as it is written first without the thread.
   const auto write_states = [&] {
     if (npz)
       dir.write("states.npz", states_npz(a->articulation, run.poses));
     else
       dir.write("states.csv", states_csv(a->articulation, run.poses));
   };
-  std::future<void> states;
-  if (threads >= 2 && !draws_frames && !npz)
-    states = std::async(std::launch::async, write_states);
-  else
+  const auto write_summary = [&] {
+    dir.write("summary.json", summary_json(scene, run, values, wall_s));
+  };
+  const auto write_record = [&] {
+    dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
+    dir.write("run.log", run_log(o.scene_path, o.sets, scene, simulated.subject, *a, run, wall_s,
+                                 simulated.settled_from));
+  };
+  // Without frames, the states, summary.json, the resolved scene and run.log are written on a
+  // second thread while this one writes the channels (frontal_belted: 6 ms of them beside 11 ms
+  // of channels.csv, 2 beside 6 of channels.npz). Beside frames, which take seconds, they would
+  // not count, and a thread started before OSMesa is loaded made LeakSanitizer's tracer crash at
+  // the exit of a checked test process.
+  const bool beside = threads >= 2 && !draws_frames;
+  if (beside)
+    write_beside(write_channels, {write_states, write_summary, write_record});
+  else {
     write_states();
-  std::exception_ptr failure;
-  try {
     write_channels();
-  } catch (...) {
-    failure = std::current_exception();
+    write_summary();
   }
-  if (states.valid()) states.get();
-  if (failure) std::rethrow_exception(failure);
-  dir.write("summary.json", summary_json(scene, run, values, wall_s));
   // The plots (Python, one core, frontal_belted's 1.3 s) are drawn from the channels and the
   // summary while the frames are (llvmpipe and the PNG encoders, 4.5 s of processor time over
   // both cores): the main job 3.7 to 2.9 s on 2 cores.
@@ -129,9 +156,7 @@ int run_scene(const RunOptions& o, std::ostream& out, std::ostream& err) {
       throw dir.shown_as_final(e);
     }
   }
-  dir.write("scene.resolved.toml", scenes::resolved_scene_toml(scene));
-  dir.write("run.log", run_log(o.scene_path, o.sets, scene, simulated.subject, *a, run, wall_s,
-                               simulated.settled_from));
+  if (!beside) write_record();
   if (scene.isomme) {
     try {
       write_isomme(isomme_data_set(scene, run.channels, values), dir.temporary_path() / "isomme");
