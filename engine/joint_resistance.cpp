@@ -99,6 +99,22 @@ Eigen::Vector3d resistance_torque_child_Nm(body::Joint j, const JointResistance&
   return torque;
 }
 
+JointResistance scaled_joint_resistance(const JointResistance& r, double mass_ratio) {
+  const double length = std::cbrt(mass_ratio);
+  const double moment = mass_ratio;  // L^3
+  JointResistance s = r;
+  for (AxisResistance& a : s.axes) {
+    a.stiffness_Nm_per_rad *= moment;
+    for (StopEnd& end : a.stop) end.moment_Nm *= moment;
+  }
+  s.damping_Nms_per_rad *= moment * length;
+  s.friction_Nm *= moment;
+  s.friction_speed_rad_per_s /= length;
+  s.stop_max_moment_Nm *= moment;
+  s.stop_damping_time_s *= length;
+  return s;
+}
+
 double effective_damping_Nms_per_rad(const JointResistance& r) {
   return r.damping_Nms_per_rad + r.friction_Nm / r.friction_speed_rad_per_s;
 }

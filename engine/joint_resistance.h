@@ -102,6 +102,16 @@ struct RangeLimit {
 // Returns the limit of an axis's range at its end `end` (0: min, 1: max) at anatomical angles a.
 RangeLimit range_limit(const AxisResistance& axis, int end, const Eigen::Vector3d& a_rad);
 
+// Returns r for a body mass_ratio times as heavy as the one r was set for, geometrically similar
+// at the same density (lengths times L = mass_ratio^(1/3)) and loaded to the same stresses at the
+// same speeds (the equal-stress, equal-velocity scaling of impact biomechanics: Eppinger, Marcus
+// and Morgan 1984; Mertz 1984). Times scale by L and moments by L^3 (a stress times an area times
+// a lever), so stiffnesses (N m/rad), stop moments M_0 and M_max and friction (N m) by L^3, damping
+// (N m s/rad) by L^4, the stops' damping time by L and the friction's smoothing speed by 1 / L;
+// angles are unchanged. A joint's free oscillation about a segment scaled alike then takes L times
+// as long with the same damping ratio.
+JointResistance scaled_joint_resistance(const JointResistance& r, double mass_ratio);
+
 // Returns the generalized moments (N m) on the anatomical angles a with rates a_dot: the elastic
 // moment -k (a - n) plus each stop's moment, damping included.
 Eigen::Vector3d anatomical_moment_Nm(const JointResistance& r, const Eigen::Vector3d& a_rad,

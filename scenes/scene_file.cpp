@@ -251,13 +251,13 @@ class SceneReader {
 
   void occupant(const toml::table& t, OccupantSpec& o) {
     const std::string k = "occupant";
-    in_.check_keys(t, k, {"subject",        "anthropometry",   "posture",      "joint_angles_deg",
-                          "position_m",     "orientation_deg", "placement",    "seat_cushion",
-                          "seat_back",      "seat_track_m",    "seat_gap_m",   "heel_rest",
-                          "foot_rest",      "self_contact",    "neutral",      "initial_state",
-                          "seat_position",  "stature_m",       "mass_kg",      "sex",
-                          "model",          "held_erect",      "hand_load_kg", "tray_kg",
-                          "arm_strength_Nm"});
+    in_.check_keys(t, k, {"subject",         "anthropometry",   "posture",      "joint_angles_deg",
+                          "position_m",      "orientation_deg", "placement",    "seat_cushion",
+                          "seat_back",       "seat_track_m",    "seat_gap_m",   "heel_rest",
+                          "foot_rest",       "self_contact",    "neutral",      "initial_state",
+                          "seat_position",   "stature_m",       "mass_kg",      "sex",
+                          "model",           "held_erect",      "hand_load_kg", "tray_kg",
+                          "arm_strength_Nm", "joint_scaling"});
     const std::string model_name = in_.text(t, k, "model", std::string(body::name_of(o.model)));
     if (const std::optional<body::ModelKind> m = body::model_named(model_name))
       o.model = *m;
@@ -286,6 +286,7 @@ class SceneReader {
       in_.error(t.get("arm_strength_Nm"), "occupant.arm_strength_Nm",
                 "is not [shoulder, elbow, wrist] (allowed: three numbers, 1 to 1000 N m)");
     o.neutral = in_.choice(t, k, "neutral", o.neutral, {"anatomical", "initial"});
+    o.joint_scaling = in_.choice(t, k, "joint_scaling", o.joint_scaling, {"none", "mass"});
     o.seat_position = in_.choice(t, k, "seat_position", o.seat_position,
                                  {"undefined", "front_left", "front_middle", "front_right",
                                   "rear_left", "rear_middle", "rear_right"});
@@ -478,8 +479,9 @@ class SceneReader {
                     number_text(sim.sample_rate_hz) + " Hz (allowed: 10000 Hz or more)");
   }
 
-  // Checks what needs the occupant's body: subject, posture, maneuver closure, damping stability.
-  void check_with_body(const toml::table& root, const Scene& s) {
+  // Checks what needs the occupant's body (subject, posture, maneuver closure, damping
+  // stability), and scales the default joint resistance to it.
+  void check_with_body(const toml::table& root, Scene& s) {
     const toml::table* occupant_table = root["occupant"].as_table();
     const toml::table& occ = occupant_table ? *occupant_table : root;
     const std::optional<std::string> unreadable =
@@ -507,6 +509,16 @@ class SceneReader {
       }
       if (!extra_.empty()) throw InputError(extra_);
       return;
+    }
+    // occupant.joint_scaling = "mass": the defaults, the p50's, scaled to this body's mass, the
+    // scene's own [joints] values over them as given (read again: they were checked above).
+    if (s.occupant.joint_scaling == "mass")
+      s.joint_resistance_mass_ratio = model.mass_kg / default_joint_resistance_mass_kg();
+    if (s.joint_resistance_mass_ratio != 1) {
+      for (body::Joint j : body::all_joints())
+        s.joints[body::index_of(j)] = engine::scaled_joint_resistance(
+            default_joint_resistance(model_)[body::index_of(j)], s.joint_resistance_mass_ratio);
+      joints(in_.table(root, "", "joints"), s.joints);
     }
     // Surfaces the occupant is placed on or rests its feet on must exist.
     const bool seated = s.occupant.placement != "free";
@@ -769,6 +781,11 @@ const std::array<engine::JointResistance, body::kJointCount>& default_joint_resi
     return r;
   }();
   return huston;
+}
+
+double default_joint_resistance_mass_kg() {
+  static const double mass_kg = occupant_model(OccupantSpec{}, "").mass_kg;
+  return mass_kg;
 }
 
 Scene parse_scene(std::string_view toml_text, const std::string& source,

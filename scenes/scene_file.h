@@ -22,8 +22,12 @@ Scene parse_scene(std::string_view toml_text, const std::string& source,
 Scene read_scene_file(const std::string& path, const std::vector<std::string>& overrides);
 
 // Returns the model's default joint resistance (assets/joints/resistance.toml and, for huston17,
-// joints/huston17_spine.toml over it; compiled in).
+// joints/huston17_spine.toml over it; compiled in), as set for the built-in p50's body.
 const std::array<engine::JointResistance, body::kJointCount>& default_joint_resistance(
     body::ModelKind model = body::ModelKind::hanavan15);
+// Returns the mass (kg) of the body the default joint resistance was set for: the built-in p50
+// (hanavan15), whose figures the defaults' reasoning uses; other bodies get them scaled to their
+// mass (engine::scaled_joint_resistance).
+double default_joint_resistance_mass_kg();
 
 }  // namespace occsim::scenes

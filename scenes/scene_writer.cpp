@@ -48,6 +48,7 @@ toml::table occupant_table(const OccupantSpec& o) {
                 {"arm_strength_Nm",
                  toml::array{o.arm_strength_Nm[0], o.arm_strength_Nm[1], o.arm_strength_Nm[2]}},
                 {"neutral", o.neutral},
+                {"joint_scaling", o.joint_scaling},
                 {"seat_position", o.seat_position}};
   toml::table angles;
   for (body::Joint j : body::joints_of(o.model))

@@ -88,6 +88,57 @@ TEST_CASE("a passive forearm pendulum swings with the closed-form small-angle pe
   CHECK(measured == doctest::Approx(period).epsilon(2e-4));
 }
 
+TEST_CASE(
+    "a forearm scaled in size on its joint's scaled resistance moves as the original does, in "
+    "time scaled by its length") {
+  // Equal-stress, equal-velocity similarity (scaled_joint_resistance): a segment with mass times
+  // m, lengths times L = m^(1/3) (inertia times m L^2), on the resistance scaled by m, stepped at
+  // L dt without gravity, follows the original's angles step for step. Elastic, stops (both
+  // ends, past M_max), stop damping, viscous damping and friction all take part.
+  JointResistance r;
+  r.axes[kFlexion] = {-0.5, 0.8, 0.1, 2.0, {StopEnd{0.5, 0.05}, StopEnd{1.0, 0.08}}};
+  r.axes[kAbduction] = {-0.2, 0.2, 0, 1.0, {StopEnd{0.2, 0.05}, StopEnd{0.2, 0.05}}};
+  r.damping_Nms_per_rad = 0.02;
+  r.friction_Nm = 0.05;
+  r.stop_max_moment_Nm = 20;
+  r.stop_damping_time_s = 0.005;
+  const auto history = [&](double mass_ratio) {
+    Rig rig;
+    const double L = std::cbrt(mass_ratio);
+    for (Link& l : rig.a.links) {
+      l.mass_kg *= mass_ratio;
+      l.principal_inertia_kg_m2 *= mass_ratio * L * L;
+      l.pivot_in_parent_m *= L;
+      l.pivot_in_child_m *= L;
+    }
+    std::vector<Eigen::Vector2d> angles;
+    run(
+        rig, Eigen::Matrix3d::Identity(), {0.95, 0.15, 0}, {0, 0, 0},
+        scaled_joint_resistance(r, mass_ratio), 0.4 * L,
+        [&](const BodyState& s) {
+          angles.push_back(anatomical_angles_rad(Joint::r_elbow, s.joints[1].R_PC).head<2>());
+        },
+        kDt * L);
+    return angles;
+  };
+  const std::vector<Eigen::Vector2d> original = history(1.0);
+  REQUIRE(original.size() == 4000);
+  double swept = 0;
+  for (std::size_t i = 1; i < original.size(); ++i) swept += (original[i] - original[i - 1]).norm();
+  CHECK(swept > 1.0);  // it swings, through its stops
+  for (const double mass_ratio : {0.5, 2.0}) {
+    CAPTURE(mass_ratio);
+    const std::vector<Eigen::Vector2d> scaled = history(mass_ratio);
+    REQUIRE(scaled.size() == original.size());
+    double most = 0;
+    for (std::size_t i = 0; i < original.size(); ++i)
+      most = std::max(most, (scaled[i] - original[i]).norm());
+    // The same arithmetic on scaled numbers: only rounding differs (1e-16 a step over 4000 steps
+    // of a damped motion), far below the 1e-9 rad allowed.
+    CHECK(most < 1e-9);
+  }
+}
+
 TEST_CASE("the joint's elastic and viscous torques follow the configured law") {
   JointResistance r;
   r.axes[kFlexion] = {-3, 3, 0.1, 4.0, {}};  // min, max, neutral, stiffness

@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -37,6 +38,64 @@ TEST_CASE("every built-in subject takes the default joints at the crash scenes' 
     CAPTURE(subject);
     CHECK_NOTHROW(scenes::parse_scene("[sim]\ntime_step_s = 1e-4\n", "s.toml",
                                       {std::string("occupant.subject=") + subject}));
+  }
+}
+
+TEST_CASE(
+    "occupant.joint_scaling = mass scales the defaults to the body's mass, not a scene's own "
+    "values, and every built-in subject takes them") {
+  const auto joint = [](const scenes::Scene& s, body::Joint j) -> const engine::JointResistance& {
+    return s.joints[body::index_of(j)];
+  };
+  const engine::JointResistance& lumbar =
+      scenes::default_joint_resistance()[body::index_of(body::Joint::lumbar)];
+  const engine::JointResistance& neck =
+      scenes::default_joint_resistance()[body::index_of(body::Joint::neck)];
+  // The p50's own defaults are exactly what it takes: its mass is the reference.
+  const scenes::Scene p50 = scenes::parse_scene("", "s.toml", {"occupant.joint_scaling=mass"});
+  CHECK(p50.joint_resistance_mass_ratio == 1);
+  CHECK(joint(p50, body::Joint::lumbar).axes[0].stiffness_Nm_per_rad ==
+        lumbar.axes[0].stiffness_Nm_per_rad);
+  const scenes::Scene unscaled = scenes::parse_scene("", "s.toml", {"occupant.subject=p95"});
+  CHECK(unscaled.joint_resistance_mass_ratio == 1);
+  CHECK(joint(unscaled, body::Joint::lumbar).axes[0].stiffness_Nm_per_rad ==
+        lumbar.axes[0].stiffness_Nm_per_rad);
+  const scenes::Scene p95 =
+      scenes::parse_scene("[joints.neck]\ndamping_Nms_per_rad = 2.5\n", "s.toml",
+                          {"occupant.subject=p95", "occupant.joint_scaling=mass"});
+  const double m = p95.joint_resistance_mass_ratio;
+  // The built-in p95 against the p50: 91.1 against 73.4 kg.
+  CHECK(m == doctest::Approx(91.08 / 73.44).epsilon(1e-3));
+  CHECK(joint(p95, body::Joint::lumbar).axes[0].stiffness_Nm_per_rad ==
+        doctest::Approx(m * lumbar.axes[0].stiffness_Nm_per_rad));
+  CHECK(joint(p95, body::Joint::lumbar).damping_Nms_per_rad ==
+        doctest::Approx(std::pow(m, 4.0 / 3.0) * lumbar.damping_Nms_per_rad));
+  CHECK(joint(p95, body::Joint::neck).axes[0].stop[1].moment_Nm ==
+        doctest::Approx(m * neck.axes[0].stop[1].moment_Nm));
+  CHECK(joint(p95, body::Joint::neck).axes[0].max_rad == neck.axes[0].max_rad);
+  CHECK(joint(p95, body::Joint::neck).damping_Nms_per_rad == 2.5);  // the scene's, as given
+  // Its resolved scene reads back to the same joints (the scene's values and the scale's).
+  const scenes::Scene again =
+      scenes::parse_scene(scenes::resolved_scene_toml(p95), "resolved.toml", {});
+  for (body::Joint j : body::joints_of(body::ModelKind::hanavan15)) {
+    CAPTURE(body::name_of(j));
+    CHECK(joint(again, j).axes[0].stiffness_Nm_per_rad ==
+          joint(p95, j).axes[0].stiffness_Nm_per_rad);
+    CHECK(joint(again, j).damping_Nms_per_rad == joint(p95, j).damping_Nms_per_rad);
+  }
+  // Scaled, the smallest bodies' stops and damping still pass the checks of the time step.
+  for (const char* subject : {"p5", "p25", "p75", "p95"}) {
+    CAPTURE(subject);
+    CHECK_NOTHROW(scenes::parse_scene(
+        "[sim]\ntime_step_s = 1e-4\n", "s.toml",
+        {std::string("occupant.subject=") + subject, "occupant.joint_scaling=mass"}));
+  }
+  for (const char* subject : {"m5", "m50", "m95", "f5", "f50", "f95"}) {
+    CAPTURE(subject);
+    CHECK_NOTHROW(
+        scenes::parse_scene("[sim]\ntime_step_s = 1e-4\n", "s.toml",
+                            {"occupant.model=huston17", std::string("occupant.subject=") + subject,
+                             "occupant.joint_scaling=mass"}));
   }
 }
 
