@@ -307,27 +307,29 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
     // edge is still the compressed part.
     if (p.state != ProbeState::in_contact && p.state != ProbeState::slid_off) p.delta_max_m = 0;
   }
-  // The deflection and the elastic force: the largest over the probes in contact and, between a
-  // section in contact and its neighbour, over the points where the line of their deepest
-  // points (straight: the solid is linear between sections) enters the face's inner edge band:
-  // there the deepest point of the part over the face lies when a section is beyond the edge.
-  double delta = 0, elastic = 0;
-  // A probe pressed d deep with edge weight w carries w f(d), f on its own loading or unloading
+  // The deflection, the largest w d over the probes in contact and, between a section in contact
+  // and its neighbour, over the points where the line of their deepest points (straight: the
+  // solid is linear between sections) enters the face's inner edge band: there the deepest point
+  // of the part over the face lies when a section is beyond the edge. The elastic force, the
+  // mean of those points' forces w f(d) weighted by w d and by each point's share of the line
+  // between sections (1 a section; where the line enters the band, the trapezoid rule's, so that
+  // the mean does not step as such a point appears at a section or leaves it).
+  double delta = 0, elastic_sum = 0, weight_sum = 0;
+  // A point pressed d deep with edge weight w carries w f(d), f on its own loading or unloading
   // branch (the material's memory is of how far it was compressed, d, not of w d).
-  auto consider = [&](double w_i, double d_i, double delta_max_i) {
+  auto consider = [&](double share, double w_i, double d_i, double delta_max_i) {
     if (d_i <= 0 || w_i <= 0) return;
     delta = std::max(delta, w_i * d_i);
     double f_i = loading_force_N(c, d_i);
     if (d_i < delta_max_i)
       f_i = std::min(f_i, std::max(0.0, loading_force_N(c, delta_max_i) -
                                             c.unloading_stiffness_N_per_m * (delta_max_i - d_i)));
-    elastic = std::max(elastic, w_i * f_i);
+    const double weight = share * w_i * d_i;
+    elastic_sum += weight * w_i * f_i;
+    weight_sum += weight;
   };
-  for (std::size_t i = 0; i < probes.size(); ++i) {
-    if (probe[i].state != ProbeState::in_contact) continue;
-    w[i] = edge_weight(f, q[i]);
-    consider(w[i], d[i], probe[i].delta_max_m);
-  }
+  std::array<double, kContactSections> share;
+  share.fill(1);
   if (bounded(f))
     for (std::size_t i = 0; i + 1 < probes.size(); ++i) {
       const ProbeState a = probe[i].state, b = probe[i + 1].state;
@@ -349,8 +351,26 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
       double t[2];
       const Eigen::Vector2d inner = f.half_size_m - Eigen::Vector2d::Constant(kEdgeBandM);
       if (!clip_segment(q[i], q[i + 1], inner, t)) continue;
-      for (double ti : t) {
-        if (ti <= 0 || ti >= 1) continue;
+      // The line's nodes: its two sections and the points inside it where it enters the band
+      // (t[0] <= t[1]); each inner point takes half the line between its neighbouring nodes,
+      // each section half the line to its nearest node instead of half the whole line. Toward
+      // a neighbour behind the plane out of contact the line is pressed as the probe in contact
+      // but the neighbour carries nothing: there a point entering the band counts in the
+      // deflection alone (in the mean it would step as it reached the neighbour).
+      const auto within_line = [](double x) { return x > 0 && x < 1; };
+      const bool inside[2] = {within_line(t[0]), within_line(t[1])};
+      if (!inside[0] && !inside[1]) continue;
+      const bool in_mean = a != ProbeState::behind && b != ProbeState::behind;
+      const double first = inside[0] ? t[0] : t[1], last = inside[1] ? t[1] : t[0];
+      if (in_mean) {
+        share[i] -= (1 - first) / 2;
+        share[i + 1] -= last / 2;
+      }
+      for (int e = 0; e < 2; ++e) {
+        if (!inside[e]) continue;
+        const double ti = t[e];
+        const double before = e == 1 && inside[0] ? t[0] : 0,
+                     after = e == 0 && inside[1] ? t[1] : 1;
         double d_t = d[i] + ti * (d[i + 1] - d[i]);
         // (A probe in front keeps none: its own memory is 0.)
         const auto memory = [&](std::size_t j) {
@@ -359,9 +379,15 @@ bool Contacts::touch(std::size_t k, std::size_t s, const ContactFace& f, Pair& p
         };
         const double memory_t = (1 - ti) * memory(i) + ti * memory(i + 1);
         if (!joined) d_t = std::min(d_t, d[pressed]);
-        consider(1, d_t, memory_t);
+        consider(in_mean ? (after - before) / 2 : 0, 1, d_t, memory_t);
       }
     }
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    if (probe[i].state != ProbeState::in_contact) continue;
+    w[i] = edge_weight(f, q[i]);
+    consider(share[i], w[i], d[i], probe[i].delta_max_m);
+  }
+  const double elastic = weight_sum > 0 ? elastic_sum / weight_sum : 0;
   for (std::size_t i = 0; i < probes.size(); ++i) {
     if (probe[i].state != ProbeState::in_contact) continue;
     probe[i].delta_max_m = std::max(probe[i].delta_max_m, d[i]);

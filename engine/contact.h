@@ -32,8 +32,20 @@
 // touches yet and nothing of one lying flat, whose deepest point jumps across it as it tilts.
 //
 // Normal force, along n:
-//   F = max(0, F_e + c r d(delta)/dt),  F_e = max_i w_i f_e(d_i),
+//   F = max(0, F_e + c r d(delta)/dt),  F_e = sum_i m_i w_i f_e(d_i) / sum_i m_i,
+//   m_i = s_i w_i d_i,
 //   r = min(1, max(F_e / f(delta_c), F_rest / (c |d(delta)/dt|))),  where
+//   F_e is the probes' forces averaged with the weights w d that place the force, and with s_i
+//     each probe's share of the segment's line (1; less where the line enters the edge band:
+//     below): a flat face pressed evenly d deep, or one point, gives f(d); a segment tilted on
+//     the face, for a linear f, the force of the depth under its contact point (two thirds of
+//     the deepest probe's for a wedge-shaped patch). The deepest probe's force, max w f(d),
+//     which F_e was before, grew with the tilt either way from lying flat (f' L / 2 a radian,
+//     L the patch's length) while it acted at the patch's centre: a force field with a curl, from
+//     which a foot resting on a toe pan drew energy, rocking in a limit cycle (a p95 seated 10 mm
+//     further forward: 35-168 N at 50-65 Hz, for as long as the run lasted). The mean grows with
+//     the tilt's square, its curl vanishing as the patch lies flat, and that foot rests
+//     (tests/scenes/seating_test.cpp);
 //   f_e(d_i) is the loading curve f(d_i), or below the probe's deepest compression d_max,i of
 //     this contact the unloading line f(d_max,i) - k_u (d_max,i - d_i) (hysteresis, kept where
 //     the surface was pressed and of how far it was pressed, not of the edge's weight: a long
@@ -54,13 +66,17 @@
 //     90 Hz between 0 and 360 N all through settling (with the F_rest only where F_e > 0, in
 //     bursts of 40-50 N in 1 ms as they lifted off its set between rocks).
 //   Besides the probes, the points where the line between a probe in contact and its neighbour
-//     enters the face's inner edge band count in F_e and delta at weight 1 (the part of a
+//     enters the face's inner edge band count in delta and F_e at weight 1 (the part of a
 //     segment over the face when a section is beyond its edge), at the line's depth (no deeper
 //     than the probe in contact unless both are in contact or slid off), remembering the two
 //     probes' compressions interpolated, a neighbour in front of the face remembering none, one
 //     behind as much as the probe in contact (as each comes into contact so: a neighbour in
 //     front that took the pressed probe's whole memory had stepped a knee bolster by 2 kN as it
-//     touched).
+//     touched). In F_e each takes the trapezoid rule's share of the line, half the line between
+//     its neighbouring nodes, the line's two sections half the line to their nearest node
+//     instead of half the whole, so that F_e does not step as such a point appears at a section
+//     or leaves it; toward a neighbour behind the plane out of contact (which carries nothing
+//     while the line is pressed up to it) it counts in delta alone.
 // Friction: each pair in contact is anchored where it touched by a tangential spring and damper
 // (Cundall and Strack's contact model, as in discrete-element codes; the elastic-plastic
 // friction of penalty contacts), so that it holds (sticks) under a tangential load below mu F and

@@ -330,10 +330,12 @@ TEST_CASE("a long segment keeps its contact while any part of it presses the fac
   const double z = -f.proximal_radius_m * std::cos(kTilt) + proximal * std::sin(kTilt) + 0.002;
   double previous = -1, largest_step = 0, peak = 0;
   bool lost = false;
-  // Lowered onto the support from 10 mm above it, then slid from the distal end 20 mm inside the
-  // edge to the proximal end 20 mm inside it.
+  // Lowered onto the support from 40 mm above it (the tilt puts the distal end 35 mm below the
+  // proximal: lowered from 10 mm, the two distal sections started behind the plane and never
+  // touched), then slid from the distal end 20 mm inside the edge to the proximal end 20 mm
+  // inside it.
   const double x0 = -0.02 - (f.length_m - proximal);
-  rig.force(c, {x0, 0, z - 0.01}, Eigen::Vector3d::Zero(), R);
+  rig.force(c, {x0, 0, z - 0.04}, Eigen::Vector3d::Zero(), R);
   for (double x = x0; x < proximal - 0.02; x += 0.001) {
     const double F = -rig.force(c, {x, 0, z}, Eigen::Vector3d::Zero(), R).z();
     if (previous >= 0) largest_step = std::max(largest_step, std::abs(F - previous));
@@ -345,7 +347,7 @@ TEST_CASE("a long segment keeps its contact while any part of it presses the fac
   CHECK(!lost);
   CHECK(peak > 0);
   // The edge band fades a probe over 10 mm, the probes lie 60 mm apart: a 1 mm move changes the
-  // force by at most a tenth of the deepest probe's, with margin for the tilt.
+  // force by at most a tenth of the deepest probe's part in it, with margin for the tilt.
   CHECK(largest_step < 0.15 * peak);
 }
 
@@ -383,8 +385,10 @@ TEST_CASE("a probe coming into contact beside one pressed in a face's edge band 
   }
   MESSAGE("least " << least << " N (the pressed section nearing the edge), at 9 degrees "
                    << previous << " N, largest change in a step " << largest_step << " N");
-  // The neighbour has come into contact and carries load.
-  CHECK(previous > 2 * least);
+  // The neighbour has come into contact and carries load: alone, the pressed section's force
+  // only falls as it nears the edge (to `least`); the neighbour's raises the probes' weighted
+  // mean to twice that (2.4 times with the deepest probe's force, as the contact had it once).
+  CHECK(previous > 1.5 * least);
   // Each 0.02 degree lowers the neighbour about 0.02 mm: 0.2 N on the 10 N/mm curve, 1 N on the
   // 50 N/mm unloading line. Taking the pressed section's whole memory until it touched, the
   // interpolated point had stepped the force from 6 to 35 N in the step it did.

@@ -72,8 +72,12 @@ namespace {
 // belt group's tension was found by Newton's method kept in its bracket, not regula falsi, to the
 // same 1e-6 N: every criterion within 1e-9; then a contact's damping up to 10 N was in full however
 // lightly it pressed (a resting foot is damped; the p95's feet had rocked on the toe pan): HIC15
-// 231.5 to 231.0, head 3 ms 50.4 to 50.1 g, neck tension 3085 to 3079 N, the rest within 0.5 %.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xbcab3ebd7ec4a0ffull;
+// 231.5 to 231.0, head 3 ms 50.4 to 50.1 g, neck tension 3085 to 3079 N, the rest within 0.5 %;
+// then a contact's elastic force was its probes' forces averaged with the weights that place it,
+// not the deepest probe's (a resting foot no longer rocks in a limit cycle): HIC15 231.0 to
+// 231.8, Nij 0.78 to 0.81, neck tension 3079 to 2989 N, femur force 0.34 to 0.19 kN, torso
+// rotation 35.2 to 34.4 degrees, belts and chest within 1 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xad0ac087668f0678ull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(

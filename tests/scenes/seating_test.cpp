@@ -69,23 +69,39 @@ TEST_CASE("a tall occupant's feet come to rest on the toe pan instead of rocking
   // near its limit. At rest a contact's force changes only as the body creeps: over the last
   // 0.3 s of 1 s, by under 1 N in any 1 ms (it drifts by under 0.1 N). With the damping ramped in
   // only by the elastic force the feet had 1-5 % of the toe pan's damping and rocked and slipped
-  // at 90 Hz, the toe pan's force swinging between 0 and 360 N, 212 N in 1 ms.
-  const test::SceneRun run = test::run_scene_file(
-      "scenes/frontal_belted.toml", {"occupant.subject=p95", "settle.max_s=0", "pulse.shape=none",
-                                     "pulse.speed_kmh=0", "pulse.crush_m=0", "sim.duration_s=1.0"});
-  REQUIRE(run.result.complete);
-  const std::vector<double> t = run.result.channels.column_values("time_s");
-  for (const std::string surface : {"toe_pan", "seat_cushion"}) {
-    CAPTURE(surface);
-    const std::vector<double> f = run.result.channels.column_values("contact_" + surface + "_N");
-    double most_N = 0, least_N = INFINITY;
-    for (std::size_t i = 0; i + 10 < f.size(); ++i) {
-      if (t[i] < 0.7) continue;
-      most_N = std::max(most_N, std::abs(f[i + 10] - f[i]));
-      least_N = std::min(least_N, f[i]);
+  // at 90 Hz, the toe pan's force swinging between 0 and 360 N, 212 N in 1 ms. With the contact's
+  // elastic force the deepest probe's, not the probes' weighted mean (engine/contact.h), the foot
+  // rocked in a limit cycle when seated 10 or 20 mm further forward, or with the joints scaled
+  // to his mass: the toe pan 35-183 N at 50-65 Hz, up to 52 N in 1 ms.
+  const std::vector<std::vector<std::string>> variants = {
+      {},
+      {"occupant.seat_track_m=0.01"},
+      {"occupant.seat_track_m=0.02"},
+      {"occupant.joint_scaling=mass"},
+      {"occupant.joint_scaling=mass", "occupant.seat_track_m=0.01"}};
+  for (const std::vector<std::string>& variant : variants) {
+    std::vector<std::string> sets = {"occupant.subject=p95", "settle.max_s=0",
+                                     "pulse.shape=none",     "pulse.speed_kmh=0",
+                                     "pulse.crush_m=0",      "sim.duration_s=1.0"};
+    sets.insert(sets.end(), variant.begin(), variant.end());
+    std::string name;
+    for (const std::string& v : variant) name += v + " ";
+    CAPTURE(name);
+    const test::SceneRun run = test::run_scene_file("scenes/frontal_belted.toml", sets);
+    REQUIRE(run.result.complete);
+    const std::vector<double> t = run.result.channels.column_values("time_s");
+    for (const std::string surface : {"toe_pan", "seat_cushion"}) {
+      CAPTURE(surface);
+      const std::vector<double> f = run.result.channels.column_values("contact_" + surface + "_N");
+      double most_N = 0, least_N = INFINITY;
+      for (std::size_t i = 0; i + 10 < f.size(); ++i) {
+        if (t[i] < 0.7) continue;
+        most_N = std::max(most_N, std::abs(f[i + 10] - f[i]));
+        least_N = std::min(least_N, f[i]);
+      }
+      CHECK(least_N > 50);  // resting on it
+      CHECK(most_N < 1);
     }
-    CHECK(least_N > 50);  // resting on it
-    CHECK(most_N < 1);
   }
 }
 

@@ -85,11 +85,11 @@ TEST_CASE("the T8 accelerometer reads the second derivative of T8's path, as the
     // peaks. The T8 point misplaced by 1 cm would be off by alpha r, up to 3 g.
     CHECK(chest_error < resolution_g);
     CHECK(t8_error < chest_error + 0.02);
-    // In hanavan15 T8 lies behind and below the centre of mass of the upper torso pitching
-    // forward, and reads more (58.5 against 47.9 g); in huston17, whose upper torso ends at T12
-    // and carries T8 at another place along it, the two peaks are within 2 % (40.7 against
-    // 41.2 g), so no order is asserted there.
-    if (std::string(model) == "hanavan15") CHECK(t8_peak > chest_peak);
+    // Which of the two peaks is higher is not a property of the accelerometers: it follows the
+    // upper torso's pitching as the belt loads it and the seat back takes its rebound
+    // (hanavan15's T8 read 58.5 g against the centre of mass's 47.9 once, 56.2 against 56.2 g
+    // since the contacts' elastic force is their probes' mean; huston17's 40.5 against 43.4),
+    // so no order is asserted.
   }
 }
 
