@@ -86,9 +86,10 @@ struct OccupantSpec {
   // "anatomical": joint resistance is neutral in the standing posture (the file's neutral_deg);
   // "initial": every neutral angle is the initial posture's (a relaxed seated occupant).
   std::string neutral = "anatomical";
-  // "none": every body takes the default joint resistance as set for the p50; "mass": scaled to
-  // the body's mass (engine::scaled_joint_resistance; Scene::joint_resistance_mass_ratio).
-  std::string joint_scaling = "none";
+  // "mass": the default joint resistance, set for the p50, scaled to the body's mass
+  // (engine::scaled_joint_resistance; Scene::joint_resistance_mass_ratio); "none": every body
+  // takes it as set.
+  std::string joint_scaling = "mass";
   // Orientation of the body frame B in W: R = Rz(yaw) Ry(pitch) Rx(roll), (roll, pitch, yaw).
   Eigen::Vector3d orientation_rad = Eigen::Vector3d::Zero();
 };
@@ -228,11 +229,12 @@ struct Scene {
   std::string description;
   OccupantSpec occupant;
   SimSpec sim;
-  // Each joint's passive resistance: the defaults (scaled to the occupant's body with
-  // occupant.joint_scaling = "mass"), with the scene's own [joints] values as given.
+  // Each joint's passive resistance: the defaults (scaled to the occupant's body unless
+  // occupant.joint_scaling = "none"), with the scene's own [joints] values as given.
   std::array<engine::JointResistance, body::kJointCount> joints;
-  // The scale of the defaults (engine::scaled_joint_resistance): 1, or with joint_scaling = "mass"
-  // the occupant's mass over the p50's, for whom they were set (default_joint_resistance_mass_kg).
+  // The scale of the defaults (engine::scaled_joint_resistance): the occupant's mass over the
+  // p50's, for whom they were set (default_joint_resistance_mass_kg); 1 with joint_scaling =
+  // "none".
   double joint_resistance_mass_ratio = 1;
   engine::Maneuver motion;
   DragSpec drag;

@@ -56,7 +56,8 @@ TEST_CASE(
   CHECK(p50.joint_resistance_mass_ratio == 1);
   CHECK(joint(p50, body::Joint::lumbar).axes[0].stiffness_Nm_per_rad ==
         lumbar.axes[0].stiffness_Nm_per_rad);
-  const scenes::Scene unscaled = scenes::parse_scene("", "s.toml", {"occupant.subject=p95"});
+  const scenes::Scene unscaled =
+      scenes::parse_scene("", "s.toml", {"occupant.subject=p95", "occupant.joint_scaling=none"});
   CHECK(unscaled.joint_resistance_mass_ratio == 1);
   CHECK(joint(unscaled, body::Joint::lumbar).axes[0].stiffness_Nm_per_rad ==
         lumbar.axes[0].stiffness_Nm_per_rad);
@@ -66,6 +67,9 @@ TEST_CASE(
   const double m = p95.joint_resistance_mass_ratio;
   // The built-in p95 against the p50: 91.1 against 73.4 kg.
   CHECK(m == doctest::Approx(91.08 / 73.44).epsilon(1e-3));
+  // The default scales so.
+  CHECK(scenes::parse_scene("", "s.toml", {"occupant.subject=p95"}).joint_resistance_mass_ratio ==
+        m);
   CHECK(joint(p95, body::Joint::lumbar).axes[0].stiffness_Nm_per_rad ==
         doctest::Approx(m * lumbar.axes[0].stiffness_Nm_per_rad));
   CHECK(joint(p95, body::Joint::lumbar).damping_Nms_per_rad ==

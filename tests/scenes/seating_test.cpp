@@ -71,14 +71,15 @@ TEST_CASE("a tall occupant's feet come to rest on the toe pan instead of rocking
   // only by the elastic force the feet had 1-5 % of the toe pan's damping and rocked and slipped
   // at 90 Hz, the toe pan's force swinging between 0 and 360 N, 212 N in 1 ms. With the contact's
   // elastic force the deepest probe's, not the probes' weighted mean (engine/contact.h), the foot
-  // rocked in a limit cycle when seated 10 or 20 mm further forward, or with the joints scaled
-  // to his mass: the toe pan 35-183 N at 50-65 Hz, up to 52 N in 1 ms.
+  // rocked in a limit cycle with his joints scaled to his mass (the default), or with the p50's
+  // joints seated 10 or 20 mm further forward: the toe pan 35-183 N at 50-65 Hz, up to 52 N in
+  // 1 ms.
   const std::vector<std::vector<std::string>> variants = {
       {},
       {"occupant.seat_track_m=0.01"},
-      {"occupant.seat_track_m=0.02"},
-      {"occupant.joint_scaling=mass"},
-      {"occupant.joint_scaling=mass", "occupant.seat_track_m=0.01"}};
+      {"occupant.joint_scaling=none"},
+      {"occupant.joint_scaling=none", "occupant.seat_track_m=0.01"},
+      {"occupant.joint_scaling=none", "occupant.seat_track_m=0.02"}};
   for (const std::vector<std::string>& variant : variants) {
     std::vector<std::string> sets = {"occupant.subject=p95", "settle.max_s=0",
                                      "pulse.shape=none",     "pulse.speed_kmh=0",
