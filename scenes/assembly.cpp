@@ -55,8 +55,9 @@ std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
     const body::BodyModel& model, const OccupantSpec& o) {
   const body::BodyPose pose = body::hanavan_pose(model, *body::named_posture(o.posture, model));
   std::array<Eigen::Vector3d, body::kJointCount> angles;
-  // Orientation of each segment in B as the chain builds it (the torso and head stay as Hanavan
-  // has them); a model lists parents before children.
+  // Orientation of each segment in B as the posture's chain builds it (the torso and head stay as
+  // Hanavan has them), so that each joint's posture angles are relative to its parent in the
+  // posture, whatever the scene sets; a model lists parents before children.
   std::array<Eigen::Matrix3d, body::kSegmentCount> R_BS;
   for (body::Segment s : body::all_segments())
     R_BS[body::index_of(s)] = pose[body::index_of(s)].R_BS;
@@ -72,9 +73,9 @@ std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
     const Eigen::Matrix3d R_zero = engine::zero_rotation(j);
     const Eigen::Matrix3d R_PC =
         Eigen::Quaterniond::FromTwoVectors(R_zero.col(2), axis_P).toRotationMatrix() * R_zero;
-    angles[i] =
-        o.joint_angles_rad[i] ? *o.joint_angles_rad[i] : engine::anatomical_angles_rad(j, R_PC);
-    R_BS[child] = R_BS[parent] * engine::relative_rotation(j, angles[i]);
+    const Eigen::Vector3d posed = engine::anatomical_angles_rad(j, R_PC);
+    angles[i] = o.joint_angles_rad[i] ? *o.joint_angles_rad[i] : posed;
+    R_BS[child] = R_BS[parent] * engine::relative_rotation(j, posed);
   }
   return angles;
 }

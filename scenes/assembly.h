@@ -28,7 +28,9 @@ AnthropometryFile occupant_anthropometry(const OccupantSpec& o, const std::strin
 
 // Returns the initial anatomical angles of every joint (rad): the named posture's (each limb's
 // long axis as Hanavan places it, reached from the joint's zero by a swing without twist),
-// replaced where the scene sets occupant.joint_angles_deg. The posture must exist.
+// replaced where the scene sets occupant.joint_angles_deg; the joints it does not set keep the
+// posture's angles, relative to their parents (a hand stays in line with its forearm however the
+// elbow is set). The posture must exist.
 std::array<Eigen::Vector3d, body::kJointCount> initial_joint_angles_rad(
     const body::BodyModel& model, const OccupantSpec& o);
 

@@ -41,6 +41,7 @@ occsim_test_suite(scenes_tests
   scenes/nbdl_validation_test.cpp
   scenes/belt_landmarks_test.cpp
   scenes/scene_file_test.cpp
+  scenes/initial_pose_test.cpp
   scenes/seating_test.cpp
   scenes/settled_state_file_test.cpp
   scenes/swimming_test.cpp

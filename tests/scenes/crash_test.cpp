@@ -76,8 +76,11 @@ namespace {
 // then a contact's elastic force was its probes' forces averaged with the weights that place it,
 // not the deepest probe's (a resting foot no longer rocks in a limit cycle): HIC15 231.0 to
 // 231.8, Nij 0.78 to 0.81, neck tension 3079 to 2989 N, femur force 0.34 to 0.19 kN, torso
-// rotation 35.2 to 34.4 degrees, belts and chest within 1 %.
-[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xad0ac087668f0678ull;
+// rotation 35.2 to 34.4 degrees, belts and chest within 1 %; then the joints a scene does not set
+// kept the posture's joint angles, not its segments' directions (the wrists had started at -85
+// degrees of flexion, 15 past their range): HIC15 231.8 to 233.5, neck tension 2989 to 2893 N,
+// femur force 0.19 to 0.21 kN, torso rotation 34.4 to 35.0 degrees, belts and chest within 1 %.
+[[maybe_unused]] constexpr std::uint64_t kPinnedFrontalBeltedHash = 0xcad279f8be210b1bull;
 
 // A seated occupant on an unbounded, frictionless, horizontal cushion, nothing else around.
 const char* const kFrictionlessSeat = R"(
