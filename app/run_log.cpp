@@ -79,11 +79,13 @@ std::string run_log(const std::string& scene_path, const std::vector<std::string
   if (a.model.kind == body::ModelKind::huston17)
     log << " (huston17 of stature " << a.model.anthropometry.stature_m << " m)";
   log << '\n';
-  if (const double ratio = scene.joint_resistance_mass_ratio; ratio != 1)
+  if (const double ratio = scene.joint_resistance_mass_ratio; ratio != 1) {
+    const engine::SimilarityScale k = engine::similarity_scale(ratio);
     log << "joint resistance: the defaults scaled to this body's mass, " << ratio
         << " times the p50's " << scenes::default_joint_resistance_mass_kg() << " kg (moments x "
-        << ratio << ", damping x " << std::pow(ratio, 4.0 / 3.0) << ", times x " << std::cbrt(ratio)
+        << k.moment << ", damping x " << k.damping << ", times x " << k.length
         << "; the scene's own [joints] values as given)\n";
+  }
   for (const scenes::Diagnostic& w : subject.warnings) log << "warning: " << w.to_string() << '\n';
   if (run.statistics.settle_steps > 0)
     log << "settled: " << run.statistics.settle_steps << " steps, kinetic energy "

@@ -99,19 +99,23 @@ Eigen::Vector3d resistance_torque_child_Nm(body::Joint j, const JointResistance&
   return torque;
 }
 
-JointResistance scaled_joint_resistance(const JointResistance& r, double mass_ratio) {
+SimilarityScale similarity_scale(double mass_ratio) {
   const double length = std::cbrt(mass_ratio);
-  const double moment = mass_ratio;  // L^3
+  return {length, mass_ratio, mass_ratio * length};
+}
+
+JointResistance scaled_joint_resistance(const JointResistance& r, double mass_ratio) {
+  const SimilarityScale k = similarity_scale(mass_ratio);
   JointResistance s = r;
   for (AxisResistance& a : s.axes) {
-    a.stiffness_Nm_per_rad *= moment;
-    for (StopEnd& end : a.stop) end.moment_Nm *= moment;
+    a.stiffness_Nm_per_rad *= k.moment;
+    for (StopEnd& end : a.stop) end.moment_Nm *= k.moment;
   }
-  s.damping_Nms_per_rad *= moment * length;
-  s.friction_Nm *= moment;
-  s.friction_speed_rad_per_s /= length;
-  s.stop_max_moment_Nm *= moment;
-  s.stop_damping_time_s *= length;
+  s.damping_Nms_per_rad *= k.damping;
+  s.friction_Nm *= k.moment;
+  s.friction_speed_rad_per_s /= k.length;
+  s.stop_max_moment_Nm *= k.moment;
+  s.stop_damping_time_s *= k.length;
   return s;
 }
 

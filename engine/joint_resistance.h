@@ -102,6 +102,16 @@ struct RangeLimit {
 // Returns the limit of an axis's range at its end `end` (0: min, 1: max) at anatomical angles a.
 RangeLimit range_limit(const AxisResistance& axis, int end, const Eigen::Vector3d& a_rad);
 
+// The factors of equal-stress, equal-velocity similarity (below) for a body mass_ratio times as
+// heavy: lengths and times by L = mass_ratio^(1/3), moments by L^3, damping by L^4.
+struct SimilarityScale {
+  double length = 1;   // L
+  double moment = 1;   // L^3, the mass ratio
+  double damping = 1;  // L^4
+};
+// Returns the similarity factors for a body mass_ratio times as heavy.
+SimilarityScale similarity_scale(double mass_ratio);
+
 // Returns r for a body mass_ratio times as heavy as the one r was set for, geometrically similar
 // at the same density (lengths times L = mass_ratio^(1/3)) and loaded to the same stresses at the
 // same speeds (the equal-stress, equal-velocity scaling of impact biomechanics: Eppinger, Marcus

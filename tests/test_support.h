@@ -1,10 +1,13 @@
 // Helpers shared by the test suites: the composite subjects' models and file access.
 #pragma once
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "body/hanavan_design.h"
 #include "body/named_postures.h"
@@ -48,6 +51,18 @@ inline std::string read_source_file(const std::string& relative_path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// Returns the scene files (*.toml) of a folder of the source tree (e.g. "scenes"), by name, each
+// as the folder's path followed by the file's name (relative to the source tree).
+inline std::vector<std::string> source_scene_files(const std::string& folder) {
+  std::vector<std::string> files;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(OCCSIM_SOURCE_DIR) + "/" + folder))
+    if (e.path().extension() == ".toml")
+      files.push_back(folder + "/" + e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace occsim::test

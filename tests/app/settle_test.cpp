@@ -10,6 +10,7 @@
 #include "scenes/scene_file.h"
 #include "tests/app/cli_runner.h"
 #include "tests/app/program_runner.h"
+#include "tests/test_support.h"
 
 namespace occsim {
 namespace {
@@ -122,16 +123,15 @@ TEST_CASE("occsim settle writes the state that occupant.initial_state starts a r
 TEST_CASE("every shipped scene that settles ends on its energy threshold, not on its time cap") {
   const fs::path dir = test::scratch_dir("settle_threshold");
   int settling = 0;
-  for (const fs::directory_entry& e :
-       fs::directory_iterator(std::string(OCCSIM_SOURCE_DIR) + "/scenes")) {
-    if (e.path().extension() != ".toml") continue;
-    const scenes::Scene scene = scenes::read_scene_file(e.path().string(), {});
+  for (const std::string& file : test::source_scene_files("scenes")) {
+    const fs::path path = fs::path(OCCSIM_SOURCE_DIR) / file;
+    const scenes::Scene scene = scenes::read_scene_file(path.string(), {});
     if (scene.settle.max_s <= 0) continue;
     ++settling;
-    const std::string name = e.path().stem().string();
+    const std::string name = path.stem().string();
     CAPTURE(name);
     const std::string state = (dir / (name + ".toml")).string();
-    REQUIRE(occsim({"settle", e.path().string(), "--out", state}, "off", dir).exit_code == 0);
+    REQUIRE(occsim({"settle", path.string(), "--out", state}, "off", dir).exit_code == 0);
     const std::string text = test::read_text(state);
     const auto value = [&](const std::string& key) {
       const std::size_t at = text.find("\n" + key + " = ");

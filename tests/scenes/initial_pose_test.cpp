@@ -2,7 +2,6 @@
 // its joint_angles_deg set, seated where it is seated, before any step.
 #include <doctest/doctest.h>
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -10,22 +9,12 @@
 #include "engine/joint_resistance.h"
 #include "scenes/assembly.h"
 #include "scenes/scene_file.h"
+#include "tests/test_support.h"
 
 namespace occsim {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-// Returns every scene file shipped in scenes/ and scenes/validation/, relative to the source.
-std::vector<std::string> shipped_scene_files() {
-  std::vector<std::string> files;
-  for (const char* dir : {"scenes", "scenes/validation"})
-    for (const auto& e :
-         std::filesystem::directory_iterator(std::string(OCCSIM_SOURCE_DIR) + "/" + dir))
-      if (e.path().extension() == ".toml")
-        files.push_back(std::string(dir) + "/" + e.path().filename().string());
-  return files;
-}
 
 // Checks that each joint of the assembled occupant starts within its range of motion.
 void check_starts_within_ranges(const std::string& file, const std::vector<std::string>& sets) {
@@ -36,8 +25,9 @@ void check_starts_within_ranges(const std::string& file, const std::vector<std::
     const Eigen::Vector3d& angles_rad = a->seated.joint_angles_rad[body::index_of(j)];
     const engine::JointResistance& r = scene.joints[body::index_of(j)];
     for (int axis = 0; axis < 3; ++axis) {
-      CAPTURE(body::name_of(j));
-      CAPTURE(engine::anatomical_axis_name(axis));
+      const std::string joint_axis =
+          std::string(body::name_of(j)) + " " + engine::anatomical_axis_name(axis);
+      CAPTURE(joint_axis);
       const double a_deg = angles_rad[axis] * kRadToDeg;
       CAPTURE(a_deg);
       // 1e-6 degrees: the round-off of building a posture's angles from its directions.
@@ -51,7 +41,8 @@ TEST_CASE("every shipped scene's occupant starts with each joint within its rang
   // A start past a range meets the stop's moment at t = 0: the driver's wrists once started at
   // -124 degrees of flexion (range -70), their stops at 1.9 kN m, because the joints a scene did
   // not set took the posture's directions in the world instead of its joint angles.
-  const std::vector<std::string> files = shipped_scene_files();
+  std::vector<std::string> files = test::source_scene_files("scenes");
+  for (const std::string& f : test::source_scene_files("scenes/validation")) files.push_back(f);
   CHECK(files.size() >= 20);
   for (const std::string& file : files) {
     CAPTURE(file);
