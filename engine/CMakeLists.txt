@@ -17,6 +17,7 @@ add_library(occsim_engine
   link_drive.cpp
   maneuver.cpp
   passive_joints.cpp
+  joint_slides.cpp
   periodic_spline.cpp
   pulse.cpp
   recorder.cpp

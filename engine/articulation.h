@@ -1,11 +1,19 @@
 // A tree of body segments joined by spherical joints, described without Bullet: which segment
 // each link carries, its parent and where the joint centre is in both segment frames.
 //
+// A joint may also slide: its centre, where the child turns, then moves in the parent's frame
+// from pivot_in_parent_m along some of the parent's axes x, y, z, by the slide
+// JointState::slide_P_m, which the force Loads::joint_slide_force_P_N along those axes drives
+// (the neck's cervical column, compliant along the upper torso's axis, under the law of
+// engine/joint_slides.h). The World carries each such axis as a Bullet prismatic joint before
+// the spherical one (world.h).
+//
 // Rest pose: every segment frame is parallel to the base frame (Hanavan's reference posture,
 // all angles zero). Link frames are the segments' centres of mass and principal axes.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -22,6 +30,9 @@ struct Link {
   Eigen::Vector3d pivot_in_child_m;   // joint centre in this segment's frame
   double mass_kg = 0;
   Eigen::Vector3d principal_inertia_kg_m2;  // about the centre of mass, segment axes
+  std::array<bool, 3> slides{};  // the joint centre slides along the parent's x, y, z (above)
+  // Returns true if the joint slides along any axis.
+  bool slides_at_all() const { return slides[0] || slides[1] || slides[2]; }
 };
 
 struct Articulation {

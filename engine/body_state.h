@@ -21,6 +21,11 @@ struct JointState {
   // M(q)^-1 (joint_angles.h): the coordinates' rates dq/dt = q_rate_from_w * w_PC_in_child
   // (rad/s); the identity at q = 0.
   Eigen::Matrix3d q_rate_from_w = Eigen::Matrix3d::Identity();
+  // A sliding joint's slide (articulation.h): how far its centre has moved in the parent frame
+  // from its place, along the parent's x, y and z axes (m; 0 along an axis it does not slide),
+  // and its rate (m/s).
+  Eigen::Vector3d slide_P_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d slide_rate_P_mps = Eigen::Vector3d::Zero();
 };
 
 struct BodyState {
@@ -34,16 +39,20 @@ struct Loads {
   std::vector<Eigen::Vector3d> force_W_N;          // at each link's centre of mass
   std::vector<Eigen::Vector3d> torque_W_Nm;        // on each link
   std::vector<Eigen::Vector3d> joint_torque_C_Nm;  // on the child by its parent, child frame
+  // Along a sliding joint's slide axes, on the child by its parent (N, parent frame; the parent
+  // takes the opposite); the components along axes the joint does not slide are ignored.
+  std::vector<Eigen::Vector3d> joint_slide_force_P_N;
 
   // Returns zero loads for n links.
   static Loads zero(std::size_t n) {
     return {std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero()),
             std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero()),
+            std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero()),
             std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero())};
   }
   // Sets every load to zero, keeping the sizes.
   void clear() {
-    for (auto* v : {&force_W_N, &torque_W_Nm, &joint_torque_C_Nm})
+    for (auto* v : {&force_W_N, &torque_W_Nm, &joint_torque_C_Nm, &joint_slide_force_P_N})
       for (Eigen::Vector3d& x : *v) x.setZero();
   }
 };

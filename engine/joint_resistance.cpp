@@ -116,6 +116,8 @@ JointResistance scaled_joint_resistance(const JointResistance& r, double mass_ra
   s.friction_speed_rad_per_s /= k.length;
   s.stop_max_moment_Nm *= k.moment;
   s.stop_damping_time_s *= k.length;
+  s.slide_stiffness_N_per_m *= k.length;
+  s.slide_damping_Ns_per_m *= k.length * k.length;
   return s;
 }
 

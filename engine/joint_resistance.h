@@ -82,6 +82,10 @@ struct JointResistance {
   double friction_speed_rad_per_s = 0.05;
   double stop_max_moment_Nm = 200;     // M_max: beyond it a stop stiffens no more
   double stop_damping_time_s = 0.005;  // tau
+  // The joint centre's slide along the parent's x, y, z (articulation.h), engine/joint_slides.h:
+  // F_i = -k_i s_i - c_i ds_i/dt; k_i = 0: no slide along that axis (a fixed centre).
+  Eigen::Vector3d slide_stiffness_N_per_m = Eigen::Vector3d::Zero();  // k
+  Eigen::Vector3d slide_damping_Ns_per_m = Eigen::Vector3d::Zero();   // c
 };
 
 // Returns a stop's moment S(e) (N m) at penetration e >= 0 past its limit (rad).
@@ -118,7 +122,8 @@ SimilarityScale similarity_scale(double mass_ratio);
 // and Morgan 1984; Mertz 1984). Times scale by L and moments by L^3 (a stress times an area times
 // a lever), so stiffnesses (N m/rad), stop moments M_0 and M_max and friction (N m) by L^3, damping
 // (N m s/rad) by L^4, the stops' damping time by L and the friction's smoothing speed by 1 / L;
-// angles are unchanged. A joint's free oscillation about a segment scaled alike then takes L times
+// angles are unchanged; a slide's stiffness (N/m: a force, L^2, per length) by L and its damping
+// (N s/m) by L^2. A joint's free oscillation about a segment scaled alike then takes L times
 // as long with the same damping ratio.
 JointResistance scaled_joint_resistance(const JointResistance& r, double mass_ratio);
 

@@ -19,9 +19,15 @@ std::string restore_settled_state(const SettledState& s, World& world,
                                   std::vector<std::unique_ptr<ForceElement>>& elements) {
   const std::size_t links = world.articulation().links.size();
   if (s.world.q_joint_xyzw.size() != links || s.world.qdot_rad_s.size() != links ||
-      s.world.angles_rad.size() != links)
+      s.world.angles_rad.size() != links || s.world.slide_P_m.size() != links ||
+      s.world.slide_rate_P_mps.size() != links)
     return "it holds " + std::to_string(s.world.q_joint_xyzw.size()) +
            " links, the scene's body has " + std::to_string(links);
+  for (std::size_t k = 1; k < links; ++k)
+    for (int i = 0; i < 3; ++i)
+      if (!world.articulation().links[k].slides[i] &&
+          (s.world.slide_P_m[k][i] != 0 || s.world.slide_rate_P_mps[k][i] != 0))
+        return "its joint " + std::to_string(k) + " slides along an axis the scene's does not";
   std::vector<ForceElement*> carrying;
   for (const auto& e : elements)
     if (!e->state_kind().empty()) carrying.push_back(e.get());

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <array>
 
 #include "engine/articulated_step.h"
 #include "engine/collider_shape.h"
@@ -41,6 +42,11 @@ JointCoordinates continued(JointCoordinates c, const Eigen::Vector3d& previous_q
 // each other; Bullet's contact is not occsim's contact model.
 constexpr int kBodyGroup = 1 << 6;
 constexpr int kEnvironmentGroup = 1 << 7;
+
+// A slider carries this fraction of its child's mass and inertia, at the joint centre: Bullet's
+// links need mass, and so little leaves the child's motion as it was (section loads count the
+// child alone: the slivers' inertial forces, 1e-4 of the child's, are left out).
+constexpr double kSliverFraction = 1e-4;
 
 // Bullet clamps generalized velocities (default 100); occsim detects runaways itself, so the
 // clamp is lifted far above any physical joint speed.
@@ -77,6 +83,10 @@ struct World::Bullet {
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  // Per link: its Bullet link (-1: the base), and those of its joint's slides along the
+  // parent's x, y, z (-1 where it does not slide).
+  std::vector<int> link;
+  std::vector<std::array<int, 3>> slider;
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
   ArticulatedStepScratch scratch;
@@ -89,14 +99,37 @@ World::World(const body::BodyModel& model, Articulation a, const InitialPose& po
   Bullet& b = *bullet_;
   b.world.setGravity(btVector3(0, 0, 0));
   const std::vector<Link>& links = articulation_.links;
-  const int n = static_cast<int>(links.size()) - 1;
-  b.body = std::make_unique<btMultiBody>(n, links[0].mass_kg, bt(links[0].principal_inertia_kg_m2),
+  const std::size_t n = links.size();
+  // Bullet's links: before each link's own, one per axis its joint slides on.
+  b.link.assign(n, -1);
+  b.slider.assign(n, {-1, -1, -1});
+  int bullet_links = 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    for (int i = 0; i < 3; ++i)
+      if (links[k].slides[i]) b.slider[k][i] = bullet_links++;
+    b.link[k] = bullet_links++;
+  }
+  b.body = std::make_unique<btMultiBody>(bullet_links, links[0].mass_kg,
+                                         bt(links[0].principal_inertia_kg_m2),
                                          articulation_.fixed_base, /*canSleep=*/false);
-  for (int i = 0; i < n; ++i) {
-    const Link& l = links[i + 1];
-    // Rest pose: child frame parallel to the parent's (rotParentToThis = identity).
-    b.body->setupSpherical(i, l.mass_kg, bt(l.principal_inertia_kg_m2), l.parent - 1,
-                           btQuaternion::getIdentity(), bt(l.pivot_in_parent_m),
+  for (std::size_t k = 1; k < n; ++k) {
+    const Link& l = links[k];
+    // Rest pose: every frame parallel to the parent's (rotParentToThis = identity). A slider
+    // carries a sliver of the child's mass at the joint centre.
+    int parent = b.link[l.parent];
+    btVector3 parent_com_to_pivot = bt(l.pivot_in_parent_m);
+    for (int i = 0; i < 3; ++i) {
+      if (!l.slides[i]) continue;
+      b.body->setupPrismatic(b.slider[k][i], kSliverFraction * l.mass_kg,
+                             bt(kSliverFraction * l.principal_inertia_kg_m2), parent,
+                             btQuaternion::getIdentity(), bt(Eigen::Vector3d::Unit(i)),
+                             parent_com_to_pivot, btVector3(0, 0, 0),
+                             /*disableParentCollision=*/true);
+      parent = b.slider[k][i];
+      parent_com_to_pivot = btVector3(0, 0, 0);
+    }
+    b.body->setupSpherical(b.link[k], l.mass_kg, bt(l.principal_inertia_kg_m2), parent,
+                           btQuaternion::getIdentity(), parent_com_to_pivot,
                            bt(-l.pivot_in_child_m), /*disableParentCollision=*/true);
   }
   b.body->finalizeMultiDof();
@@ -105,30 +138,30 @@ World::World(const body::BodyModel& model, Articulation a, const InitialPose& po
   b.body->setMaxCoordinateVelocity(kNoVelocityClampRad_s);
   b.body->setHasSelfCollision(false);
   b.body->setBaseWorldTransform(btTransform(bt_quaternion(pose.R_W_base), bt(pose.p_W_base_m)));
-  for (int i = 0; i < n; ++i) {
-    const btQuaternion q = bt_quaternion(pose.R_PC[i + 1]);
+  for (std::size_t k = 1; k < n; ++k) {
+    const btQuaternion q = bt_quaternion(pose.R_PC[k]);
     const double xyzw[4] = {q.x(), q.y(), q.z(), q.w()};
-    b.body->setJointPosMultiDof(i, xyzw);
+    b.body->setJointPosMultiDof(b.link[k], xyzw);
   }
   b.world.addMultiBody(b.body.get());
 
   if (with_colliders) {
-    for (int k = 0; k <= n; ++k) {
+    for (std::size_t k = 0; k < n; ++k) {
       b.shapes.push_back(collider_shape(model.segment(links[k].segment).solid));
-      auto collider = std::make_unique<btMultiBodyLinkCollider>(b.body.get(), k - 1);
+      auto collider = std::make_unique<btMultiBodyLinkCollider>(b.body.get(), b.link[k]);
       collider->setCollisionShape(b.shapes.back().get());
       b.world.addCollisionObject(collider.get(), kBodyGroup, kEnvironmentGroup);
       if (k == 0)
         b.body->setBaseCollider(collider.get());
       else
-        b.body->getLink(k - 1).m_collider = collider.get();
+        b.body->getLink(b.link[k]).m_collider = collider.get();
       b.colliders.push_back(std::move(collider));
     }
   }
-  b.omega.resize(n + 1);
-  b.velocity.resize(n + 1);
-  state_.links.resize(n + 1);
-  state_.joints.resize(n + 1);
+  b.omega.resize(bullet_links + 1);
+  b.velocity.resize(bullet_links + 1);
+  state_.links.resize(n);
+  state_.joints.resize(n);
   refresh_state();
 }
 
@@ -138,7 +171,8 @@ World::~World() {
 }
 
 void World::step(const Loads& loads) {
-  btMultiBody& mb = *bullet_->body;
+  const Bullet& b = *bullet_;
+  btMultiBody& mb = *b.body;
   const std::size_t n = articulation_.links.size();
   for (std::size_t k = 0; k < n; ++k) {
     Eigen::Vector3d torque = loads.torque_W_Nm[k];
@@ -150,14 +184,17 @@ void World::step(const Loads& loads) {
       if (parent == 0)
         mb.addBaseTorque(bt(-t_W));
       else
-        mb.addLinkTorque(parent - 1, bt(-t_W));
+        mb.addLinkTorque(b.link[parent], bt(-t_W));
+      for (int i = 0; i < 3; ++i)
+        if (b.slider[k][i] >= 0)
+          mb.addJointTorque(b.slider[k][i], loads.joint_slide_force_P_N[k][i]);
     }
     if (k == 0) {
       mb.addBaseForce(bt(loads.force_W_N[0]));
       mb.addBaseTorque(bt(torque));
     } else {
-      mb.addLinkForce(static_cast<int>(k) - 1, bt(loads.force_W_N[k]));
-      mb.addLinkTorque(static_cast<int>(k) - 1, bt(torque));
+      mb.addLinkForce(b.link[k], bt(loads.force_W_N[k]));
+      mb.addLinkTorque(b.link[k], bt(torque));
     }
   }
   step_articulated_body(mb, time_step_s_, bullet_->scratch);
@@ -185,13 +222,17 @@ WorldSnapshot World::snapshot() const {
   w.q_joint_xyzw.assign(n, Eigen::Vector4d(0, 0, 0, 1));
   w.qdot_rad_s.assign(n, Eigen::Vector3d::Zero());
   w.angles_rad.assign(n, Eigen::Vector3d::Zero());
+  w.slide_P_m.assign(n, Eigen::Vector3d::Zero());
+  w.slide_rate_P_mps.assign(n, Eigen::Vector3d::Zero());
   for (std::size_t k = 1; k < n; ++k) {
-    const int i = static_cast<int>(k) - 1;
+    const int i = bullet_->link[k];
     const double* pos = mb.getJointPosMultiDof(i);
     const double* vel = mb.getJointVelMultiDof(i);
     w.q_joint_xyzw[k] = {pos[0], pos[1], pos[2], pos[3]};
     w.qdot_rad_s[k] = {vel[0], vel[1], vel[2]};
     w.angles_rad[k] = state_.joints[k].q_rad;
+    w.slide_P_m[k] = state_.joints[k].slide_P_m;
+    w.slide_rate_P_mps[k] = state_.joints[k].slide_rate_P_mps;
   }
   return w;
 }
@@ -206,12 +247,18 @@ void World::restore(const WorldSnapshot& w, double t_s) {
   mb.setBaseVel(bt(w.v_W_base_mps));
   const std::size_t n = articulation_.links.size();
   for (std::size_t k = 1; k < n; ++k) {
-    const int i = static_cast<int>(k) - 1;
+    const int i = bullet_->link[k];
     const double pos[4] = {w.q_joint_xyzw[k].x(), w.q_joint_xyzw[k].y(), w.q_joint_xyzw[k].z(),
                            w.q_joint_xyzw[k].w()};
     const double vel[3] = {w.qdot_rad_s[k].x(), w.qdot_rad_s[k].y(), w.qdot_rad_s[k].z()};
     mb.setJointPosMultiDof(i, pos);
     mb.setJointVelMultiDof(i, vel);
+    for (int a = 0; a < 3; ++a) {
+      if (const int slider = bullet_->slider[k][a]; slider >= 0) {
+        mb.setJointPos(slider, w.slide_P_m[k][a]);
+        mb.setJointVel(slider, w.slide_rate_P_mps[k][a]);
+      }
+    }
   }
   set_time(t_s);
   // The branch of each joint angle is the one the snapshot's run had reached: the state
@@ -227,11 +274,13 @@ void World::refresh_state() {
   b.body->compTreeLinkVelocities(b.omega.data(), b.velocity.data());
   const std::size_t n = articulation_.links.size();
   for (std::size_t k = 0; k < n; ++k) {
+    // Bullet's arrays: the base first, then its links.
+    const int i = b.link[k] + 1;
     LinkState& s = state_.links[k];
-    s.R_WS = eig(b.world_to_local[static_cast<int>(k)]).transpose();
-    s.p_WScm_m = eig(b.local_origin[static_cast<int>(k)]);
-    s.v_WScm_mps = s.R_WS * eig(b.velocity[k]);
-    s.w_WS_rad_s = s.R_WS * eig(b.omega[k]);
+    s.R_WS = eig(b.world_to_local[i]).transpose();
+    s.p_WScm_m = eig(b.local_origin[i]);
+    s.v_WScm_mps = s.R_WS * eig(b.velocity[static_cast<std::size_t>(i)]);
+    s.w_WS_rad_s = s.R_WS * eig(b.omega[static_cast<std::size_t>(i)]);
   }
   for (std::size_t k = 1; k < n; ++k) {
     const Link& l = articulation_.links[k];
@@ -244,6 +293,12 @@ void World::refresh_state() {
     j.q_rad = c.q_rad;
     j.q_rate_from_w = joint_velocity_map(c).inverse();
     j.w_PC_in_child_rad_s = child.R_WS.transpose() * (child.w_WS_rad_s - parent.w_WS_rad_s);
+    for (int i = 0; i < 3; ++i) {
+      if (const int slider = b.slider[k][i]; slider >= 0) {
+        j.slide_P_m[i] = b.body->getJointPos(slider);
+        j.slide_rate_P_mps[i] = b.body->getJointVel(slider);
+      }
+    }
   }
   has_state_ = true;
   if (b.colliders.empty()) return;

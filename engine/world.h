@@ -1,4 +1,7 @@
 // The Bullet btMultiBody world of one articulated body (double precision, Featherstone).
+// Each link's joint is a Bullet spherical joint; a sliding joint (articulation.h) is, before it,
+// a chain of Bullet prismatic joints along the parent's axes it slides on, each onto a sliver of
+// mass at the joint centre, driven by Loads::joint_slide_force_P_N.
 //
 // It owns every Bullet object; the rest of occsim sees BodyState and Loads only. Bullet's own
 // damping, velocity clamp, sleeping and gravity are switched off: every force comes from a
@@ -28,6 +31,8 @@ struct WorldSnapshot {
   std::vector<Eigen::Vector4d> q_joint_xyzw;   // per link (entry 0 unused): Bullet joint position
   std::vector<Eigen::Vector3d> qdot_rad_s;     // per link: Bullet joint velocity (child frame)
   std::vector<Eigen::Vector3d> angles_rad;     // per link: JointState::q_rad
+  std::vector<Eigen::Vector3d> slide_P_m;      // per link: JointState::slide_P_m
+  std::vector<Eigen::Vector3d> slide_rate_P_mps;  // per link: JointState::slide_rate_P_mps
 };
 
 class World {
@@ -51,7 +56,8 @@ class World {
   void set_time(double t_s);
   // Returns the exact dynamic state (see WorldSnapshot).
   WorldSnapshot snapshot() const;
-  // Puts the world in a snapshot taken from a world of the same articulation, at time t_s.
+  // Puts the world in a snapshot taken from a world of the same articulation, at time t_s (a
+  // slide along an axis a joint does not slide on is not read).
   void restore(const WorldSnapshot& s, double t_s);
 
  private:

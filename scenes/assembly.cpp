@@ -15,6 +15,7 @@
 #include "engine/fluid_drag_field.h"
 #include "engine/joint_angles.h"
 #include "engine/joint_drive.h"
+#include "engine/joint_slides.h"
 #include "engine/link_drive.h"
 #include "engine/passive_joints.h"
 #include "engine/self_contact.h"
@@ -189,7 +190,8 @@ engine::WalkPlanSpec walk_plan_spec(const Scene& scene) {
 std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated) {
   auto a = std::make_unique<Assembly>();
   a->model = occupant_model(scene.occupant, scene.file);
-  a->articulation = engine::full_body_articulation(a->model);
+  a->articulation =
+      engine::with_sliding_joints(engine::full_body_articulation(a->model), scene.joints);
   const Eigen::Matrix3d R_W_base = orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad);
   OccupantSpec occupant = scene.occupant;
   // A waiter's tray: the right arm in the posture of least load sharing (scenes/tray.h).
@@ -235,6 +237,7 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
     for (body::Joint j : body::all_joints())
       for (int axis = 0; axis < 3; ++axis)
         joints[body::index_of(j)].axes[axis].neutral_rad = angles[body::index_of(j)][axis];
+  a->elements.push_back(std::make_unique<engine::JointSlides>(a->articulation, scene.joints));
   a->elements.push_back(std::make_unique<engine::PassiveJoints>(
       a->articulation, engine::with_stop_damping_caps(joints, a->model, scene.sim.time_step_s),
       a->motion));

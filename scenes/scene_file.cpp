@@ -47,6 +47,8 @@ const Range kStopGrowth{0.1, 90, "deg"};
 const Range kStopDampingTime{0, 1, "s"};
 const Range kDamping{0, 1e4, "N m s/rad"};
 const Range kFriction{0, 1e4, "N m"};
+const Range kSlideStiffness{0, 1e8, "N/m"};
+const Range kSlideDamping{0, 1e5, "N s/m"};
 const Range kPhaseTime{0, 3600, "s"};
 const Range kRepeat{1, 10000, "cycles"};
 const Range kDensity{0.1, 5000, "kg/m^3"};
@@ -144,9 +146,10 @@ class SceneReader {
 
  private:
   void joint(const toml::table& t, const std::string& k, engine::JointResistance& r) {
-    in_.check_keys(t, k,
-                   {"damping_Nms_per_rad", "friction_Nm", "stop_max_moment_Nm",
-                    "stop_damping_time_s", "flexion", "abduction", "twist"});
+    in_.check_keys(
+        t, k,
+        {"damping_Nms_per_rad", "friction_Nm", "stop_max_moment_Nm", "stop_damping_time_s",
+         "slide_stiffness_N_per_m", "slide_damping_Ns_per_m", "flexion", "abduction", "twist"});
     r.damping_Nms_per_rad =
         in_.number(t, k, "damping_Nms_per_rad", r.damping_Nms_per_rad, kDamping);
     r.friction_Nm = in_.number(t, k, "friction_Nm", r.friction_Nm, kFriction);
@@ -154,6 +157,17 @@ class SceneReader {
         in_.number(t, k, "stop_max_moment_Nm", r.stop_max_moment_Nm, kStopMoment);
     r.stop_damping_time_s =
         in_.number(t, k, "stop_damping_time_s", r.stop_damping_time_s, kStopDampingTime);
+    // The joint centre's slide along the parent segment's x, y, z: [x, y, z].
+    for (const auto& [key, out, range] :
+         {std::tuple{"slide_stiffness_N_per_m", &r.slide_stiffness_N_per_m, kSlideStiffness},
+          {"slide_damping_Ns_per_m", &r.slide_damping_Ns_per_m, kSlideDamping}}) {
+      const std::vector<double> v = in_.numbers(t, k, key, {out->x(), out->y(), out->z()}, range);
+      if (v.size() == 3)
+        *out = {v[0], v[1], v[2]};
+      else
+        in_.error(t.get(key), dotted(k, key),
+                  "is not [x, y, z] (allowed: three numbers, along the parent segment's axes)");
+    }
     for (int axis = 0; axis < 3; ++axis) {
       const char* name = engine::anatomical_axis_name(axis);
       const toml::table& a = in_.table(t, k, name);
@@ -588,6 +602,38 @@ class SceneReader {
                 problem.str());
     }
     check_stop_stability(root, s, model, damping_stable);
+    check_slide_stability(root, s, model);
+  }
+
+  // Rejects a sliding joint's law that explicit integration cannot hold at the scene's time step
+  // for the lighter of the two segments it joins: c dt / m and k dt^2 / m at most 1 per axis.
+  void check_slide_stability(const toml::table& root, const Scene& s,
+                             const body::BodyModel& model) {
+    const double dt = s.sim.time_step_s;
+    for (const body::JointModel& jm : model.joints) {
+      const engine::JointResistance& r = s.joints[body::index_of(jm.joint)];
+      const double mass_kg =
+          std::min(model.segment(jm.parent).mass_kg, model.segment(jm.child).mass_kg);
+      const std::string jk = "joints." + std::string(body::name_of(jm.joint));
+      const toml::table* jt = nullptr;
+      if (const toml::node* joints = root.get("joints"); joints && joints->as_table())
+        if (const toml::node* n = joints->as_table()->get(body::name_of(jm.joint)))
+          jt = n->as_table();
+      const auto check = [&](const char* key, const Eigen::Vector3d& value, double most,
+                             const char* unit) {
+        if (value.maxCoeff() <= most) return;
+        std::ostringstream problem;
+        problem << value.maxCoeff() << " " << unit << " makes explicit integration of the slide "
+                << "unstable at sim.time_step_s = " << dt << " s (allowed: 0 to " << most << " "
+                << unit << " on each axis, set by the lighter segment's mass " << mass_kg
+                << " kg; or a smaller time step)";
+        in_.error(jt && jt->get(key) ? jt->get(key) : jt, jk + "." + key, problem.str());
+      };
+      check("slide_stiffness_N_per_m", r.slide_stiffness_N_per_m,
+            kStiffnessStabilityLimit * mass_kg / (dt * dt), "N/m");
+      check("slide_damping_Ns_per_m", r.slide_damping_Ns_per_m,
+            kDampingStabilityLimit * mass_kg / dt, "N s/m");
+    }
   }
 
   // A walker walks on a level floor of the scene's, every joint's motion prescribed

@@ -81,7 +81,9 @@ toml::table joints_table(const std::array<engine::JointResistance, body::kJointC
     toml::table jt{{"damping_Nms_per_rad", r.damping_Nms_per_rad},
                    {"friction_Nm", r.friction_Nm},
                    {"stop_max_moment_Nm", r.stop_max_moment_Nm},
-                   {"stop_damping_time_s", r.stop_damping_time_s}};
+                   {"stop_damping_time_s", r.stop_damping_time_s},
+                   {"slide_stiffness_N_per_m", array3(r.slide_stiffness_N_per_m)},
+                   {"slide_damping_Ns_per_m", array3(r.slide_damping_Ns_per_m)}};
     for (int axis = 0; axis < 3; ++axis) {
       const engine::AxisResistance& a = r.axes[axis];
       toml::table at{{"min_deg", degrees(a.min_rad)},

@@ -136,6 +136,8 @@ class Parser {
     w.q_joint_xyzw.assign(n, Eigen::Vector4d(0, 0, 0, 1));
     w.qdot_rad_s.assign(n, Eigen::Vector3d::Zero());
     w.angles_rad.assign(n, Eigen::Vector3d::Zero());
+    w.slide_P_m.assign(n, Eigen::Vector3d::Zero());
+    w.slide_rate_P_mps.assign(n, Eigen::Vector3d::Zero());
     for (const auto& [name, node] : joints) {
       const std::string key = "joints." + std::string(name.str());
       const std::optional<body::Joint> j = body::joint_named(name.str());
@@ -149,10 +151,20 @@ class Parser {
         in_.error(&node, key, "is not a table (allowed: [joints.NAME] with q_xyzw, ...)");
         continue;
       }
-      in_.check_keys(*t, key, {"q_xyzw", "qdot_rad_s", "angles_rad"});
+      // A sliding joint's slide and its rate; a joint that does not slide has none.
+      const bool slides = a_.links[k].slides_at_all();
+      if (slides)
+        in_.check_keys(*t, key,
+                       {"q_xyzw", "qdot_rad_s", "angles_rad", "slide_P_m", "slide_rate_P_mps"});
+      else
+        in_.check_keys(*t, key, {"q_xyzw", "qdot_rad_s", "angles_rad"});
       w.q_joint_xyzw[k] = quaternion(*t, key, "q_xyzw");
       w.qdot_rad_s[k] = vector<3>(*t, key, "qdot_rad_s");
       w.angles_rad[k] = vector<3>(*t, key, "angles_rad");
+      if (slides) {
+        w.slide_P_m[k] = vector<3>(*t, key, "slide_P_m");
+        w.slide_rate_P_mps[k] = vector<3>(*t, key, "slide_rate_P_mps");
+      }
     }
     for (std::size_t k = 1; k < n; ++k) {
       const std::string name(body::name_of(*a_.links[k].joint));
@@ -242,7 +254,11 @@ std::string settled_state_toml(const SettledStateFile& f, const engine::Articula
     out << "\n[joints." << body::name_of(*a.links[k].joint) << "]\n"
         << "q_xyzw = " << array_text(s.world.q_joint_xyzw[k]) << '\n'
         << "qdot_rad_s = " << array_text(s.world.qdot_rad_s[k]) << '\n'
-        << "angles_rad = " << array_text(s.world.angles_rad[k]) << '\n';
+        << "angles_rad = " << array_text(s.world.angles_rad[k]) << '\n'
+        << (a.links[k].slides_at_all()
+                ? "slide_P_m = " + array_text(s.world.slide_P_m[k]) +
+                      "\nslide_rate_P_mps = " + array_text(s.world.slide_rate_P_mps[k]) + "\n"
+                : std::string());
   for (const engine::ElementState& e : s.elements)
     out << "\n[[elements]]\nkind = " << quoted(e.kind) << "\nword_count = " << e.words.size()
         << "\nwords_packed = \"" << packed_words(e.words) << "\"\n";

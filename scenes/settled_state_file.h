@@ -12,6 +12,7 @@
 //   p_W_m, q_base_W_xyzw, w_W_rad_s, v_W_mps
 //   [joints.NAME]                       # every joint, by name
 //   q_xyzw, qdot_rad_s, angles_rad
+//   slide_P_m, slide_rate_P_mps         # a sliding joint's (engine/articulation.h) only
 //   [[elements]]                        # the force elements that carry state, in order
 //   kind = "contacts", word_count = 6432, words_packed = "eJz..."  # format 1's words = [...]
 //                                                                   # is read too

@@ -109,6 +109,7 @@ occsim_test_suite(engine_tests
   engine/periodic_spline_test.cpp
   engine/pulse_test.cpp
   engine/single_joint_test.cpp
+  engine/joint_slides_test.cpp
   engine/solid_support_test.cpp
   engine/smith_kane_test.cpp
   engine/so3_test.cpp

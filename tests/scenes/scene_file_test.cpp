@@ -128,6 +128,52 @@ TEST_CASE("the default joint resistance gives every joint a range, stiffness, st
     CHECK(scenes::default_joint_resistance()[body::index_of(j)].axes[0].min_rad == 0);
 }
 
+TEST_CASE("a joint's slide is read along the parent's axes, scaled with the body, and checked") {
+  const std::string neck =
+      "[joints.neck]\nslide_stiffness_N_per_m = [0, 0, 30000]\n"
+      "slide_damping_Ns_per_m = [0, 0, 400]\n";
+  const scenes::Scene p50 = scenes::parse_scene(neck, "s.toml", {});
+  const engine::JointResistance& r = p50.joints[body::index_of(body::Joint::neck)];
+  CHECK(r.slide_stiffness_N_per_m == Eigen::Vector3d(0, 0, 30000));
+  CHECK(r.slide_damping_Ns_per_m == Eigen::Vector3d(0, 0, 400));
+  // The defaults slide nowhere.
+  for (const engine::JointResistance& d : scenes::default_joint_resistance())
+    CHECK(d.slide_stiffness_N_per_m.isZero());
+  // Equal-stress, equal-velocity similarity scales a default slide (N/m by L, N s/m by L^2), as
+  // the other joint values (only the defaults: a scene's values are taken as given).
+  std::array<engine::JointResistance, body::kJointCount> defaults =
+      scenes::default_joint_resistance();
+  engine::JointResistance& d = defaults[body::index_of(body::Joint::neck)];
+  d.slide_stiffness_N_per_m = {0, 0, 30000};
+  d.slide_damping_Ns_per_m = {0, 0, 400};
+  const engine::JointResistance scaled = engine::scaled_joint_resistance(d, 8.0);
+  CHECK(scaled.slide_stiffness_N_per_m.z() == doctest::Approx(2 * 30000));
+  CHECK(scaled.slide_damping_Ns_per_m.z() == doctest::Approx(4 * 400));
+  const std::pair<std::string, std::string> bad[] = {
+      {"slide_stiffness_N_per_m = [0, 30000]",
+       "joints.neck.slide_stiffness_N_per_m: is not [x, y, z]"},
+      // k dt^2 / m <= 1 with the head's 5.8 kg at 1e-4 s: at most 5.8e8 N/m, beyond the range
+      // of the key; at 1e-3 s, 5.8e6.
+      {"slide_stiffness_N_per_m = [0, 0, 1e7]\n[sim]\ntime_step_s = 1e-3",
+       "joints.neck.slide_stiffness_N_per_m: 1e+07 N/m makes explicit integration of the slide "
+       "unstable at sim.time_step_s = 0.001 s"},
+      {"slide_damping_Ns_per_m = [0, 0, 9000]\n[sim]\ntime_step_s = 1e-3",
+       "joints.neck.slide_damping_Ns_per_m: 9000 N s/m makes explicit integration of the slide "
+       "unstable"}};
+  for (const auto& [table, expected_text] : bad) {
+    const std::string expected = expected_text;  // a named variable: CAPTURE cannot take one
+    CAPTURE(expected);
+    try {
+      scenes::parse_scene("[joints.neck]\n" + table + "\n", "s.toml", {});
+      FAIL_CHECK("accepted " << table);
+    } catch (const scenes::InputError& e) {
+      const std::string message = e.what();
+      CAPTURE(message);
+      CHECK(message.find(expected) != std::string::npos);
+    }
+  }
+}
+
 TEST_CASE("a range limit's shift is read with the joint and rejected where it cannot be") {
   // The shoulder's adduction limit follows flexion by default (assets/joints/resistance.toml).
   const engine::LimitShift& s =

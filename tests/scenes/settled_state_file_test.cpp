@@ -172,6 +172,33 @@ TEST_CASE("a settled-state file that is not one of this body is refused with its
   }
 }
 
+TEST_CASE("a sliding joint's slide is written and read back bit for bit, and only for it") {
+  // The p50 with its neck sliding along the upper torso's z (engine/articulation.h).
+  engine::Articulation sliding = p50();
+  const int neck = sliding.link_of(body::Joint::neck);
+  sliding.links[neck].slides = {false, false, true};
+  scenes::SettledStateFile f = random_state();
+  f.state.world.slide_P_m.assign(sliding.links.size(), Eigen::Vector3d::Zero());
+  f.state.world.slide_rate_P_mps.assign(sliding.links.size(), Eigen::Vector3d::Zero());
+  f.state.world.slide_P_m[neck].z() = 0.0012345678901234567;
+  f.state.world.slide_rate_P_mps[neck].z() = -1.0 / 3;
+  const std::string text = scenes::settled_state_toml(f, sliding);
+  const scenes::SettledStateFile g = scenes::parse_settled_state(text, "s.toml", sliding);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(same_bits(g.state.world.slide_P_m[neck][i], f.state.world.slide_P_m[neck][i]));
+    CHECK(same_bits(g.state.world.slide_rate_P_mps[neck][i],
+                    f.state.world.slide_rate_P_mps[neck][i]));
+  }
+  CHECK(scenes::settled_state_toml(g, sliding) == text);
+  // Read for a body whose neck does not slide, and one whose neck slides, from a file without.
+  CHECK_THROWS_WITH_AS(scenes::parse_settled_state(text, "s.toml", p50()),
+                       doctest::Contains("joints.neck.slide_P_m: unknown key"), scenes::InputError);
+  const std::string rigid = scenes::settled_state_toml(f, p50());
+  CHECK_THROWS_WITH_AS(scenes::parse_settled_state(rigid, "s.toml", sliding),
+                       doctest::Contains("joints.neck.slide_P_m: is missing (allowed: 3 numbers)"),
+                       scenes::InputError);
+}
+
 TEST_CASE("a folder or an empty file is not a settled-state file") {
   const std::string dir = std::string(OCCSIM_SOURCE_DIR) + "/tests/bad_input/files/";
   CHECK_THROWS_WITH_AS(scenes::read_settled_state_file(dir + "a_folder", p50()),
