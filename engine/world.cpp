@@ -83,10 +83,14 @@ struct World::Bullet {
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  // Per link: its Bullet link (-1: the base), and those of its joint's slides along the
-  // parent's x, y, z (-1 where it does not slide).
+  // Per link: its Bullet link (-1: the base).
   std::vector<int> link;
-  std::vector<std::array<int, 3>> slider;
+  // Every slide: its link, the parent's axis and its Bullet link, in order.
+  struct Slide {
+    std::size_t link;
+    int axis, bullet_link;
+  };
+  std::vector<Slide> slides;
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
   ArticulatedStepScratch scratch;
@@ -102,11 +106,15 @@ World::World(const body::BodyModel& model, Articulation a, const InitialPose& po
   const std::size_t n = links.size();
   // Bullet's links: before each link's own, one per axis its joint slides on.
   b.link.assign(n, -1);
-  b.slider.assign(n, {-1, -1, -1});
+  // Per link: the Bullet links of its joint's slides along the parent's x, y, z (-1: none).
+  std::vector<std::array<int, 3>> slider(n, {-1, -1, -1});
   int bullet_links = 0;
   for (std::size_t k = 1; k < n; ++k) {
     for (int i = 0; i < 3; ++i)
-      if (links[k].slides[i]) b.slider[k][i] = bullet_links++;
+      if (links[k].slides[i]) {
+        b.slides.push_back({k, i, bullet_links});
+        slider[k][i] = bullet_links++;
+      }
     b.link[k] = bullet_links++;
   }
   b.body = std::make_unique<btMultiBody>(bullet_links, links[0].mass_kg,
@@ -120,12 +128,12 @@ World::World(const body::BodyModel& model, Articulation a, const InitialPose& po
     btVector3 parent_com_to_pivot = bt(l.pivot_in_parent_m);
     for (int i = 0; i < 3; ++i) {
       if (!l.slides[i]) continue;
-      b.body->setupPrismatic(b.slider[k][i], kSliverFraction * l.mass_kg,
+      b.body->setupPrismatic(slider[k][i], kSliverFraction * l.mass_kg,
                              bt(kSliverFraction * l.principal_inertia_kg_m2), parent,
                              btQuaternion::getIdentity(), bt(Eigen::Vector3d::Unit(i)),
                              parent_com_to_pivot, btVector3(0, 0, 0),
                              /*disableParentCollision=*/true);
-      parent = b.slider[k][i];
+      parent = slider[k][i];
       parent_com_to_pivot = btVector3(0, 0, 0);
     }
     b.body->setupSpherical(b.link[k], l.mass_kg, bt(l.principal_inertia_kg_m2), parent,
@@ -185,9 +193,6 @@ void World::step(const Loads& loads) {
         mb.addBaseTorque(bt(-t_W));
       else
         mb.addLinkTorque(b.link[parent], bt(-t_W));
-      for (int i = 0; i < 3; ++i)
-        if (b.slider[k][i] >= 0)
-          mb.addJointTorque(b.slider[k][i], loads.joint_slide_force_P_N[k][i]);
     }
     if (k == 0) {
       mb.addBaseForce(bt(loads.force_W_N[0]));
@@ -197,6 +202,8 @@ void World::step(const Loads& loads) {
       mb.addLinkTorque(b.link[k], bt(torque));
     }
   }
+  for (const Bullet::Slide& s : b.slides)
+    mb.addJointTorque(s.bullet_link, loads.joint_slide_force_P_N[s.link][s.axis]);
   step_articulated_body(mb, time_step_s_, bullet_->scratch);
   ++steps_;
   // Counting steps keeps sample times exact multiples of the step (no summed round-off).
@@ -253,12 +260,10 @@ void World::restore(const WorldSnapshot& w, double t_s) {
     const double vel[3] = {w.qdot_rad_s[k].x(), w.qdot_rad_s[k].y(), w.qdot_rad_s[k].z()};
     mb.setJointPosMultiDof(i, pos);
     mb.setJointVelMultiDof(i, vel);
-    for (int a = 0; a < 3; ++a) {
-      if (const int slider = bullet_->slider[k][a]; slider >= 0) {
-        mb.setJointPos(slider, w.slide_P_m[k][a]);
-        mb.setJointVel(slider, w.slide_rate_P_mps[k][a]);
-      }
-    }
+  }
+  for (const Bullet::Slide& s : bullet_->slides) {
+    mb.setJointPos(s.bullet_link, w.slide_P_m[s.link][s.axis]);
+    mb.setJointVel(s.bullet_link, w.slide_rate_P_mps[s.link][s.axis]);
   }
   set_time(t_s);
   // The branch of each joint angle is the one the snapshot's run had reached: the state
@@ -293,12 +298,10 @@ void World::refresh_state() {
     j.q_rad = c.q_rad;
     j.q_rate_from_w = joint_velocity_map(c).inverse();
     j.w_PC_in_child_rad_s = child.R_WS.transpose() * (child.w_WS_rad_s - parent.w_WS_rad_s);
-    for (int i = 0; i < 3; ++i) {
-      if (const int slider = b.slider[k][i]; slider >= 0) {
-        j.slide_P_m[i] = b.body->getJointPos(slider);
-        j.slide_rate_P_mps[i] = b.body->getJointVel(slider);
-      }
-    }
+  }
+  for (const Bullet::Slide& s : b.slides) {
+    state_.joints[s.link].slide_P_m[s.axis] = b.body->getJointPos(s.bullet_link);
+    state_.joints[s.link].slide_rate_P_mps[s.axis] = b.body->getJointVel(s.bullet_link);
   }
   has_state_ = true;
   if (b.colliders.empty()) return;

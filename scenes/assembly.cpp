@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -237,7 +238,9 @@ std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated
     for (body::Joint j : body::all_joints())
       for (int axis = 0; axis < 3; ++axis)
         joints[body::index_of(j)].axes[axis].neutral_rad = angles[body::index_of(j)][axis];
-  a->elements.push_back(std::make_unique<engine::JointSlides>(a->articulation, scene.joints));
+  if (std::any_of(a->articulation.links.begin(), a->articulation.links.end(),
+                  [](const engine::Link& l) { return l.slides_at_all(); }))
+    a->elements.push_back(std::make_unique<engine::JointSlides>(a->articulation, scene.joints));
   a->elements.push_back(std::make_unique<engine::PassiveJoints>(
       a->articulation, engine::with_stop_damping_caps(joints, a->model, scene.sim.time_step_s),
       a->motion));
