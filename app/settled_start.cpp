@@ -1,12 +1,10 @@
 #include "app/settled_start.h"
 
-#include "engine/joint_slides.h"
-
 #include <stdexcept>
 
 #include "app/settle_cache.h"
 #include "app/settle_key.h"
-#include "engine/joint_slides.h"
+#include "scenes/assembly.h"
 #include "scenes/input_error.h"
 #include "scenes/occupant_model.h"
 #include "scenes/settled_state_file.h"
@@ -43,8 +41,7 @@ SettledRun simulate_settled(const scenes::Scene& scene,
   // The articulation a settled-state file is read for: the body's, before assembling it (made
   // only where a file is read).
   const auto articulation = [&] {
-    return engine::with_sliding_joints(
-        engine::full_body_articulation(scenes::occupant_model(o, scene.file)), scene.joints);
+    return scenes::occupant_articulation(scene, scenes::occupant_model(o, scene.file));
   };
   if (!o.initial_state.empty()) {
     const scenes::SettledStateFile f =

@@ -188,11 +188,14 @@ engine::WalkPlanSpec walk_plan_spec(const Scene& scene) {
   return spec;
 }
 
+engine::Articulation occupant_articulation(const Scene& scene, const body::BodyModel& model) {
+  return engine::with_sliding_joints(engine::full_body_articulation(model), scene.joints);
+}
+
 std::unique_ptr<Assembly> assemble(const Scene& scene, const SeatedStart* seated) {
   auto a = std::make_unique<Assembly>();
   a->model = occupant_model(scene.occupant, scene.file);
-  a->articulation =
-      engine::with_sliding_joints(engine::full_body_articulation(a->model), scene.joints);
+  a->articulation = occupant_articulation(scene, a->model);
   const Eigen::Matrix3d R_W_base = orientation_from_roll_pitch_yaw(scene.occupant.orientation_rad);
   OccupantSpec occupant = scene.occupant;
   // A waiter's tray: the right arm in the posture of least load sharing (scenes/tray.h).

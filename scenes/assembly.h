@@ -41,6 +41,10 @@ engine::WalkPlanSpec walk_plan_spec(const Scene& scene);
 // Returns the orientation of B in W for (roll, pitch, yaw) in rad: Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Matrix3d orientation_from_roll_pitch_yaw(const Eigen::Vector3d& roll_pitch_yaw_rad);
 
+// Returns the model's whole-body articulation as the scene's run has it: its joints sliding where
+// the scene's joint resistance gives them a slide stiffness (engine/joint_slides.h).
+engine::Articulation occupant_articulation(const Scene& scene, const body::BodyModel& model);
+
 // Everything a run of a scene needs, built from a valid scene.
 struct Assembly {
   body::BodyModel model;

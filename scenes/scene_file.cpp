@@ -593,16 +593,18 @@ class SceneReader {
               << " N m s/rad, set by the limiting inertia " << inertia
               << " kg m^2: the lighter segment's smallest, a hand's or foot's counted twice as "
               << "it feels one joint; or a smaller time step)";
-      const toml::node* joints = root.get("joints");
-      const toml::node* here = nullptr;
-      if (joints && joints->as_table())
-        if (const toml::node* jt = joints->as_table()->get(body::name_of(j)))
-          here = jt->as_table() ? jt->as_table()->get("damping_Nms_per_rad") : jt;
-      in_.error(here, "joints." + std::string(body::name_of(j)) + ".damping_Nms_per_rad",
-                problem.str());
+      const toml::table* jt = joint_table(root, j);
+      in_.error(jt ? jt->get("damping_Nms_per_rad") : nullptr,
+                "joints." + std::string(body::name_of(j)) + ".damping_Nms_per_rad", problem.str());
     }
     check_stop_stability(root, s, model, damping_stable);
     check_slide_stability(root, s, model);
+  }
+
+  // Returns the scene's own [joints.<j>] table, or nullptr where it sets none.
+  static const toml::table* joint_table(const toml::table& root, body::Joint j) {
+    const toml::table* joints = root["joints"].as_table();
+    return joints ? (*joints)[body::name_of(j)].as_table() : nullptr;
   }
 
   // Rejects a sliding joint's law that explicit integration cannot hold at the scene's time step
@@ -615,10 +617,7 @@ class SceneReader {
       const double mass_kg =
           std::min(model.segment(jm.parent).mass_kg, model.segment(jm.child).mass_kg);
       const std::string jk = "joints." + std::string(body::name_of(jm.joint));
-      const toml::table* jt = nullptr;
-      if (const toml::node* joints = root.get("joints"); joints && joints->as_table())
-        if (const toml::node* n = joints->as_table()->get(body::name_of(jm.joint)))
-          jt = n->as_table();
+      const toml::table* jt = joint_table(root, jm.joint);
       const auto check = [&](const char* key, const Eigen::Vector3d& value, double most,
                              const char* unit) {
         if (value.maxCoeff() <= most) return;
@@ -673,9 +672,7 @@ class SceneReader {
       if (!damping_stable[body::index_of(j)]) continue;
       const engine::JointResistance& r = s.joints[body::index_of(j)];
       const std::string jk = "joints." + std::string(body::name_of(j));
-      const toml::table* jt = nullptr;
-      if (const toml::node* joints = root.get("joints"); joints && joints->as_table())
-        if (const toml::node* n = joints->as_table()->get(body::name_of(j))) jt = n->as_table();
+      const toml::table* jt = joint_table(root, j);
       for (int axis = 0; axis < 3; ++axis) {
         const std::string ak = jk + "." + engine::anatomical_axis_name(axis);
         for (int e = 0; e < 2; ++e) {
