@@ -1,4 +1,5 @@
-// Helpers shared by the test suites: the composite subjects' models and file access.
+// Helpers shared by the test suites: the composite subjects' models, file access and a
+// pendulum's zero crossings.
 #pragma once
 
 #include <algorithm>
@@ -64,5 +65,20 @@ inline std::vector<std::string> source_scene_files(const std::string& folder) {
   std::sort(files.begin(), files.end());
   return files;
 }
+
+// Gathers the times at which a sampled angle crosses zero upward, interpolated between samples
+// dt_s apart (s).
+struct UpwardCrossings {
+  double dt_s;
+  std::vector<double> times{};
+  double previous = 0;
+  bool started = false;
+  void operator()(double t_s, double angle) {
+    if (started && previous < 0 && angle >= 0)
+      times.push_back(t_s - dt_s * angle / (angle - previous));
+    previous = angle;
+    started = true;
+  }
+};
 
 }  // namespace occsim::test

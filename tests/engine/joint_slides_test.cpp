@@ -144,23 +144,19 @@ TEST_CASE("a forearm on an elbow that slides stiffly swings as on a fixed elbow"
   UniformField field(a, {0, 0, kStandardGravity}, nullptr);
   JointSlides slides(a, law);
   Loads loads = Loads::zero(2);
-  std::vector<double> crossings;
-  double previous = 0;
+  test::UpwardCrossings crossings{kDt};
   for (long i = 0; i < std::lround(4 * period_s / kDt); ++i) {
     loads.clear();
     field.add_loads(world.state(), loads);
     slides.add_loads(world.state(), loads);
     world.step(loads);
-    const double flexion =
-        anatomical_angles_rad(Joint::r_elbow, world.state().joints[1].R_PC)[kFlexion];
-    if (i > 0 && previous < 0 && flexion >= 0)
-      crossings.push_back(world.state().time_s - kDt * flexion / (flexion - previous));
-    previous = flexion;
+    crossings(world.state().time_s,
+              anatomical_angles_rad(Joint::r_elbow, world.state().joints[1].R_PC)[kFlexion]);
   }
-  REQUIRE(crossings.size() >= 3);
+  REQUIRE(crossings.times.size() >= 3);
   // The slides give under the forearm's weight and swing by m g / k = 8e-6 m, 3e-5 of the lever:
   // with single_joint_test's 2e-4 for the amplitude and the step, 3e-4.
-  CHECK(crossings.back() - crossings[crossings.size() - 2] ==
+  CHECK(crossings.times.back() - crossings.times[crossings.times.size() - 2] ==
         doctest::Approx(period_s).epsilon(3e-4));
 }
 

@@ -60,25 +60,12 @@ double flexion_rad(const BodyState& s) {
   return anatomical_angles_rad(Joint::r_elbow, s.joints[1].R_PC)[kFlexion];
 }
 
-// Returns the times at which `angle` crosses zero upward, interpolated between steps.
-struct UpwardCrossings {
-  std::vector<double> times;
-  double previous = 0;
-  bool started = false;
-  void operator()(double t, double angle) {
-    if (started && previous < 0 && angle >= 0)
-      times.push_back(t - kDt * angle / (angle - previous));
-    previous = angle;
-    started = true;
-  }
-};
-
 TEST_CASE("a passive forearm pendulum swings with the closed-form small-angle period") {
   Rig rig;
   const double m = rig.forearm().mass_kg;
   const double d = rig.forearm().pivot_in_child_m.norm();
   const double period = 2 * M_PI * std::sqrt(rig.inertia_about_elbow() / (m * kG * d));
-  UpwardCrossings crossings;
+  test::UpwardCrossings crossings{kDt};
   run(rig, Eigen::Matrix3d::Identity(), {2 * M_PI / 180, 0, 0}, {0, 0, kG}, JointResistance{},
       4 * period, [&](const BodyState& s) { crossings(s.time_s, flexion_rad(s)); });
   REQUIRE(crossings.times.size() >= 3);
@@ -163,7 +150,7 @@ TEST_CASE("a damped elastic joint oscillates with the closed-form frequency and 
   const double w0 = std::sqrt(k / inertia);
   const double zeta = c / (2 * std::sqrt(k * inertia));
   const double damped_period = 2 * M_PI / (w0 * std::sqrt(1 - zeta * zeta));
-  UpwardCrossings crossings;
+  test::UpwardCrossings crossings{kDt};
   std::vector<double> peaks;
   double last = 0, before = 0;
   run(rig, Eigen::Matrix3d::Identity(), {0.2, 0, 0}, {0, 0, 0}, r, 3.2 * damped_period,
